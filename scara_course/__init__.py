@@ -1,0 +1,44 @@
+"""scara-course: path planning for a SCARA arm (R, R, P) with artificial potential fields.
+
+The pieces, in the order the data flows:
+
+* :mod:`scara_course.symbolic` - SymPy: DH table, transforms, origins, Jacobians;
+* :mod:`scara_course.kinematics` - :class:`Scara`, numeric FK/IK/Jacobians generated from it;
+* :mod:`scara_course.fields` - attractive and repulsive potentials, forces, joint torques;
+* :mod:`scara_course.planner` - :func:`plan`, normalised gradient descent with escape;
+* :mod:`scara_course.scenarios` - the report's scenarios and JSON files;
+* :mod:`scara_course.plotting`, :mod:`scara_course.widgets` - pictures and the explorer.
+"""
+
+from .errors import (
+    CollisionError,
+    DegreesWarning,
+    GoalInfluenceWarning,
+    InputTypeError,
+    InputValueError,
+    JointLimitError,
+    ScenarioError,
+    UnreachableError,
+)
+from .kinematics import Scara
+from .planner import Plan, plan
+from .scenarios import Scenario, seed_free, seed_obstacles
+
+__all__ = [
+    "CollisionError",
+    "DegreesWarning",
+    "GoalInfluenceWarning",
+    "InputTypeError",
+    "InputValueError",
+    "JointLimitError",
+    "Plan",
+    "Scara",
+    "Scenario",
+    "ScenarioError",
+    "UnreachableError",
+    "plan",
+    "seed_free",
+    "seed_obstacles",
+]
+
+__version__ = "0.1.0"

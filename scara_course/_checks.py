@@ -1,0 +1,164 @@
+"""Input validators shared by every public function (``check_*``, as in pytransform3d).
+
+Each validator turns user input into a float64 array of a known shape or raises an
+:mod:`scara_course.errors` exception whose message names the argument and says what was
+expected. Nothing downstream needs to guard against NaN, strings or ragged lists again.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import warnings
+
+import numpy as np
+
+from .errors import DegreesWarning, InputTypeError, InputValueError
+
+TWO_PI = 2.0 * math.pi
+
+
+def _as_real_array(value, name: str, expected: str) -> np.ndarray:
+    """Convert to a float64 array, refusing what is not a real number."""
+    if value is None:
+        raise InputTypeError(f"{name} is None; expected {expected}")
+    if isinstance(value, (str, bytes)):
+        raise InputTypeError(f"{name} is a string ({value!r}); expected {expected}")
+    try:
+        raw = np.asarray(value)
+    except (ValueError, TypeError) as exc:  # ragged nested lists
+        raise InputValueError(f"{name} could not be read as an array ({exc}); expected {expected}") from None
+    if raw.dtype == object:
+        # a ragged list, or a list holding None / strings
+        try:
+            raw = np.asarray(value, dtype=float)
+        except (ValueError, TypeError):
+            raise InputTypeError(f"{name} holds entries that are not real numbers; expected {expected}") from None
+    if np.iscomplexobj(raw):
+        raise InputTypeError(f"{name} is complex; expected {expected} of real numbers")
+    if raw.dtype.kind in "USV":
+        raise InputTypeError(f"{name} holds strings; expected {expected}")
+    if raw.dtype.kind not in "biuf":
+        raise InputTypeError(f"{name} has dtype {raw.dtype}; expected {expected} of real numbers")
+    return raw.astype(np.float64)
+
+
+def check_vectors(value, name: str, *, allow_batch: bool = True) -> np.ndarray:
+    """Check one 3-vector, shape (3,), or a batch, shape (N, 3); return float64.
+
+    Raises
+    ------
+    InputTypeError
+        For None, strings, complex numbers and other non-numeric input.
+    InputValueError
+        For a wrong shape or a NaN/inf entry.
+    """
+    expected = "shape (3,) or (N, 3)" if allow_batch else "shape (3,)"
+    arr = _as_real_array(value, name, expected)
+    ok = arr.shape == (3,) or (allow_batch and arr.ndim == 2 and arr.shape[1] == 3)
+    if not ok:
+        raise InputValueError(f"{name} has shape {arr.shape}; expected {expected}")
+    if not np.all(np.isfinite(arr)):
+        raise InputValueError(f"{name} contains NaN or inf: {arr.tolist() if arr.size <= 9 else '...'}")
+    return arr
+
+
+def check_configuration(q, name: str = "q", *, allow_batch: bool = True) -> np.ndarray:
+    """Check a configuration (theta1, theta2, d3), shape (3,) or (N, 3).
+
+    Angles are in radians; a magnitude above 2*pi is almost always degrees typed by mistake,
+    so it draws a :class:`DegreesWarning` (it is still accepted: angles wrap).
+    """
+    arr = check_vectors(q, name, allow_batch=allow_batch)
+    angles = arr[..., :2]
+    if np.any(np.abs(angles) > TWO_PI + 1e-9):
+        worst = float(angles.flat[np.argmax(np.abs(angles))])
+        warnings.warn(
+            f"{name} has an angle of {worst:g}, beyond +-2*pi: angles are in radians "
+            f"(did you mean {math.radians(worst):.4g} rad, i.e. {worst:g} degrees?)",
+            DegreesWarning,
+            stacklevel=3,
+        )
+    return arr
+
+
+def check_obstacles(obstacles, name: str = "obstacles") -> np.ndarray:
+    """Check point obstacles: empty, one point (3,) or many (M, 3); return shape (M, 3)."""
+    if obstacles is None:
+        raise InputTypeError(f"{name} is None; expected shape (M, 3) (use () for no obstacles)")
+    if isinstance(obstacles, (list, tuple)) and len(obstacles) == 0:
+        return np.zeros((0, 3))
+    arr = _as_real_array(obstacles, name, "shape (M, 3)")
+    if arr.size == 0:
+        return np.zeros((0, 3))
+    if arr.shape == (3,):
+        arr = arr[None, :]
+    if arr.ndim != 2 or arr.shape[1] != 3:
+        raise InputValueError(f"{name} has shape {arr.shape}; expected shape (M, 3): one (x, y, z) row per obstacle")
+    if not np.all(np.isfinite(arr)):
+        bad = int(np.argwhere(~np.isfinite(arr))[0, 0])
+        raise InputValueError(f"{name}[{bad}] contains NaN or inf: {arr[bad].tolist()}")
+    return arr
+
+
+def check_scalar(value, name: str, *, low: float | None = None, low_inclusive: bool = True,
+                 high: float | None = None) -> float:
+    """Check one finite real number, optionally bounded below (inclusive or strict) and above."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
+        if isinstance(value, np.ndarray) and value.shape == () and value.dtype.kind in "biuf":
+            value = value.item()
+        else:
+            raise InputTypeError(f"{name} must be a real number, got {type(value).__name__} {value!r}")
+    x = float(value)
+    if not math.isfinite(x):
+        raise InputValueError(f"{name} must be finite, got {x}")
+    if low is not None and (x < low or (not low_inclusive and x == low)):
+        rel = ">=" if low_inclusive else ">"
+        raise InputValueError(f"{name} must be {rel} {low:g}, got {x:g}")
+    if high is not None and x > high:
+        raise InputValueError(f"{name} must be <= {high:g}, got {x:g}")
+    return x
+
+
+def check_int(value, name: str, *, low: int) -> int:
+    """Check an integer >= low (bools refused)."""
+    if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
+        raise InputTypeError(f"{name} must be an integer, got {type(value).__name__} {value!r}")
+    if value < low:
+        raise InputValueError(f"{name} must be >= {low}, got {value}")
+    return int(value)
+
+
+def check_gains(value, name: str, n: int) -> tuple[float, ...]:
+    """Check n non-negative gains; a single number is used for all n."""
+    if isinstance(value, (numbers.Real, np.floating, np.integer)) and not isinstance(value, bool):
+        value = (value,) * n
+    if isinstance(value, (str, bytes)) or value is None:
+        raise InputTypeError(f"{name} must be {n} non-negative numbers, got {value!r}")
+    try:
+        items = list(value)
+    except TypeError:
+        raise InputTypeError(f"{name} must be {n} non-negative numbers, got {value!r}") from None
+    if len(items) != n:
+        raise InputValueError(f"{name} must have {n} entries, got {len(items)}")
+    return tuple(check_scalar(v, f"{name}[{i}]", low=0.0) for i, v in enumerate(items))
+
+
+def check_rho0(rho0, n_obstacles: int, name: str = "rho0") -> np.ndarray:
+    """Check the radius of influence: one positive value, or one per obstacle; return (M,)."""
+    if np.ndim(rho0) == 0:
+        value = check_scalar(rho0, name, low=0.0, low_inclusive=False)
+        return np.full(n_obstacles, value)
+    arr = _as_real_array(rho0, name, f"one number or {n_obstacles} numbers")
+    if arr.shape != (n_obstacles,):
+        raise InputValueError(f"{name} has shape {arr.shape}; expected one number or shape ({n_obstacles},), one per obstacle")
+    if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
+        raise InputValueError(f"{name} must be finite and > 0 for every obstacle, got {arr.tolist()}")
+    return arr
+
+
+def check_choice(value, name: str, choices: tuple[str, ...]) -> str:
+    """Check that value is one of the allowed strings."""
+    if value not in choices:
+        raise InputValueError(f"{name} must be one of {', '.join(map(repr, choices))}; got {value!r}")
+    return value

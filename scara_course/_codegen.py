@@ -1,0 +1,140 @@
+"""Generate :mod:`scara_course._generated` from the symbolic derivation.
+
+The numeric kinematics are printed from :mod:`scara_course.symbolic` with common-subexpression
+elimination, in two flavours:
+
+* ``*_array`` functions use numpy and broadcast over any batch shape (constant entries
+  included: the output array is allocated first and every entry assigned into it, which
+  avoids lambdify's "constant entries do not broadcast" trap);
+* ``*_scalar`` functions use :mod:`math` on plain floats and return tuples; the descent loop
+  calls them, and numba can compile them unchanged.
+
+Generating a module (instead of lambdifying at import) keeps ``import scara_course`` free of
+SymPy and lets numba cache compiled code. ``tests/test_symbolic.py`` checks that the
+committed file equals a fresh rendering. Regenerate with::
+
+    python -m scara_course._codegen
+"""
+
+from __future__ import annotations
+
+import pathlib
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.pycode import PythonCodePrinter
+
+from . import symbolic as S
+
+TARGET = pathlib.Path(__file__).with_name("_generated.py")
+MOVING_LINKS = ("link1", "link2", "quill")  # the column never moves: its Jacobian is zero
+
+HEADER = '''"""Numeric kinematics generated from :mod:`scara_course.symbolic`. Do not edit.
+
+Regenerate with ``python -m scara_course._codegen``; a test checks this file is current.
+"""
+# ruff: noqa
+import math
+
+import numpy as np
+'''
+
+
+class _ScalarPrinter(PythonCodePrinter):
+    def _print_Pi(self, expr):  # noqa: N802 (sympy's naming)
+        return "math.pi"
+
+
+class _ArrayPrinter(NumPyPrinter):
+    def __init__(self):
+        super().__init__({"fully_qualified_modules": True})
+        self._module = "np"
+
+    def _module_format(self, fqn, register=True):
+        return super()._module_format(fqn, register).replace("numpy.", "np.")
+
+
+def _cse(exprs):
+    replacements, reduced = sp.cse(exprs, symbols=sp.numbered_symbols("x"), optimizations="basic")
+    return replacements, reduced
+
+
+def _scalar_function(name: str, args: tuple, exprs: list, doc: str) -> str:
+    printer = _ScalarPrinter()
+    replacements, reduced = _cse(exprs)
+    lines = [f"def {name}({', '.join(map(str, args))}):", f'    """{doc}"""']
+    lines += [f"    {sym} = {printer.doprint(val)}" for sym, val in replacements]
+    # numbers print as floats so every entry has one type (numba wants homogeneous tuples)
+    body = ", ".join(repr(float(e)) if e.is_Number else printer.doprint(e) for e in reduced)
+    lines.append(f"    return ({body},)")
+    return "\n".join(lines) + "\n"
+
+
+def _array_function(name: str, args: tuple, matrix: sp.Matrix, shape: tuple, doc: str) -> str:
+    """A numpy function filling an output array of shape batch + shape with matrix's entries."""
+    printer = _ArrayPrinter()
+    flat = list(matrix)
+    nonzero = [(k, e) for k, e in enumerate(flat) if e != 0]
+    replacements, reduced = _cse([e for _, e in nonzero])
+    arg_names = ", ".join(map(str, args))
+    batch_args = ", ".join(str(a) for a in args if a not in S.parameters)
+    lines = [f"def {name}({arg_names}):", f'    """{doc}"""']
+    lines.append(f"    out = np.zeros(np.broadcast({batch_args}, 0.0).shape + {shape!r})")
+    lines += [f"    {sym} = {printer.doprint(val)}" for sym, val in replacements]
+    for (k, _), e in zip(nonzero, reduced):
+        row, col = divmod(k, shape[1])
+        lines.append(f"    out[..., {row}, {col}] = {printer.doprint(e)}")
+    lines.append("    return out")
+    return "\n".join(lines) + "\n"
+
+
+def render() -> str:
+    """The full text of ``_generated.py``, derived afresh."""
+    q_args = (S.theta1, S.theta2, S.d3)
+    params = S.parameters
+    parts = [HEADER + f"\nJOINT_TYPES = {tuple(S.JOINT_TYPES)!r}\n"]
+
+    origins = sp.Matrix.vstack(*(o.T for o in S.origins()))
+    parts.append(_array_function("origins_array", q_args + params, origins, (4, 3),
+                                 "O0..O3, shape batch + (4, 3)."))
+    for i in range(4):
+        parts.append(_array_function(f"jacobian_{i}_array", q_args + params, S.jacobian(i), (3, 3),
+                                     f"dO{i}/dq, shape batch + (3, 3)."))
+    segments = S.body_segments()
+    corners = [segments["column"][0], segments["column"][1], S.origin(2), S.wrist_top(), S.origin(3)]
+    body = sp.Matrix.vstack(*(c.T for c in corners))
+    parts.append(_array_function("body_points_array", q_args + params, body, (5, 3),
+                                 "Base, column top, O2, quill top, O3: the body polyline, batch + (5, 3)."))
+    link_args = q_args + (S.s,) + params
+    for link in S.LINKS:
+        parts.append(_array_function(f"link_point_jacobian_{link}_array", link_args,
+                                     S.link_point_jacobian(link), (3, 3),
+                                     f"d/dq of the point at fraction s along {link}, batch + (3, 3)."))
+
+    # scalar code for the descent loop
+    parts.append(_scalar_function(
+        "body_points_scalar", q_args + params,
+        list(segments["column"][1]) + list(S.origin(2)) + list(S.wrist_top()) + list(S.origin(3)),
+        "(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3): column top, O2, quill top, O3."))
+    f2 = sp.Matrix(sp.symbols("f2x f2y f2z", real=True))
+    f3 = sp.Matrix(sp.symbols("f3x f3y f3z", real=True))
+    tau = S.jacobian(2).T * f2 + S.jacobian(3).T * f3
+    parts.append(_scalar_function(
+        "origins_torque_scalar", q_args + params + tuple(f2) + tuple(f3), list(tau),
+        "J2^T F2 + J3^T F3 as a tuple (tau1, tau2, tau3)."))
+    f = sp.Matrix(sp.symbols("fx fy fz", real=True))
+    for link in MOVING_LINKS:
+        tau = S.link_point_jacobian(link).T * f
+        parts.append(_scalar_function(
+            f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
+            f"J(s)^T F for a force F at fraction s along {link}."))
+    return "\n\n".join(parts)
+
+
+def main() -> None:
+    TARGET.write_text(render(), encoding="utf-8")
+    print(f"wrote {TARGET}")
+
+
+if __name__ == "__main__":
+    main()

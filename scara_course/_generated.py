@@ -1,0 +1,165 @@
+"""Numeric kinematics generated from :mod:`scara_course.symbolic`. Do not edit.
+
+Regenerate with ``python -m scara_course._codegen``; a test checks this file is current.
+"""
+# ruff: noqa
+import math
+
+import numpy as np
+
+JOINT_TYPES = ('R', 'R', 'P')
+
+
+def origins_array(theta1, theta2, d3, a1, a2, d1):
+    """O0..O3, shape batch + (4, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (4, 3))
+    x0 = a1*np.cos(theta1)
+    x1 = a1*np.sin(theta1)
+    x2 = theta1 + theta2
+    out[..., 2, 0] = x0
+    out[..., 2, 1] = x1
+    out[..., 2, 2] = d1
+    out[..., 3, 0] = a2*np.cos(x2) + x0
+    out[..., 3, 1] = a2*np.sin(x2) + x1
+    out[..., 3, 2] = d1 - d3
+    return out
+
+
+def jacobian_0_array(theta1, theta2, d3, a1, a2, d1):
+    """dO0/dq, shape batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (3, 3))
+    return out
+
+
+def jacobian_1_array(theta1, theta2, d3, a1, a2, d1):
+    """dO1/dq, shape batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (3, 3))
+    return out
+
+
+def jacobian_2_array(theta1, theta2, d3, a1, a2, d1):
+    """dO2/dq, shape batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (3, 3))
+    out[..., 0, 0] = -a1*np.sin(theta1)
+    out[..., 1, 0] = a1*np.cos(theta1)
+    return out
+
+
+def jacobian_3_array(theta1, theta2, d3, a1, a2, d1):
+    """dO3/dq, shape batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (3, 3))
+    x0 = theta1 + theta2
+    x1 = a2*np.sin(x0)
+    x2 = a2*np.cos(x0)
+    out[..., 0, 0] = -a1*np.sin(theta1) - x1
+    out[..., 0, 1] = -x1
+    out[..., 1, 0] = a1*np.cos(theta1) + x2
+    out[..., 1, 1] = x2
+    out[..., 2, 2] = -1
+    return out
+
+
+def body_points_array(theta1, theta2, d3, a1, a2, d1):
+    """Base, column top, O2, quill top, O3: the body polyline, batch + (5, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (5, 3))
+    x0 = a1*np.cos(theta1)
+    x1 = a1*np.sin(theta1)
+    x2 = theta1 + theta2
+    x3 = a2*np.cos(x2) + x0
+    x4 = a2*np.sin(x2) + x1
+    out[..., 1, 2] = d1
+    out[..., 2, 0] = x0
+    out[..., 2, 1] = x1
+    out[..., 2, 2] = d1
+    out[..., 3, 0] = x3
+    out[..., 3, 1] = x4
+    out[..., 3, 2] = d1
+    out[..., 4, 0] = x3
+    out[..., 4, 1] = x4
+    out[..., 4, 2] = d1 - d3
+    return out
+
+
+def link_point_jacobian_column_array(theta1, theta2, d3, s, a1, a2, d1):
+    """d/dq of the point at fraction s along column, batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, s, 0.0).shape + (3, 3))
+    return out
+
+
+def link_point_jacobian_link1_array(theta1, theta2, d3, s, a1, a2, d1):
+    """d/dq of the point at fraction s along link1, batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, s, 0.0).shape + (3, 3))
+    x0 = a1*s
+    out[..., 0, 0] = -x0*np.sin(theta1)
+    out[..., 1, 0] = x0*np.cos(theta1)
+    return out
+
+
+def link_point_jacobian_link2_array(theta1, theta2, d3, s, a1, a2, d1):
+    """d/dq of the point at fraction s along link2, batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, s, 0.0).shape + (3, 3))
+    x0 = theta1 + theta2
+    x1 = a2*s
+    x2 = x1*np.sin(x0)
+    x3 = x1*np.cos(x0)
+    out[..., 0, 0] = -a1*np.sin(theta1) - x2
+    out[..., 0, 1] = -x2
+    out[..., 1, 0] = a1*np.cos(theta1) + x3
+    out[..., 1, 1] = x3
+    return out
+
+
+def link_point_jacobian_quill_array(theta1, theta2, d3, s, a1, a2, d1):
+    """d/dq of the point at fraction s along quill, batch + (3, 3)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, s, 0.0).shape + (3, 3))
+    x0 = theta1 + theta2
+    x1 = a2*np.sin(x0)
+    x2 = a2*np.cos(x0)
+    out[..., 0, 0] = -a1*np.sin(theta1) - x1
+    out[..., 0, 1] = -x1
+    out[..., 1, 0] = a1*np.cos(theta1) + x2
+    out[..., 1, 1] = x2
+    out[..., 2, 2] = -s
+    return out
+
+
+def body_points_scalar(theta1, theta2, d3, a1, a2, d1):
+    """(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3): column top, O2, quill top, O3."""
+    x0 = a1*math.cos(theta1)
+    x1 = a1*math.sin(theta1)
+    x2 = theta1 + theta2
+    x3 = a2*math.cos(x2) + x0
+    x4 = a2*math.sin(x2) + x1
+    return (0.0, 0.0, d1, x0, x1, d1, x3, x4, d1, x3, x4, d1 - d3,)
+
+
+def origins_torque_scalar(theta1, theta2, d3, a1, a2, d1, f2x, f2y, f2z, f3x, f3y, f3z):
+    """J2^T F2 + J3^T F3 as a tuple (tau1, tau2, tau3)."""
+    x0 = a1*math.sin(theta1)
+    x1 = math.cos(theta1)
+    x2 = theta1 + theta2
+    x3 = math.sin(x2)
+    x4 = math.cos(x2)
+    return (a1*f2y*x1 - f2x*x0 - f3x*(a2*x3 + x0) + f3y*(a1*x1 + a2*x4), a2*(-f3x*x3 + f3y*x4), -f3z,)
+
+
+def link_torque_link1_scalar(theta1, theta2, d3, s, a1, a2, d1, fx, fy, fz):
+    """J(s)^T F for a force F at fraction s along link1."""
+    return (a1*s*(-fx*math.sin(theta1) + fy*math.cos(theta1)), 0.0, 0.0,)
+
+
+def link_torque_link2_scalar(theta1, theta2, d3, s, a1, a2, d1, fx, fy, fz):
+    """J(s)^T F for a force F at fraction s along link2."""
+    x0 = theta1 + theta2
+    x1 = math.sin(x0)
+    x2 = a2*s
+    x3 = math.cos(x0)
+    return (-fx*(a1*math.sin(theta1) + x1*x2) + fy*(a1*math.cos(theta1) + x2*x3), x2*(-fx*x1 + fy*x3), 0.0,)
+
+
+def link_torque_quill_scalar(theta1, theta2, d3, s, a1, a2, d1, fx, fy, fz):
+    """J(s)^T F for a force F at fraction s along quill."""
+    x0 = theta1 + theta2
+    x1 = math.sin(x0)
+    x2 = math.cos(x0)
+    return (-fx*(a1*math.sin(theta1) + a2*x1) + fy*(a1*math.cos(theta1) + a2*x2), a2*(-fx*x1 + fy*x2), -fz*s,)

@@ -1,0 +1,319 @@
+r"""Artificial potential fields on the arm and the joint torques they induce.
+
+Attractive well on origin :math:`O_i` (parabolic; Spong's combined parabolic/conic
+well when a switch distance :math:`d` is given):
+
+.. math:: U_{att,i} = \tfrac12 \zeta_i \lVert O_i(q) - O_i(q_f)\rVert^2, \qquad
+          F_{att,i} = -\zeta_i\,(O_i(q) - O_i(q_f)).
+
+Repulsive field of a point obstacle :math:`b` with radius of influence :math:`\rho_0`,
+:math:`\rho = \lVert O_i(q) - b\rVert`:
+
+.. math:: U_{rep} = \tfrac12\eta\left(\frac1\rho - \frac1{\rho_0}\right)^2, \qquad
+          F_{rep} = \eta\left(\frac1\rho - \frac1{\rho_0}\right)\frac1{\rho^2}\nabla\rho
+          \quad (\rho \le \rho_0;\ 0 \text{ beyond}).
+
+(The report squares the bracket in the force too; that is not the gradient: see ERRATA.)
+
+Workspace forces become joint torques through the Jacobians, :math:`\tau = \sum_i J_i^T F_i`,
+so that :math:`\tau = -\nabla_q U`.
+
+**ρ = 0.** At an obstacle's own position the potential is infinite and the direction of
+:math:`\nabla\rho` undefined. Distances are floored at :data:`RHO_FLOOR`, so the potential
+stays finite (about 5e23 for eta = 0.5), and the force at exactly ρ = 0 is zero (no
+direction); no warning is raised. The planner never starts there: a start whose body
+touches an obstacle raises :class:`~scara_course.CollisionError`.
+
+With ``control_points="links"`` (Spong's *floating repulsive control points*) each body
+segment is repelled from each obstacle as well, through the point of the segment nearest
+to it, with gain ``eta_body``; the segment's distance is the ρ of that point.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import _generated as gen
+from ._checks import check_choice, check_configuration, check_gains, check_obstacles, check_rho0, check_scalar
+from .geometry import closest_on_segment
+from .kinematics import Scara
+
+__all__ = [
+    "CONTROL_POINTS",
+    "RHO_FLOOR",
+    "Field",
+    "attractive_force",
+    "attractive_gain",
+    "attractive_potential",
+    "make_field",
+    "potential",
+    "repulsive_force",
+    "repulsive_magnitude",
+    "repulsive_potential",
+    "torque",
+]
+
+RHO_FLOOR = 1e-12
+CONTROL_POINTS = ("origins", "links")
+SEGMENTS = ("column", "link1", "link2", "quill")
+
+
+# -- the formulas, each written once --------------------------------------------------------
+def repulsive_magnitude(rho, eta, rho0):
+    r"""Magnitude of the repulsive force inside the influence: :math:`\eta (1/\rho - 1/\rho_0)/\rho^2`.
+
+    Plain arithmetic: works on floats, numpy arrays and inside numba-compiled code.
+    The caller applies it only where :math:`0 < \rho \le \rho_0`.
+    """
+    return eta * (1.0 / rho - 1.0 / rho0) / (rho * rho)
+
+
+def repulsive_energy(rho, eta, rho0):
+    r""":math:`\tfrac12\eta(1/\rho - 1/\rho_0)^2` (inside the influence; plain arithmetic)."""
+    bracket = 1.0 / rho - 1.0 / rho0
+    return 0.5 * eta * bracket * bracket
+
+
+def attractive_gain(dist, zeta, switch_distance):
+    r"""Scalar k with :math:`F_{att} = -k (O - O_f)`: :math:`\zeta` in the parabolic well,
+    :math:`\zeta d/\lVert O - O_f\rVert` past the switch distance d (conic well).
+
+    Scalar version for the descent loop; ``switch_distance = inf`` means purely parabolic.
+    """
+    if dist <= switch_distance:
+        return zeta
+    return zeta * switch_distance / dist
+
+
+def _switch(switch_distance) -> float:
+    return math.inf if switch_distance is None else switch_distance
+
+
+def attractive_potential(o, o_goal, zeta, switch_distance=None):
+    r"""Attractive potential of points o towards o_goal.
+
+    .. math:: U = \tfrac12\zeta\rho^2 \ (\rho \le d), \qquad U = d\zeta\rho - \tfrac12\zeta d^2 \ (\rho > d)
+
+    Parameters
+    ----------
+    o, o_goal : array_like, shape (..., 3)
+    zeta : float
+    switch_distance : float or None
+        d of the combined well; None for a purely parabolic well.
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
+    diff = np.asarray(o, dtype=float) - np.asarray(o_goal, dtype=float)
+    rho = np.linalg.norm(diff, axis=-1)
+    d = _switch(switch_distance)
+    return np.where(rho <= d, 0.5 * zeta * rho**2, d * zeta * rho - 0.5 * zeta * d**2 if d < math.inf else 0.0)
+
+
+def attractive_force(o, o_goal, zeta, switch_distance=None):
+    r"""Attractive force :math:`-\nabla U_{att}` on points o, shape (..., 3).
+
+    Parameters
+    ----------
+    o, o_goal : array_like, shape (..., 3)
+    zeta : float
+    switch_distance : float or None
+        d of the combined well; None for a purely parabolic well.
+    """
+    diff = np.asarray(o, dtype=float) - np.asarray(o_goal, dtype=float)
+    rho = np.linalg.norm(diff, axis=-1)
+    d = _switch(switch_distance)
+    gain = np.where(rho <= d, zeta, zeta * d / np.maximum(rho, RHO_FLOOR))
+    return -gain[..., None] * diff
+
+
+def _influence(points, obstacles, rho0):
+    """Distances (..., M), floored distances and a mask of points inside each influence."""
+    diff = np.asarray(points, dtype=float)[..., None, :] - obstacles
+    rho = np.linalg.norm(diff, axis=-1)
+    safe = np.maximum(rho, RHO_FLOOR)
+    return diff, rho, safe, rho <= rho0
+
+
+def repulsive_potential(points, obstacles, eta, rho0):
+    """Repulsive potential of points from point obstacles, summed over obstacles.
+
+    Parameters
+    ----------
+    points : array_like, shape (..., 3)
+    obstacles : array_like, shape (M, 3)
+    eta : float
+    rho0 : float or array_like, shape (M,)
+
+    Returns
+    -------
+    ndarray, shape (...)
+    """
+    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (obstacles.shape[0],))
+    _, _, safe, inside = _influence(points, obstacles, rho0)
+    return np.where(inside, repulsive_energy(safe, eta, rho0), 0.0).sum(axis=-1)
+
+
+def repulsive_force(points, obstacles, eta, rho0):
+    """Repulsive force on points from point obstacles, summed over obstacles, shape (..., 3).
+
+    Parameters
+    ----------
+    points : array_like, shape (..., 3)
+    obstacles : array_like, shape (M, 3)
+    eta : float
+    rho0 : float or array_like, shape (M,)
+    """
+    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (obstacles.shape[0],))
+    diff, _, safe, inside = _influence(points, obstacles, rho0)
+    # grad rho = diff / rho; at rho = 0 diff is 0, so the force is 0 there (no direction)
+    scale = np.where(inside, repulsive_magnitude(safe, eta, rho0) / safe, 0.0)
+    return np.einsum("...m,...mi->...i", scale, diff)
+
+
+# -- the whole field of a planning problem -------------------------------------------------
+@dataclass(frozen=True)
+class Field:
+    """A validated planning field: goal, obstacles and gains, ready to evaluate.
+
+    Build it with :func:`make_field`; :func:`potential`, :func:`torque` and the planner all
+    go through it, so every argument is checked in one place.
+    """
+
+    arm: Scara
+    goal: np.ndarray  # (3,)
+    goal_origins: np.ndarray  # (2, 3): O2 and O3 at the goal
+    obstacles: np.ndarray  # (M, 3)
+    rho0: np.ndarray  # (M,)
+    zeta: tuple[float, float]
+    eta: tuple[float, float]
+    eta_body: float
+    switch_distance: float | None
+    control_points: str
+
+    def potential(self, q: np.ndarray) -> np.ndarray:
+        """Total potential at configurations q, shape (...,)."""
+        origins = self.arm.origins(q)
+        total = 0.0
+        for k, i in enumerate((2, 3)):
+            total = total + attractive_potential(origins[..., i, :], self.goal_origins[k], self.zeta[k],
+                                                 self.switch_distance)
+            total = total + repulsive_potential(origins[..., i, :], self.obstacles, self.eta[k], self.rho0)
+        if self.control_points == "links" and len(self.obstacles):
+            body = self.arm.body_points(q)
+            for j in range(len(SEGMENTS)):
+                _, nearest = closest_on_segment(self.obstacles, body[..., j, None, :], body[..., j + 1, None, :])
+                rho = np.maximum(np.linalg.norm(nearest - self.obstacles, axis=-1), RHO_FLOOR)
+                total = total + np.where(rho <= self.rho0, repulsive_energy(rho, self.eta_body, self.rho0),
+                                         0.0).sum(axis=-1)
+        return np.asarray(total, dtype=float) * np.ones(np.shape(q)[:-1])
+
+    def torque(self, q: np.ndarray) -> np.ndarray:
+        """Joint torque, the sum of J^T F over control points, shape (..., 3)."""
+        origins = self.arm.origins(q)
+        tau = np.zeros(np.shape(q))
+        for k, i in enumerate((2, 3)):
+            o = origins[..., i, :]
+            force = attractive_force(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
+            force = force + repulsive_force(o, self.obstacles, self.eta[k], self.rho0)
+            tau = tau + np.einsum("...ij,...i->...j", self.arm.jacobian(q, i), force)
+        if self.control_points == "links" and len(self.obstacles):
+            body = self.arm.body_points(q)
+            for j, link in enumerate(SEGMENTS):
+                s, nearest = closest_on_segment(self.obstacles, body[..., j, None, :], body[..., j + 1, None, :])
+                diff = nearest - self.obstacles  # (..., M, 3)
+                rho = np.linalg.norm(diff, axis=-1)
+                safe = np.maximum(rho, RHO_FLOOR)
+                scale = np.where(rho <= self.rho0, repulsive_magnitude(safe, self.eta_body, self.rho0) / safe, 0.0)
+                force = scale[..., None] * diff
+                jac = self.arm._link_jacobian(np.asarray(q)[..., None, :], link, s)  # (..., M, 3, 3)
+                tau = tau + np.einsum("...mij,...mi->...j", jac, force)
+        return tau
+
+
+def make_field(goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
+               switch_distance=None, control_points="origins", eta_body=0.5) -> Field:
+    """Validate the arguments shared by :func:`potential`, :func:`torque` and the planner.
+
+    Parameters
+    ----------
+    goal : array_like, shape (3,)
+        Goal configuration.
+    obstacles : array_like, shape (M, 3)
+        Point obstacles; ``()`` for none.
+    arm : Scara, optional
+        Default ``Scara()``, the report's arm.
+    zeta : (float, float)
+        Attractive gains of O2 and O3 (report: 3.0, 2.5).
+    eta : (float, float)
+        Repulsive gains of O2 and O3 (report: 0.5, 0.5).
+    rho0 : float or array_like, shape (M,)
+        Radius of influence, one for all or one per obstacle.
+    switch_distance : float, optional
+        Switch to Spong's conic well beyond this distance from the goal position.
+    control_points : {"origins", "links"}
+        ``"links"`` adds floating repulsive control points on the body segments.
+    eta_body : float
+        Repulsive gain of the floating control points.
+    """
+    if arm is None:
+        arm = Scara()
+    elif not isinstance(arm, Scara):
+        raise TypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
+    goal = check_configuration(goal, "goal", allow_batch=False)
+    obstacles = check_obstacles(obstacles)
+    rho0 = check_rho0(rho0, len(obstacles))
+    zeta = check_gains(zeta, "zeta", 2)
+    eta = check_gains(eta, "eta", 2)
+    eta_body = check_scalar(eta_body, "eta_body", low=0.0)
+    if switch_distance is not None:
+        switch_distance = check_scalar(switch_distance, "switch_distance", low=0.0, low_inclusive=False)
+    check_choice(control_points, "control_points", CONTROL_POINTS)
+    goal_origins = gen.origins_array(*goal, *arm.params)[2:]
+    return Field(arm, goal, goal_origins, obstacles, rho0, zeta, eta, eta_body, switch_distance, control_points)
+
+
+def potential(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
+              switch_distance=None, control_points="origins", eta_body=0.5):
+    """Total potential U(q): attractive wells on O2, O3 plus repulsion from the obstacles.
+
+    Parameters
+    ----------
+    q : array_like, shape (3,) or (N, 3)
+        Configuration(s) at which to evaluate.
+    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body
+        As in :func:`make_field`.
+
+    Returns
+    -------
+    float ndarray, shape () or (N,)
+    """
+    field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
+                       control_points=control_points, eta_body=eta_body)
+    return field.potential(check_configuration(q, "q"))
+
+
+def torque(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
+           switch_distance=None, control_points="origins", eta_body=0.5):
+    r"""Joint torque :math:`\tau = \sum_i J_i^T (F_{att,i} + \sum_b F_{rep,i,b})` = :math:`-\nabla_q U`.
+
+    Parameters
+    ----------
+    q : array_like, shape (3,) or (N, 3)
+        Configuration(s) at which to evaluate.
+    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body
+        As in :func:`make_field`.
+
+    Returns
+    -------
+    ndarray, shape (3,) or (N, 3)
+    """
+    field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
+                       control_points=control_points, eta_body=eta_body)
+    return field.torque(check_configuration(q, "q"))

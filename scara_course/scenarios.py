@@ -1,0 +1,264 @@
+"""Planning scenarios: the report's two, and any saved as JSON.
+
+A :class:`Scenario` holds everything :func:`scara_course.planner.plan` needs: the arm,
+start, goal, obstacles, gains and descent settings. Its JSON keys are named like
+``plan()``'s keywords, plus ``arm``, ``start``, ``goal`` and ``obstacles``::
+
+    {"name": "seed-obstacles", "arm": {"a1": 0.5, "a2": 0.5, "d1": 0.3},
+     "start": [0, 0.0873, 0.01], "goal": [1.5708, 2.0944, 0.3],
+     "obstacles": [[0.898, 0.397, 0.248], [0.58, 0.8, 0.2], [-0.58, 0.4, 0]],
+     "zeta": [3.0, 2.5], "eta": [0.5, 0.5], "rho0": 0.2, "alpha": 0.0001}
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import math
+import os
+import pathlib
+import tempfile
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._checks import check_configuration, check_obstacles
+from .errors import InputTypeError, InputValueError, ScenarioError
+from .fields import make_field
+from .kinematics import Scara
+from .planner import Plan, check_settings, plan
+
+__all__ = ["REQUIRED_KEYS", "Scenario", "seed_free", "seed_obstacles"]
+
+REQUIRED_KEYS = ("start", "goal", "obstacles")
+REPORT_START = (0.0, 0.0873, 0.01)  # Table 3
+REPORT_GOAL = (math.pi / 2, 2 * math.pi / 3, 0.3)
+REPORT_OBSTACLES = ((0.898, 0.397, 0.248), (0.58, 0.8, 0.2), (-0.58, 0.4, 0.0))  # Table 4
+
+
+@dataclass(frozen=True, eq=False)
+class Scenario:
+    """A complete planning problem; ``Scenario.plan()`` runs it.
+
+    Parameters
+    ----------
+    start, goal : array_like, shape (3,)
+    obstacles : array_like, shape (M, 3)
+    arm : Scara
+    name, description : str
+    zeta, eta, rho0, alpha, eps, max_iters, control_points, escape, seed, switch_distance, eta_body
+        As in :func:`scara_course.planner.plan`.
+    """
+
+    start: np.ndarray
+    goal: np.ndarray
+    obstacles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
+    arm: Scara = field(default_factory=Scara)
+    name: str = "custom"
+    description: str = ""
+    zeta: tuple = (3.0, 2.5)
+    eta: tuple = (0.5, 0.5)
+    rho0: float | tuple = 0.2
+    alpha: float = 1e-4
+    eps: float | None = None
+    max_iters: int = 200_000
+    control_points: str = "origins"
+    escape: bool = False
+    seed: int = 0
+    switch_distance: float | None = None
+    eta_body: float = 0.5
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "start", check_configuration(self.start, "start", allow_batch=False))
+        set_(self, "goal", check_configuration(self.goal, "goal", allow_batch=False))
+        set_(self, "obstacles", check_obstacles(self.obstacles))
+        for key in ("name", "description"):
+            if not isinstance(getattr(self, key), str):
+                raise InputTypeError(f"{key} must be a string, got {getattr(self, key)!r}")
+        make_field(self.goal, self.obstacles, arm=self.arm, zeta=self.zeta, eta=self.eta, rho0=self.rho0,
+                   switch_distance=self.switch_distance, control_points=self.control_points, eta_body=self.eta_body)
+        check_settings(self.alpha, self.eps, self.max_iters, self.escape, self.seed, 10, 100, 0.02, 200, 0.1,
+                       1e-3, "auto")
+        set_(self, "zeta", tuple(float(v) for v in self.zeta))
+        set_(self, "eta", tuple(float(v) for v in self.eta))
+        if np.ndim(self.rho0):
+            set_(self, "rho0", tuple(float(v) for v in self.rho0))
+
+    def plan_keywords(self) -> dict:
+        """The keywords this scenario passes to :func:`plan`."""
+        keys = ("zeta", "eta", "rho0", "alpha", "eps", "max_iters", "control_points", "escape", "seed",
+                "switch_distance", "eta_body")
+        return {k: getattr(self, k) for k in keys}
+
+    def plan(self, **overrides) -> Plan:
+        """Run :func:`scara_course.planner.plan` on this scenario; keywords override its settings.
+
+        Parameters
+        ----------
+        **overrides
+            Any keyword of :func:`plan` (for example ``control_points="links"``).
+        """
+        kwargs = self.plan_keywords()
+        kwargs.update(overrides)
+        return plan(self.start, self.goal, self.obstacles, arm=self.arm, **kwargs)
+
+    def replace(self, **changes) -> Scenario:
+        """A copy with some fields changed (validated again).
+
+        Parameters
+        ----------
+        **changes
+            Fields of the scenario, e.g. ``obstacles=...``.
+        """
+        return dataclasses.replace(self, **changes)
+
+    # -- JSON ------------------------------------------------------------------------------
+    def to_dict(self) -> dict:
+        """A JSON-friendly mapping."""
+        data = {"name": self.name, "description": self.description, "arm": self.arm.to_dict(),
+                "start": self.start.tolist(), "goal": self.goal.tolist(), "obstacles": self.obstacles.tolist()}
+        for key, value in self.plan_keywords().items():
+            data[key] = list(value) if isinstance(value, tuple) else value
+        return data
+
+    def to_json(self, path=None) -> str:
+        """The scenario as JSON text; given a path, also write it there atomically.
+
+        The text goes to a temporary file in the same folder, which then replaces ``path``
+        in one step: a reader never sees a half-written file.
+
+        Parameters
+        ----------
+        path : str or os.PathLike, optional
+        """
+        text = json.dumps(self.to_dict(), indent=2) + "\n"
+        if path is not None:
+            target = pathlib.Path(path)
+            fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+            try:
+                with os.fdopen(fd, "w", encoding="utf-8") as handle:
+                    handle.write(text)
+                    handle.flush()
+                    os.fsync(handle.fileno())
+                os.replace(tmp, target)
+            except BaseException:
+                pathlib.Path(tmp).unlink(missing_ok=True)
+                raise
+        return text
+
+    @classmethod
+    def from_json(cls, source) -> Scenario:
+        """Read a scenario from JSON text or a file.
+
+        Parameters
+        ----------
+        source : str or os.PathLike
+            JSON text (a string starting with ``{``) or a path to a ``.json`` file.
+
+        Raises
+        ------
+        ScenarioError
+            Not JSON, a missing or unknown key, or a value of the wrong type or shape;
+            the message names the key.
+        """
+        if isinstance(source, os.PathLike) or (isinstance(source, str) and not source.lstrip().startswith("{")):
+            path = pathlib.Path(source)
+            try:
+                text = path.read_text(encoding="utf-8")
+            except FileNotFoundError:
+                raise ScenarioError(f"scenario file {str(path)!r} does not exist") from None
+            except (OSError, UnicodeDecodeError) as exc:
+                raise ScenarioError(f"scenario file {str(path)!r} cannot be read: {exc}") from None
+        elif isinstance(source, str):
+            text = source
+        else:
+            raise ScenarioError(f"from_json needs JSON text or a path, got {type(source).__name__}")
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise ScenarioError(f"scenario is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+        return cls.from_dict(data)
+
+    @classmethod
+    def from_dict(cls, data) -> Scenario:
+        """Build a scenario from a mapping such as :meth:`to_dict` returns.
+
+        Parameters
+        ----------
+        data : dict
+        """
+        if not isinstance(data, dict):
+            raise ScenarioError(f"a scenario must be a JSON object, got {type(data).__name__}")
+        known = {f.name for f in dataclasses.fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ScenarioError(f"unknown scenario key {unknown[0]!r}; known keys: {', '.join(sorted(known))}")
+        missing = [k for k in REQUIRED_KEYS if k not in data]
+        if missing:
+            raise ScenarioError(f"scenario key {missing[0]!r} is missing")
+        kwargs = dict(data)
+        if "arm" in kwargs:
+            kwargs["arm"] = _arm_from_dict(kwargs["arm"])
+        for key in ("start", "goal", "obstacles", "zeta", "eta", "rho0"):
+            if key in kwargs and isinstance(kwargs[key], list):
+                kwargs[key] = _numbers(kwargs[key], key)
+        try:
+            return cls(**kwargs)
+        except (InputValueError, InputTypeError) as exc:
+            raise ScenarioError(f"scenario key {_key_of(exc, kwargs)!r}: {exc}") from None
+
+
+def _numbers(value, key):
+    """Refuse JSON strings/booleans hiding in numeric lists before numpy converts them."""
+    def walk(v):
+        if isinstance(v, list):
+            return [walk(x) for x in v]
+        if isinstance(v, bool) or not isinstance(v, (int, float)):
+            raise ScenarioError(f"scenario key {key!r}: expected numbers, found {v!r}")
+        return v
+    return walk(value)
+
+
+def _key_of(exc: Exception, kwargs: dict) -> str:
+    """The scenario key an error message is about (its first word names the argument)."""
+    word = str(exc).split(" ", 1)[0].split("[", 1)[0]
+    return word if word in kwargs or word in {f.name for f in dataclasses.fields(Scenario)} else "?"
+
+
+def _arm_from_dict(data) -> Scara:
+    if not isinstance(data, dict):
+        raise ScenarioError(f"scenario key 'arm': expected an object with a1, a2, d1, got {data!r}")
+    allowed = {"a1", "a2", "d1", "theta1_limits", "theta2_limits", "d3_limits"}
+    unknown = sorted(set(data) - allowed)
+    if unknown:
+        raise ScenarioError(f"scenario key 'arm': unknown key {unknown[0]!r}; known: {', '.join(sorted(allowed))}")
+    kwargs = {}
+    for key, value in data.items():
+        if key.endswith("_limits"):
+            if value is None:
+                continue
+            if not (isinstance(value, list) and len(value) == 2):
+                raise ScenarioError(f"scenario key 'arm.{key}': expected [low, high], got {value!r}")
+            low, high = (-math.inf if value[0] is None else value[0]), (math.inf if value[1] is None else value[1])
+            _numbers([low if math.isfinite(low) else 0.0, high if math.isfinite(high) else 0.0], f"arm.{key}")
+            kwargs[key] = (low, high)
+        else:
+            _numbers([value], f"arm.{key}")
+            kwargs[key] = value
+    try:
+        return Scara(**kwargs)
+    except (InputValueError, InputTypeError) as exc:
+        raise ScenarioError(f"scenario key 'arm': {exc}") from None
+
+
+def seed_free() -> Scenario:
+    """The report's first run (§4.1): Table 3's start and goal, no obstacles, zeta = (3, 2.5)."""
+    return Scenario(start=REPORT_START, goal=REPORT_GOAL, name="seed-free",
+                    description="The report's obstacle-free plan (section 4.1): 31,111 steps.")
+
+
+def seed_obstacles() -> Scenario:
+    """The report's second run (§4.2): the three obstacles of Table 4, eta = 0.5, rho0 = 0.2."""
+    return Scenario(start=REPORT_START, goal=REPORT_GOAL, obstacles=REPORT_OBSTACLES, name="seed-obstacles",
+                    description="The report's plan among three obstacles (section 4.2): 34,793 steps.")

@@ -1,0 +1,176 @@
+r"""Symbolic kinematics of the SCARA arm (joints R, R, P), derived with SymPy.
+
+This module is pure SymPy: it knows nothing of numpy arrays, plotting or planning.
+Everything numeric in the package is generated from the expressions built here
+(see :mod:`scara_course._codegen`), so a formula is typed exactly once.
+
+The Denavit–Hartenberg table is in the *modified* (Craig) convention: row *i* lists
+:math:`a_{i-1}, \alpha_{i-1}, d_i, \theta_i` and the link transform is
+
+.. math:: T_{i-1}^{i} = R_x(\alpha_{i-1})\,D_x(a_{i-1})\,R_z(\theta_i)\,D_z(d_i).
+
+In this convention joint *i* moves along (prismatic) or about (revolute) the axis
+:math:`z_i` of frame *i*, through the origin :math:`O_i`.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+__all__ = [
+    "DH_TABLE",
+    "JOINT_TYPES",
+    "LINKS",
+    "a1",
+    "a2",
+    "body_segments",
+    "cumulative_transforms",
+    "d1",
+    "d3",
+    "dh_transform",
+    "geometric_jacobian",
+    "jacobian",
+    "latex_matrix",
+    "link_point",
+    "link_point_jacobian",
+    "link_transforms",
+    "origin",
+    "origins",
+    "parameters",
+    "q",
+    "s",
+    "substitute",
+    "theta1",
+    "theta2",
+]
+
+theta1, theta2, d3 = sp.symbols("theta1 theta2 d3", real=True)
+a1, a2, d1 = sp.symbols("a1 a2 d1", positive=True)
+s = sp.Symbol("s", real=True)  # fraction along a link segment, 0 at its first end
+q = sp.Matrix([theta1, theta2, d3])
+parameters = (a1, a2, d1)
+JOINT_TYPES = ("R", "R", "P")
+
+# (a_{i-1}, alpha_{i-1}, d_i, theta_i) for i = 1, 2, 3
+DH_TABLE = (
+    (sp.Integer(0), sp.Integer(0), sp.Integer(0), theta1),
+    (a1, sp.Integer(0), d1, theta2),
+    (a2, sp.pi, d3, sp.Integer(0)),
+)
+
+LINKS = ("column", "link1", "link2", "quill")
+
+
+def dh_transform(a_prev, alpha_prev, d, theta) -> sp.Matrix:
+    r"""Homogeneous transform of one row of a modified-DH table.
+
+    .. math:: T = R_x(\alpha_{i-1})\,D_x(a_{i-1})\,R_z(\theta_i)\,D_z(d_i)
+    """
+    ct, st = sp.cos(theta), sp.sin(theta)
+    ca, sa = sp.cos(alpha_prev), sp.sin(alpha_prev)
+    return sp.Matrix(
+        [
+            [ct, -st, 0, a_prev],
+            [st * ca, ct * ca, -sa, -sa * d],
+            [st * sa, ct * sa, ca, ca * d],
+            [0, 0, 0, 1],
+        ]
+    )
+
+
+@cache
+def link_transforms() -> tuple[sp.Matrix, ...]:
+    """The link transforms T_0^1, T_1^2, T_2^3 of the DH table."""
+    return tuple(dh_transform(*row) for row in DH_TABLE)
+
+
+@cache
+def cumulative_transforms() -> tuple[sp.Matrix, ...]:
+    """T_0^0 (identity), T_0^1, T_0^2, T_0^3, simplified."""
+    out = [sp.eye(4)]
+    for link in link_transforms():
+        out.append(sp.simplify(out[-1] * link))
+    return tuple(out)
+
+
+def origin(i: int) -> sp.Matrix:
+    """The origin O_i of frame i in the base frame, a 3x1 matrix (i = 0..3)."""
+    return cumulative_transforms()[i][:3, 3]
+
+
+def origins() -> tuple[sp.Matrix, ...]:
+    """O_0, O_1, O_2, O_3 (O_0 and O_1 coincide at the base)."""
+    return tuple(origin(i) for i in range(4))
+
+
+@cache
+def jacobian(i: int) -> sp.Matrix:
+    r"""Linear-velocity Jacobian of origin O_i, :math:`J_i = \partial O_i / \partial q` (3x3)."""
+    return sp.simplify(origin(i).jacobian(q))
+
+
+def geometric_jacobian(i: int) -> sp.Matrix:
+    r"""The same Jacobian built column by column from the joint axes (a cross-check).
+
+    Column *j* is :math:`z_j \times (O_i - O_j)` for a revolute joint and :math:`z_j`
+    for a prismatic one, for joints *j <= i*, else zero (modified DH: joint *j* acts along
+    :math:`z_j`; in the standard convention the same axis is called :math:`z_{j-1}`).
+    """
+    frames = cumulative_transforms()
+    columns = []
+    for j, kind in enumerate(JOINT_TYPES, start=1):
+        if j > i:
+            columns.append(sp.zeros(3, 1))
+            continue
+        z_j = frames[j][:3, 2]
+        o_j = frames[j][:3, 3]
+        columns.append(z_j.cross(origin(i) - o_j) if kind == "R" else z_j)
+    return sp.simplify(sp.Matrix.hstack(*columns))
+
+
+def wrist_top() -> sp.Matrix:
+    """Top of the quill, (x3, y3, d1): where link 2 ends and the prismatic link begins."""
+    return origin(3).subs(d3, 0)
+
+
+def body_segments() -> dict[str, tuple[sp.Matrix, sp.Matrix]]:
+    """The arm's body as four segments, name -> (first end, second end).
+
+    column (0,0,0)-(0,0,d1); link1 (0,0,d1)-O2; link2 O2-(x3,y3,d1); quill (x3,y3,d1)-O3.
+    """
+    base_top = sp.Matrix([0, 0, d1])
+    return {
+        "column": (sp.zeros(3, 1), base_top),
+        "link1": (base_top, origin(2)),
+        "link2": (origin(2), wrist_top()),
+        "quill": (wrist_top(), origin(3)),
+    }
+
+
+def link_point(link: str) -> sp.Matrix:
+    """The point at fraction s in [0, 1] along a body segment: (1 - s) A + s B."""
+    start, end = body_segments()[link]
+    return (1 - s) * start + s * end
+
+
+@cache
+def link_point_jacobian(link: str) -> sp.Matrix:
+    r"""Linear-velocity Jacobian of the point at fraction s along a link, :math:`\partial P / \partial q`.
+
+    This is what a floating repulsive control point needs: the torque of a force F
+    applied at that point is :math:`J(s)^T F`.
+    """
+    return sp.simplify(link_point(link).jacobian(q))
+
+
+def substitute(expr, a1_value=None, a2_value=None, d1_value=None):
+    """Replace the link parameters a1, a2, d1 by numbers (those given)."""
+    values = {sym: val for sym, val in zip(parameters, (a1_value, a2_value, d1_value)) if val is not None}
+    return expr.subs(values)
+
+
+def latex_matrix(name: str, matrix: sp.Matrix) -> str:
+    """LaTeX ``name = matrix`` for a notebook's ``display(Math(...))``."""
+    return f"{name} = {sp.latex(matrix)}"
