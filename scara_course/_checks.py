@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
+import sys
 import warnings
 
 import numpy as np
@@ -16,6 +18,20 @@ import numpy as np
 from .errors import DegreesWarning, InputTypeError, InputValueError
 
 TWO_PI = 2.0 * math.pi
+
+
+_PACKAGE_DIR = os.path.dirname(os.path.abspath(__file__))
+
+
+def _caller_stacklevel() -> int:
+    """The ``stacklevel`` that points a warning at the first frame outside this package.
+
+    A student should see the line of *their* code that passed degrees, not a line in here.
+    """
+    frame, level = sys._getframe(1), 1
+    while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _PACKAGE_DIR:
+        frame, level = frame.f_back, level + 1
+    return level
 
 
 def _as_real_array(value, name: str, expected: str) -> np.ndarray:
@@ -29,11 +45,11 @@ def _as_real_array(value, name: str, expected: str) -> np.ndarray:
     except (ValueError, TypeError) as exc:  # ragged nested lists
         raise InputValueError(f"{name} could not be read as an array ({exc}); expected {expected}") from None
     if raw.dtype == object:
-        # a ragged list, or a list holding None / strings
-        try:
-            raw = np.asarray(value, dtype=float)
-        except (ValueError, TypeError):
-            raise InputTypeError(f"{name} holds entries that are not real numbers; expected {expected}") from None
+        # a list holding None, strings or other objects: float() would turn None into NaN silently
+        if not all(isinstance(v, (numbers.Real, np.number)) and not isinstance(v, np.complexfloating)
+                   for v in raw.flat):
+            raise InputTypeError(f"{name} holds entries that are not real numbers; expected {expected}")
+        raw = raw.astype(float)
     if np.iscomplexobj(raw):
         raise InputTypeError(f"{name} is complex; expected {expected} of real numbers")
     if raw.dtype.kind in "USV":
@@ -77,7 +93,7 @@ def check_configuration(q, name: str = "q", *, allow_batch: bool = True) -> np.n
             f"{name} has an angle of {worst:g}, beyond +-2*pi: angles are in radians "
             f"(did you mean {math.radians(worst):.4g} rad, i.e. {worst:g} degrees?)",
             DegreesWarning,
-            stacklevel=3,
+            stacklevel=_caller_stacklevel(),
         )
     return arr
 
@@ -151,7 +167,8 @@ def check_rho0(rho0, n_obstacles: int, name: str = "rho0") -> np.ndarray:
         return np.full(n_obstacles, value)
     arr = _as_real_array(rho0, name, f"one number or {n_obstacles} numbers")
     if arr.shape != (n_obstacles,):
-        raise InputValueError(f"{name} has shape {arr.shape}; expected one number or shape ({n_obstacles},), one per obstacle")
+        raise InputValueError(
+            f"{name} has shape {arr.shape}; expected one number or shape ({n_obstacles},), one per obstacle")
     if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
         raise InputValueError(f"{name} must be finite and > 0 for every obstacle, got {arr.tolist()}")
     return arr

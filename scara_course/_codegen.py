@@ -19,6 +19,7 @@ committed file equals a fresh rendering. Regenerate with::
 from __future__ import annotations
 
 import pathlib
+import re
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
@@ -128,7 +129,100 @@ def render() -> str:
         parts.append(_scalar_function(
             f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
             f"J(s)^T F for a force F at fraction s along {link}."))
+    parts += _shared_trig_functions(q_args, params, segments, f2, f3, f)
     return "\n\n".join(parts)
+
+
+# -- scalar code sharing the trigonometry between points and torques (issue 6: speed) --------
+class _TrigPrinter(_ScalarPrinter):
+    """Prints sin/cos of the joint angles as given names (c1, s12, ...) instead of calls.
+
+    Everything else prints exactly as in the plain ``*_scalar`` function, so a ``*_trig_scalar``
+    variant returns bit-identical results when handed the same trigonometry.
+    """
+
+    def __init__(self, names: dict, aliases: dict):
+        super().__init__()
+        self._names = names  # {cos(theta1): "c1", ...}
+        self._aliases = aliases  # CSE symbol -> its value, to see through x2 = theta1 + theta2
+
+    def _print_Symbol(self, expr):  # noqa: N802 (sympy's naming)
+        # a CSE symbol that stands for a given cosine or sine prints as its name
+        name = self._names.get(self._aliases.get(expr))
+        return name if name is not None else super()._print_Symbol(expr)
+
+    def _print_trig(self, expr, fallback):
+        name = self._names.get(expr.func(expr.args[0].xreplace(self._aliases)))
+        return name if name is not None else fallback(expr)
+
+    def _print_cos(self, expr):
+        return self._print_trig(expr, super()._print_cos)
+
+    def _print_sin(self, expr):
+        return self._print_trig(expr, super()._print_sin)
+
+
+def _joint_trig() -> dict:
+    """The cosines and sines the kinematics need, named c1, s1, c12, s12, ... (in that order)."""
+    atoms = set()
+    for i in range(4):
+        atoms |= S.origin(i).atoms(sp.sin, sp.cos)
+    names = {}
+    for arg in sorted({a.args[0] for a in atoms}, key=sp.default_sort_key):
+        digits = "".join(str(v)[len("theta"):] for v in sorted(arg.free_symbols, key=str))
+        for func, letter in ((sp.cos, "c"), (sp.sin, "s")):
+            names[func(arg)] = f"{letter}{digits}"
+    return names
+
+
+def _trig_scalar_function(name: str, args: tuple, exprs: list, doc: str, names: dict) -> str:
+    """Like :func:`_scalar_function`, with the joint trigonometry passed in by name."""
+    replacements, reduced = _cse(exprs)  # the same CSE as the plain function: same arithmetic
+    aliases = {}
+    for sym, val in replacements:
+        aliases[sym] = val.xreplace(aliases)
+    printer = _TrigPrinter(names, aliases)
+    assigned = [(str(sym), printer.doprint(val)) for sym, val in replacements]
+    body = ", ".join(repr(float(e)) if e.is_Number else printer.doprint(e) for e in reduced)
+    # drop assignments nothing uses any more (x2 = theta1 + theta2 once its cos and sin are given)
+    kept, used = [], body
+    for sym, text in reversed(assigned):
+        if re.search(rf"\b{sym}\b", used):
+            kept.append(f"    {sym} = {text}")
+            used += " " + text
+    arg_names = ", ".join(list(names.values()) + [str(a) for a in args])
+    lines = [f"def {name}({arg_names}):", f'    """{doc}"""', *reversed(kept), f"    return ({body},)"]
+    return "\n".join(lines) + "\n"
+
+
+def _shared_trig_functions(q_args, params, segments, f2, f3, f) -> list[str]:
+    """Points that also return the joint trigonometry, and torques that take it.
+
+    The descent loop computes each cosine and sine once per step instead of once per
+    function; the results are bit-identical to the plain ``*_scalar`` functions.
+    """
+    names = _joint_trig()
+    trig = ", ".join(names.values())
+    o2, o3 = list(S.origin(2)), list(S.origin(3))
+    body = list(segments["column"][1]) + o2 + list(S.wrist_top()) + o3
+    parts = [
+        _scalar_function("origins_trig_scalar", q_args + params, o2 + o3 + list(names),
+                         f"(x2, y2, z2, x3, y3, z3, {trig}): O2, O3 and the trigonometry of the *_trig_scalar "
+                         "torques."),
+        _scalar_function("body_trig_scalar", q_args + params, body + list(names),
+                         f"(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, {trig}): as body_points_scalar, "
+                         "plus the trigonometry."),
+    ]
+    tau = S.jacobian(2).T * f2 + S.jacobian(3).T * f3
+    parts.append(_trig_scalar_function(
+        "origins_torque_trig_scalar", params + tuple(f2) + tuple(f3), list(tau),
+        f"origins_torque_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
+    for link in MOVING_LINKS:
+        tau = S.link_point_jacobian(link).T * f
+        parts.append(_trig_scalar_function(
+            f"link_torque_{link}_trig_scalar", (S.s, *params, *f), list(tau),
+            f"link_torque_{link}_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
+    return parts
 
 
 def main() -> None:

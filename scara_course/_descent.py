@@ -4,27 +4,44 @@ This is the hot loop of the planner, written on plain floats so that CPython run
 and numba (the optional ``fast`` extra, :mod:`scara_course._fast`) compiles the very same
 source. Kinematics and torques come from :mod:`scara_course._generated` (printed from the
 symbolic derivation), the force formulas from :mod:`scara_course.fields`; nothing here
-re-types a formula. The Python driver is :func:`scara_course.planner.plan`.
+re-types a formula. The Python drivers are :func:`scara_course.planner.plan` and
+:func:`scara_course.planner.plan_many` (see :mod:`scara_course.batch`).
 
-Buffers are passed in (a list or a numpy array, whichever the caller runs with):
-``path`` holds x, y, z triples, flattened; ``active`` holds obstacle indices.
+Buffers are passed in (lists or numpy arrays, whichever the caller runs with): ``path``
+holds x, y, z triples, flattened; ``active`` holds obstacle indices.
 
-Obstacles are kept in a neighbour list (as in molecular dynamics): every ``refresh`` steps
-the loop keeps only the obstacles within ``rho0 + margin`` of the arm, where ``margin``
-bounds how far any point of the arm can move in ``refresh`` steps. The result is exact
-and the cost per step does not grow with far-away obstacles.
+What keeps it fast without changing a single bit of the path:
+
+* **One trigonometry per step.** ``*_trig_scalar`` points return the cosines and sines of
+  the joint angles, and the ``*_trig_scalar`` torques take them (generated with the same
+  arithmetic as the plain ``*_scalar`` functions, so the results are identical).
+* **A neighbour list** (as in molecular dynamics): every ``refresh`` steps the loop keeps
+  only the obstacles within ``rho0 + margin`` of the arm, where ``margin`` bounds how far
+  any point of the arm can move in ``refresh`` steps. Far obstacles contribute exactly
+  nothing, so the result is exact and the cost per step does not grow with them.
+* **Scheduled tests.** The goal test, the stuck test, the step limit and the neighbour
+  refresh each fall due at a known step; the loop asks one question per step ("is anything
+  due?"). The goal test is due again only when the goal could first be reached: a step
+  moves a configuration by at most ``alpha`` (the joint-limit projection only shortens it,
+  and the wrapped distance to the goal is 1-Lipschitz), so from a distance ``dist`` the goal
+  is at least ``(dist - eps) / alpha`` steps away.
+* **The parabolic well's gain is constant**, so it is fetched from
+  :func:`~scara_course.fields.attractive_gain` once, not every step.
 """
 
 from __future__ import annotations
 
 import math
+from math import sqrt
 
 from ._generated import (
     body_points_scalar,
-    link_torque_link1_scalar,
-    link_torque_link2_scalar,
-    link_torque_quill_scalar,
-    origins_torque_scalar,
+    body_trig_scalar,
+    link_torque_link1_trig_scalar,
+    link_torque_link2_trig_scalar,
+    link_torque_quill_trig_scalar,
+    origins_torque_trig_scalar,
+    origins_trig_scalar,
 )
 from .fields import attractive_gain, repulsive_magnitude
 
@@ -35,6 +52,24 @@ NO_TORQUE = 3
 
 PI = math.pi
 TWO_PI = 2.0 * math.pi
+INF = math.inf
+# a step moves a configuration by alpha up to rounding; this bound on it is generous
+STEP_SLACK = 1.001
+STEP_FLOOR = 1e-9
+
+# the helpers descend calls: _fast compiles each of these, then descend itself
+HELPERS = (
+    "body_points_scalar",
+    "body_trig_scalar",
+    "link_torque_link1_trig_scalar",
+    "link_torque_link2_trig_scalar",
+    "link_torque_quill_trig_scalar",
+    "origins_torque_trig_scalar",
+    "origins_trig_scalar",
+    "attractive_gain",
+    "repulsive_magnitude",
+    "_segment_push",
+)
 
 
 def _segment_push(ax, ay, az, bx, by, bz, px, py, pz):
@@ -53,7 +88,7 @@ def _segment_push(ax, ay, az, bx, by, bz, px, py, pz):
     ox = ax + s * dx - px
     oy = ay + s * dy - py
     oz = az + s * dz - pz
-    return s, math.sqrt(ox * ox + oy * oy + oz * oz), ox, oy, oz
+    return s, sqrt(ox * ox + oy * oy + oz * oz), ox, oy, oz
 
 
 def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
@@ -66,78 +101,101 @@ def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
     CONVERGED, STUCK (no net progress over ``window`` steps), MAX_STEPS, NO_TORQUE.
     """
     n_active = 0
-    next_refresh = k
+    conic = switch < INF
+    # F = -gain (O - O_goal); in the parabolic well the gain does not depend on the distance
+    neg_gain2 = -attractive_gain(0.0, zeta2, switch)
+    neg_gain3 = -attractive_gain(0.0, zeta3, switch)
+    clip_angles = lo1 > -INF or hi1 < INF or lo2 > -INF or hi2 < INF
+    per_step = STEP_SLACK * alpha + STEP_FLOOR
+    goal_at = k
     progress_at = k + window
+    refresh_at = k
+    due = k
+    j = 3 * k
+    # placeholders, so that every variable has a value (and one type) on every path
+    xc = yc = zc = xw = yw = zw = 0.0
     while True:
-        # the report's test, revolute joints compared modulo 2 pi
-        e1 = t1 - g1
-        if e1 > PI or e1 < -PI:
-            e1 = (e1 + PI) % TWO_PI - PI
-        e2 = t2 - g2
-        if e2 > PI or e2 < -PI:
-            e2 = (e2 + PI) % TWO_PI - PI
-        e3 = d3 - g3
-        if math.sqrt(e1 * e1 + e2 * e2 + e3 * e3) < eps:
-            return k, CONVERGED
-        if k >= max_steps:
-            return k, MAX_STEPS
-        if k >= progress_at:
-            j = 3 * (k - window)
-            e1 = t1 - path[j]
-            if e1 > PI or e1 < -PI:
-                e1 = (e1 + PI) % TWO_PI - PI
-            e2 = t2 - path[j + 1]
-            if e2 > PI or e2 < -PI:
-                e2 = (e2 + PI) % TWO_PI - PI
-            e3 = d3 - path[j + 2]
-            if math.sqrt(e1 * e1 + e2 * e2 + e3 * e3) < min_progress:
-                return k, STUCK
-            progress_at = k + window
+        if k >= due:
+            if k >= goal_at:
+                # the report's test, revolute joints compared modulo 2 pi
+                e1 = t1 - g1
+                if e1 > PI or e1 < -PI:
+                    e1 = (e1 + PI) % TWO_PI - PI
+                e2 = t2 - g2
+                if e2 > PI or e2 < -PI:
+                    e2 = (e2 + PI) % TWO_PI - PI
+                e3 = d3 - g3
+                dist = sqrt(e1 * e1 + e2 * e2 + e3 * e3)
+                if dist < eps:
+                    return k, CONVERGED
+                goal_at = k + max(1, int((dist - eps) / per_step))
+            if k >= max_steps:
+                return k, MAX_STEPS
+            if k >= progress_at:
+                i = 3 * (k - window)
+                e1 = t1 - path[i]
+                if e1 > PI or e1 < -PI:
+                    e1 = (e1 + PI) % TWO_PI - PI
+                e2 = t2 - path[i + 1]
+                if e2 > PI or e2 < -PI:
+                    e2 = (e2 + PI) % TWO_PI - PI
+                e3 = d3 - path[i + 2]
+                if sqrt(e1 * e1 + e2 * e2 + e3 * e3) < min_progress:
+                    return k, STUCK
+                progress_at = k + window
+            if k >= refresh_at:
+                xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3 = body_points_scalar(t1, t2, d3, a1, a2, d1)
+                n_active = 0
+                for m in range(n_obs):
+                    reach = obs_rho0[m] + margin
+                    bx = obs_x[m]
+                    by = obs_y[m]
+                    bz = obs_z[m]
+                    if links:
+                        # the whole body: link 1, link 2 and the quill (the column never moves)
+                        near = _segment_push(xc, yc, zc, x2, y2, z2, bx, by, bz)[1] <= reach
+                        near = near or _segment_push(x2, y2, z2, xw, yw, zw, bx, by, bz)[1] <= reach
+                        near = near or _segment_push(xw, yw, zw, x3, y3, z3, bx, by, bz)[1] <= reach
+                    else:
+                        dx = x2 - bx
+                        dy = y2 - by
+                        dz = z2 - bz
+                        near = dx * dx + dy * dy + dz * dz <= reach * reach
+                        dx = x3 - bx
+                        dy = y3 - by
+                        dz = z3 - bz
+                        near = near or dx * dx + dy * dy + dz * dz <= reach * reach
+                    if near:
+                        active[n_active] = m
+                        n_active += 1
+                refresh_at = k + refresh
+            due = min(goal_at, max_steps, progress_at, refresh_at)
 
-        xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3 = body_points_scalar(t1, t2, d3, a1, a2, d1)
-        if k >= next_refresh:
-            n_active = 0
-            for m in range(n_obs):
-                reach = obs_rho0[m] + margin
-                bx = obs_x[m]
-                by = obs_y[m]
-                bz = obs_z[m]
-                if links:
-                    # the whole body: link 1, link 2 and the quill (the column never moves)
-                    near = _segment_push(xc, yc, zc, x2, y2, z2, bx, by, bz)[1] <= reach
-                    near = near or _segment_push(x2, y2, z2, xw, yw, zw, bx, by, bz)[1] <= reach
-                    near = near or _segment_push(xw, yw, zw, x3, y3, z3, bx, by, bz)[1] <= reach
-                else:
-                    dx = x2 - bx
-                    dy = y2 - by
-                    dz = z2 - bz
-                    near = dx * dx + dy * dy + dz * dz <= reach * reach
-                    dx = x3 - bx
-                    dy = y3 - by
-                    dz = z3 - bz
-                    near = near or dx * dx + dy * dy + dz * dz <= reach * reach
-                if near:
-                    active[n_active] = m
-                    n_active += 1
-            next_refresh = k + refresh
+        if links:
+            xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, c1, s1, c12, s12 = body_trig_scalar(
+                t1, t2, d3, a1, a2, d1)
+        else:
+            x2, y2, z2, x3, y3, z3, c1, s1, c12, s12 = origins_trig_scalar(t1, t2, d3, a1, a2, d1)
 
         # attractive forces on O2 and O3
         dx = x2 - gx2
         dy = y2 - gy2
         dz = z2 - gz2
-        gain = attractive_gain(math.sqrt(dx * dx + dy * dy + dz * dz), zeta2, switch)
-        f2x = -gain * dx
-        f2y = -gain * dy
-        f2z = -gain * dz
+        if conic:
+            neg_gain2 = -attractive_gain(sqrt(dx * dx + dy * dy + dz * dz), zeta2, switch)
+        f2x = neg_gain2 * dx
+        f2y = neg_gain2 * dy
+        f2z = neg_gain2 * dz
         dx = x3 - gx3
         dy = y3 - gy3
         dz = z3 - gz3
-        gain = attractive_gain(math.sqrt(dx * dx + dy * dy + dz * dz), zeta3, switch)
-        f3x = -gain * dx
-        f3y = -gain * dy
-        f3z = -gain * dz
+        if conic:
+            neg_gain3 = -attractive_gain(sqrt(dx * dx + dy * dy + dz * dz), zeta3, switch)
+        f3x = neg_gain3 * dx
+        f3y = neg_gain3 * dy
+        f3z = neg_gain3 * dz
 
-        # repulsive forces on O2 and O3
+        # repulsive forces on O2 and O3 (and, with links, on the body's nearest points)
         tl1 = 0.0
         tl2 = 0.0
         tl3 = 0.0
@@ -150,7 +208,7 @@ def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
             dx = x2 - bx
             dy = y2 - by
             dz = z2 - bz
-            rho = math.sqrt(dx * dx + dy * dy + dz * dz)
+            rho = sqrt(dx * dx + dy * dy + dz * dz)
             if 0.0 < rho <= r0:
                 c = repulsive_magnitude(rho, eta2, r0) / rho
                 f2x += c * dx
@@ -159,7 +217,7 @@ def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
             dx = x3 - bx
             dy = y3 - by
             dz = z3 - bz
-            rho = math.sqrt(dx * dx + dy * dy + dz * dz)
+            rho = sqrt(dx * dx + dy * dy + dz * dz)
             if 0.0 < rho <= r0:
                 c = repulsive_magnitude(rho, eta3, r0) / rho
                 f3x += c * dx
@@ -170,51 +228,83 @@ def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
                 s, rho, dx, dy, dz = _segment_push(xc, yc, zc, x2, y2, z2, bx, by, bz)
                 if 0.0 < rho <= r0:
                     c = repulsive_magnitude(rho, eta_body, r0) / rho
-                    u1, u2, u3 = link_torque_link1_scalar(t1, t2, d3, s, a1, a2, d1, c * dx, c * dy, c * dz)
+                    u1, u2, u3 = link_torque_link1_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1,
+                                                               c * dx, c * dy, c * dz)
                     tl1 += u1
                     tl2 += u2
                     tl3 += u3
                 s, rho, dx, dy, dz = _segment_push(x2, y2, z2, xw, yw, zw, bx, by, bz)
                 if 0.0 < rho <= r0:
                     c = repulsive_magnitude(rho, eta_body, r0) / rho
-                    u1, u2, u3 = link_torque_link2_scalar(t1, t2, d3, s, a1, a2, d1, c * dx, c * dy, c * dz)
+                    u1, u2, u3 = link_torque_link2_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1,
+                                                               c * dx, c * dy, c * dz)
                     tl1 += u1
                     tl2 += u2
                     tl3 += u3
                 s, rho, dx, dy, dz = _segment_push(xw, yw, zw, x3, y3, z3, bx, by, bz)
                 if 0.0 < rho <= r0:
                     c = repulsive_magnitude(rho, eta_body, r0) / rho
-                    u1, u2, u3 = link_torque_quill_scalar(t1, t2, d3, s, a1, a2, d1, c * dx, c * dy, c * dz)
+                    u1, u2, u3 = link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1,
+                                                               c * dx, c * dy, c * dz)
                     tl1 += u1
                     tl2 += u2
                     tl3 += u3
 
-        tau1, tau2, tau3 = origins_torque_scalar(t1, t2, d3, a1, a2, d1, f2x, f2y, f2z, f3x, f3y, f3z)
-        tau1 += tl1
-        tau2 += tl2
-        tau3 += tl3
-        norm = math.sqrt(tau1 * tau1 + tau2 * tau2 + tau3 * tau3)
+        tau1, tau2, tau3 = origins_torque_trig_scalar(c1, s1, c12, s12, a1, a2, d1, f2x, f2y, f2z, f3x, f3y, f3z)
+        if links:
+            tau1 += tl1
+            tau2 += tl2
+            tau3 += tl3
+        norm = sqrt(tau1 * tau1 + tau2 * tau2 + tau3 * tau3)
         if norm == 0.0:
             return k, NO_TORQUE
         step = alpha / norm
         t1 += step * tau1
         t2 += step * tau2
         d3 += step * tau3
-        # joint limits: project onto the box
-        if t1 < lo1:
-            t1 = lo1
-        elif t1 > hi1:
-            t1 = hi1
-        if t2 < lo2:
-            t2 = lo2
-        elif t2 > hi2:
-            t2 = hi2
+        # joint limits: project onto the box (the angles are usually free)
+        if clip_angles:
+            if t1 < lo1:
+                t1 = lo1
+            elif t1 > hi1:
+                t1 = hi1
+            if t2 < lo2:
+                t2 = lo2
+            elif t2 > hi2:
+                t2 = hi2
         if d3 < lo3:
             d3 = lo3
         elif d3 > hi3:
             d3 = hi3
         k += 1
-        j = 3 * k
+        j += 3
         path[j] = t1
         path[j + 1] = t2
         path[j + 2] = d3
+
+
+def descend_many(which, ks, codes, paths, g1, g2, g3, gx2, gy2, gz2, gx3, gy3, gz3,
+                 obs_start, obs_x, obs_y, obs_z, obs_rho0, refresh, margin, active,
+                 a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3, zeta2, zeta3, switch, eta2, eta3, eta_body, links,
+                 alpha, eps, max_steps, window, min_progress):
+    """Run :func:`descend` for the problems ``which`` of a batch (a loop over problems).
+
+    Problem p resumes from row ``ks[p]`` of ``paths[p]`` and descends towards goal p among
+    its own obstacles ``obs_*[obs_start[p]:obs_start[p + 1]]``; ``ks[p]`` and ``codes[p]``
+    receive what :func:`descend` returns. Everything else (arm, gains, step) is shared.
+    Compiled by numba, this is the batched kernel of :func:`scara_course.planner.plan_many`.
+    """
+    for n in range(len(which)):
+        p = which[n]
+        lo = obs_start[p]
+        hi = obs_start[p + 1]
+        path = paths[p]
+        k = ks[p]
+        i = 3 * k
+        k, code = descend(path[i], path[i + 1], path[i + 2], g1[p], g2[p], g3[p], a1, a2, d1,
+                          lo1, hi1, lo2, hi2, lo3, hi3, gx2[p], gy2[p], gz2[p], gx3[p], gy3[p], gz3[p],
+                          zeta2, zeta3, switch, eta2, eta3, eta_body, links,
+                          obs_x[lo:hi], obs_y[lo:hi], obs_z[lo:hi], obs_rho0[lo:hi], hi - lo, active,
+                          refresh[p], margin[p], alpha, eps, k, max_steps, window, min_progress, path)
+        ks[p] = k
+        codes[p] = code

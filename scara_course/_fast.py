@@ -1,5 +1,138 @@
-"""Placeholder for the numba backend (issue 6): reports it unavailable for now."""
+"""The compiled backend (the ``fast`` extra): the descent loop of :mod:`._descent`, compiled by numba.
+
+Nothing is re-written for numba. :func:`kernel` compiles the helpers :mod:`._descent` calls
+(the generated ``*_scalar`` kinematics and the force formulas of :mod:`.fields`), then
+rebuilds :func:`._descent.descend` and :func:`._descent.descend_many` from their own code
+objects with globals in which those helpers are the compiled ones, and compiles them too.
+The paths are therefore identical to the pure-Python loop's, bit for bit (tested).
+
+Compilation (about ten seconds) is cached on disk with numba's ``cache=True``, in
+``__pycache__`` next to :mod:`._descent` or in ``NUMBA_CACHE_DIR``; a later process loads
+the machine code instead of compiling it. The cached function's name carries a hash of the
+helpers' source, because numba itself only notices edits to the file of the cached
+function. Where no cache directory is writable the kernel is compiled in memory instead.
+
+numba is imported on first use, not with the package: ``import scara_course`` stays quick,
+and without numba (or with a broken one) ``backend="auto"`` quietly runs the Python loop.
+"""
+
+from __future__ import annotations
+
+import functools
+import hashlib
+import inspect
+import types
+
+import numpy as np
+
+from . import _descent
+
+__all__ = ["available", "buffer", "cache_enabled", "int_buffer", "kernel", "unavailable_reason"]
+
+_state: dict = {}
+
+
+def _import_numba():
+    """numba, or None (remembering why) if it cannot be imported."""
+    if "numba" not in _state:
+        try:
+            import numba
+        except Exception as exc:  # a broken install is as good as none
+            _state["numba"] = None
+            _state["reason"] = f"numba cannot be imported ({type(exc).__name__}: {exc})"
+        else:
+            _state["numba"] = numba
+            _state["reason"] = ""
+    return _state["numba"]
 
 
 def available() -> bool:
-    return False
+    """True when numba can be imported (the kernel itself compiles on first use)."""
+    return _import_numba() is not None
+
+
+def unavailable_reason() -> str:
+    """Why :func:`available` is False (empty when it is True)."""
+    _import_numba()
+    return _state["reason"]
+
+
+def _source_hash() -> str:
+    """A short hash of the source of descend, descend_many and every helper they call."""
+    digest = hashlib.sha256()
+    for func in [getattr(_descent, name) for name in _descent.HELPERS] + [_descent.descend, _descent.descend_many]:
+        try:
+            digest.update(inspect.getsource(func).encode())
+        except (OSError, TypeError):  # no source file: fall back to the bytecode
+            digest.update(func.__code__.co_code)
+    return digest.hexdigest()[:12]
+
+
+def _rebuild(func, namespace: dict, salt: str):
+    """func's code with the given globals, renamed so that numba's cache sees the salt."""
+    clone = types.FunctionType(func.__code__, namespace, func.__name__, func.__defaults__)
+    clone.__qualname__ = f"{func.__qualname__}_{salt}"
+    return clone
+
+
+def _jit(numba, func, cache: bool):
+    """numba.njit(func), cached on disk when a cache directory is writable."""
+    if cache:
+        try:
+            return numba.njit(cache=True)(func), True
+        except (RuntimeError, OSError):  # "cannot cache function ...: no locator available"
+            pass
+    return numba.njit(func), False
+
+
+@functools.cache
+def _compiled():
+    numba = _import_numba()
+    if numba is None:
+        raise ImportError(unavailable_reason())
+    namespace = dict(vars(_descent))
+    for name in _descent.HELPERS:
+        # compiled inline into the callers (and so into their cache): no cache of their own
+        namespace[name] = numba.njit(getattr(_descent, name))
+    # descend is compiled into descend_many, the one entry point, and cached with it
+    namespace["descend"] = numba.njit(_rebuild(_descent.descend, namespace, ""))
+    many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, _source_hash()), True)
+    _warm_up(many)
+    return many, cached
+
+
+def _warm_up(many) -> None:
+    """Compile (or load from the cache) with the argument types the planner passes."""
+    ints = np.zeros(1, dtype=np.int64)
+    floats = np.zeros(1)
+    none = np.zeros(0)
+    many(ints.copy(), ints.copy(), ints.copy(), np.zeros((1, 6)), floats, floats, floats, floats, floats, floats,
+         floats, floats, floats, np.zeros(2, dtype=np.int64), none, none, none, none, ints + 1, floats,
+         ints.copy(), 0.5, 0.5, 0.3, -np.inf, np.inf, -np.inf, np.inf, 0.0, 0.3, 3.0, 2.5, np.inf, 0.5, 0.5, 0.5,
+         False, 1e-4, 2e-4, 0, 200, 2e-3)
+
+
+def kernel():
+    """The compiled :func:`._descent.descend_many` (compiled or loaded from the cache on first call).
+
+    Raises
+    ------
+    ImportError
+        numba is not available.
+    """
+    return _compiled()[0]
+
+
+def cache_enabled() -> bool:
+    """Whether the compiled kernel is cached on disk (False when no cache directory is writable)."""
+    return _compiled()[1]
+
+
+def buffer(n: int) -> np.ndarray:
+    """A float buffer of n entries for the compiled loop."""
+    return np.empty(n)
+
+
+def int_buffer(n: int) -> np.ndarray:
+    """An int buffer of max(n, 1) entries for the compiled loop."""
+    return np.zeros(max(n, 1), dtype=np.int64)

@@ -163,3 +163,51 @@ def link_torque_quill_scalar(theta1, theta2, d3, s, a1, a2, d1, fx, fy, fz):
     x1 = math.sin(x0)
     x2 = math.cos(x0)
     return (-fx*(a1*math.sin(theta1) + a2*x1) + fy*(a1*math.cos(theta1) + a2*x2), a2*(-fx*x1 + fy*x2), -fz*s,)
+
+
+def origins_trig_scalar(theta1, theta2, d3, a1, a2, d1):
+    """(x2, y2, z2, x3, y3, z3, c1, s1, c12, s12): O2, O3 and the trigonometry of the *_trig_scalar torques."""
+    x0 = math.cos(theta1)
+    x1 = a1*x0
+    x2 = math.sin(theta1)
+    x3 = a1*x2
+    x4 = theta1 + theta2
+    x5 = math.cos(x4)
+    x6 = math.sin(x4)
+    return (x1, x3, d1, a2*x5 + x1, a2*x6 + x3, d1 - d3, x0, x2, x5, x6,)
+
+
+def body_trig_scalar(theta1, theta2, d3, a1, a2, d1):
+    """(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, c1, s1, c12, s12): as body_points_scalar, plus the trigonometry."""
+    x0 = math.cos(theta1)
+    x1 = a1*x0
+    x2 = math.sin(theta1)
+    x3 = a1*x2
+    x4 = theta1 + theta2
+    x5 = math.cos(x4)
+    x6 = a2*x5 + x1
+    x7 = math.sin(x4)
+    x8 = a2*x7 + x3
+    return (0.0, 0.0, d1, x1, x3, d1, x6, x8, d1, x6, x8, d1 - d3, x0, x2, x5, x7,)
+
+
+def origins_torque_trig_scalar(c1, s1, c12, s12, a1, a2, d1, f2x, f2y, f2z, f3x, f3y, f3z):
+    """origins_torque_scalar given (c1, s1, c12, s12) instead of (theta1, theta2, d3)."""
+    x0 = a1*s1
+    return (a1*f2y*c1 - f2x*x0 - f3x*(a2*s12 + x0) + f3y*(a1*c1 + a2*c12), a2*(-f3x*s12 + f3y*c12), -f3z,)
+
+
+def link_torque_link1_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
+    """link_torque_link1_scalar given (c1, s1, c12, s12) instead of (theta1, theta2, d3)."""
+    return (a1*s*(-fx*s1 + fy*c1), 0.0, 0.0,)
+
+
+def link_torque_link2_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
+    """link_torque_link2_scalar given (c1, s1, c12, s12) instead of (theta1, theta2, d3)."""
+    x2 = a2*s
+    return (-fx*(a1*s1 + s12*x2) + fy*(a1*c1 + x2*c12), x2*(-fx*s12 + fy*c12), 0.0,)
+
+
+def link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
+    """link_torque_quill_scalar given (c1, s1, c12, s12) instead of (theta1, theta2, d3)."""
+    return (-fx*(a1*s1 + a2*s12) + fy*(a1*c1 + a2*c12), a2*(-fx*s12 + fy*c12), -fz*s,)

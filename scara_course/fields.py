@@ -38,6 +38,7 @@ import numpy as np
 
 from . import _generated as gen
 from ._checks import check_choice, check_configuration, check_gains, check_obstacles, check_rho0, check_scalar
+from .errors import InputTypeError
 from .geometry import closest_on_segment
 from .kinematics import Scara
 
@@ -59,6 +60,7 @@ __all__ = [
 RHO_FLOOR = 1e-12
 CONTROL_POINTS = ("origins", "links")
 SEGMENTS = ("column", "link1", "link2", "quill")
+_POTENTIAL_CHUNK = 8192  # configurations per pass of Field.potential
 
 
 # -- the formulas, each written once --------------------------------------------------------
@@ -67,6 +69,15 @@ def repulsive_magnitude(rho, eta, rho0):
 
     Plain arithmetic: works on floats, numpy arrays and inside numba-compiled code.
     The caller applies it only where :math:`0 < \rho \le \rho_0`.
+
+    Parameters
+    ----------
+    rho : float or ndarray
+        Distance from the obstacle, > 0.
+    eta : float
+        Repulsive gain.
+    rho0 : float or ndarray
+        Radius of influence.
     """
     return eta * (1.0 / rho - 1.0 / rho0) / (rho * rho)
 
@@ -82,6 +93,15 @@ def attractive_gain(dist, zeta, switch_distance):
     :math:`\zeta d/\lVert O - O_f\rVert` past the switch distance d (conic well).
 
     Scalar version for the descent loop; ``switch_distance = inf`` means purely parabolic.
+
+    Parameters
+    ----------
+    dist : float
+        Distance :math:`\lVert O - O_f\rVert` from the goal position.
+    zeta : float
+        Attractive gain.
+    switch_distance : float
+        d of the combined well (``inf`` for none).
     """
     if dist <= switch_distance:
         return zeta
@@ -184,6 +204,23 @@ class Field:
 
     Build it with :func:`make_field`; :func:`potential`, :func:`torque` and the planner all
     go through it, so every argument is checked in one place.
+
+    Attributes
+    ----------
+    arm : Scara
+    goal : ndarray, shape (3,)
+    goal_origins : ndarray, shape (2, 3)
+        O2 and O3 at the goal.
+    obstacles : ndarray, shape (M, 3)
+    rho0 : ndarray, shape (M,)
+        Radius of influence of each obstacle.
+    zeta, eta : (float, float)
+        Attractive and repulsive gains of O2 and O3.
+    eta_body : float
+        Repulsive gain of the floating control points.
+    switch_distance : float or None
+        d of the combined parabolic/conic well; None for parabolic.
+    control_points : {"origins", "links"}
     """
 
     arm: Scara
@@ -198,24 +235,66 @@ class Field:
     control_points: str
 
     def potential(self, q: np.ndarray) -> np.ndarray:
-        """Total potential at configurations q, shape (...,)."""
-        origins = self.arm.origins(q)
-        total = 0.0
-        for k, i in enumerate((2, 3)):
-            total = total + attractive_potential(origins[..., i, :], self.goal_origins[k], self.zeta[k],
-                                                 self.switch_distance)
-            total = total + repulsive_potential(origins[..., i, :], self.obstacles, self.eta[k], self.rho0)
+        """Total potential at configurations q, shape (...,).
+
+        Parameters
+        ----------
+        q : ndarray, shape (..., 3)
+            Already checked configurations (see :func:`potential` for the checked entry point).
+        """
+        q = np.asarray(q, dtype=float)
+        flat = q.reshape(-1, 3)
+        total = np.empty(len(flat))
+        # chunks small enough for the cache (and for malloc to reuse memory instead of faulting in pages)
+        for lo in range(0, len(flat), _POTENTIAL_CHUNK):
+            total[lo:lo + _POTENTIAL_CHUNK] = self._potential_chunk(flat[lo:lo + _POTENTIAL_CHUNK])
+        return total.reshape(q.shape[:-1])
+
+    def _potential_chunk(self, q: np.ndarray) -> np.ndarray:
+        """:meth:`potential` of q, shape (n, 3): the repulsion evaluated only where it acts.
+
+        The same sums as :func:`attractive_potential` plus :func:`repulsive_potential` (and the
+        floating control points), on coordinate arrays, so a 200 x 200 grid takes milliseconds.
+        """
+        body = self.arm._eval(gen.body_points_array, q)  # (n, 5, 3): O2 is row 2, O3 row 4
+        total = np.zeros(len(q))
+
+        def repel(rho, eta, rho0):
+            inside = np.flatnonzero(rho <= rho0)
+            if inside.size:
+                total[inside] += repulsive_energy(np.maximum(rho[inside], RHO_FLOOR), eta, rho0)
+
+        for k, row in enumerate((2, 4)):
+            o = body[:, row, :]
+            total += attractive_potential(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
+            x, y, z = o.T
+            for (bx, by, bz), rho0 in zip(self.obstacles, self.rho0, strict=True):
+                dx, dy, dz = x - bx, y - by, z - bz
+                repel(np.sqrt(dx * dx + dy * dy + dz * dz), self.eta[k], rho0)
         if self.control_points == "links" and len(self.obstacles):
-            body = self.arm.body_points(q)
+            ends = body.reshape(-1, 15).T  # x, y, z of the five body points, each shape (n,)
             for j in range(len(SEGMENTS)):
-                _, nearest = closest_on_segment(self.obstacles, body[..., j, None, :], body[..., j + 1, None, :])
-                rho = np.maximum(np.linalg.norm(nearest - self.obstacles, axis=-1), RHO_FLOOR)
-                total = total + np.where(rho <= self.rho0, repulsive_energy(rho, self.eta_body, self.rho0),
-                                         0.0).sum(axis=-1)
-        return np.asarray(total, dtype=float) * np.ones(np.shape(q)[:-1])
+                # geometry.closest_on_segment, written out on coordinate arrays
+                start = ends[3 * j:3 * j + 3]
+                ax, ay, az = start
+                ux, uy, uz = ends[3 * j + 3:3 * j + 6] - start
+                dd = ux * ux + uy * uy + uz * uz
+                inverse = np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)  # a point segment: s = 0
+                for (px, py, pz), rho0 in zip(self.obstacles, self.rho0, strict=True):
+                    wx, wy, wz = px - ax, py - ay, pz - az
+                    s = np.clip((wx * ux + wy * uy + wz * uz) * inverse, 0.0, 1.0)
+                    ex, ey, ez = s * ux - wx, s * uy - wy, s * uz - wz
+                    repel(np.sqrt(ex * ex + ey * ey + ez * ez), self.eta_body, rho0)
+        return total
 
     def torque(self, q: np.ndarray) -> np.ndarray:
-        """Joint torque, the sum of J^T F over control points, shape (..., 3)."""
+        """Joint torque, the sum of J^T F over control points, shape (..., 3).
+
+        Parameters
+        ----------
+        q : ndarray, shape (..., 3)
+            Already checked configurations (see :func:`torque` for the checked entry point).
+        """
         origins = self.arm.origins(q)
         tau = np.zeros(np.shape(q))
         for k, i in enumerate((2, 3)):
@@ -265,7 +344,7 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5),
     if arm is None:
         arm = Scara()
     elif not isinstance(arm, Scara):
-        raise TypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
+        raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
     goal = check_configuration(goal, "goal", allow_batch=False)
     obstacles = check_obstacles(obstacles)
     rho0 = check_rho0(rho0, len(obstacles))

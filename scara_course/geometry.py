@@ -39,17 +39,42 @@ def body_distances(body_points, obstacles):
     Parameters
     ----------
     body_points : array_like, shape (..., 5, 3)
-        The body polyline of :meth:`Scara.body_points`.
+        The body polyline of :meth:`Scara.body_points` (any polyline of K points works).
     obstacles : array_like, shape (M, 3)
 
     Returns
     -------
     ndarray, shape (..., 4, M)
         Segment order: column, link1, link2, quill.
+
+    Notes
+    -----
+    Same answer as :func:`closest_on_segment`, computed one segment and one coordinate at a
+    time in preallocated (n, M) buffers: a whole path against hundreds of obstacles would
+    otherwise build (n, 4, M, 3) temporaries (hundreds of MB, and ten times slower).
     """
     pts = np.asarray(body_points, dtype=float)
-    obs = np.asarray(obstacles, dtype=float)
-    a = pts[..., :-1, None, :]
-    b = pts[..., 1:, None, :]
-    _, nearest = closest_on_segment(obs, a, b)
-    return np.linalg.norm(nearest - obs, axis=-1)
+    obs = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    batch, k = pts.shape[:-2], pts.shape[-2]
+    pts = pts.reshape(-1, k, 3)
+    n, m = len(pts), len(obs)
+    out = np.empty((n, k - 1, m))
+    s, tmp, acc = np.empty((n, m)), np.empty((n, m)), np.empty((n, m))
+    for j in range(k - 1):
+        a = pts[:, j]
+        d = pts[:, j + 1] - a
+        dd = np.einsum("ni,ni->n", d, d)
+        # s = clip((p - a).d / d.d, 0, 1); a degenerate segment (a == b) is its first end
+        np.matmul(d, obs.T, out=s)
+        s -= np.einsum("ni,ni->n", a, d)[:, None]
+        s *= np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)[:, None]
+        np.clip(s, 0.0, 1.0, out=s)
+        acc.fill(0.0)
+        for c in range(3):
+            np.multiply(s, d[:, c, None], out=tmp)
+            tmp += a[:, c, None]
+            tmp -= obs[None, :, c]
+            tmp *= tmp
+            acc += tmp
+        np.sqrt(acc, out=out[:, j])
+    return out.reshape(*batch, k - 1, m)

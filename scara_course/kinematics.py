@@ -34,12 +34,24 @@ COS_CLIP = 1e-9  # a rounding overshoot of |cos theta2| up to this is clipped, n
 
 
 def wrap_angle(angle):
-    """Wrap angles to [-pi, pi)."""
+    """Wrap angles to [-pi, pi).
+
+    Parameters
+    ----------
+    angle : float or array_like
+        Angles in radians, any shape.
+    """
     return (np.asarray(angle, dtype=float) + math.pi) % (2.0 * math.pi) - math.pi
 
 
 def joint_difference(q, q_ref):
-    """q - q_ref with the revolute joints wrapped to [-pi, pi): shape (3,) or (N, 3)."""
+    """q - q_ref with the revolute joints wrapped to [-pi, pi): shape (3,) or (N, 3).
+
+    Parameters
+    ----------
+    q, q_ref : array_like, shape (3,) or (N, 3)
+        Configurations (broadcast against each other).
+    """
     diff = np.asarray(q, dtype=float) - np.asarray(q_ref, dtype=float)
     return np.where(REVOLUTE, wrap_angle(diff), diff)
 
@@ -47,14 +59,18 @@ def joint_difference(q, q_ref):
 def _limits_pair(value, name: str, default: tuple[float, float]) -> tuple[float, float]:
     if value is None:
         return default
-    try:
-        low, high = value
-    except (TypeError, ValueError):
-        raise InputValueError(f"{name} must be a pair (low, high), got {value!r}") from None
-    low = float(check_scalar(low, f"{name}[0]")) if np.isfinite(low) else float(low)
-    high = float(check_scalar(high, f"{name}[1]")) if np.isfinite(high) else float(high)
-    if math.isnan(low) or math.isnan(high) or not low < high:
-        raise InputValueError(f"{name} must satisfy low < high, got ({low}, {high})")
+    if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
+        raise InputValueError(f"{name} must be a pair (low, high), got {value!r}")
+
+    def bound(v, k):
+        # an infinite bound means "free"; anything else must be a finite real number
+        if isinstance(v, (float, np.floating)) and math.isinf(v):
+            return float(v)
+        return check_scalar(v, f"{name}[{k}]")
+
+    low, high = bound(value[0], 0), bound(value[1], 1)
+    if not low < high:
+        raise InputValueError(f"{name} must satisfy low < high, got ({low:g}, {high:g})")
     return (low, high)
 
 

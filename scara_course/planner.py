@@ -40,7 +40,6 @@ Statuses
 from __future__ import annotations
 
 import math
-import time
 import warnings
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -54,7 +53,7 @@ from .fields import Field, make_field
 from .geometry import body_distances
 from .kinematics import joint_difference
 
-__all__ = ["STATUSES", "Plan", "plan"]
+__all__ = ["STATUSES", "Plan", "plan", "plan_many"]
 
 STATUSES = ("converged", "local_minimum", "goal_in_influence", "max_iterations")
 SEGMENT_NAMES = ("column", "link 1", "link 2", "quill")
@@ -83,6 +82,8 @@ class Plan:
         Wall-clock seconds spent planning (clearances not included).
     goal_in_influence : tuple of str
         Which control points lie inside an obstacle's influence at the goal (empty if none).
+    backend : {"python", "numba"}
+        Which descent loop ran.
     """
 
     path: np.ndarray
@@ -278,15 +279,16 @@ def check_settings(alpha, eps, max_iters, escape, seed, max_escapes, walk_steps,
 
 
 def _kernel(backend: str):
-    """The descent function and buffer factory for a backend."""
+    """(name, descend_many) of a backend: the compiled kernel for "numba" (and "auto" when it can)."""
     if backend in ("auto", "numba"):
         from . import _fast
 
         if _fast.available():
-            return "numba", _fast.descend, _fast.buffer, _fast.int_buffer
+            return "numba", _fast.kernel()
         if backend == "numba":
-            raise InputValueError("backend='numba' needs numba: pip install 'scara-course[fast]'")
-    return "python", _descent.descend, (lambda n: [0.0] * n), (lambda n: [0] * max(n, 1))
+            raise InputValueError(f"backend='numba' needs numba, which is not available here "
+                                  f"({_fast.unavailable_reason()}): pip install 'scara-course[fast]'")
+    return "python", _descent.descend_many
 
 
 def _kernel_arguments(field_: Field, settings: dict):
@@ -410,53 +412,15 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5)
 
 
 def _run(field_: Field, settings: dict, start: np.ndarray, influence: tuple[str, ...]) -> Plan:
-    """Descend (and escape) from a checked start; the common core of plan and plan_many."""
-    began = time.perf_counter()
-    name, descend, buffer, int_buffer = _kernel(settings["backend"])
-    args = _kernel_arguments(field_, settings)
-    obstacles = field_.obstacles
-    n_obs = len(obstacles)
-    max_steps = settings["max_iters"]
-    path = buffer(3 * (max_steps + 1))
-    if name == "python":
-        obs = [obstacles[:, i].tolist() for i in range(3)] + [field_.rho0.tolist()]
-    else:
-        obs = [np.ascontiguousarray(obstacles[:, i]) for i in range(3)] + [np.ascontiguousarray(field_.rho0)]
-    active = int_buffer(n_obs)
-    path[0], path[1], path[2] = (float(v) for v in start)
-    rng = np.random.default_rng(settings["seed"])
-    k, escapes, escape_rows = 0, 0, []
-    g1, g2, g3 = (float(v) for v in field_.goal)
-    while True:
-        t1, t2, d3 = float(path[3 * k]), float(path[3 * k + 1]), float(path[3 * k + 2])
-        k, code = descend(t1, t2, d3, g1, g2, g3, args["a1"], args["a2"], args["d1"],
-                          args["lo1"], args["hi1"], args["lo2"], args["hi2"], args["lo3"], args["hi3"],
-                          args["gx2"], args["gy2"], args["gz2"], args["gx3"], args["gy3"], args["gz3"],
-                          args["zeta2"], args["zeta3"], args["switch"], args["eta2"], args["eta3"],
-                          args["eta_body"], args["links"], obs[0], obs[1], obs[2], obs[3], n_obs, active,
-                          args["refresh"], args["margin"], args["alpha"], args["eps"], k, max_steps,
-                          args["window"], args["min_progress"], path)
-        stuck = code in (_descent.STUCK, _descent.NO_TORQUE)
-        if not (stuck and settings["escape"] and escapes < settings["max_escapes"] and k < max_steps):
-            break
-        here = np.array([path[3 * k], path[3 * k + 1], path[3 * k + 2]])
-        walk = _random_walk(field_, here, settings, rng, max_steps - k)
-        escapes += 1
-        escape_rows.append(k)
-        for q in walk:
-            k += 1
-            path[3 * k], path[3 * k + 1], path[3 * k + 2] = q
-    rows = np.asarray(path[: 3 * (k + 1)], dtype=float).reshape(-1, 3)
-    if code == _descent.CONVERGED:
-        status = "converged"
-    elif code == _descent.MAX_STEPS:
-        status = "max_iterations"
-    else:
-        status = "goal_in_influence" if influence else "local_minimum"
-    return Plan(rows, status, escapes, tuple(escape_rows), field_, settings, time.perf_counter() - began,
-                influence, name)
+    """Descend (and escape) from a checked start: a batch of one (see :func:`scara_course.batch.run`)."""
+    from .batch import run
+
+    return run([field_], settings, [start], [influence])[0]
 
 
 def distance_to_goal(plan_: Plan) -> float:
     """Joint-space distance from the plan's last configuration to its goal (angles wrapped)."""
     return float(np.linalg.norm(joint_difference(plan_.final, plan_.goal)))
+
+
+from .batch import plan_many  # noqa: E402  (batch builds on the definitions above)

@@ -78,6 +78,9 @@ class Scenario:
                 raise InputTypeError(f"{key} must be a string, got {getattr(self, key)!r}")
         make_field(self.goal, self.obstacles, arm=self.arm, zeta=self.zeta, eta=self.eta, rho0=self.rho0,
                    switch_distance=self.switch_distance, control_points=self.control_points, eta_body=self.eta_body)
+        # a file whose start or goal the arm cannot reach is refused when read, not when planned
+        self.arm.check_limits(self.start, "start")
+        self.arm.check_limits(self.goal, "goal")
         check_settings(self.alpha, self.eps, self.max_iters, self.escape, self.seed, 10, 100, 0.02, 200, 0.1,
                        1e-3, "auto")
         set_(self, "zeta", tuple(float(v) for v in self.zeta))
@@ -97,11 +100,13 @@ class Scenario:
         Parameters
         ----------
         **overrides
-            Any keyword of :func:`plan` (for example ``control_points="links"``).
+            Any argument of :func:`plan`, ``start``, ``goal``, ``obstacles`` and ``arm``
+            included (for example ``control_points="links"``).
         """
-        kwargs = self.plan_keywords()
+        kwargs = {"start": self.start, "goal": self.goal, "obstacles": self.obstacles, "arm": self.arm,
+                  **self.plan_keywords()}
         kwargs.update(overrides)
-        return plan(self.start, self.goal, self.obstacles, arm=self.arm, **kwargs)
+        return plan(**kwargs)
 
     def replace(self, **changes) -> Scenario:
         """A copy with some fields changed (validated again).
@@ -156,13 +161,18 @@ class Scenario:
         source : str or os.PathLike
             JSON text (a string starting with ``{``) or a path to a ``.json`` file.
 
+        Returns
+        -------
+        Scenario
+
         Raises
         ------
         ScenarioError
             Not JSON, a missing or unknown key, or a value of the wrong type or shape;
             the message names the key.
         """
-        if isinstance(source, os.PathLike) or (isinstance(source, str) and not source.lstrip().startswith("{")):
+        # JSON text is an object (or, mistakenly, an array); anything else is taken for a path
+        if isinstance(source, os.PathLike) or (isinstance(source, str) and not source.lstrip().startswith(("{", "["))):
             path = pathlib.Path(source)
             try:
                 text = path.read_text(encoding="utf-8")
@@ -177,7 +187,8 @@ class Scenario:
         try:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
-            raise ScenarioError(f"scenario is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+            raise ScenarioError(
+                f"scenario is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
         return cls.from_dict(data)
 
     @classmethod

@@ -67,6 +67,17 @@ def dh_transform(a_prev, alpha_prev, d, theta) -> sp.Matrix:
     r"""Homogeneous transform of one row of a modified-DH table.
 
     .. math:: T = R_x(\alpha_{i-1})\,D_x(a_{i-1})\,R_z(\theta_i)\,D_z(d_i)
+
+    Parameters
+    ----------
+    a_prev, alpha_prev : sympy expression
+        Link length :math:`a_{i-1}` and twist :math:`\alpha_{i-1}` of the previous link.
+    d, theta : sympy expression
+        Offset :math:`d_i` and joint angle :math:`\theta_i` of this joint.
+
+    Returns
+    -------
+    sympy.Matrix, shape (4, 4)
     """
     ct, st = sp.cos(theta), sp.sin(theta)
     ca, sa = sp.cos(alpha_prev), sp.sin(alpha_prev)
@@ -96,7 +107,17 @@ def cumulative_transforms() -> tuple[sp.Matrix, ...]:
 
 
 def origin(i: int) -> sp.Matrix:
-    """The origin O_i of frame i in the base frame, a 3x1 matrix (i = 0..3)."""
+    """The origin O_i of frame i in the base frame.
+
+    Parameters
+    ----------
+    i : int
+        Frame index, 0..3.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+    """
     return cumulative_transforms()[i][:3, 3]
 
 
@@ -107,7 +128,17 @@ def origins() -> tuple[sp.Matrix, ...]:
 
 @cache
 def jacobian(i: int) -> sp.Matrix:
-    r"""Linear-velocity Jacobian of origin O_i, :math:`J_i = \partial O_i / \partial q` (3x3)."""
+    r"""Linear-velocity Jacobian of origin O_i, :math:`J_i = \partial O_i / \partial q`.
+
+    Parameters
+    ----------
+    i : int
+        Frame index, 0..3.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
+    """
     return sp.simplify(origin(i).jacobian(q))
 
 
@@ -117,6 +148,15 @@ def geometric_jacobian(i: int) -> sp.Matrix:
     Column *j* is :math:`z_j \times (O_i - O_j)` for a revolute joint and :math:`z_j`
     for a prismatic one, for joints *j <= i*, else zero (modified DH: joint *j* acts along
     :math:`z_j`; in the standard convention the same axis is called :math:`z_{j-1}`).
+
+    Parameters
+    ----------
+    i : int
+        Frame index, 0..3.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
     """
     frames = cumulative_transforms()
     columns = []
@@ -150,7 +190,18 @@ def body_segments() -> dict[str, tuple[sp.Matrix, sp.Matrix]]:
 
 
 def link_point(link: str) -> sp.Matrix:
-    """The point at fraction s in [0, 1] along a body segment: (1 - s) A + s B."""
+    """The point at fraction s in [0, 1] along a body segment: (1 - s) A + s B.
+
+    Parameters
+    ----------
+    link : {"column", "link1", "link2", "quill"}
+        Which segment of :func:`body_segments`.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        In terms of q, the link parameters and the symbol :data:`s`.
+    """
     start, end = body_segments()[link]
     return (1 - s) * start + s * end
 
@@ -161,16 +212,39 @@ def link_point_jacobian(link: str) -> sp.Matrix:
 
     This is what a floating repulsive control point needs: the torque of a force F
     applied at that point is :math:`J(s)^T F`.
+
+    Parameters
+    ----------
+    link : {"column", "link1", "link2", "quill"}
+        Which segment of :func:`body_segments`.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 3)
     """
     return sp.simplify(link_point(link).jacobian(q))
 
 
 def substitute(expr, a1_value=None, a2_value=None, d1_value=None):
-    """Replace the link parameters a1, a2, d1 by numbers (those given)."""
-    values = {sym: val for sym, val in zip(parameters, (a1_value, a2_value, d1_value)) if val is not None}
+    """Replace the link parameters a1, a2, d1 by numbers (those given).
+
+    Parameters
+    ----------
+    expr : sympy expression or Matrix
+    a1_value, a2_value, d1_value : float, optional
+        Values for a1, a2 and d1; a parameter left as None stays a symbol.
+    """
+    values = {sym: val for sym, val in zip(parameters, (a1_value, a2_value, d1_value), strict=True) if val is not None}
     return expr.subs(values)
 
 
 def latex_matrix(name: str, matrix: sp.Matrix) -> str:
-    """LaTeX ``name = matrix`` for a notebook's ``display(Math(...))``."""
+    """LaTeX ``name = matrix`` for a notebook's ``display(Math(...))``.
+
+    Parameters
+    ----------
+    name : str
+        The left-hand side, itself LaTeX (for example ``"T_0^3"``).
+    matrix : sympy.Matrix
+    """
     return f"{name} = {sp.latex(matrix)}"

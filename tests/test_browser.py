@@ -1,0 +1,607 @@
+"""End to end: the explorer in a real browser, as a student meets it.
+
+Two ways in, both driven in headless Debian Chromium through Playwright:
+
+* Voilà serves ``notebooks/07_explorer.ipynb`` as a web app; the test moves an obstacle slider with
+  the keyboard and drags the ρ0 slider with the mouse, and waits each time for the status line to
+  report a new plan and for the plotted picture to change;
+* JupyterLab opens the same notebook, runs all its cells and must show the explorer's widgets
+  (no "Error displaying widget"), once with ``%matplotlib inline`` and once with ipympl.
+
+The browser is never downloaded: Playwright starts Debian's ``chromium`` by its path, and the tests
+skip (saying why) where it or Playwright is missing. Every server runs in its own process group on a
+free loopback port and is ended, kernels and all, whatever the test did. Screenshots go to a
+temporary folder whose paths are printed.
+"""
+
+from __future__ import annotations
+
+import base64
+import contextlib
+import hashlib
+import json
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import time
+import urllib.error
+import urllib.request
+from pathlib import Path
+
+import pytest
+
+pytestmark = [pytest.mark.browser, pytest.mark.timeout(150)]
+
+REPO = Path(__file__).resolve().parents[1]
+NOTEBOOKS = REPO / "notebooks"
+EXPLORER = "07_explorer.ipynb"
+
+#: The explorer's status line (``scara_course.widgets``) after a finished plan: class ``scara-ok``
+#: (converged) or ``scara-warn`` (stopped elsewhere), never ``scara-error`` (input rejected), and
+#: "<status> · <n> steps · ... · planned in <time>". ``PLAN_REPORT_JS`` gives the status line without
+#: its planning time (and the warnings after it): two plans differ when these reports differ,
+#: however long each took.
+IS_PLAN_JS = """(el) => !!el && (el.classList.contains('scara-ok') || el.classList.contains('scara-warn'))
+                        && /[0-9][0-9,]* steps/.test(el.innerText)"""
+PLAN_REPORT_JS = "(el) => el.innerText.replace(/\\s*·\\s*planned in[\\s\\S]*$/, '').trim()"
+#: The slider the student moves with the keyboard (b1's x: each millimetre changes the step count)
+#: and the one dragged with the mouse (the radius of influence ρ0, to the left: still converges).
+OBSTACLE_SLIDER = ".scara-obstacle-0-x"
+RHO0_SLIDER = ".scara-rho0"
+RHO0_DRAG_PX = -25
+
+# --------------------------------------------------------------------------------------------------
+# plumbing: Chromium, servers, pictures
+# --------------------------------------------------------------------------------------------------
+
+#: Debian's Chromium (the /usr/bin launcher script sets up the real binary's flags and libraries).
+CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if os.access("/usr/bin/chromium", os.X_OK) else None)
+
+#: A quiet, hermetic headless run: no GPU, no sandbox (CI runs as root), no first-run or background
+#: traffic, and every host name except loopback fails to resolve at once, so the page never reaches
+#: outside this machine (Voilà asks a CDN for icon fonts; the page simply does without them).
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+]
+
+#: Bounds for a busy 2-core machine: a server answering HTTP, and a page showing its widgets.
+SERVER_TIMEOUT_S = 60
+WIDGET_TIMEOUT_MS = 60_000
+
+
+def venv_tool(name):
+    """Path of a console script next to the running interpreter (the servers run the tests' environment)."""
+    path = Path(sys.executable).parent / name
+    if not path.exists():
+        pytest.skip(f"{name} is not installed next to {sys.executable}; pip install -e '.[lab]'")
+    return str(path)
+
+
+def free_port():
+    """A loopback TCP port that was free a moment ago (the kernel picks it when we bind port 0)."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.bind(("127.0.0.1", 0))
+        return sock.getsockname()[1]
+
+
+def jupyter_env(home):
+    """Environment with fresh temporary user-level Jupyter folders under ``home``.
+
+    ``JUPYTER_CONFIG_DIR``/``JUPYTER_DATA_DIR``/``JUPYTER_RUNTIME_DIR`` replace only the *user*
+    folders; the environment's ``share/jupyter`` (lab extensions of ipywidgets and ipympl, the
+    kernel spec) and ``etc/jupyter`` (enabled server extensions) stay on the search path.
+    """
+    env = dict(os.environ)
+    for var, sub in (
+        ("JUPYTER_CONFIG_DIR", "config"),
+        ("JUPYTER_DATA_DIR", "data"),
+        ("JUPYTER_RUNTIME_DIR", "runtime"),
+    ):
+        (home / sub).mkdir(parents=True, exist_ok=True)
+        env[var] = str(home / sub)
+    env["PATH"] = str(Path(sys.executable).parent) + os.pathsep + env.get("PATH", "")
+    env["PYTHONUNBUFFERED"] = "1"
+    env.pop("DISPLAY", None)  # a kernel must never try to open a window
+    return env
+
+
+def log_tail(path, n=40):
+    """The last ``n`` lines of a server log, for failure messages."""
+    try:
+        return "\n".join(Path(path).read_text(errors="replace").splitlines()[-n:])
+    except OSError:
+        return "(no log)"
+
+
+class Server:
+    """A web server in its own process group, logged to a file, ended with its kernels by :meth:`stop`.
+
+    Parameters
+    ----------
+    argv : list of str
+        The command; ``{port}`` in an item is replaced by a free loopback port.
+    cwd : pathlib.Path
+        Its working folder.
+    env : dict
+        Its environment.
+    log_path : pathlib.Path
+        Where its stdout and stderr go.
+    probe : str
+        URL path that answers once the server is ready.
+    """
+
+    def __init__(self, argv, cwd, env, log_path, probe="/"):
+        self.argv, self.cwd, self.env, self.log_path, self.probe = list(argv), cwd, env, Path(log_path), probe
+        self.proc = None
+        self.port = None
+
+    @property
+    def url(self):
+        return f"http://127.0.0.1:{self.port}"
+
+    def start(self, attempts=3):
+        """Start and wait until it answers HTTP; a server that dies first gets another port.
+
+        A port found free can be taken before the server binds it, hence the few attempts.
+        """
+        for _ in range(attempts):
+            self.port = free_port()
+            argv = [a.replace("{port}", str(self.port)) for a in self.argv]
+            with open(self.log_path, "ab") as log:
+                log.write(f"\n$ {' '.join(argv)}\n".encode())
+                log.flush()
+                self.proc = subprocess.Popen(
+                    argv,
+                    cwd=self.cwd,
+                    env=self.env,
+                    stdin=subprocess.DEVNULL,
+                    stdout=log,
+                    stderr=subprocess.STDOUT,
+                    start_new_session=True,  # own process group: its kernels are ended with it
+                )
+            if self._answers():
+                return self
+            self.stop()
+        raise RuntimeError(f"{self.argv[0]} did not answer on {self.url}{self.probe}:\n{log_tail(self.log_path)}")
+
+    def _answers(self):
+        deadline = time.monotonic() + SERVER_TIMEOUT_S
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                return False
+            try:
+                with urllib.request.urlopen(self.url + self.probe, timeout=5) as response:
+                    return response.status < 500
+            except urllib.error.HTTPError as err:
+                return err.code < 500
+            except OSError:
+                time.sleep(0.3)
+        return False
+
+    def stop(self):
+        """SIGTERM to the whole group, SIGKILL to whatever is left after 10 s."""
+        if self.proc is None:
+            return
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(self.proc.pid, signal.SIGTERM)
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            self.proc.wait(timeout=10)
+        # the server may be gone while a kernel of its group lingers: kill the group regardless
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(self.proc.pid, signal.SIGKILL)
+        with contextlib.suppress(subprocess.TimeoutExpired):
+            self.proc.wait(timeout=5)
+        self.proc = None
+
+
+def image_digest(img):
+    """SHA-256 of the bytes an ``<img>`` shows, whether its ``src`` is a data URL or a blob URL.
+
+    The page fetches its own ``src`` (a blob URL exists only inside the page), so this compares what
+    is drawn, not how the URL is spelled.
+    """
+    payload = img.evaluate(
+        """async (img) => {
+            const bytes = new Uint8Array(await (await fetch(img.src)).arrayBuffer());
+            let text = "";
+            for (let i = 0; i < bytes.length; i += 0x8000) {
+                text += String.fromCharCode.apply(null, bytes.subarray(i, i + 0x8000));
+            }
+            return btoa(text);
+        }"""
+    )
+    return hashlib.sha256(base64.b64decode(payload)).hexdigest()
+
+
+def press_keys(page, handle, keys):
+    """Focus a slider's handle, as a keyboard user tabbing to it would, and press ``keys`` in turn."""
+    handle.scroll_into_view_if_needed()
+    handle.focus()
+    for key in keys:
+        page.keyboard.press(key)
+        page.wait_for_timeout(100)  # a person's pace: each step reaches the kernel
+
+
+def drag_handle(page, handle, dx):
+    """Drag a slider's handle ``dx`` pixels sideways with the mouse, in small steps like a hand."""
+    handle.scroll_into_view_if_needed()
+    box = handle.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + dx, y, steps=12)
+    page.mouse.up()
+
+
+def status_text(page, scope=""):
+    return page.locator(f"{scope} .scara-status").first.inner_text().strip()
+
+
+def plan_report(page, scope=""):
+    """The status line without its planning time (see ``PLAN_REPORT_JS``)."""
+    return page.locator(f"{scope} .scara-status").first.evaluate(PLAN_REPORT_JS)
+
+
+def wait_for_plan(page, scope="", *, not_report=None, what="loading the page"):
+    """Wait until the status line reports a finished plan whose report differs from ``not_report``."""
+    try:
+        page.wait_for_function(
+            f"""([selector, old]) => {{
+                const el = document.querySelector(selector);
+                return ({IS_PLAN_JS})(el) && ({PLAN_REPORT_JS})(el) !== old;
+            }}""",
+            arg=[f"{scope} .scara-status".strip(), not_report],
+            timeout=WIDGET_TIMEOUT_MS,
+        )
+    except Exception as err:
+        shown = page.locator(f"{scope} .scara-status")
+        text = shown.first.inner_text() if shown.count() else "(no status line)"
+        raise AssertionError(f"after {what}, the status line says {text!r}, not a new plan") from err
+
+
+def wait_until_settled(page, quiet_ms=1500, timeout_ms=WIDGET_TIMEOUT_MS):
+    """Wait until the status line has not changed for ``quiet_ms`` (every queued replan is done).
+
+    Each key press is one change of the slider and one replan in the kernel; the test compares
+    pictures only once the last of them has arrived.
+    """
+    deadline = time.monotonic() + timeout_ms / 1000
+    last, since = status_text(page), time.monotonic()
+    while time.monotonic() < deadline:
+        page.wait_for_timeout(250)
+        now = status_text(page)
+        if now != last:
+            last, since = now, time.monotonic()
+        elif (time.monotonic() - since) * 1000 >= quiet_ms:
+            return last
+    raise AssertionError(f"the status line kept changing for {timeout_ms / 1000:.0f} s")
+
+
+def wait_for_new_picture(page, old_src, what):
+    """Wait until the plot's ``src`` is replaced (each new PNG gets a new blob URL)."""
+    try:
+        page.wait_for_function(
+            "old => { const img = document.querySelector('img.scara-plot');"
+            " return !!img && !!img.src && img.src !== old; }",
+            arg=old_src,
+            timeout=WIDGET_TIMEOUT_MS,
+        )
+    except Exception as err:
+        raise AssertionError(f"after {what}, the plot image was not replaced") from err
+
+
+def shoot(page, folder, name, capsys, element=None):
+    """Save a screenshot of the page (or of one element) and print its path past pytest's capture."""
+    path = folder / name
+    if element is None:
+        page.screenshot(path=str(path), full_page=True)
+    else:
+        element.screenshot(path=str(path))
+    with capsys.disabled():
+        print(f"\n[screenshot] {path}")
+    return path
+
+
+def assert_no_widget_errors(page):
+    """No widget failed to render and no cell raised (Lab's error outputs and Voilà's both count).
+
+    ipywidgets says "Error displaying widget" when a view has no model, and draws an error widget
+    (class ``jupyter-widgets-error-widget``) when a model or view class cannot be loaded.
+    """
+    widget_errors = page.get_by_text("Error displaying widget").or_(page.locator(".jupyter-widgets-error-widget"))
+    if widget_errors.count():
+        where = widget_errors.first.evaluate("e => (e.closest('.jp-OutputArea-output') || e.parentElement).innerText")
+        raise AssertionError(f"{widget_errors.count()} widget(s) failed to render: {where[:500]!r}")
+    tracebacks = page.locator("[data-mime-type='application/vnd.jupyter.error']")
+    assert tracebacks.count() == 0, tracebacks.first.inner_text()[:2000]
+
+
+# --------------------------------------------------------------------------------------------------
+# fixtures
+# --------------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def playwright():
+    if CHROMIUM is None:
+        pytest.skip("Chromium is not installed (Debian: apt-get install chromium); the browser tests need it")
+    sync_api = pytest.importorskip(
+        "playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'"
+    )
+    with sync_api.sync_playwright() as pw:
+        yield pw
+
+
+@pytest.fixture(scope="module")
+def browser(playwright, tmp_path_factory):
+    """Headless Debian Chromium with a fresh profile (one per module)."""
+    context = playwright.chromium.launch_persistent_context(
+        str(tmp_path_factory.mktemp("chromium-profile")),
+        executable_path=CHROMIUM,
+        headless=True,
+        args=CHROMIUM_ARGS,
+        viewport={"width": 1280, "height": 1000},
+        timeout=WIDGET_TIMEOUT_MS,
+    )
+    context.set_default_timeout(WIDGET_TIMEOUT_MS)
+    try:
+        yield context
+    finally:
+        context.close()
+
+
+@pytest.fixture
+def page(browser):
+    page = browser.new_page()
+    try:
+        yield page
+    finally:
+        page.close()
+
+
+@pytest.fixture(scope="module")
+def screenshots(tmp_path_factory):
+    return tmp_path_factory.mktemp("screenshots")
+
+
+@pytest.fixture(scope="module")
+def explorer_notebook():
+    path = NOTEBOOKS / EXPLORER
+    if not path.exists():
+        pytest.fail(f"{path} is missing")
+    return path
+
+
+@pytest.fixture(scope="module")
+def voila_server(playwright, explorer_notebook, tmp_path_factory):
+    """``voila notebooks/07_explorer.ipynb`` on a free loopback port, run from the repository root."""
+    home = tmp_path_factory.mktemp("voila-home")
+    server = Server(
+        [
+            venv_tool("voila"),
+            str(explorer_notebook.relative_to(REPO)),
+            "--no-browser",
+            "--port={port}",
+            "--Voila.ip=127.0.0.1",
+            "--Voila.port_retries=0",
+            "--show_tracebacks=True",
+        ],
+        cwd=REPO,
+        env=jupyter_env(home),
+        log_path=home / "voila.log",
+    )
+    try:
+        yield server.start()
+    finally:
+        server.stop()
+
+
+#: The two JupyterLab runs: the backend cell of notebook 07 is replaced by one that selects the
+#: backend outright (the shipped cell picks ipympl whenever it is installed, as it is here).
+BACKENDS = {"inline": "inline", "ipympl": "widget"}
+
+#: Appended to the ipympl copy: one plain interactive figure, to see ipympl's own canvas render.
+IPYMPL_PROBE = """import matplotlib.pyplot as plt
+
+with plt.ioff():
+    fig, ax = plt.subplots(figsize=(3, 2))
+ax.plot([0, 1], [0, 1])
+display(fig.canvas)"""
+
+
+def notebook_variant(source, target, backend):
+    """Copy notebook ``source`` to ``target`` with its backend cell set to ``%matplotlib <magic>``.
+
+    Parameters
+    ----------
+    source, target : pathlib.Path
+    backend : {"inline", "ipympl"}
+        For ipympl a last cell shows a small interactive figure as well.
+    """
+    notebook = json.loads(source.read_text())
+    for cell in notebook["cells"]:
+        if cell["cell_type"] == "code" and "%matplotlib" in "".join(cell["source"]):
+            cell["source"] = f"%matplotlib {BACKENDS[backend]}\nbackend = {BACKENDS[backend]!r}"
+            break
+    else:
+        raise AssertionError(f"{source.name} has no %matplotlib cell to choose the backend in")
+    if backend == "ipympl":
+        notebook["cells"].append(
+            {"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": IPYMPL_PROBE}
+        )
+    target.write_text(json.dumps(notebook, indent=1))
+
+
+def variant_name(backend):
+    return EXPLORER.replace(".ipynb", f"_{backend}.ipynb")
+
+
+@pytest.fixture(scope="module")
+def lab_server(playwright, explorer_notebook, tmp_path_factory):
+    """JupyterLab on a free loopback port, serving a temporary copy of ``notebooks/`` and the two variants.
+
+    No token or password (loopback only, and the folder is a throwaway copy); user settings turn off
+    the news and update checks, whose pop-up would otherwise cover part of the screenshots.
+    """
+    home = tmp_path_factory.mktemp("lab-home")
+    root = home / "notebooks"
+    shutil.copytree(NOTEBOOKS, root, ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
+    for backend in BACKENDS:
+        notebook_variant(root / EXPLORER, root / variant_name(backend), backend)
+    env = jupyter_env(home)
+    settings = Path(env["JUPYTER_CONFIG_DIR"]) / "lab" / "user-settings" / "@jupyterlab" / "apputils-extension"
+    settings.mkdir(parents=True)
+    (settings / "notification.jupyterlab-settings").write_text(
+        json.dumps({"fetchNews": "false", "checkForUpdates": False})
+    )
+    server = Server(
+        [
+            venv_tool("jupyter"),
+            "lab",
+            "--no-browser",
+            "--allow-root",  # CI runs as root
+            "--port={port}",
+            "--ServerApp.port_retries=0",
+            "--ServerApp.ip=127.0.0.1",
+            "--IdentityProvider.token=",
+            "--ServerApp.password=",
+            f"--ServerApp.root_dir={root}",
+        ],
+        cwd=root,
+        env=env,
+        log_path=home / "lab.log",
+        probe="/api/status",
+    )
+    try:
+        yield server.start()
+    finally:
+        server.stop()
+
+
+# --------------------------------------------------------------------------------------------------
+# tests
+# --------------------------------------------------------------------------------------------------
+
+
+def test_voila_explorer_replans_when_a_person_moves_the_sliders(voila_server, page, screenshots, capsys):
+    page.set_viewport_size({"width": 1280, "height": 1250})  # the whole app, controls included
+    page.goto(voila_server.url + "/", wait_until="domcontentloaded")
+    try:
+        wait_for_plan(page)
+    except AssertionError:
+        shoot(page, screenshots, "voila-failed.png", capsys)
+        assert_no_widget_errors(page)
+        raise
+    assert_no_widget_errors(page)
+    plot = page.locator("img.scara-plot").first
+    plot.wait_for(state="visible")
+    shoot(page, screenshots, "voila-1-initial.png", capsys)
+    reports = [plan_report(page)]
+    src, digest = plot.get_attribute("src"), image_digest(plot)
+
+    # keyboard: focus b1's x slider and step it right, three small steps and a big one
+    what = f"moving {OBSTACLE_SLIDER} with the keyboard"
+    press_keys(page, page.locator(f"{OBSTACLE_SLIDER} .noUi-handle").first, ["ArrowRight"] * 3 + ["PageUp"])
+    wait_for_plan(page, not_report=reports[-1], what=what)
+    wait_for_new_picture(page, src, what)
+    wait_until_settled(page)
+    reports.append(plan_report(page))
+    src, new_digest = plot.get_attribute("src"), image_digest(plot)
+    assert new_digest != digest, f"the picture is the same after {what}"
+    digest = new_digest
+    shoot(page, screenshots, "voila-2-obstacle-moved.png", capsys)
+
+    # mouse: drag ρ0's handle to the left
+    what = f"dragging {RHO0_SLIDER} with the mouse"
+    drag_handle(page, page.locator(f"{RHO0_SLIDER} .noUi-handle").first, RHO0_DRAG_PX)
+    wait_for_plan(page, not_report=reports[-1], what=what)
+    wait_for_new_picture(page, src, what)
+    wait_until_settled(page)
+    reports.append(plan_report(page))
+    assert image_digest(plot) != digest, f"the picture is the same after {what}"
+    assert_no_widget_errors(page)
+    shoot(page, screenshots, "voila-3-rho0-changed.png", capsys)
+    with capsys.disabled():
+        print("[plans] " + " -> ".join(map(repr, reports)))
+
+
+@pytest.mark.parametrize("backend", list(BACKENDS))
+def test_jupyterlab_runs_the_explorer_notebook(lab_server, page, screenshots, capsys, backend):
+    # ?reset: start from an empty workspace, so the other run's notebook is not reopened
+    page.goto(f"{lab_server.url}/lab/tree/{variant_name(backend)}?reset", wait_until="domcontentloaded")
+    # the kernel is ready when the status bar says so (the toolbar's indicator says "idle" before a
+    # kernel is even connected, and Run All would then run nothing)
+    page.locator("#jp-main-statusbar", has_text=re.compile(r"Python 3[^\n]*\| Idle")).wait_for()
+
+    # Run > Run All Cells, with the mouse as a person would
+    page.locator(".lm-MenuBar-itemLabel", has_text=re.compile(r"^Run$")).click()
+    page.locator("li[data-command='runmenu:run-all']").click()
+
+    scope = ".jp-OutputArea"
+    try:
+        wait_for_plan(page, scope, what="Run All Cells")
+        if backend == "ipympl":
+            # ipympl's own canvas, with the figure drawn on it (some pixel is neither blank nor white)
+            page.wait_for_function(
+                """() => Array.from(document.querySelectorAll('.jupyter-matplotlib canvas')).some(c => {
+                    if (!c.width || !c.height) return false;
+                    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+                    for (let i = 0; i < d.length; i += 4) {
+                        if (d[i + 3] > 0 && (d[i] < 200 || d[i + 1] < 200 || d[i + 2] < 200)) return true;
+                    }
+                    return false;
+                })""",
+                timeout=WIDGET_TIMEOUT_MS,
+            )
+        # every code cell has run: its prompt shows an execution count, neither "[ ]" nor "[*]"
+        page.wait_for_function(
+            """() => Array.from(document.querySelectorAll('.jp-CodeCell .jp-InputPrompt'))
+                          .every(p => /\\[\\d+\\]/.test(p.innerText))""",
+            timeout=WIDGET_TIMEOUT_MS,
+        )
+    except Exception as err:
+        shoot(page, screenshots, f"lab-{backend}-failed.png", capsys)
+        assert_no_widget_errors(page)
+        raise AssertionError(f"the explorer did not render in JupyterLab:\n{log_tail(lab_server.log_path)}") from err
+    assert_no_widget_errors(page)
+    if backend == "inline":
+        assert page.locator(".jupyter-matplotlib").count() == 0, "the inline copy still made ipympl figures"
+    explorer = page.locator(".jp-OutputArea-output", has=page.locator(".scara-status")).first
+    explorer.locator("img.scara-plot").first.wait_for(state="visible")
+    explorer.scroll_into_view_if_needed()
+    shoot(page, screenshots, f"lab-{backend}.png", capsys)
+    shoot(page, screenshots, f"lab-{backend}-explorer.png", capsys, element=explorer)
+    if backend == "ipympl":
+        shoot(page, screenshots, "lab-ipympl-figure.png", capsys, element=page.locator(".jupyter-matplotlib").first)
+
+
+def test_voila_route_of_the_jupyter_server_serves_the_explorer(lab_server, page, screenshots, capsys):
+    """Binder's ``?urlpath=voila/render/notebooks/07_explorer.ipynb``: Voilà as an extension of the server.
+
+    Here the server's root is the copy of ``notebooks/``, so the notebook as shipped is at
+    ``voila/render/07_explorer.ipynb``.
+    """
+    page.set_viewport_size({"width": 1280, "height": 1250})
+    page.goto(f"{lab_server.url}/voila/render/{EXPLORER}", wait_until="domcontentloaded")
+    try:
+        wait_for_plan(page, what="opening voila/render/" + EXPLORER)
+    except AssertionError:
+        shoot(page, screenshots, "voila-route-failed.png", capsys)
+        assert_no_widget_errors(page)
+        raise
+    page.locator("img.scara-plot").first.wait_for(state="visible")
+    assert_no_widget_errors(page)
+    shoot(page, screenshots, "voila-route.png", capsys)

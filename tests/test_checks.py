@@ -1,0 +1,299 @@
+"""The exercise checks: right answers pass, known mistakes get their hint, nothing ever raises."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import scara_course as sc
+from scara_course import checks, fields
+from scara_course.geometry import closest_on_segment
+from scara_course.trajectory import cycloidal
+
+ARM = sc.Scara()
+
+
+def stub(*args, **kwargs):
+    raise NotImplementedError
+
+
+# -- right answers (the library itself, or a plain re-implementation) -------------------------
+def fk(q):
+    return ARM.end_effector(q)
+
+
+def ik(p, elbow):
+    return ARM.ik(p, elbow)
+
+
+def jacobian3(q):
+    return ARM.jacobian(q, 3)
+
+
+def attractive(o, g, zeta):
+    return -zeta * (np.asarray(o) - np.asarray(g))
+
+
+def repulsive(o, b, eta, rho0):
+    offset = np.asarray(o) - np.asarray(b)
+    rho = np.linalg.norm(offset)
+    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) / rho**2 * offset / rho
+
+
+def torque_attractive(q, goal):
+    here, there = ARM.origins(q), ARM.origins(goal)
+    return sum(ARM.jacobian(q, i).T @ attractive(here[i], there[i], z) for i, z in ((2, 3.0), (3, 2.5)))
+
+
+def torque_full(q, goal, obstacles):
+    return fields.torque(q, goal, obstacles)
+
+
+def step(q, tau, alpha):
+    return np.asarray(q) + alpha * np.asarray(tau) / np.linalg.norm(tau)
+
+
+def segment(p, a, b):
+    return float(np.linalg.norm(p - closest_on_segment(p, a, b)[1]))
+
+
+OBSTACLES = sc.seed_obstacles().obstacles
+RIGHT = [
+    (checks.check_forward_kinematics, fk, ()),
+    (checks.check_inverse_kinematics, ik, ()),
+    (checks.check_jacobian, jacobian3, ()),
+    (checks.check_cycloidal, cycloidal, ()),
+    (checks.check_attractive_force, attractive, ()),
+    (checks.check_repulsive_force, repulsive, ()),
+    (checks.check_torque, torque_attractive, ()),
+    (checks.check_torque, torque_full, (OBSTACLES,)),
+    (checks.check_descent_step, step, ()),
+    (checks.check_segment_distance, segment, ()),
+]
+IDS = [f"{c.__name__}-{f.__name__}" for c, f, _ in RIGHT]
+
+
+@pytest.mark.parametrize(("check", "answer", "extra"), RIGHT, ids=IDS)
+def test_a_right_answer_passes(check, answer, extra, capsys):
+    result = check(answer, *extra)
+    assert result and result.status == "correct" and result.passed == result.total >= 4
+    assert "correct" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(("check", "answer", "extra"), RIGHT, ids=IDS)
+def test_a_stub_is_not_attempted(check, answer, extra, capsys):
+    result = check(stub, *extra)
+    assert not result and result.status == "not attempted"
+    assert "not attempted yet" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(("check", "answer", "extra"), RIGHT, ids=IDS)
+@pytest.mark.parametrize("bad", [
+    lambda *a: None,
+    lambda *a: "forty-two",
+    lambda *a: np.full(7, 1.0),
+    lambda *a: [math.nan] * 3,
+    lambda *a: 1 / 0,
+    lambda *a: {"x": 1},
+], ids=["None", "string", "shape", "nan", "raises", "dict"])
+def test_a_broken_answer_is_reported_not_raised(check, answer, extra, bad, capsys):
+    result = check(bad, *extra)
+    assert not result and result.status == "wrong" and result.passed == 0
+    out = capsys.readouterr().out
+    assert "First failure" in out and "input:" in out and result.hint
+
+
+def test_a_value_instead_of_a_function_is_explained(capsys):
+    result = checks.check_forward_kinematics(fk(np.zeros(3)))  # called it instead of passing it
+    assert not result and "parentheses" in result.hint
+    assert not checks.check_forward_kinematics(...) and checks.check_forward_kinematics(...).status == "not attempted"
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(value=st.one_of(st.none(), st.text(max_size=5), st.floats(), st.integers(),
+                 st.lists(st.floats(allow_nan=True), max_size=6), st.booleans()))
+def test_any_return_value_gives_a_verdict(value, capsys):
+    result = checks.check_forward_kinematics(lambda q: value)
+    assert isinstance(result, checks.CheckResult) and result.status == "wrong"
+    capsys.readouterr()
+
+
+# -- known mistakes get their hint -------------------------------------------------------------
+def report_fk(q):
+    t1, t2, d3 = q
+    return [0.5 * math.cos(t1) + 0.5 * math.cos(t1 + t2), 0.5 * math.sin(t1) + 0.5 + math.sin(t1 + t2), 0.3 - d3]
+
+
+def fk_z_up(q):
+    p = ARM.end_effector(q)
+    return [p[0], p[1], 0.3 + q[2]]
+
+
+def ik_with_atan(p, elbow):
+    q = ARM.ik(p, elbow)
+    if p[0] < 0:
+        q = q + [math.pi, 0.0, 0.0]  # what atan(y / x) does in the left half-plane
+    return q
+
+
+def ik_other_elbow(p, elbow):
+    return ARM.ik(p, "up" if elbow == "down" else "down")
+
+
+def ik_report_theta2(p, elbow):
+    x, y, z = p
+    c2 = (x * x + y * y - 0.5) / 0.5
+    s2 = math.sqrt(max(0.0, 1 - c2 * c2)) * (1 if elbow == "down" else -1)
+    t2 = math.atan(s2 / c2)
+    return [math.atan2(y, x) - math.atan2(0.5 * s2, 0.5 + 0.5 * c2), t2, 0.3 - z]
+
+
+def jacobian_transposed(q):
+    return ARM.jacobian(q, 3).T
+
+
+def jacobian_stroke_up(q):
+    j = ARM.jacobian(q, 3).copy()
+    j[2, 2] = 1.0
+    return j
+
+
+def report_attractive(o, g, zeta):
+    return zeta * (np.asarray(o) - np.asarray(g))
+
+
+def report_repulsive(o, b, eta, rho0):
+    offset = np.asarray(o) - np.asarray(b)
+    rho = np.linalg.norm(offset)
+    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) ** 2 / rho**2 * offset / rho
+
+
+def repulsive_no_cutoff(o, b, eta, rho0):
+    offset = np.asarray(o) - np.asarray(b)
+    rho = np.linalg.norm(offset)
+    return eta * (1 / rho - 1 / rho0) / rho**2 * offset / rho
+
+
+def torque_jf(q, goal):
+    here, there = ARM.origins(q), ARM.origins(goal)
+    return sum(ARM.jacobian(q, i) @ attractive(here[i], there[i], z) for i, z in ((2, 3.0), (3, 2.5)))
+
+
+def step_uphill(q, tau, alpha):
+    return np.asarray(q) - alpha * np.asarray(tau) / np.linalg.norm(tau)
+
+
+def step_unnormalised(q, tau, alpha):
+    return np.asarray(q) + alpha * np.asarray(tau)
+
+
+def linear_profile(q0, q1, n):
+    return np.asarray(q0) + (np.asarray(q1) - np.asarray(q0)) * np.linspace(0, 1, n)[:, None]
+
+
+def segment_to_line(p, a, b):
+    d = b - a
+    return float(np.linalg.norm(np.cross(p - a, d)) / np.linalg.norm(d))
+
+
+MISTAKES = [
+    (checks.check_forward_kinematics, report_fk, (), "typo"),
+    (checks.check_forward_kinematics, fk_z_up, (), "d1 - d3"),
+    (checks.check_inverse_kinematics, ik_with_atan, (), "atan2"),
+    (checks.check_inverse_kinematics, ik_other_elbow, (), "elbow"),
+    (checks.check_inverse_kinematics, ik_report_theta2, (), "off by pi"),
+    (checks.check_jacobian, jacobian_transposed, (), "transpose"),
+    (checks.check_jacobian, jacobian_stroke_up, (), "-1"),
+    (checks.check_cycloidal, linear_profile, (), "straight line"),
+    (checks.check_attractive_force, report_attractive, (), "away from the goal"),
+    (checks.check_repulsive_force, report_repulsive, (), "squared the bracket"),
+    (checks.check_repulsive_force, repulsive_no_cutoff, (), "beyond the radius of influence"),
+    (checks.check_torque, torque_jf, (), "J^T F"),
+    (checks.check_descent_step, step_uphill, (), "downhill"),
+    (checks.check_descent_step, step_unnormalised, (), "normalise"),
+    (checks.check_segment_distance, segment_to_line, (), "clip s"),
+]
+
+
+@pytest.mark.parametrize(("check", "answer", "extra", "words"), MISTAKES, ids=[m[1].__name__ for m in MISTAKES])
+def test_a_known_mistake_gets_its_hint(check, answer, extra, words, capsys):
+    result = check(answer, *extra)
+    assert not result and result.status == "wrong"
+    assert words in result.hint
+    out = capsys.readouterr().out
+    assert "expected:" in out and "got:" in out and words in out
+
+
+def test_inverse_kinematics_accepts_extra_turns():
+    assert checks.check_inverse_kinematics(lambda p, elbow: ARM.ik(p, elbow) + [2 * math.pi, -2 * math.pi, 0.0])
+
+
+def test_checks_respect_another_arm():
+    other = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
+    assert checks.check_forward_kinematics(other.end_effector, arm=other)
+    assert not checks.check_forward_kinematics(ARM.end_effector, arm=other)
+    assert checks.check_inverse_kinematics(other.ik, arm=other)
+    assert checks.check_jacobian(lambda q: other.jacobian(q, 2), origin=2, arm=other)
+
+
+# -- values ----------------------------------------------------------------------------------
+def test_check_value_right_wrong_and_open(capsys):
+    free = sc.seed_free().plan().iterations
+    assert checks.check_value("free_steps", free)
+    wrong = checks.check_value("free_steps", free - 1000)
+    assert not wrong and wrong.status == "wrong"
+    out = capsys.readouterr().out
+    assert "too small" in out
+    assert f"{free}" not in wrong.message and f"{free:,}" not in wrong.message  # the answer is not given away
+    assert checks.check_value("free_steps", ...).status == "not attempted"
+
+
+def test_check_value_hints_and_bad_input(capsys):
+    nearest = checks.check_value("nearest_obstacle_body", 2)
+    assert not nearest and "quill" in nearest.hint
+    assert checks.check_value("nearest_obstacle_body", 1)
+    assert checks.check_value("quill_clearance_b2", sc.seed_obstacles().plan().clearance["body"][1])
+    assert checks.check_value("rank_singular", 2) and not checks.check_value("rank_singular", 3)
+    assert checks.check_value("reach_outer", np.float32(1.0)) and checks.check_value("reach_inner", 0)
+    text = checks.check_value("reach_outer", "1.0")
+    assert not text and "one number" in text.message
+    unknown = checks.check_value("no_such_question", 1.0)
+    assert not unknown and "free_steps" in unknown.message
+    capsys.readouterr()
+
+
+def test_coarse_step_count_allows_a_students_own_loop():
+    """A plain numpy loop (the notebook-06 exercise) lands within the tolerance of the library count."""
+    scenario = sc.seed_free()
+    field = fields.make_field(scenario.goal)
+    q = scenario.start.copy()
+    steps = 0
+    from scara_course.kinematics import joint_difference
+
+    while np.linalg.norm(joint_difference(q, scenario.goal)) >= 2e-3 and steps < 5000:
+        tau = field.torque(q)
+        q = ARM.clip(q + 1e-3 * tau / np.linalg.norm(tau))
+        steps += 1
+    assert checks.check_value("free_steps_coarse", steps)
+
+
+def test_answers_have_questions():
+    for name, answer in checks.ANSWERS.items():
+        assert answer.question and answer.tolerance >= 0, name
+
+
+def test_public_functions_are_documented():
+    from numpydoc.docscrape import FunctionDoc
+
+    for name in checks.__all__:
+        obj = getattr(checks, name)
+        if callable(obj) and name.startswith("check_"):
+            doc = FunctionDoc(obj)
+            documented = {p.name for p in doc["Parameters"]}
+            import inspect
+
+            assert set(inspect.signature(obj).parameters) <= documented, name
