@@ -119,8 +119,18 @@ def kernel():
     ------
     ImportError
         numba is not available.
+    Exception
+        Whatever numba raised if it could not compile the loop; :func:`available` is False
+        from then on, with the reason in :func:`unavailable_reason`.
     """
-    return _compiled()[0]
+    try:
+        return _compiled()[0]
+    except ImportError:
+        raise
+    except Exception as exc:
+        _state["numba"] = None
+        _state["reason"] = f"numba could not compile the descent loop ({type(exc).__name__}: {exc})"
+        raise
 
 
 def cache_enabled() -> bool:

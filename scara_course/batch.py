@@ -19,6 +19,7 @@ Python, one problem at a time: correct, with the speed of :func:`plan`.
 
 from __future__ import annotations
 
+import numbers
 import time
 import warnings
 
@@ -72,11 +73,11 @@ def _obstacle_sets(obstacle_sets, n: int | None) -> list[np.ndarray]:
 
 def _rho0_sets(rho0, sets: list[np.ndarray]) -> list:
     """rho0 for each problem: one value for all, or one entry (value or per-obstacle array) per problem."""
-    if np.ndim(rho0) == 0:
-        return [rho0] * len(sets)
-    if isinstance(rho0, np.ndarray) or not hasattr(rho0, "__len__") or len(rho0) != len(sets):
+    if isinstance(rho0, (numbers.Real, np.number)) or (isinstance(rho0, np.ndarray) and rho0.ndim == 0):
+        return [rho0] * len(sets)  # make_field checks it
+    if isinstance(rho0, (str, bytes)) or not hasattr(rho0, "__len__") or len(rho0) != len(sets):
         raise InputValueError(f"rho0 must be one number, or a sequence of {len(sets)} entries (one per problem, "
-                              f"each a number or one value per obstacle)")
+                              f"each a number or one value per obstacle), got {rho0!r}")
     return [check_rho0(r, len(obs), f"rho0[{i}]") for i, (r, obs) in enumerate(zip(rho0, sets, strict=True))]
 
 
@@ -108,7 +109,9 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=(3.0, 2.5), e
     -------
     list of Plan
         In the order of the problems. ``Plan.elapsed`` is the batch's wall-clock time
-        divided by P.
+        divided by P. Each plan holds its path (24 bytes a step, about 1 MB for the report's
+        scenario): for thousands of problems where only the outcome matters, plan them in
+        chunks and keep what you need, as :func:`scara_course.sweeps.obstacle_sweep` does.
 
     Raises
     ------
@@ -253,7 +256,8 @@ def run(fields: list[Field], settings: dict, starts: list, influences: list, *, 
         for p, i in enumerate(members):
             k = int(ks[p])
             if compiled:
-                rows[i] = paths[p, : 3 * (k + 1)].reshape(-1, 3).copy()
+                # a view, not a copy: the rows beyond k were never touched, so they take no memory
+                rows[i] = paths[p, : 3 * (k + 1)].reshape(-1, 3)
             else:
                 rows[i] = np.array(paths[p][: 3 * (k + 1)], dtype=float).reshape(-1, 3)
             outcome[i] = (int(codes[p]), escapes[p], tuple(escape_rows[p]))

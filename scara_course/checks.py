@@ -711,7 +711,22 @@ TRAP_GOAL = (0.8, 0.9, 0.1)
 
 
 def trap_obstacle(h: float, angle: float = 0.0, arm: Scara | None = None) -> np.ndarray:
-    """The trap of notebook 08: an obstacle h above O2's circle at angle theta1 = angle, shape (1, 3)."""
+    """The trap of notebook 08: a point obstacle h above the circle O2 moves on.
+
+    Parameters
+    ----------
+    h : float
+        Height above the links' plane z = d1, metres.
+    angle : float
+        Where on the circle (the theta1 of O2 below it), radians.
+    arm : Scara, optional
+        Default ``Scara()``.
+
+    Returns
+    -------
+    ndarray, shape (1, 3)
+        ``(a1 cos(angle), a1 sin(angle), d1 + h)``, ready to pass as ``obstacles``.
+    """
     arm = arm or Scara()
     return np.array([[arm.a1 * math.cos(angle), arm.a1 * math.sin(angle), arm.d1 + h]])
 

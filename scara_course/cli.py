@@ -225,19 +225,15 @@ def _cmd_demo(args) -> int:
 
 
 def _cmd_make_assignments(args) -> int:
-    import importlib
-
-    try:
-        assignments = importlib.import_module("scara_course.assignments")
-    except ModuleNotFoundError as exc:
-        if exc.name not in ("scara_course.assignments", "nbgrader", "nbformat"):
-            raise
-        raise UsageError(f"make-assignments is not available: {exc} "
-                         "(it needs scara_course.assignments and pip install 'scara-course[instructor]')") from None
     src = pathlib.Path(args.src)
     if not src.exists():
         raise UsageError(f"SRC {args.src!r} does not exist")
-    result = assignments.make_assignments(src, pathlib.Path(args.dest))
+    try:
+        from . import assignments
+
+        result = assignments.make_assignments(src, pathlib.Path(args.dest))
+    except ImportError as exc:  # nbgrader is in the optional "instructor" extra
+        raise UsageError(f"make-assignments needs nbgrader: {exc}") from None
     if isinstance(result, (list, tuple)):
         for item in result:
             print(item)

@@ -47,7 +47,7 @@ from functools import cached_property
 import numpy as np
 
 from . import _descent
-from ._checks import check_configuration, check_int, check_scalar
+from ._checks import _caller_stacklevel, check_configuration, check_int, check_scalar
 from .errors import CollisionError, GoalInfluenceWarning, InputTypeError, InputValueError
 from .fields import Field, make_field
 from .geometry import body_distances
@@ -284,7 +284,14 @@ def _kernel(backend: str):
         from . import _fast
 
         if _fast.available():
-            return "numba", _fast.kernel()
+            try:
+                return "numba", _fast.kernel()
+            except Exception:
+                if backend == "numba":
+                    raise
+                # "auto" promises a plan: a numba that cannot compile the loop is a numba not there
+                warnings.warn(f"{_fast.unavailable_reason()}; planning in pure Python instead", UserWarning,
+                              stacklevel=_caller_stacklevel())
         if backend == "numba":
             raise InputValueError(f"backend='numba' needs numba, which is not available here "
                                   f"({_fast.unavailable_reason()}): pip install 'scara-course[fast]'")

@@ -57,11 +57,11 @@ __all__ = [
 ]
 
 START_COLOR = "C0"
-FINAL_COLOR = "C1"
+FINAL_COLOR = "C9"
 GHOST_COLOR = "0.35"
 O2_COLOR = "C4"
 O3_COLOR = "C2"
-OBSTACLE_COLORS = ("C3", "C1", "C5", "C6", "C8", "C9", "C7")
+OBSTACLE_COLORS = ("C3", "C1", "C5", "C6", "C8", "C7")
 SEGMENT_LABELS = ("column", "link 1", "link 2", "quill")
 _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more points than this
 

@@ -51,7 +51,7 @@ __all__ = ["COLLISION", "ObstacleSweep", "min_body_clearance", "obstacle_sweep"]
 
 COLLISION = "collision"  # the status of a cell whose start or goal touches the moved obstacle
 SWEEP_STATUSES = (*STATUSES, COLLISION)
-_BATCH = 256  # problems per plan_many call: bounds the memory held by their paths
+_BATCH = 64  # problems per plan_many call: bounds the memory held by their paths
 _COARSE = 64  # rows between the samples of min_body_clearance's first pass
 
 

@@ -6,7 +6,9 @@ Two ways in, both driven in headless Debian Chromium through Playwright:
   the keyboard and drags the ρ0 slider with the mouse, and waits each time for the status line to
   report a new plan and for the plotted picture to change;
 * JupyterLab opens the same notebook, runs all its cells and must show the explorer's widgets
-  (no "Error displaying widget"), once with ``%matplotlib inline`` and once with ipympl.
+  (no "Error displaying widget"), once with ``%matplotlib inline`` and once with ipympl;
+* the Jupyter server's own Voilà route (``voila/render/...``, what Binder's ``urlpath`` opens)
+  serves the notebook as shipped.
 
 The browser is never downloaded: Playwright starts Debian's ``chromium`` by its path, and the tests
 skip (saying why) where it or Playwright is missing. Every server runs in its own process group on a
@@ -48,7 +50,7 @@ EXPLORER = "07_explorer.ipynb"
 IS_PLAN_JS = """(el) => !!el && (el.classList.contains('scara-ok') || el.classList.contains('scara-warn'))
                         && /[0-9][0-9,]* steps/.test(el.innerText)"""
 PLAN_REPORT_JS = "(el) => el.innerText.replace(/\\s*·\\s*planned in[\\s\\S]*$/, '').trim()"
-#: The slider the student moves with the keyboard (b1's x: each millimetre changes the step count)
+#: The slider the student moves with the keyboard (b1's x: 8 mm more changes the step count)
 #: and the one dragged with the mouse (the radius of influence ρ0, to the left: still converges).
 OBSTACLE_SLIDER = ".scara-obstacle-0-x"
 RHO0_SLIDER = ".scara-rho0"

@@ -136,7 +136,7 @@ def fk_z_up(q):
 def ik_with_atan(p, elbow):
     q = ARM.ik(p, elbow)
     if p[0] < 0:
-        q = q + [math.pi, 0.0, 0.0]  # what atan(y / x) does in the left half-plane
+        q = q + np.array([math.pi, 0.0, 0.0])  # what atan(y / x) does in the left half-plane
     return q
 
 
@@ -229,7 +229,8 @@ def test_a_known_mistake_gets_its_hint(check, answer, extra, words, capsys):
 
 
 def test_inverse_kinematics_accepts_extra_turns():
-    assert checks.check_inverse_kinematics(lambda p, elbow: ARM.ik(p, elbow) + [2 * math.pi, -2 * math.pi, 0.0])
+    turns = np.array([2 * math.pi, -2 * math.pi, 0.0])
+    assert checks.check_inverse_kinematics(lambda p, elbow: ARM.ik(p, elbow) + turns)
 
 
 def test_checks_respect_another_arm():

@@ -136,7 +136,7 @@ def test_torque_is_minus_the_gradient_of_the_potential(control_points, switch_di
         grad = gradient(lambda x, obstacles=obstacles: fields.potential(x, goal, obstacles, **kwargs), q)
         assert_close(tau, -grad, rel=1e-5)
         # the obstacles do push: the test would notice a repulsion that is silently zero
-        assert np.linalg.norm(tau - fields.torque(q, goal, (), **kwargs)) > 1e-3
+        assert np.linalg.norm(tau - fields.torque(q, goal, (), **{**kwargs, "rho0": 0.2})) > 1e-3
 
 
 def test_links_mode_adds_the_floating_control_points():

@@ -16,7 +16,7 @@ from numpydoc.docscrape import FunctionDoc
 from PIL import Image
 
 import scara_course as sc
-from scara_course import maps, plotting
+from scara_course import cli, maps, plotting, widgets
 from scara_course.errors import InputTypeError, InputValueError
 
 # an animation made only to count its frames is never drawn; matplotlib warns when it is collected
@@ -308,13 +308,13 @@ def test_save_gif_writes_every_frame(tmp_path):
 
 
 # -- documentation -------------------------------------------------------------------------
-@pytest.mark.parametrize("module", [plotting, maps])
+@pytest.mark.parametrize("module", [plotting, maps, cli, widgets])
 def test_public_functions_document_their_parameters(module):
     for name in module.__all__:
         obj = getattr(module, name)
         if not inspect.isfunction(obj):
             continue
         doc = FunctionDoc(obj)
-        documented = {n.strip() for p in doc["Parameters"] for n in p.name.split(",")}
+        documented = {n.strip().lstrip("*") for p in doc["Parameters"] for n in p.name.split(",")}
         for parameter in inspect.signature(obj).parameters:
             assert parameter in documented, f"{name}: parameter {parameter!r} is not documented"

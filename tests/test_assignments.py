@@ -1,0 +1,172 @@
+"""Student versions of the assignments: no solution or hidden test survives, the checks stay."""
+
+from __future__ import annotations
+
+import pathlib
+import re
+import sys
+
+import nbformat
+import pytest
+
+from scara_course import InputValueError
+from scara_course.assignments import make_assignments, student_version
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+SOURCE = ROOT / "assignments" / "source"
+NOTEBOOKS = sorted(SOURCE.glob("*.ipynb"))
+MARKERS = ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS")
+
+
+def meta(cell) -> dict:
+    return cell.metadata.get("nbgrader", {})
+
+
+def split(cell) -> tuple[list[str], list[str]]:
+    """(hidden, visible) stripped lines of a cell: hidden are solution and hidden-test lines."""
+    if meta(cell).get("solution") and not any(m in cell.source for m in MARKERS):
+        return [line.strip() for line in cell.source.splitlines()], []  # a whole-cell (written) answer
+    hidden, visible, inside = [], [], False
+    for line in cell.source.splitlines():
+        if "### BEGIN " in line:
+            inside = True
+        elif "### END " in line:
+            inside = False
+        else:
+            (hidden if inside else visible).append(line.strip())
+    return hidden, visible
+
+
+def secret_lines(nb) -> set[str]:
+    """Solution and hidden-test lines of an instructor notebook that appear nowhere else in it."""
+    hidden, visible = set(), set()
+    for cell in nb.cells:
+        h, v = split(cell)
+        hidden.update(h)
+        visible.update(v)
+    return hidden - visible - {""}
+
+
+@pytest.fixture(scope="module")
+def students(tmp_path_factory):
+    dest = tmp_path_factory.mktemp("release")
+    written = make_assignments(SOURCE, dest)
+    return {p.name: nbformat.read(str(p), as_version=4) for p in written}
+
+
+def test_one_student_version_per_source_notebook(students):
+    assert sorted(students) == [p.name for p in NOTEBOOKS] and len(students) >= 3
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_source_notebooks_carry_nbgrader_metadata(path):
+    nb = nbformat.read(str(path), as_version=4)
+    ids, solutions, tests = [], 0, 0
+    for cell in nb.cells:
+        m = meta(cell)
+        assert m.get("schema_version") == 3, cell.source[:60]
+        ids.append(m["grade_id"])
+        if any(marker in cell.source for marker in MARKERS[:2]):
+            assert m["solution"] and not m["grade"], cell.source[:60]
+        if any(marker in cell.source for marker in MARKERS[2:]):
+            assert m["grade"] and not m["solution"] and m["points"] > 0, cell.source[:60]
+        solutions += bool(m.get("solution"))
+        tests += bool(m.get("grade")) and cell.cell_type == "code"
+    assert len(ids) == len(set(ids))  # grade ids are unique
+    assert solutions >= 3 and tests >= 2
+    from nbgrader.nbgraderformat import MetadataValidator
+
+    MetadataValidator().validate_nb(nb)  # nbgrader's own schema check
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_no_solution_or_hidden_test_survives(path, students):
+    source = nbformat.read(str(path), as_version=4)
+    secrets = secret_lines(source)
+    assert len(secrets) >= 5  # the test below has something to look for
+    text = nbformat.writes(students[path.name])
+    for marker in MARKERS:
+        assert marker not in text
+    for line in secrets:
+        assert line not in text, line
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_check_cells_and_stubs_are_in_place(path, students):
+    source = nbformat.read(str(path), as_version=4)
+    student = students[path.name]
+    assert [meta(c)["grade_id"] for c in student.cells] == [meta(c)["grade_id"] for c in source.cells]
+    for before, after in zip(source.cells, student.cells, strict=True):
+        m = meta(before)
+        if m.get("grade") and before.cell_type == "code":  # a test cell: its visible part is kept verbatim
+            visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", before.source, flags=re.S)
+            assert after.source.strip() == visible.strip()
+            assert "check_" in after.source or "assert" in after.source
+        elif m.get("solution"):
+            stub = "raise NotImplementedError()" if before.cell_type == "code" else "YOUR ANSWER HERE"
+            assert stub in after.source
+        else:
+            assert after.source == before.source
+    checks = [c for c in student.cells if meta(c).get("grade") and "check_" in c.source]
+    assert len(checks) >= 2
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
+def test_student_versions_are_clean_and_fail_their_tests(path, students, capsys):
+    """No outputs; run in order, each unanswered test cell reports and fails (an assert), never crashes."""
+    student = students[path.name]
+    namespace: dict = {}
+    failed = 0
+    for cell in student.cells:
+        if cell.cell_type != "code":
+            continue
+        assert cell.outputs == [] and cell.execution_count is None
+        try:
+            exec(compile(cell.source, path.name, "exec"), namespace)
+        except (AssertionError, NotImplementedError, NameError):
+            failed += meta(cell).get("grade", False)
+    tests = sum(1 for c in student.cells if c.cell_type == "code" and meta(c).get("grade"))
+    assert failed == tests
+    assert "not attempted yet" in capsys.readouterr().out
+
+
+def test_errors_name_the_argument(tmp_path):
+    with pytest.raises(InputValueError, match="src"):
+        make_assignments(tmp_path / "missing", tmp_path / "out")
+    with pytest.raises(InputValueError, match="no notebook"):
+        make_assignments(tmp_path, tmp_path / "out")
+    with pytest.raises(InputValueError, match=r"dest .* source folder"):
+        make_assignments(SOURCE, SOURCE)
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(InputValueError, match=r"dest .* is a file"):
+        make_assignments(SOURCE, tmp_path / "file")
+
+
+def test_a_solution_outside_a_solution_cell_is_refused_and_nothing_written(tmp_path):
+    nb = nbformat.read(str(NOTEBOOKS[0]), as_version=4)
+    leaky = next(c for c in nb.cells if "### BEGIN SOLUTION" in c.source)
+    leaky.metadata["nbgrader"]["solution"] = False
+    src = tmp_path / "src"
+    src.mkdir()
+    nbformat.write(nb, str(src / "bad.ipynb"))
+    with pytest.raises(InputValueError, match=r"bad\.ipynb"):
+        make_assignments(src, tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+
+
+def test_one_notebook_and_an_unchanged_source(tmp_path):
+    before = NOTEBOOKS[0].read_bytes()
+    written = make_assignments(NOTEBOOKS[0], tmp_path / "one")
+    assert [p.name for p in written] == [NOTEBOOKS[0].name]
+    assert NOTEBOOKS[0].read_bytes() == before
+    nb = nbformat.read(str(NOTEBOOKS[0]), as_version=4)
+    copy = student_version(nb)
+    assert "BEGIN SOLUTION" in nbformat.writes(nb)  # the input notebook is not modified
+    assert "BEGIN SOLUTION" not in nbformat.writes(copy)
+
+
+def test_without_nbgrader_the_error_names_the_extra(tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "nbgrader.preprocessors", None)  # import now raises ImportError
+    with pytest.raises(ImportError, match=r"scara-course\[instructor\]"):
+        make_assignments(SOURCE, tmp_path / "out")
+    assert not (tmp_path / "out").exists()

@@ -1,0 +1,201 @@
+"""The committed notebooks: clean (no outputs, counts, widget state), numbered, nbval-ready.
+
+The notebooks themselves run under ``pytest --nbval-lax --nbval-current-env notebooks
+assignments/source``; this file checks what nbval does not: how they are committed, and that
+the explorer notebook still runs when ipympl cannot be imported (static inline figures).
+"""
+
+from __future__ import annotations
+
+import os
+import pathlib
+import re
+import subprocess
+import sys
+import types
+
+import nbformat
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
+ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*.ipynb"))
+ALL = COURSE + ASSIGNMENTS
+EXPECTED = ["01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
+            "05_repulsive_field", "06_gradient_descent", "07_explorer", "08_local_minima", "09_links_not_origins"]
+IGNORE = "# NBVAL_IGNORE_OUTPUT"
+# a cell whose output is a widget, an animation or a measured time must not be compared by nbval
+UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif|use_interactive_backend"
+                      r"|ipywidgets|perf_counter|%time|%%time")
+
+
+def ids(paths):
+    return [f"{p.parent.name}/{p.name}" for p in paths]
+
+
+def read(path):
+    return nbformat.read(str(path), as_version=4)
+
+
+def code_cells(nb):
+    return [c for c in nb.cells if c.cell_type == "code"]
+
+
+def test_course_notebooks_are_numbered_01_to_09():
+    assert [p.stem for p in COURSE] == EXPECTED
+    numbers = [int(p.name[:2]) for p in COURSE]
+    assert numbers == list(range(1, len(COURSE) + 1))
+
+
+def test_there_are_assignments_for_kinematics_fields_and_planner():
+    names = [p.stem for p in ASSIGNMENTS]
+    assert len(names) >= 3
+    for topic in ("fk_ik", "fields", "planner"):
+        assert any(topic in name for name in names), topic
+
+
+@pytest.mark.parametrize("path", ALL, ids=ids(ALL))
+def test_committed_without_outputs_counts_or_widget_state(path):
+    raw = path.read_text(encoding="utf-8")
+    nbformat.validate(nbformat.reads(raw, as_version=4))
+    nb = read(path)
+    assert "widgets" not in nb.metadata
+    assert "application/vnd.jupyter.widget" not in raw
+    for cell in code_cells(nb):
+        assert cell.outputs == [], cell.source[:60]
+        assert cell.execution_count is None, cell.source[:60]
+        assert "execution" not in cell.metadata
+        assert "collapsed" not in cell.metadata and "scrolled" not in cell.metadata
+
+
+@pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
+def test_first_code_cell_selects_inline_figures(path):
+    first = code_cells(read(path))[0].source.splitlines()
+    if first[0] == IGNORE:  # notebook 07: the backend cell is ignored by nbval (it prints which backend)
+        first = first[1:]
+    assert first[0] == "%matplotlib inline"
+
+
+@pytest.mark.parametrize("path", ALL, ids=ids(ALL))
+def test_widget_animation_and_timing_cells_are_ignored_by_nbval(path):
+    for cell in code_cells(read(path)):
+        if UNSTABLE.search(cell.source):
+            assert cell.source.startswith(IGNORE + "\n"), cell.source[:80]
+        assert "NBVAL_CHECK_OUTPUT" not in cell.source  # asserts do the checking, not stored outputs
+
+
+@pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
+def test_each_notebook_has_goals_asserts_and_exercises(path):
+    nb = read(path)
+    markdown = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
+    code = "\n".join(c.source for c in code_cells(nb))
+    if path.stem == "07_explorer":  # a three-cell app: its exercises are the "things to try"
+        assert len(code_cells(nb)) == 2 and "obstacle_explorer()" in code
+        assert len(re.findall(r"^\d\. ", markdown, flags=re.M)) >= 2
+        return
+    assert "Learning goals" in markdown and "$$" in markdown
+    assert len(re.findall(r"^### Exercise \d", markdown, flags=re.M)) >= 2
+    assert re.search(r"^assert ", code, flags=re.M)
+    assert "check_" in code
+    assert "plt.show()" in code
+
+
+@pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
+def test_figures_are_shown_at_the_end_of_their_cell(path):
+    for cell in code_cells(read(path)):
+        if re.search(r"plt\.(subplots|figure)\(|plotting\.(plot_|potential_map)", cell.source):
+            assert "plt.show()" in cell.source or "to_jshtml" in cell.source, cell.source[:80]
+
+
+# -- ipympl absent -------------------------------------------------------------------------------
+class FakeShell:
+    """Records the magics use_interactive_backend runs."""
+
+    def __init__(self, fail_widget=False):
+        self.calls = []
+        self.fail_widget = fail_widget
+
+    def run_line_magic(self, name, line):
+        self.calls.append((name, line))
+        if self.fail_widget and line == "widget":
+            raise RuntimeError("no widget support here")
+
+
+@pytest.fixture
+def shell(monkeypatch):
+    fake = FakeShell()
+    import IPython
+
+    monkeypatch.setattr(IPython, "get_ipython", lambda: fake)
+    return fake
+
+
+def test_backend_helper_uses_ipympl_when_it_imports(shell, monkeypatch, capsys):
+    from scara_course.notebook import use_interactive_backend
+
+    monkeypatch.setitem(sys.modules, "ipympl", types.ModuleType("ipympl"))
+    assert use_interactive_backend() == "widget"
+    assert shell.calls == [("matplotlib", "widget")]
+    assert "widget" in capsys.readouterr().out
+
+
+def test_backend_helper_falls_back_to_inline_without_ipympl(shell, monkeypatch, capsys):
+    from scara_course.notebook import ipympl_available, use_interactive_backend
+
+    monkeypatch.setitem(sys.modules, "ipympl", None)  # import ipympl now raises ImportError
+    assert not ipympl_available()
+    assert use_interactive_backend() == "inline"
+    assert shell.calls == [("matplotlib", "inline")]
+    assert "ipympl is not installed" in capsys.readouterr().out
+
+
+def test_backend_helper_falls_back_when_the_widget_magic_fails(monkeypatch, capsys):
+    import IPython
+
+    from scara_course.notebook import use_interactive_backend
+
+    fake = FakeShell(fail_widget=True)
+    monkeypatch.setattr(IPython, "get_ipython", lambda: fake)
+    monkeypatch.setitem(sys.modules, "ipympl", types.ModuleType("ipympl"))
+    assert use_interactive_backend(verbose=False) == "inline"
+    assert fake.calls == [("matplotlib", "widget"), ("matplotlib", "inline")]
+    assert capsys.readouterr().out == ""
+
+
+def test_backend_helper_outside_ipython(monkeypatch):
+    import IPython
+
+    from scara_course.notebook import use_interactive_backend
+
+    monkeypatch.setattr(IPython, "get_ipython", lambda: None)
+    assert use_interactive_backend() == "none"
+
+
+@pytest.mark.timeout(300)
+def test_explorer_notebook_passes_nbval_when_ipympl_cannot_be_imported(tmp_path):
+    """Notebook 07 under nbval, in a process whose ``import ipympl`` fails: it falls back to inline.
+
+    A module ``ipympl.py`` that raises ImportError is put first on PYTHONPATH, so the kernel
+    (and the pytest process running nbval) finds it before the installed package. A cell appended
+    to a copy of the notebook asserts that the fallback happened and the explorer planned.
+    """
+    blocker = tmp_path / "blocker"
+    blocker.mkdir()
+    (blocker / "ipympl.py").write_text('raise ImportError("ipympl blocked by the test")\n')
+    nb = read(ROOT / "notebooks" / "07_explorer.ipynb")
+    nb.cells.append(nbformat.v4.new_code_cell(
+        "import matplotlib, sys\n"
+        "assert backend == 'inline', backend\n"
+        "assert 'inline' in matplotlib.get_backend(), matplotlib.get_backend()\n"
+        "assert 'ipympl' not in sys.modules\n"
+        "assert explorer.plan.converged and explorer.error is None"))
+    copy = tmp_path / "07_explorer_without_ipympl.ipynb"
+    nbformat.write(nb, str(copy))
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]).rstrip(
+        os.pathsep))
+    env.pop("MPLBACKEND", None)
+    result = subprocess.run([sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p",
+                             "no:cacheprovider", "-q", str(copy)], cwd=tmp_path, env=env, capture_output=True,
+                            text=True, timeout=280)
+    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
+    assert f"{len(code_cells(nb))} passed" in result.stdout
