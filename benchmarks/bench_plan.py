@@ -240,6 +240,16 @@ def timed(func):
     return clock() - begin, out
 
 
+class Measured(dict):
+    """What a contender returns when it timed itself (in a subprocess): its "seconds" count."""
+
+
+def fresh_first_call(backend: str = "python") -> Measured:
+    """plan() on seed_obstacles, first call in a new interpreter (import not included)."""
+    run = fresh_process(FIRST_CALL.format(clock=clock.__name__, backend=backend), 1)[0]
+    return Measured(run, seconds=run["first"])
+
+
 def interleaved(contenders: dict, repeats: int) -> tuple[dict, dict]:
     """Round-robin repeats of each contender; (median seconds, last result) per name."""
     times = {name: [] for name in contenders}
@@ -247,6 +257,8 @@ def interleaved(contenders: dict, repeats: int) -> tuple[dict, dict]:
     for _ in range(repeats):
         for name, func in contenders.items():
             seconds, results[name] = timed(func)
+            if isinstance(results[name], Measured):
+                seconds = results[name]["seconds"]
             times[name].append(seconds)
     return {name: statistics.median(t) for name, t in times.items()}, results
 
@@ -350,6 +362,8 @@ def single_plans(table: Table, repeats: int, numba: bool) -> dict:
             if have_rtb:
                 contenders["rtb"] = lambda a=args: rtb_plan(*a)
         contenders["python"] = lambda s=scenario, k=kwargs: s.plan(backend="python", **k)
+        if title.startswith("seed_obstacles ("):  # and a first call in a fresh interpreter, in the same rounds
+            contenders["fresh"] = fresh_first_call
         if numba:
             contenders["numba"] = lambda s=scenario, k=kwargs: s.plan(backend="numba", **k)
         medians, results = interleaved(contenders, repeats)
@@ -376,23 +390,23 @@ def single_plans(table: Table, repeats: int, numba: bool) -> dict:
             table.add("plan(), numba, warm", f"{ms(medians['numba'])} ({per_step(medians['numba'], steps)})",
                       f"{speedup:.0f}x faster than pure Python", ">= 20x" if main else "",
                       speedup >= 20 if main else None)
-        out[title] = (medians, steps)
+        out[title] = (medians, steps, results.get("fresh"))
     # the link-aware planner per step against the origins-only one
-    (origins, n_origins), (links, n_links) = out[cases[0][0]], out[cases[2][0]]
+    (origins, n_origins, _), (links, n_links, _) = out[cases[0][0]], out[cases[2][0]]
     ratio = (links["python"] / n_links) / (origins["python"] / n_origins)
     table.add('cost per step, "links" / "origins" (pure Python)', f"{ratio:.2f}", "", "<= 3", ratio <= 3)
     return out
 
 
-def first_calls(table: Table, repeats: int, numpy_seconds: float, warm_python: float, numba: bool):
+def first_calls(table: Table, repeats: int, medians: dict, fresh: dict, numba: bool):
+    """First calls in fresh interpreters; the pure-Python ones ran interleaved with the numpy baseline."""
     table.section("first call in a fresh process (seed_obstacles)")
-    runs = fresh_process(FIRST_CALL.format(clock=clock.__name__, backend="python"), repeats)
-    first = statistics.median(r["first"] for r in runs)
-    table.add("import scara_course", ms(statistics.median(r["import"] for r in runs)))
-    ratio = numpy_seconds / first
-    table.add("plan(), pure Python, first call", ms(first), f"{ratio:.0f}x faster than numpy", ">= 25x",
+    table.add("import scara_course", ms(fresh["import"]))
+    ratio = medians["numpy"] / medians["fresh"]
+    table.add("plan(), pure Python, first call", ms(medians["fresh"]), f"{ratio:.0f}x faster than numpy", ">= 25x",
               ratio >= 25)
-    table.add("plan(), pure Python, first call / warm", f"{first / warm_python:.2f}")
+    table.add("plan(), pure Python, first call / second call in that process",
+              f"{fresh['first'] / fresh['second']:.2f}")
     if not numba:
         return
     with_cache = statistics.median(r["first"] for r in fresh_process(
@@ -537,8 +551,8 @@ def main() -> int:
     table = Table()
     began = time.perf_counter()
     single = single_plans(table, args.repeats, numba)
-    origins, _ = single["seed_obstacles (origins)"]
-    first_calls(table, args.repeats, origins["numpy"], origins["python"], numba)
+    origins, _, fresh = single["seed_obstacles (origins)"]
+    first_calls(table, args.repeats, origins, fresh, numba)
     batches(table, args.problems, args.repeats, numba)
     potentials(table, args.repeats)
     explorer(table, args.repeats, numba)
@@ -547,18 +561,29 @@ def main() -> int:
     text = "\n".join([
         "## Performance",
         "",
-        f"Measured by `python benchmarks/bench_plan.py` ({args.repeats} interleaved repeat"
-        f"{'s' if args.repeats != 1 else ''}, medians of {'CPU' if args.clock == 'cpu' else 'wall-clock'} time) "
-        f"on {time.strftime('%Y-%m-%d')}, in {time.perf_counter() - began:.0f} s:",
+        "To measure it yourself, from a clone of the repository:",
+        "",
+        "```bash",
+        "pip install -e '.[fast]'          # numba for the compiled loop (optional: without it those rows say n/a)",
+        "python benchmarks/bench_plan.py   # a few minutes; --quick for a one-repeat run",
+        "```",
+        "",
+        f"Measured by `python benchmarks/bench_plan.py{' ' + ' '.join(sys.argv[1:]) if sys.argv[1:] else ''}` "
+        f"({args.repeats} interleaved repeat{'s' if args.repeats != 1 else ''}, medians of "
+        f"{'CPU' if args.clock == 'cpu' else 'wall-clock'} time) on {time.strftime('%Y-%m-%d')}, "
+        f"in {time.perf_counter() - began:.0f} s:",
         "",
         table.markdown(),
         "",
         "Machine: " + "; ".join(f"{k} {v}" for k, v in info.items()) + ".",
         "",
         "The numpy baseline is the plain per-step numpy implementation of the same maths in "
-        "`benchmarks/bench_plan.py` (DH transforms, geometric Jacobians, `np.linalg.norm`); it takes the same "
-        "number of steps. plan() runs the descent loop of `scara_course/_descent.py` (pure Python) or the "
-        "same source compiled by numba (`pip install 'scara-course[fast]'`); both give identical paths.",
+        "`benchmarks/bench_plan.py` (DH transforms multiplied each step, geometric Jacobians, `np.linalg.norm`); "
+        "it takes the same number of steps as plan(). The leaner numpy variant with the report's closed-form "
+        "origins and Jacobians is listed for information. plan() runs the descent loop of "
+        "`scara_course/_descent.py` in pure Python, or the same source compiled by numba (the `fast` extra); "
+        "both give identical paths (tested). CPU time is used because it is what a shared machine does not "
+        "inflate; `--clock wall` measures wall-clock time instead.",
         "",
     ])
     print(text)

@@ -255,6 +255,15 @@ def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
             tau1 += tl1
             tau2 += tl2
             tau3 += tl3
+        # at a joint limit, drop the part of tau that pushes into it before normalising:
+        # otherwise most of each step would be clipped away and the arm would creep
+        if (d3 >= hi3 and tau3 > 0.0) or (d3 <= lo3 and tau3 < 0.0):
+            tau3 = 0.0
+        if clip_angles:
+            if (t1 >= hi1 and tau1 > 0.0) or (t1 <= lo1 and tau1 < 0.0):
+                tau1 = 0.0
+            if (t2 >= hi2 and tau2 > 0.0) or (t2 <= lo2 and tau2 < 0.0):
+                tau2 = 0.0
         norm = sqrt(tau1 * tau1 + tau2 * tau2 + tau3 * tau3)
         if norm == 0.0:
             return k, NO_TORQUE

@@ -6,7 +6,7 @@ rebuilds :func:`._descent.descend` and :func:`._descent.descend_many` from their
 objects with globals in which those helpers are the compiled ones, and compiles them too.
 The paths are therefore identical to the pure-Python loop's, bit for bit (tested).
 
-Compilation (about ten seconds) is cached on disk with numba's ``cache=True``, in
+Compilation (several seconds) is cached on disk with numba's ``cache=True``, in
 ``__pycache__`` next to :mod:`._descent` or in ``NUMBA_CACHE_DIR``; a later process loads
 the machine code instead of compiling it. The cached function's name carries a hash of the
 helpers' source, because numba itself only notices edits to the file of the cached
@@ -27,7 +27,7 @@ import numpy as np
 
 from . import _descent
 
-__all__ = ["available", "buffer", "cache_enabled", "int_buffer", "kernel", "unavailable_reason"]
+__all__ = ["available", "cache_enabled", "kernel", "unavailable_reason"]
 
 _state: dict = {}
 
@@ -136,13 +136,3 @@ def kernel():
 def cache_enabled() -> bool:
     """Whether the compiled kernel is cached on disk (False when no cache directory is writable)."""
     return _compiled()[1]
-
-
-def buffer(n: int) -> np.ndarray:
-    """A float buffer of n entries for the compiled loop."""
-    return np.empty(n)
-
-
-def int_buffer(n: int) -> np.ndarray:
-    """An int buffer of max(n, 1) entries for the compiled loop."""
-    return np.zeros(max(n, 1), dtype=np.int64)

@@ -97,8 +97,9 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=(3.0, 2.5), e
         obstacle_sets is batched (they must agree).
     rho0 : float, or sequence of P entries
         Radius of influence: one for all, or per problem a number or one value per obstacle.
-    arm, zeta, eta, alpha, eps, max_iters, control_points, escape, seed, switch_distance, eta_body,
-    max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact, backend
+    arm, zeta, eta, alpha, eps, max_iters, control_points, switch_distance, eta_body
+        As in :func:`scara_course.planner.plan`, shared by all problems.
+    escape, seed, max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact, backend
         As in :func:`scara_course.planner.plan`, shared by all problems (each problem's
         escape walks draw from its own generator seeded with ``seed``, as plan() would).
     progress : bool or callable
@@ -196,15 +197,16 @@ def run(fields: list[Field], settings: dict, starts: list, influences: list, *, 
     group = GROUP if compiled else 1  # Python: one list buffer, reused
     rows: list = [None] * len(fields)
     outcome: list = [None] * len(fields)
-    buffers = None
+    # one set of path buffers, reused group after group (its pages are faulted in once); each
+    # plan gets a copy of its own rows, so no plan keeps the buffers alive
+    if compiled:
+        buffers = np.empty((min(group, len(fields)), width))
+    else:
+        buffers = [[0.0] * width]
     for lo in range(0, len(fields), group):
         members = range(lo, min(lo + group, len(fields)))
         count = len(members)
-        if compiled:
-            paths = np.empty((count, width))
-        else:
-            buffers = buffers or [[0.0] * width]
-            paths = buffers
+        paths = buffers
         for p, i in enumerate(members):
             paths[p][0], paths[p][1], paths[p][2] = (float(v) for v in starts[i])
         per = {key: [constants[i][key] for i in members] for key in _PER_PROBLEM}
@@ -256,8 +258,7 @@ def run(fields: list[Field], settings: dict, starts: list, influences: list, *, 
         for p, i in enumerate(members):
             k = int(ks[p])
             if compiled:
-                # a view, not a copy: the rows beyond k were never touched, so they take no memory
-                rows[i] = paths[p, : 3 * (k + 1)].reshape(-1, 3)
+                rows[i] = paths[p, : 3 * (k + 1)].reshape(-1, 3).copy()
             else:
                 rows[i] = np.array(paths[p][: 3 * (k + 1)], dtype=float).reshape(-1, 3)
             outcome[i] = (int(codes[p]), escapes[p], tuple(escape_rows[p]))

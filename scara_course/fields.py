@@ -256,28 +256,40 @@ class Field:
         The same sums as :func:`attractive_potential` plus :func:`repulsive_potential` (and the
         floating control points), on coordinate arrays, so a 200 x 200 grid takes milliseconds.
         """
-        body = self.arm._eval(gen.body_points_array, q)  # (n, 5, 3): O2 is row 2, O3 row 4
+        links = self.control_points == "links" and len(self.obstacles)
+        if links:
+            body = self.arm._eval(gen.body_points_array, q)  # (n, 5, 3): O2 is row 2, O3 row 4
+            rows = (2, 4)
+        else:
+            body = self.arm._eval(gen.origins_array, q)  # (n, 4, 3): fewer entries to fill
+            rows = (2, 3)
         total = np.zeros(len(q))
 
         def repel(rho, eta, rho0):
+            if rho.shape != total.shape:  # one distance for every configuration (the column's)
+                if rho[0] <= rho0:
+                    total[:] += repulsive_energy(max(float(rho[0]), RHO_FLOOR), eta, rho0)
+                return
             inside = np.flatnonzero(rho <= rho0)
             if inside.size:
                 total[inside] += repulsive_energy(np.maximum(rho[inside], RHO_FLOOR), eta, rho0)
 
-        for k, row in enumerate((2, 4)):
+        for k, row in enumerate(rows):
             o = body[:, row, :]
             total += attractive_potential(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
             x, y, z = o.T
             for (bx, by, bz), rho0 in zip(self.obstacles, self.rho0, strict=True):
                 dx, dy, dz = x - bx, y - by, z - bz
                 repel(np.sqrt(dx * dx + dy * dy + dz * dz), self.eta[k], rho0)
-        if self.control_points == "links" and len(self.obstacles):
+        if links:
             ends = body.reshape(-1, 15).T  # x, y, z of the five body points, each shape (n,)
             for j in range(len(SEGMENTS)):
                 # geometry.closest_on_segment, written out on coordinate arrays
-                start = ends[3 * j:3 * j + 3]
+                start, end = ends[3 * j:3 * j + 3], ends[3 * j + 3:3 * j + 6]
+                if SEGMENTS[j] == "column":  # it never moves: its distances are those of the first configuration
+                    start, end = start[:, :1], end[:, :1]
                 ax, ay, az = start
-                ux, uy, uz = ends[3 * j + 3:3 * j + 6] - start
+                ux, uy, uz = end - start
                 dd = ux * ux + uy * uy + uz * uz
                 inverse = np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)  # a point segment: s = 0
                 for (px, py, pz), rho0 in zip(self.obstacles, self.rho0, strict=True):

@@ -31,7 +31,7 @@ _LINK_JACOBIANS = {
 }
 _ORIGIN_JACOBIANS = (gen.jacobian_0_array, gen.jacobian_1_array, gen.jacobian_2_array, gen.jacobian_3_array)
 COS_CLIP = 1e-9  # a rounding overshoot of |cos theta2| up to this is clipped, not rejected
-STROKE_SNAP = 1e-7  # a quill stroke this close to an end of its limits is taken as that end (float32 input)
+STROKE_SNAP = 1e-7  # a quill stroke beyond its limits by at most this (float32 rounding) is clipped
 
 
 def wrap_angle(angle):
@@ -257,9 +257,10 @@ class Scara:
         theta2 = np.arctan2(sin2, cos2)
         theta1 = wrap_angle(np.arctan2(y, x) - np.arctan2(self.a2 * sin2, self.a1 + self.a2 * cos2))
         d3 = self.d1 - z
-        # a height at the end of the stroke, up to rounding (a float32 target), is the end itself
-        for end in self._lims[2]:
-            d3 = np.where(np.abs(d3 - end) <= STROKE_SNAP, end, d3)
+        # a height beyond an end of the stroke by rounding only (a float32 target) is that end
+        low, high = self._lims[2]
+        d3 = np.where((d3 < low) & (d3 >= low - STROKE_SNAP), low, d3)
+        d3 = np.where((d3 > high) & (d3 <= high + STROKE_SNAP), high, d3)
         q = np.stack([theta1, theta2, d3], axis=-1)
         self.check_limits(q, "ik(p)", wrap=True)
         return q

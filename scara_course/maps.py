@@ -109,6 +109,8 @@ class CSpaceGrid:
         ``potential[i, j] = U(theta1[j], theta2[i], d3)`` (rows theta2, as ``imshow`` wants).
     periodic : (bool, bool)
         Whether the theta1 and theta2 axes each span a full turn (their ends are neighbours).
+    field : Field
+        The field evaluated (used to confirm grid minima by zooming in).
     """
 
     theta1: np.ndarray

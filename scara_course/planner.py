@@ -9,8 +9,11 @@ where :math:`\tau = -\nabla_q U` (:func:`scara_course.fields.torque`) and the re
 joints are compared modulo :math:`2\pi`. Because every step has length :math:`\alpha`,
 the tolerance must satisfy :math:`\varepsilon \ge \alpha`; the default is :math:`2\alpha`.
 
-**Joint limits** are enforced by projection: after each step every joint is clipped to
-its limits (the quill stops at the floor), so the path never leaves the box.
+**Joint limits** are enforced by projection (projected gradient descent): at a joint that
+sits on a limit, the component of :math:`\tau` pushing into the limit is dropped before the
+step is normalised, and after each step every joint is clipped to its limits (the quill
+stops at the floor). The path never leaves the box, and an arm pressed against a limit
+slides along it at full step length instead of creeping.
 
 **Stuck detection** (Spong et al.): every ``stuck_window`` steps the planner compares the
 configuration with the one ``stuck_window`` steps earlier; when the net progress is below
@@ -58,6 +61,7 @@ __all__ = ["STATUSES", "Plan", "plan", "plan_many"]
 STATUSES = ("converged", "local_minimum", "goal_in_influence", "max_iterations")
 SEGMENT_NAMES = ("column", "link 1", "link 2", "quill")
 BACKENDS = ("auto", "python", "numba")
+_DISTANCE_CACHE_ENTRIES = 2_000_000  # Plan.distances() of the whole path is kept up to this size
 
 
 @dataclass(frozen=True, eq=False)
@@ -146,8 +150,17 @@ class Plan:
             ``"O2"``, ``"O3"``, ``"body"``: arrays of shape (len(rows), M);
             ``"segment"``: index (0 column, 1 link 1, 2 link 2, 3 quill) of the nearest segment.
         """
-        path = self.path if rows is None else self.path[np.asarray(rows)]
-        return _path_distances(self.arm, path, self.obstacles)
+        if rows is not None:
+            return _path_distances(self.arm, self.path[np.asarray(rows)], self.obstacles)
+        # the whole path is asked for repeatedly by plots; keep it when it is not huge (read-only)
+        cached = self._cache.get("distances")
+        if cached is None:
+            cached = _path_distances(self.arm, self.path, self.obstacles)
+            for array in cached.values():
+                array.flags.writeable = False
+            if cached["body"].size <= _DISTANCE_CACHE_ENTRIES:
+                self._cache["distances"] = cached
+        return cached
 
     @cached_property
     def clearance(self) -> dict[str, np.ndarray]:
@@ -156,6 +169,9 @@ class Plan:
         A mapping with keys ``"O2"``, ``"O3"``, ``"body"``, each of shape (M,). The body is
         four segments: base column, link 1, link 2 and the quill.
         """
+        cached = self._cache.get("distances")
+        if cached is not None and len(self.obstacles):
+            return {key: cached[key].min(axis=0) for key in ("O2", "O3", "body")}
         return _path_distances(self.arm, self.path, self.obstacles, reduce=True)
 
     @property

@@ -119,13 +119,25 @@ class ObstacleSweep:
         return float(self.converged.sum() / planned.sum()) if planned.any() else math.nan
 
     def obstacles_at(self, i: int, j: int) -> np.ndarray:
-        """The obstacles of cell ``[i, j]``, shape (M, 3)."""
+        """The obstacles of cell ``[i, j]``, shape (M, 3).
+
+        Parameters
+        ----------
+        i, j : int
+            Row (index into ``ys``) and column (index into ``xs``) of the cell.
+        """
         obstacles = self.scenario.obstacles.copy()
         obstacles[self.index] = (self.xs[j], self.ys[i], self.z)
         return obstacles
 
     def scenario_at(self, i: int, j: int) -> Scenario:
-        """The scenario of cell ``[i, j]`` (``.plan(**sweep.plan_keywords)`` replans it)."""
+        """The scenario of cell ``[i, j]`` (``.plan(**sweep.plan_keywords)`` replans it).
+
+        Parameters
+        ----------
+        i, j : int
+            Row (index into ``ys``) and column (index into ``xs``) of the cell.
+        """
         return self.scenario.replace(obstacles=self.obstacles_at(i, j), name=f"{self.scenario.name} [{i}, {j}]")
 
 

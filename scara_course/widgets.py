@@ -181,7 +181,7 @@ class ObstacleExplorer(widgets.VBox):
         obstacles = widgets.VBox([widgets.HTML("<b>Obstacles</b> (x, y, z in metres)"), self.obstacle_box,
                                   widgets.HBox([self.add_button, self.remove_button])])
         # wrap the two columns under each other where the output area is narrow (JupyterLab)
-        controls = widgets.HBox([obstacles, gains], layout=widgets.Layout(flex_flow="row wrap", gap="8px"))
+        controls = widgets.HBox([obstacles, gains], layout=widgets.Layout(flex_flow="row wrap"))
         super().__init__([self.status, self.image, controls])
         self.add_class("scara-explorer")
         self.update()

@@ -209,10 +209,13 @@ def test_output_errors_exit_2(tmp_path, capsys):
     assert not (tmp_path / "plot.svg").exists()
 
 
-def test_make_assignments_without_its_module(monkeypatch, tmp_path, capsys):
-    monkeypatch.setitem(sys.modules, "scara_course.assignments", None)  # as if not installed
-    assert cli.main(["make-assignments", str(tmp_path), str(tmp_path / "out")]) == 2
-    assert_one_line_error(capsys.readouterr().err, "scara_course.assignments")
+def test_make_assignments_without_nbgrader(monkeypatch, tmp_path, capsys):
+    source = pathlib.Path(__file__).resolve().parents[1] / "assignments" / "source"
+    for name in ("nbgrader", "nbgrader.preprocessors"):
+        monkeypatch.setitem(sys.modules, name, None)  # as if the instructor extra were not installed
+    assert cli.main(["make-assignments", str(source), str(tmp_path / "out")]) == 2
+    assert_one_line_error(capsys.readouterr().err, "nbgrader", "instructor")
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
 
 
 def test_make_assignments_calls_the_module(monkeypatch, tmp_path, capsys):
@@ -227,6 +230,7 @@ def test_make_assignments_calls_the_module(monkeypatch, tmp_path, capsys):
 
     fake.make_assignments = make_assignments
     monkeypatch.setitem(sys.modules, "scara_course.assignments", fake)
+    monkeypatch.setattr(sc, "assignments", fake, raising=False)
     assert cli.main(["make-assignments", str(tmp_path), str(tmp_path / "out")]) == 0
     assert calls == [(tmp_path, tmp_path / "out")]
     assert "a.ipynb" in capsys.readouterr().out

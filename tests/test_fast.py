@@ -369,7 +369,8 @@ def test_field_potential_equals_the_sum_of_its_terms(control_points, switch_dist
     q[:100, 2] = 0.0  # the quill retracted: a segment of length zero
     body = scenario.arm.body_points(q[:50])
     near_body = body[:, 3] + rng.normal(0.0, 0.05, (50, 3))  # obstacles the body passes close to
-    for obstacles in (scenario.obstacles, near_body[:7], np.zeros((0, 3))):
+    beside_column = [[0.1, 0.05, 0.15], [0.0, 0.0, 0.35]]  # the column is the one segment that never moves
+    for obstacles in (scenario.obstacles, near_body[:7], np.vstack([near_body[:2], beside_column]), np.zeros((0, 3))):
         field_ = make_field(scenario.goal, obstacles, control_points=control_points,
                             switch_distance=switch_distance, rho0=0.3)
         expected = _potential_by_terms(field_, q)

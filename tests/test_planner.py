@@ -213,6 +213,20 @@ def test_limits_are_enforced_by_projection(free_plan):
     assert np.sum(result.path[:, 0] == 1.65) > 100  # the path slides along the limit
 
 
+def test_an_arm_pressed_against_a_limit_slides_instead_of_creeping():
+    """The part of tau pushing into a limit is dropped before normalising: full-length steps.
+
+    Here the quill is driven to the floor on the way; with plain clipping of a normalised
+    step the arm crept along the floor and the stuck test reported a false local minimum.
+    """
+    result = plan([-0.8, 0.9, 0.2], [0.8, 0.9, 0.2], [[0.811, 0.392, 0.13]], eta=(1.0, 1.0), rho0=0.25)
+    assert result.converged, result.status
+    on_floor = result.path[:, 2] == result.arm.d3_limits[1]
+    assert on_floor.sum() > 100  # it did travel along the limit
+    steps = np.linalg.norm(np.diff(result.path, axis=0), axis=1)
+    assert np.all(steps[on_floor[1:] & on_floor[:-1]] > 0.99 * result.settings["alpha"])
+
+
 # --- local minima and escape ---------------------------------------------------------------------------
 def test_symmetric_trap_is_a_local_minimum_long_before_max_iters():
     result = trap_plan()
