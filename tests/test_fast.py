@@ -110,6 +110,9 @@ def reference_path(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=
         tau = list(_generated.origins_torque_scalar(*q, a1, a2, d1, *forces[0], *forces[1]))
         if control_points == "links":
             tau = [tau[i] + link_tau[i] for i in range(3)]
+        # projected gradient: no push into a limit the joint already sits on
+        tau = [0.0 if (q[i] >= lims[i, 1] and tau[i] > 0) or (q[i] <= lims[i, 0] and tau[i] < 0) else tau[i]
+               for i in range(3)]
         norm = math.sqrt(tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2])
         if norm == 0.0:
             return np.array(path), "stuck"
