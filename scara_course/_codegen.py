@@ -25,7 +25,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import symbolic as S
+from . import symbolic as sym
 
 TARGET = pathlib.Path(__file__).with_name("_generated.py")
 MOVING_LINKS = ("link1", "link2", "quill")  # the column never moves: its Jacobian is zero
@@ -64,7 +64,7 @@ def _scalar_function(name: str, args: tuple, exprs: list, doc: str) -> str:
     printer = _ScalarPrinter()
     replacements, reduced = _cse(exprs)
     lines = [f"def {name}({', '.join(map(str, args))}):", f'    """{doc}"""']
-    lines += [f"    {sym} = {printer.doprint(val)}" for sym, val in replacements]
+    lines += [f"    {symbol} = {printer.doprint(val)}" for symbol, val in replacements]
     # numbers print as floats so every entry has one type (numba wants homogeneous tuples)
     body = ", ".join(repr(float(e)) if e.is_Number else printer.doprint(e) for e in reduced)
     lines.append(f"    return ({body},)")
@@ -78,11 +78,11 @@ def _array_function(name: str, args: tuple, matrix: sp.Matrix, shape: tuple, doc
     nonzero = [(k, e) for k, e in enumerate(flat) if e != 0]
     replacements, reduced = _cse([e for _, e in nonzero])
     arg_names = ", ".join(map(str, args))
-    batch_args = ", ".join(str(a) for a in args if a not in S.parameters)
+    batch_args = ", ".join(str(a) for a in args if a not in sym.parameters)
     lines = [f"def {name}({arg_names}):", f'    """{doc}"""']
     lines.append(f"    out = np.zeros(np.broadcast({batch_args}, 0.0).shape + {shape!r})")
-    lines += [f"    {sym} = {printer.doprint(val)}" for sym, val in replacements]
-    for (k, _), e in zip(nonzero, reduced):
+    lines += [f"    {symbol} = {printer.doprint(val)}" for symbol, val in replacements]
+    for (k, _), e in zip(nonzero, reduced, strict=True):
         row, col = divmod(k, shape[1])
         lines.append(f"    out[..., {row}, {col}] = {printer.doprint(e)}")
     lines.append("    return out")
@@ -91,41 +91,41 @@ def _array_function(name: str, args: tuple, matrix: sp.Matrix, shape: tuple, doc
 
 def render() -> str:
     """The full text of ``_generated.py``, derived afresh."""
-    q_args = (S.theta1, S.theta2, S.d3)
-    params = S.parameters
-    parts = [HEADER + f"\nJOINT_TYPES = {tuple(S.JOINT_TYPES)!r}\n"]
+    q_args = (sym.theta1, sym.theta2, sym.d3)
+    params = sym.parameters
+    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\n"]
 
-    origins = sp.Matrix.vstack(*(o.T for o in S.origins()))
+    origins = sp.Matrix.vstack(*(o.T for o in sym.origins()))
     parts.append(_array_function("origins_array", q_args + params, origins, (4, 3),
                                  "O0..O3, shape batch + (4, 3)."))
     for i in range(4):
-        parts.append(_array_function(f"jacobian_{i}_array", q_args + params, S.jacobian(i), (3, 3),
+        parts.append(_array_function(f"jacobian_{i}_array", q_args + params, sym.jacobian(i), (3, 3),
                                      f"dO{i}/dq, shape batch + (3, 3)."))
-    segments = S.body_segments()
-    corners = [segments["column"][0], segments["column"][1], S.origin(2), S.wrist_top(), S.origin(3)]
+    segments = sym.body_segments()
+    corners = [segments["column"][0], segments["column"][1], sym.origin(2), sym.wrist_top(), sym.origin(3)]
     body = sp.Matrix.vstack(*(c.T for c in corners))
     parts.append(_array_function("body_points_array", q_args + params, body, (5, 3),
                                  "Base, column top, O2, quill top, O3: the body polyline, batch + (5, 3)."))
-    link_args = q_args + (S.s,) + params
-    for link in S.LINKS:
+    link_args = (*q_args, sym.s, *params)
+    for link in sym.LINKS:
         parts.append(_array_function(f"link_point_jacobian_{link}_array", link_args,
-                                     S.link_point_jacobian(link), (3, 3),
+                                     sym.link_point_jacobian(link), (3, 3),
                                      f"d/dq of the point at fraction s along {link}, batch + (3, 3)."))
 
     # scalar code for the descent loop
     parts.append(_scalar_function(
         "body_points_scalar", q_args + params,
-        list(segments["column"][1]) + list(S.origin(2)) + list(S.wrist_top()) + list(S.origin(3)),
+        list(segments["column"][1]) + list(sym.origin(2)) + list(sym.wrist_top()) + list(sym.origin(3)),
         "(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3): column top, O2, quill top, O3."))
     f2 = sp.Matrix(sp.symbols("f2x f2y f2z", real=True))
     f3 = sp.Matrix(sp.symbols("f3x f3y f3z", real=True))
-    tau = S.jacobian(2).T * f2 + S.jacobian(3).T * f3
+    tau = sym.jacobian(2).T * f2 + sym.jacobian(3).T * f3
     parts.append(_scalar_function(
         "origins_torque_scalar", q_args + params + tuple(f2) + tuple(f3), list(tau),
         "J2^T F2 + J3^T F3 as a tuple (tau1, tau2, tau3)."))
     f = sp.Matrix(sp.symbols("fx fy fz", real=True))
     for link in MOVING_LINKS:
-        tau = S.link_point_jacobian(link).T * f
+        tau = sym.link_point_jacobian(link).T * f
         parts.append(_scalar_function(
             f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
             f"J(s)^T F for a force F at fraction s along {link}."))
@@ -166,7 +166,7 @@ def _joint_trig() -> dict:
     """The cosines and sines the kinematics need, named c1, s1, c12, s12, ... (in that order)."""
     atoms = set()
     for i in range(4):
-        atoms |= S.origin(i).atoms(sp.sin, sp.cos)
+        atoms |= sym.origin(i).atoms(sp.sin, sp.cos)
     names = {}
     for arg in sorted({a.args[0] for a in atoms}, key=sp.default_sort_key):
         digits = "".join(str(v)[len("theta"):] for v in sorted(arg.free_symbols, key=str))
@@ -179,16 +179,16 @@ def _trig_scalar_function(name: str, args: tuple, exprs: list, doc: str, names: 
     """Like :func:`_scalar_function`, with the joint trigonometry passed in by name."""
     replacements, reduced = _cse(exprs)  # the same CSE as the plain function: same arithmetic
     aliases = {}
-    for sym, val in replacements:
-        aliases[sym] = val.xreplace(aliases)
+    for symbol, val in replacements:
+        aliases[symbol] = val.xreplace(aliases)
     printer = _TrigPrinter(names, aliases)
-    assigned = [(str(sym), printer.doprint(val)) for sym, val in replacements]
+    assigned = [(str(symbol), printer.doprint(val)) for symbol, val in replacements]
     body = ", ".join(repr(float(e)) if e.is_Number else printer.doprint(e) for e in reduced)
     # drop assignments nothing uses any more (x2 = theta1 + theta2 once its cos and sin are given)
     kept, used = [], body
-    for sym, text in reversed(assigned):
-        if re.search(rf"\b{sym}\b", used):
-            kept.append(f"    {sym} = {text}")
+    for symbol, text in reversed(assigned):
+        if re.search(rf"\b{symbol}\b", used):
+            kept.append(f"    {symbol} = {text}")
             used += " " + text
     arg_names = ", ".join(list(names.values()) + [str(a) for a in args])
     lines = [f"def {name}({arg_names}):", f'    """{doc}"""', *reversed(kept), f"    return ({body},)"]
@@ -203,8 +203,8 @@ def _shared_trig_functions(q_args, params, segments, f2, f3, f) -> list[str]:
     """
     names = _joint_trig()
     trig = ", ".join(names.values())
-    o2, o3 = list(S.origin(2)), list(S.origin(3))
-    body = list(segments["column"][1]) + o2 + list(S.wrist_top()) + o3
+    o2, o3 = list(sym.origin(2)), list(sym.origin(3))
+    body = list(segments["column"][1]) + o2 + list(sym.wrist_top()) + o3
     parts = [
         _scalar_function("origins_trig_scalar", q_args + params, o2 + o3 + list(names),
                          f"(x2, y2, z2, x3, y3, z3, {trig}): O2, O3 and the trigonometry of the *_trig_scalar "
@@ -213,14 +213,14 @@ def _shared_trig_functions(q_args, params, segments, f2, f3, f) -> list[str]:
                          f"(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, {trig}): as body_points_scalar, "
                          "plus the trigonometry."),
     ]
-    tau = S.jacobian(2).T * f2 + S.jacobian(3).T * f3
+    tau = sym.jacobian(2).T * f2 + sym.jacobian(3).T * f3
     parts.append(_trig_scalar_function(
         "origins_torque_trig_scalar", params + tuple(f2) + tuple(f3), list(tau),
         f"origins_torque_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
     for link in MOVING_LINKS:
-        tau = S.link_point_jacobian(link).T * f
+        tau = sym.link_point_jacobian(link).T * f
         parts.append(_trig_scalar_function(
-            f"link_torque_{link}_trig_scalar", (S.s, *params, *f), list(tau),
+            f"link_torque_{link}_trig_scalar", (sym.s, *params, *f), list(tau),
             f"link_torque_{link}_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
     return parts
 
