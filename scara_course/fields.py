@@ -151,6 +151,12 @@ def attractive_force(o, o_goal, zeta, switch_distance=None):
     return -gain[..., None] * diff
 
 
+def _obstacle_arrays(obstacles, rho0):
+    """Obstacles as (M, 3) and rho0 as (M,) float arrays."""
+    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
+    return obstacles, np.broadcast_to(np.asarray(rho0, dtype=float), (obstacles.shape[0],))
+
+
 def _influence(points, obstacles, rho0):
     """Distances (..., M), floored distances and a mask of points inside each influence."""
     diff = np.asarray(points, dtype=float)[..., None, :] - obstacles
@@ -173,8 +179,7 @@ def repulsive_potential(points, obstacles, eta, rho0):
     -------
     ndarray, shape (...)
     """
-    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
-    rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (obstacles.shape[0],))
+    obstacles, rho0 = _obstacle_arrays(obstacles, rho0)
     _, _, safe, inside = _influence(points, obstacles, rho0)
     return np.where(inside, repulsive_energy(safe, eta, rho0), 0.0).sum(axis=-1)
 
@@ -189,8 +194,7 @@ def repulsive_force(points, obstacles, eta, rho0):
     eta : float
     rho0 : float or array_like, shape (M,)
     """
-    obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
-    rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (obstacles.shape[0],))
+    obstacles, rho0 = _obstacle_arrays(obstacles, rho0)
     diff, _, safe, inside = _influence(points, obstacles, rho0)
     # grad rho = diff / rho; at rho = 0 diff is 0, so the force is 0 there (no direction)
     scale = np.where(inside, repulsive_magnitude(safe, eta, rho0) / safe, 0.0)

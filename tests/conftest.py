@@ -1,7 +1,8 @@
-"""Shared fixtures: the report's three plans, computed once per test session (~0.2 s each)."""
+"""Shared fixtures: the report's three plans (computed once per session) and a figure-leak guard."""
 
 from __future__ import annotations
 
+import matplotlib.pyplot as plt
 import pytest
 
 from scara_course import seed_free, seed_obstacles
@@ -23,3 +24,14 @@ def obstacle_plan():
 def links_plan():
     """The same scenario with floating repulsive control points on the body."""
     return seed_obstacles().plan(control_points="links")
+
+
+@pytest.fixture
+def no_figure_leak(monkeypatch):
+    """Agg for anything the test starts; every pyplot figure the test opens, it must close."""
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    before = set(plt.get_fignums())
+    yield
+    leaked = set(plt.get_fignums()) - before
+    plt.close("all")
+    assert not leaked, f"figures left open: {sorted(leaked)}"

@@ -24,14 +24,8 @@ pytestmark = pytest.mark.filterwarnings("ignore:Animation was deleted without re
 
 
 @pytest.fixture(autouse=True)
-def agg_and_no_leak(monkeypatch):
-    """Agg for anything this test starts; every figure a test opens, it must close."""
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-    before = set(plt.get_fignums())
-    yield
-    leaked = set(plt.get_fignums()) - before
-    plt.close("all")
-    assert not leaked, f"figures left open: {sorted(leaked)}"
+def _no_figure_leak(no_figure_leak):
+    """Every test here runs on Agg and closes what it opens (see conftest)."""
 
 
 @pytest.fixture(scope="module")

@@ -17,13 +17,8 @@ PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
 @pytest.fixture(autouse=True)
-def agg_and_no_leak(monkeypatch):
-    monkeypatch.setenv("MPLBACKEND", "Agg")
-    before = set(plt.get_fignums())
-    yield
-    leaked = set(plt.get_fignums()) - before
-    plt.close("all")
-    assert not leaked, f"figures left open: {sorted(leaked)}"
+def _no_figure_leak(no_figure_leak):
+    """Every test here runs on Agg and closes what it opens (see conftest)."""
 
 
 @pytest.fixture
