@@ -29,9 +29,16 @@ def _caller_stacklevel() -> int:
     A student should see the line of *their* code that passed degrees, not a line in here.
     """
     frame, level = sys._getframe(1), 1
-    while frame is not None and os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _PACKAGE_DIR:
+    while frame is not None and _in_package(frame):
         frame, level = frame.f_back, level + 1
     return level
+
+
+def _in_package(frame) -> bool:
+    # by module name too: a dataclass's generated __init__ has no file of ours, but our globals
+    if frame.f_globals.get("__name__", "").partition(".")[0] == "scara_course":
+        return True
+    return os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _PACKAGE_DIR
 
 
 def _as_real_array(value, name: str, expected: str) -> np.ndarray:
@@ -136,12 +143,14 @@ def check_scalar(value, name: str, *, low: float | None = None, low_inclusive: b
     return x
 
 
-def check_int(value, name: str, *, low: int) -> int:
-    """Check an integer >= low (bools refused)."""
+def check_int(value, name: str, *, low: int, high: int | None = None) -> int:
+    """Check an integer low <= value (<= high, if given); bools refused."""
     if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
         raise InputTypeError(f"{name} must be an integer, got {type(value).__name__} {value!r}")
     if value < low:
         raise InputValueError(f"{name} must be >= {low}, got {value}")
+    if high is not None and value > high:
+        raise InputValueError(f"{name} must be <= {high:,}, got {value:,}")
     return int(value)
 
 

@@ -26,7 +26,7 @@ import warnings
 import numpy as np
 
 from . import _descent
-from ._checks import check_configuration, check_obstacles, check_rho0
+from ._checks import _caller_stacklevel, check_configuration, check_obstacles, check_rho0
 from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from .fields import Field, make_field
 from .planner import (
@@ -157,7 +157,7 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=(3.0, 2.5), e
         listed = ", ".join(map(str, hit[:10])) + (", ..." if len(hit) > 10 else "")
         warnings.warn(f"the goal of problem{'s' if len(hit) > 1 else ''} {listed} lies inside an obstacle's radius "
                       f"of influence: it is no longer a minimum of the potential, so descent cannot arrive there "
-                      f"(see Plan.goal_in_influence)", GoalInfluenceWarning, stacklevel=2)
+                      f"(see Plan.goal_in_influence)", GoalInfluenceWarning, stacklevel=_caller_stacklevel())
     bar = None
     if progress is True:
         from tqdm.auto import tqdm

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _generated as gen
-from ._checks import check_choice, check_configuration, check_scalar, check_vectors
+from ._checks import _as_real_array, check_choice, check_configuration, check_scalar, check_vectors
 from .errors import InputValueError, JointLimitError, UnreachableError
 
 __all__ = ["REVOLUTE", "Scara", "joint_difference", "wrap_angle"]
@@ -31,7 +31,7 @@ _LINK_JACOBIANS = {
 }
 _ORIGIN_JACOBIANS = (gen.jacobian_0_array, gen.jacobian_1_array, gen.jacobian_2_array, gen.jacobian_3_array)
 COS_CLIP = 1e-9  # a rounding overshoot of |cos theta2| up to this is clipped, not rejected
-STROKE_SNAP = 1e-7  # a quill stroke beyond its limits by at most this (float32 rounding) is clipped
+LIMIT_TOLERANCE = 1e-7  # a joint beyond its limit by at most this is rounding (float32 input), not a violation
 
 
 def wrap_angle(angle):
@@ -202,10 +202,13 @@ class Scara:
         ndarray, shape (3, 3) or (N, 3, 3)
         """
         check_choice(link, "link", tuple(_LINK_JACOBIANS))
-        s_arr = np.asarray(s, dtype=float)
+        arr = check_configuration(q, "q")
+        s_arr = _as_real_array(s, "s", "a number or shape (N,)")
+        if s_arr.shape not in ((), arr.shape[:-1]):
+            raise InputValueError(f"s has shape {s_arr.shape}; expected () or {arr.shape[:-1]}, one per configuration")
         if not np.all(np.isfinite(s_arr)) or np.any(s_arr < 0) or np.any(s_arr > 1):
             raise InputValueError(f"s must lie in [0, 1], got {s!r}")
-        return self._call(_LINK_JACOBIANS[link], q, "q", s_arr)
+        return self._eval(_LINK_JACOBIANS[link], arr, s_arr)
 
     # -- inverse kinematics ------------------------------------------------------------------
     def ik(self, p, elbow: str = "down") -> np.ndarray:
@@ -248,7 +251,7 @@ class Scara:
             k = int(np.flatnonzero(np.atleast_1d(bad | axis))[0])
             point = np.atleast_2d(pts)[k]
             why = "lies on the base axis, where theta1 is undefined" if np.atleast_1d(axis)[k] else (
-                f"is at radius {math.hypot(point[0], point[1]):.6g} from the base axis")
+                f"is at radius {math.hypot(point[0], point[1]):.10g} from the base axis")
             raise UnreachableError(
                 f"p = {point.tolist()} {why}; the reachable annulus has radii "
                 f"{inner:g} <= r <= {outer:g}")
@@ -259,8 +262,8 @@ class Scara:
         d3 = self.d1 - z
         # a height beyond an end of the stroke by rounding only (a float32 target) is that end
         low, high = self._lims[2]
-        d3 = np.where((d3 < low) & (d3 >= low - STROKE_SNAP), low, d3)
-        d3 = np.where((d3 > high) & (d3 <= high + STROKE_SNAP), high, d3)
+        d3 = np.where((d3 < low) & (d3 >= low - LIMIT_TOLERANCE), low, d3)
+        d3 = np.where((d3 > high) & (d3 <= high + LIMIT_TOLERANCE), high, d3)
         q = np.stack([theta1, theta2, d3], axis=-1)
         self.check_limits(q, "ik(p)", wrap=True)
         return q
@@ -275,10 +278,10 @@ class Scara:
         wrap : bool
             Compare the angles after wrapping to [-pi, pi).
         """
-        arr = np.asarray(q, dtype=float)
+        arr = check_vectors(q, "q")
         if wrap:
             arr = np.where(REVOLUTE, wrap_angle(arr), arr)
-        tol = 1e-12
+        tol = LIMIT_TOLERANCE
         return np.all((arr >= self._lims[:, 0] - tol) & (arr <= self._lims[:, 1] + tol), axis=-1)
 
     def check_limits(self, q, name: str = "q", *, wrap: bool = False) -> None:
@@ -292,18 +295,19 @@ class Scara:
         wrap : bool
             Compare the angles after wrapping to [-pi, pi).
         """
-        ok = np.atleast_1d(self.within_limits(q, wrap=wrap))
+        arr = check_vectors(q, name)
+        ok = np.atleast_1d(self.within_limits(arr, wrap=wrap))
         if np.all(ok):
             return
         k = int(np.flatnonzero(~ok)[0])
-        bad = np.atleast_2d(q)[k]
+        bad = np.atleast_2d(np.where(REVOLUTE, wrap_angle(arr), arr) if wrap else arr)[k]
         labels = ("theta1", "theta2", "d3")
         for j, label in enumerate(labels):
             low, high = self._lims[j]
-            if not low - 1e-12 <= bad[j] <= high + 1e-12:
+            if not low - LIMIT_TOLERANCE <= bad[j] <= high + LIMIT_TOLERANCE:
                 raise JointLimitError(
-                    f"{name} has {label} = {bad[j]:.6g}, outside its limits [{low:g}, {high:g}]"
-                    + (" (the quill's stroke)" if label == "d3" else ""))
+                    f"{name} has {label} = {bad[j]:.10g}, outside its limits [{low:g}, {high:g}]"
+                    + (" (the quill's stroke, in metres)" if label == "d3" else " (radians)"))
 
     def clip(self, q) -> np.ndarray:
         """Project q onto the joint-limit box (what the planner does after each step).
@@ -312,7 +316,7 @@ class Scara:
         ----------
         q : array_like, shape (3,) or (N, 3)
         """
-        return np.clip(np.asarray(q, dtype=float), self._lims[:, 0], self._lims[:, 1])
+        return np.clip(check_vectors(q, "q"), self._lims[:, 0], self._lims[:, 1])
 
     # -- serialisation ---------------------------------------------------------------------
     def to_dict(self) -> dict:

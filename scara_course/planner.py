@@ -61,6 +61,7 @@ __all__ = ["STATUSES", "Plan", "plan", "plan_many"]
 STATUSES = ("converged", "local_minimum", "goal_in_influence", "max_iterations")
 SEGMENT_NAMES = ("column", "link 1", "link 2", "quill")
 BACKENDS = ("auto", "python", "numba")
+MAX_ITERS = 10_000_000  # the path buffer is allocated up front: 10 million steps is 240 MB
 _DISTANCE_CACHE_ENTRIES = 2_000_000  # Plan.distances() of the whole path is kept up to this size
 
 
@@ -186,7 +187,7 @@ class Plan:
         if self.escapes:
             text += f", {self.escapes} escape{'s' if self.escapes != 1 else ''}"
         if len(self.obstacles):
-            text += f", min body clearance {self.min_body_clearance:.3f}"
+            text += f", min body clearance {self.min_body_clearance:.3f} m"
         return text
 
     def to_dict(self) -> dict:
@@ -243,8 +244,8 @@ def check_collision(field_: Field, q: np.ndarray, name: str, contact: float) -> 
         b = int(hit[np.argmin(near[hit])])
         part = SEGMENT_NAMES[int(seg[:, b].argmin())]
         raise CollisionError(
-            f"{name} puts the arm's {part} {near[b]:.3g} from obstacle {b} at "
-            f"{field_.obstacles[b].tolist()} (contact distance {contact:g}): {name} is in collision")
+            f"{name} puts the arm's {part} at {near[b]:.3g} m from obstacle b{b + 1} at "
+            f"{field_.obstacles[b].tolist()} (contact distance {contact:g} m): {name} is in collision")
 
 
 def goal_influence(field_: Field) -> tuple[str, ...]:
@@ -256,12 +257,12 @@ def goal_influence(field_: Field) -> tuple[str, ...]:
     for label, point in (("O2", field_.goal_origins[0]), ("O3", field_.goal_origins[1])):
         dist = np.linalg.norm(point - obstacles, axis=-1)
         for b in np.flatnonzero(dist <= rho0):
-            found.append(f"{label} is {dist[b]:.3f} from obstacle {b} (rho0 = {rho0[b]:g})")
+            found.append(f"{label} is {dist[b]:.3f} m from b{b + 1} (rho0 = {rho0[b]:g} m)")
     if field_.control_points == "links":
         seg = body_distances(field_.arm._eval(_body_points, field_.goal), obstacles)[1:]  # moving links
         for b in np.flatnonzero((seg <= rho0).any(axis=0)):
             part = SEGMENT_NAMES[1 + int(seg[:, b].argmin())]
-            found.append(f"the {part} is {seg[:, b].min():.3f} from obstacle {b} (rho0 = {rho0[b]:g})")
+            found.append(f"the {part} is {seg[:, b].min():.3f} m from b{b + 1} (rho0 = {rho0[b]:g} m)")
     return tuple(found)
 
 
@@ -281,7 +282,7 @@ def check_settings(alpha, eps, max_iters, escape, seed, max_escapes, walk_steps,
     return {
         "alpha": alpha,
         "eps": eps,
-        "max_iters": check_int(max_iters, "max_iters", low=1),
+        "max_iters": check_int(max_iters, "max_iters", low=1, high=MAX_ITERS),
         "escape": bool(escape),
         "seed": check_int(seed, "seed", low=0),
         "max_escapes": check_int(max_escapes, "max_escapes", low=0),
@@ -323,7 +324,8 @@ def _kernel_arguments(field_: Field, settings: dict):
     # how far any point of the arm can move in one step of joint-space length alpha
     speed = math.sqrt((arm.a1 + arm.a2) ** 2 + arm.a2**2 + 1.0)
     rho_min = float(field_.rho0.min()) if len(field_.obstacles) else 1.0
-    refresh = max(1, int(0.5 * rho_min / (settings["alpha"] * speed)))
+    # bounded, so that a tiny alpha cannot overflow the compiled loop's integers
+    refresh = max(1, int(min(0.5 * rho_min / (settings["alpha"] * speed), MAX_ITERS)))
     margin = refresh * settings["alpha"] * speed
     return dict(
         a1=arm.a1, a2=arm.a2, d1=arm.d1,
@@ -430,7 +432,7 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5)
         warnings.warn(
             "the goal lies inside an obstacle's radius of influence (" + "; ".join(influence)
             + "): it is no longer a minimum of the potential, so descent cannot arrive there",
-            GoalInfluenceWarning, stacklevel=2)
+            GoalInfluenceWarning, stacklevel=_caller_stacklevel())
     return _run(field_, settings, start, influence)
 
 

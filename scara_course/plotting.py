@@ -61,6 +61,9 @@ FINAL_COLOR = "C9"
 GHOST_COLOR = "0.35"
 O2_COLOR = "C4"
 O3_COLOR = "C2"
+FRAME_ARM_COLOR = "0.25"
+FRAME_COLORS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
+CLOSEST_COLOR = "#e7298a"  # magenta: no obstacle, trace or snapshot uses it
 OBSTACLE_COLORS = ("C3", "C1", "C5", "C6", "C8", "C7")
 SEGMENT_LABELS = ("column", "link 1", "link 2", "quill")
 _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more points than this
@@ -153,7 +156,8 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
     labels : bool
         Label the origins O0 = O1 (base), O2 and O3 (tool).
     color : color, optional
-        Colour of the moving links; default ``"C0"``. The base column is dark grey.
+        Colour of the moving links; default ``"C0"``, or neutral dark grey when ``frames``
+        is set (the red, green and blue triads must stand out). The base column is dark grey.
     alpha : float
         Opacity (a ghost arm uses about 0.3).
     linewidth : float
@@ -168,12 +172,19 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
     -------
     dict
         ``"column"``, ``"link1"``, ``"link2"``, ``"quill"``, ``"joints"`` (Line3D each),
-        ``"labels"`` (list of Text), ``"frames"`` (list of Line3D, three per frame).
+        ``"labels"`` (list of Text: O0 = O1, O2, O3), ``"frames"`` (list of Line3D, three per
+        frame), ``"frame_labels"`` (list of Text: the axis names and the joint at the top of
+        the column).
+
+    Notes
+    -----
+    An axes without axis labels gets "x (m)", "y (m)", "z (m)".
     """
     if not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
     pts = arm.body_points(check_configuration(q, "q", allow_batch=False))  # (5, 3)
-    color = START_COLOR if color is None else color
+    if color is None:
+        color = FRAME_ARM_COLOR if frames else START_COLOR
     style = dict(alpha=alpha, linestyle=linestyle, solid_capstyle="round")
     out = {
         "column": ax.plot(*pts[0:2].T, color="0.3", linewidth=2 * linewidth, **style)[0],
@@ -184,7 +195,12 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
                           markerfacecolor="white", markeredgecolor=color, alpha=alpha)[0],
         "labels": [],
         "frames": [],
+        "frame_labels": [],
     }
+    if not (ax.get_xlabel() or ax.get_ylabel()):
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.set_zlabel("z (m)")
     if labels:
         for text, p in (("$O_0 = O_1$", pts[0]), ("$O_2$", pts[2]), ("$O_3$", pts[4])):
             out["labels"].append(ax.text(p[0] - 0.02, p[1], p[2] + 0.02, text, fontsize=9, alpha=alpha, zorder=10,
@@ -194,14 +210,20 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
         for i, T in enumerate(transforms):
             origin = T[:3, 3]
             # frames 0 and 1 share the base origin: draw frame 1 a little shorter to tell them apart
-            length = frame_length * (0.7 if i == 1 else 1.0)
-            for axis, axis_color in enumerate(("tab:red", "tab:green", "tab:blue")):
+            length = frame_length * (0.6 if i == 1 else 1.0)
+            for axis, (name, axis_color) in enumerate(zip("xyz", FRAME_COLORS, strict=True)):
                 tip = origin + length * T[:3, axis]
-                out["frames"].append(ax.plot(*np.stack([origin, tip]).T, color=axis_color, linewidth=1.5,
-                                             alpha=alpha)[0])
-            if i >= 2:
-                tip = origin + length * T[:3, 0]
-                out["labels"].append(ax.text(*tip, f"$x_{i}$", fontsize=7, color="tab:red", alpha=alpha))
+                out["frames"].append(ax.plot(*np.stack([origin, tip]).T, color=axis_color, linewidth=2.0,
+                                             alpha=alpha, solid_capstyle="round")[0])
+                if i == 1 and axis == 2:
+                    continue  # z1 lies on z0
+                end = origin + 1.15 * length * T[:3, axis]
+                out["frame_labels"].append(ax.text(*end, f"${name}_{i}$", fontsize=8, color=axis_color,
+                                                   fontweight="bold", alpha=alpha, ha="center", va="center",
+                                                   zorder=12))
+        top = pts[1]
+        out["frame_labels"].append(ax.text(top[0] + 0.03, top[1], top[2] + 0.03, r"joint 1 ($\theta_1$)",
+                                           fontsize=8, color="0.15", alpha=alpha, zorder=12))
     return out
 
 
@@ -303,7 +325,7 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     return fig
 
 
-def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True) -> dict:
+def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution=18) -> dict:
     """Point obstacles on a 3D axes, each with its translucent sphere of influence.
 
     Parameters
@@ -314,6 +336,8 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True) -> dict:
         Radii of influence.
     spheres, labels : bool
         Draw the spheres; label the obstacles b1..bM (as in the report).
+    resolution : int
+        Points around each sphere (>= 4; fewer draw faster).
 
     Returns
     -------
@@ -322,26 +346,30 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True) -> dict:
     """
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
     rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (len(obstacles),))
+    resolution = check_int(resolution, "resolution", low=4)
     out = {"points": None, "spheres": [], "labels": []}
     if not len(obstacles):
         return out
     for b, (p, r) in enumerate(zip(obstacles, rho0, strict=True)):
         c = _obstacle_color(b)
         if spheres:
-            out["spheres"].append(ax.plot_surface(*_sphere(p, r), color=c, alpha=0.12, linewidth=0,
+            out["spheres"].append(ax.plot_surface(*_sphere(p, r, resolution), color=c, alpha=0.12, linewidth=0,
                                                   shade=False))
         if labels:
             out["labels"].append(ax.text(p[0], p[1], p[2] + 0.03, f"$b_{{{b + 1}}}$", color=c, fontsize=10,
                                          fontweight="bold", zorder=10))
-    out["points"] = ax.plot(*obstacles.T, linestyle="none", marker="o", markersize=7, color="k",
+    out["points"] = ax.plot(*obstacles.T, linestyle="none", marker="o", markersize=8, color="k",
                             markerfacecolor="C3", label=r"obstacles ($\rho_0$ spheres)")[0]
     return out
 
 
 # -- plans -------------------------------------------------------------------------------
 def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=True, legend=True, elev=24.0,
-              azim=-62.0) -> Figure:
+              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis") -> Figure:
     """A plan in 3D: start, ghosted goal, snapshots, traces of O2 and O3, obstacles, closest approaches.
+
+    The arm is also drawn, highlighted, at the step where the body comes closest to the
+    obstacle it passes nearest (legend ``"closest approach (step k)"``).
 
     Parameters
     ----------
@@ -349,17 +377,25 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     ax : Axes3D, optional
         Draw here; default a new figure.
     snapshots : int
-        Intermediate configurations drawn faintly (>= 0).
+        Intermediate configurations drawn thinly, coloured by progress along the path (>= 0).
     title : str, optional
         Default: the obstacle count, control-point mode and :meth:`Plan.summary`.
     frames : bool
         DH frame triads on the start configuration.
     closest : bool
-        Mark, for each obstacle, the body point that comes closest along the path, with the distance.
+        Mark, for each obstacle, the body point that comes closest along the path, and draw
+        the arm at the nearest of these approaches.
     legend : bool
         Draw the legend.
     elev, azim : float
         View angles, degrees.
+    distance_labels : bool
+        Label each closest approach with its distance (offset, with a leader line). The
+        explorer leaves them out: its clearance panel carries them.
+    sphere_resolution : int
+        Points around each sphere of influence (fewer draw faster).
+    cmap : str or Colormap
+        Colours of the snapshots, from the start (0) to the goal (1).
 
     Returns
     -------
@@ -370,32 +406,47 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     fig, ax = _axes(ax, projection="3d", figsize=(9.0, 6.5))
     arm, path = plan.arm, plan.path
     content = [arm.body_points(plan.start), arm.body_points(plan.goal), arm.body_points(plan.final)]
-    for row in np.linspace(0, len(path) - 1, snapshots + 2)[1:-1].round().astype(int):
-        draw_arm(ax, arm, path[row], color="0.6", alpha=0.45, linewidth=1.8, labels=False)
+    colormap = plt.get_cmap(cmap)
+    last = max(len(path) - 1, 1)
+    snapshot_rows = np.linspace(0, len(path) - 1, snapshots + 2)[1:-1].round().astype(int)
+    for row in snapshot_rows:
+        draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6, linewidth=1.6, labels=False)
         content.append(arm.body_points(path[row]))
     draw_arm(ax, arm, plan.goal, color=GHOST_COLOR, alpha=0.35, linewidth=4.0, labels=False,
              label="goal (ghost)")
     if not plan.converged:
         draw_arm(ax, arm, plan.final, color=FINAL_COLOR, labels=False, label=f"final ({plan.status})")
-    draw_arm(ax, arm, plan.start, color=START_COLOR, frames=frames, label="start")
+    draw_arm(ax, arm, plan.start, color=None if frames else START_COLOR, frames=frames, label="start")
     origins = arm.origins(path[_rows(len(path))])
     ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.3, linestyle="--", label="trace of $O_2$")
     ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")
     content.append(origins[:, 3])
     obstacles, rho0 = plan.obstacles, plan.field.rho0
-    draw_obstacles(ax, obstacles, rho0)
-    if len(obstacles):
-        content.append(obstacles - rho0[:, None])
-        content.append(obstacles + rho0[:, None])
     if closest and len(obstacles):
-        for approach in maps.closest_approach(plan):
+        approaches = maps.closest_approach(plan)
+        worst = min(approaches, key=lambda a: a.distance)
+        draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6, labels=False,
+                 label=f"closest approach (step {worst.row:,})")
+        centre = obstacles.mean(axis=0)
+        for approach in approaches:
             b, p = approach.obstacle, approach.point
             c = _obstacle_color(b)
             ax.plot(*np.stack([obstacles[b], p]).T, color=c, linewidth=1.5, linestyle=":")
-            ax.plot(*p, marker="X", markersize=9, color=c, markeredgecolor="k", linestyle="none",
-                    label="closest approach of the body" if b == 0 else None)
-            text = f"{_mm(approach.distance)}\n({SEGMENT_LABELS[approach.segment]})"
-            ax.text(*(p + np.array([0.0, 0.0, -0.06])), text, color=c, fontsize=8, ha="center", va="top", zorder=11)
+            # small, so the obstacle's own marker stays visible around it
+            ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
+                    linestyle="none", label="closest approach of the body" if b == 0 else None)
+            if distance_labels:
+                anchor = _label_anchor(obstacles[b], centre, rho0[b])
+                ax.plot(*np.stack([p, anchor]).T, color=c, linewidth=0.8)
+                text = f"{_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
+                ax.text(*anchor, text, color=c, fontsize=8, fontweight="bold", ha="center", va="top", zorder=11,
+                        bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor=c, linewidth=0.5,
+                                  alpha=0.85))
+                content.append(anchor)
+    draw_obstacles(ax, obstacles, rho0, resolution=sphere_resolution)
+    if len(obstacles):
+        content.append(obstacles - rho0[:, None])
+        content.append(obstacles + rho0[:, None])
     _fit_3d(ax, np.concatenate([np.reshape(c, (-1, 3)) for c in content]))
     if title is None:
         what = "Path without obstacles" if not len(obstacles) else f"Path among {len(obstacles)} obstacles"
@@ -403,9 +454,22 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
         title = f"{what} ({mode})\n{plan.summary()}"
     ax.set_title(title, fontsize=10)
     if legend:
-        ax.legend(loc="upper left", fontsize=8, framealpha=0.85)
+        handles, _ = ax.get_legend_handles_labels()
+        if len(snapshot_rows):
+            handles.append(Line2D([], [], color=colormap(0.5), linewidth=1.6,
+                                  label=f"{len(snapshot_rows)} snapshots (dark to light: start to goal)"))
+        ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.85)
     ax.view_init(elev=elev, azim=azim)
     return fig
+
+
+def _label_anchor(obstacle, centre, radius):
+    """Where an obstacle's distance label goes: outside its sphere, away from the other obstacles, below."""
+    away = obstacle[:2] - centre[:2]
+    norm = float(np.linalg.norm(away))
+    away = away / norm if norm > 1e-9 else np.array([1.0, 0.0])
+    return np.array([obstacle[0] + 1.05 * radius * away[0], obstacle[1] + 1.05 * radius * away[1],
+                     obstacle[2] - 0.9 * radius])
 
 
 def plot_joints(plan, *, axes=None) -> Figure:
@@ -452,23 +516,43 @@ def plot_joints(plan, *, axes=None) -> Figure:
     return fig
 
 
-def plot_clearance(plan, *, ax=None) -> Figure:
+def _spread(wanted, low, high, gap):
+    """Positions near ``wanted`` (any order), at least ``gap`` apart, kept within [low, high] where possible."""
+    wanted = np.asarray(wanted, dtype=float)
+    order = np.argsort(wanted, kind="stable")
+    placed = np.empty_like(wanted)
+    previous = -np.inf
+    for i in order:
+        placed[i] = previous = max(wanted[i], previous + gap, low)
+    overflow = placed.max(initial=low) - high
+    if overflow > 0:  # shift the whole stack down, never below low
+        placed = np.maximum(placed - overflow, low + gap * np.argsort(np.argsort(placed)))
+    return placed
+
+
+def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     r"""Distance of O2 (dashed), O3 (dotted) and the body (solid) to each obstacle against step.
 
     The horizontal line is :math:`\rho_0`: below it a control point feels the obstacle. The
-    body's closest approach to each obstacle is marked.
+    y axis stops at ``ylim_factor`` times :math:`\rho_0` (the curves are clipped there, and the
+    plot says so), so clearances of a few millimetres stay visible. The body's closest
+    approach to each obstacle is marked, and labelled with its distance through a leader line;
+    the labels keep a minimum vertical separation, so they never overlap.
 
     Parameters
     ----------
     plan : Plan
     ax : Axes, optional
+    ylim_factor : float
+        Top of the y axis in units of the largest :math:`\rho_0` (raised if a closest approach
+        lies higher).
 
     Returns
     -------
     Figure
     """
     _check_plan(plan)
-    fig, ax = _axes(ax, figsize=(7.0, 4.5))
+    fig, ax = _axes(ax, figsize=(7.0, 4.8))
     obstacles = plan.obstacles
     ax.set_xlabel("step")
     ax.set_ylabel("distance to obstacle (m)")
@@ -478,21 +562,37 @@ def plot_clearance(plan, *, ax=None) -> Figure:
         return fig
     rows = _rows(len(plan.path))
     dist = plan.distances(rows)
-    full = plan.clearance["body"]
     approaches = maps.closest_approach(plan)
+    rho0 = np.unique(plan.field.rho0)
+    nearest = np.array([a.distance for a in approaches])
+    top = max(ylim_factor * float(rho0.max()), 1.25 * float(nearest.max()))
+    last = max(len(plan.path) - 1, 1)
     for b in range(len(obstacles)):
         c = _obstacle_color(b)
         ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)
         ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")
         ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")
-        a = approaches[b]
-        ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=9, linestyle="none")
-        ax.annotate(f"{_mm(full[b])}", (a.row, a.distance), textcoords="offset points", xytext=(7, 7),
-                    color=c, fontsize=8, fontweight="bold",
-                    bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.8))
-    rho0 = np.unique(plan.field.rho0)
     for k, r in enumerate(rho0):
         ax.axhline(r, color="k", linestyle="-.", linewidth=1, label=r"$\rho_0$" if k == 0 else None)
+    # the minima on top of the curves, their labels a fixed gap apart (axes fractions)
+    wanted = nearest / top + 0.16
+    heights = _spread(wanted, 0.12, 0.80, 0.11)
+    for a, height in zip(approaches, heights, strict=True):
+        b, c = a.obstacle, _obstacle_color(a.obstacle)
+        ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10, linestyle="none",
+                zorder=6)
+        across = a.row / last
+        ha = "left" if across < 0.25 else "right" if across > 0.75 else "center"
+        ax.annotate(f"$b_{{{b + 1}}}$: {_mm(a.distance)} ({SEGMENT_LABELS[a.segment]}, step {a.row:,})",
+                    (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha, va="bottom",
+                    color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
+                    arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
+                    bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9))
+    clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
+    if clipped:
+        ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right", va="top",
+                fontsize=7, color="0.3", style="italic",
+                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.85))
     handles = [Line2D([], [], color=_obstacle_color(b), linewidth=2, label=f"$b_{{{b + 1}}}$")
                for b in range(len(obstacles))]
     handles += [Line2D([], [], color="0.3", linewidth=1.8, label="body"),
@@ -501,9 +601,11 @@ def plot_clearance(plan, *, ax=None) -> Figure:
                 Line2D([], [], color="k", linestyle="-.", linewidth=1, label=rf"$\rho_0$ = {rho0[0]:g} m"),
                 Line2D([], [], marker="X", color="0.5", markeredgecolor="k", linestyle="none",
                        label="closest approach of the body")]
-    ax.legend(handles=handles, fontsize=8, ncol=3, loc="upper center")
-    top = max(float(np.nanmax([dist[k].max() for k in ("O2", "O3", "body")])), float(rho0.max()))
-    ax.set_ylim(0.0, 1.4 * top)  # head room for the legend
+    # below the axes: inside it would sit on the curves, which fill the clipped range
+    ax.legend(handles=handles, fontsize=7, ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.13),
+              frameon=False, columnspacing=1.2, handlelength=2.2)
+    ax.set_ylim(0.0, top)
+    ax.set_xlim(-0.02 * last, 1.02 * last)
     ax.grid(True, alpha=0.3)
     ax.set_title(f"Clearance along the path: min body clearance {_mm(plan.min_body_clearance)}", fontsize=10)
     return fig

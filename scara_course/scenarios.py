@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._checks import check_configuration, check_obstacles
+from ._checks import check_configuration
 from .errors import InputTypeError, InputValueError, ScenarioError
 from .fields import make_field
 from .kinematics import Scara
@@ -48,6 +48,8 @@ class Scenario:
     name, description : str
     zeta, eta, rho0, alpha, eps, max_iters, control_points, escape, seed, switch_distance, eta_body
         As in :func:`scara_course.planner.plan`.
+    max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact
+        As in :func:`scara_course.planner.plan` (escape and stuck-test settings).
     """
 
     start: np.ndarray
@@ -67,31 +69,49 @@ class Scenario:
     seed: int = 0
     switch_distance: float | None = None
     eta_body: float = 0.5
+    max_escapes: int = 10
+    walk_steps: int = 100
+    walk_size: float = 0.02
+    stuck_window: int = 200
+    stuck_progress: float = 0.1
+    contact: float = 1e-3
 
     def __post_init__(self):
         set_ = object.__setattr__
+        if self.arm is None:
+            set_(self, "arm", Scara())
         set_(self, "start", check_configuration(self.start, "start", allow_batch=False))
-        set_(self, "goal", check_configuration(self.goal, "goal", allow_batch=False))
-        set_(self, "obstacles", check_obstacles(self.obstacles))
         for key in ("name", "description"):
             if not isinstance(getattr(self, key), str):
                 raise InputTypeError(f"{key} must be a string, got {getattr(self, key)!r}")
-        make_field(self.goal, self.obstacles, arm=self.arm, zeta=self.zeta, eta=self.eta, rho0=self.rho0,
-                   switch_distance=self.switch_distance, control_points=self.control_points, eta_body=self.eta_body)
+        field_ = make_field(self.goal, self.obstacles, arm=self.arm, zeta=self.zeta, eta=self.eta, rho0=self.rho0,
+                            switch_distance=self.switch_distance, control_points=self.control_points,
+                            eta_body=self.eta_body)
         # a file whose start or goal the arm cannot reach is refused when read, not when planned
         self.arm.check_limits(self.start, "start")
-        self.arm.check_limits(self.goal, "goal")
-        check_settings(self.alpha, self.eps, self.max_iters, self.escape, self.seed, 10, 100, 0.02, 200, 0.1,
-                       1e-3, "auto")
-        set_(self, "zeta", tuple(float(v) for v in self.zeta))
-        set_(self, "eta", tuple(float(v) for v in self.eta))
-        if np.ndim(self.rho0):
-            set_(self, "rho0", tuple(float(v) for v in self.rho0))
+        self.arm.check_limits(field_.goal, "goal")
+        settings = check_settings(self.alpha, self.eps, self.max_iters, self.escape, self.seed, self.max_escapes,
+                                  self.walk_steps, self.walk_size, self.stuck_window, self.stuck_progress,
+                                  self.contact, "auto")
+        # store plain Python values: what to_json writes and from_json reads back, exactly
+        set_(self, "goal", field_.goal)
+        set_(self, "obstacles", field_.obstacles)
+        set_(self, "zeta", field_.zeta)
+        set_(self, "eta", field_.eta)
+        set_(self, "eta_body", field_.eta_body)
+        set_(self, "switch_distance", field_.switch_distance)
+        set_(self, "rho0", float(self.rho0) if np.ndim(self.rho0) == 0 else tuple(field_.rho0.tolist()))
+        for key in ("alpha", "max_iters", "escape", "seed", "max_escapes", "walk_steps", "walk_size",
+                    "stuck_window", "stuck_progress", "contact"):
+            set_(self, key, settings[key])
+        if self.eps is not None:
+            set_(self, "eps", settings["eps"])
 
     def plan_keywords(self) -> dict:
         """The keywords this scenario passes to :func:`plan`."""
         keys = ("zeta", "eta", "rho0", "alpha", "eps", "max_iters", "control_points", "escape", "seed",
-                "switch_distance", "eta_body")
+                "switch_distance", "eta_body", "max_escapes", "walk_steps", "walk_size", "stuck_window",
+                "stuck_progress", "contact")
         return {k: getattr(self, k) for k in keys}
 
     def plan(self, **overrides) -> Plan:
@@ -171,8 +191,8 @@ class Scenario:
             Not JSON, a missing or unknown key, or a value of the wrong type or shape;
             the message names the key.
         """
-        # JSON text is an object (or, mistakenly, an array); anything else is taken for a path
-        if isinstance(source, os.PathLike) or (isinstance(source, str) and not source.lstrip().startswith(("{", "["))):
+        # a string naming an existing file is a path; any other string is JSON text
+        if isinstance(source, os.PathLike) or (isinstance(source, str) and _looks_like_path(source)):
             path = pathlib.Path(source)
             try:
                 text = path.read_text(encoding="utf-8")
@@ -189,6 +209,8 @@ class Scenario:
         except json.JSONDecodeError as exc:
             raise ScenarioError(
                 f"scenario is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+        except RecursionError:
+            raise ScenarioError("scenario is not valid JSON: nested too deeply") from None
         return cls.from_dict(data)
 
     @classmethod
@@ -237,6 +259,19 @@ def _key_of(exc: Exception, kwargs: dict) -> str:
     return word if word in kwargs or word in {f.name for f in dataclasses.fields(Scenario)} else "?"
 
 
+def _looks_like_path(text: str) -> bool:
+    """True for a string that names a file, or that cannot be JSON text (no bracket, quote, digit)."""
+    stripped = text.strip()
+    if not stripped:
+        return False
+    if stripped[0] in "{[\"-0123456789" or stripped in ("null", "true", "false"):
+        try:
+            return pathlib.Path(text).is_file()
+        except (OSError, ValueError):  # too long, or a NUL byte: not a file name
+            return False
+    return True
+
+
 def _arm_from_dict(data) -> Scara:
     if not isinstance(data, dict):
         raise ScenarioError(f"scenario key 'arm': expected an object with a1, a2, d1, got {data!r}")
@@ -251,9 +286,8 @@ def _arm_from_dict(data) -> Scara:
                 continue
             if not (isinstance(value, list) and len(value) == 2):
                 raise ScenarioError(f"scenario key 'arm.{key}': expected [low, high], got {value!r}")
-            low, high = (-math.inf if value[0] is None else value[0]), (math.inf if value[1] is None else value[1])
-            _numbers([low if math.isfinite(low) else 0.0, high if math.isfinite(high) else 0.0], f"arm.{key}")
-            kwargs[key] = (low, high)
+            _numbers([0.0 if v is None else v for v in value], f"arm.{key}")  # None means unbounded
+            kwargs[key] = (-math.inf if value[0] is None else value[0], math.inf if value[1] is None else value[1])
         else:
             _numbers([value], f"arm.{key}")
             kwargs[key] = value

@@ -33,6 +33,6 @@ def cycloidal(q0, q1, n: int) -> np.ndarray:
     """
     start = check_configuration(q0, "q0", allow_batch=False)
     end = check_configuration(q1, "q1", allow_batch=False)
-    n = check_int(n, "n", low=2)
+    n = check_int(n, "n", low=2, high=10_000_000)
     tau = np.linspace(0.0, 1.0, n)[:, None]
     return start + (end - start) * (tau - np.sin(2.0 * np.pi * tau) / (2.0 * np.pi))

@@ -235,7 +235,7 @@ def test_ik_unreachable_states_the_radii(arm, p, why):
 
 @pytest.mark.parametrize("z", [0.35, -0.01])
 def test_ik_height_outside_the_stroke(z):
-    with pytest.raises(JointLimitError, match=r"d3 = .* outside its limits \[0, 0.3\] \(the quill's stroke\)") as info:
+    with pytest.raises(JointLimitError, match=r"d3 = .* outside its limits \[0, 0.3\] \(the quill's stroke") as info:
         ARM.ik([0.5, 0.5, z])
     assert type(info.value) is JointLimitError
 
@@ -265,7 +265,7 @@ def test_obstacle_exactly_on_o2_or_o3_is_a_collision_without_warnings(where):
     b = ARM.origins(REPORT_START)[where]
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        with pytest.raises(CollisionError, match=r"^start puts the arm's .* 0 from obstacle 1 at") as info:
+        with pytest.raises(CollisionError, match=r"^start puts the arm's .* at 0 m from obstacle b2 at") as info:
             plan(REPORT_START, REPORT_GOAL, _with_obstacle(b))
     assert type(info.value) is CollisionError
 
@@ -274,7 +274,7 @@ def test_obstacle_exactly_on_o2_or_o3_is_a_collision_without_warnings(where):
 def test_start_with_the_body_on_an_obstacle(segment, fraction, part):
     body = ARM.body_points(REPORT_START)
     b = (1 - fraction) * body[segment] + fraction * body[segment + 1] + [0.0, 0.0005, 0.0]  # within contact
-    with pytest.raises(CollisionError, match=rf"^start puts the arm's {part} 0.000[45]\d* from obstacle 2 at ") as info:
+    with pytest.raises(CollisionError, match=rf"^start puts the arm's {part} at 0.000[45]\d* m from obstacle b3 at ") as info:
         plan(REPORT_START, REPORT_GOAL, _with_obstacle(b, index=2))
     assert "in collision" in str(info.value)
 
@@ -282,7 +282,7 @@ def test_start_with_the_body_on_an_obstacle(segment, fraction, part):
 def test_goal_with_the_body_on_an_obstacle():
     body = ARM.body_points(REPORT_GOAL)
     b = 0.5 * (body[2] + body[3])
-    with pytest.raises(CollisionError, match=r"^goal puts the arm's link 2 [-+.e\d]+ from obstacle 0 at ") as info:
+    with pytest.raises(CollisionError, match=r"^goal puts the arm's link 2 at [-+.e\d]+ m from obstacle b1 at ") as info:
         plan(REPORT_START, REPORT_GOAL, [b])
     assert type(info.value) is CollisionError
 
@@ -384,3 +384,38 @@ def test_every_exception_is_exported_and_a_value_or_type_error():
     for cls in (UnreachableError, JointLimitError, CollisionError, scara_course.ScenarioError):
         assert issubclass(cls, InputValueError) and issubclass(cls, ValueError)
     assert issubclass(InputTypeError, TypeError)
+
+
+# --- found in review: rounding at a limit, runaway buffers, unchecked helpers ----------------------
+def test_float32_copy_of_the_report_goal_on_the_quill_limit_plans_like_float64():
+    """float32(0.3) is 0.30000001: rounding, not a joint-limit violation."""
+    exact = plan(REPORT_START, REPORT_GOAL, REPORT_OBSTACLES, max_iters=2_000)
+    single = plan(np.float32(REPORT_START), np.float32(REPORT_GOAL), REPORT_OBSTACLES, max_iters=2_000)
+    assert single.status == exact.status
+    np.testing.assert_allclose(single.path[-1], exact.path[-1], atol=1e-5)
+    with pytest.raises(JointLimitError, match=r"goal has d3 = 0\.3000001"):
+        plan(REPORT_START, [1.0, 1.0, 0.3 + 1e-7 + 1e-9])
+
+
+def test_max_iters_beyond_the_buffer_cap_is_refused_by_name():
+    with pytest.raises(InputValueError, match="max_iters must be <= 10,000,000"):
+        plan([0, 0.1, 0.01], [1, 1, 0.2], max_iters=10**9)
+
+
+def test_tiny_alpha_does_not_overflow_the_compiled_loop():
+    result = plan([0, 0.1, 0.01], [1, 1, 0.2], [[0.9, 0.4, 0.2]], alpha=1e-300, eps=1.0, max_iters=5)
+    assert result.status in ("converged", "max_iterations")
+
+
+@pytest.mark.parametrize(("call", "error", "words"), [
+    (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", "a"), InputTypeError, "s is a string"),
+    (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", [0.1, 0.2]), InputValueError, "s has shape (2,)"),
+    (lambda: ARM.clip(None), InputTypeError, "q is None"),
+    (lambda: ARM.within_limits("abc"), InputTypeError, "q is a string"),
+    (lambda: ARM.check_limits(np.zeros((3, 1))), InputValueError, "has shape (3, 1)"),
+])
+def test_small_entry_points_check_their_input(call, error, words):
+    with pytest.raises(error) as info:
+        call()
+    assert type(info.value) is error
+    assert words in str(info.value)

@@ -7,6 +7,7 @@ issue 8's table and live in ``test_bad_input.py``.
 from __future__ import annotations
 
 import math
+import re
 import warnings
 
 import numpy as np
@@ -275,13 +276,13 @@ def test_goal_inside_an_obstacles_influence_is_reported():
     obstacles = scenario.obstacles.copy()
     obstacles[2] = goal_o3 + 0.85 * (obstacles[2] - goal_o3)  # nudge b3 towards O3 at the goal
     assert np.linalg.norm(obstacles[2] - goal_o3) < 0.2
-    with pytest.warns(GoalInfluenceWarning, match="obstacle 2") as record:
+    with pytest.warns(GoalInfluenceWarning, match="b3") as record:
         result = scenario.replace(obstacles=obstacles).plan()
     assert issubclass(record[0].category, UserWarning)
     assert "O3" in str(record[0].message)
     assert result.status == "goal_in_influence"
     assert result.iterations < result.settings["max_iters"] // 4
-    assert any("obstacle 2" in text for text in result.goal_in_influence)
+    assert any(re.search(r"O3 is 0\.\d{3} m from b3 \(rho0 = 0\.2 m\)", text) for text in result.goal_in_influence)
 
 
 # --- random obstacle sets ------------------------------------------------------------------------------

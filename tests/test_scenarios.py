@@ -6,6 +6,7 @@ import json
 import math
 import os
 import pathlib
+import re
 
 import numpy as np
 import pytest
@@ -13,6 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from scara_course import Scara, Scenario, ScenarioError, plan, seed_free, seed_obstacles
+from scara_course.scenarios import REPORT_GOAL, REPORT_START
 
 TABLE_3_START = [0.0, 0.0873, 0.01]
 TABLE_3_GOAL = [math.pi / 2, 2 * math.pi / 3, 0.3]
@@ -261,3 +263,45 @@ def test_replace_validates_again():
     assert moved.obstacles.shape == (1, 3)
     with pytest.raises(ValueError, match="obstacles"):
         scenario.replace(obstacles=[[0.1, 0.9]])
+
+
+# --- found in review -------------------------------------------------------------------------------
+def test_a_single_number_gain_is_used_for_both_origins():
+    base = seed_obstacles()
+    assert base.replace(eta=1.0).eta == (1.0, 1.0)
+    loaded = Scenario.from_json(json.dumps({**base.to_dict(), "zeta": 3}))
+    assert loaded.zeta == (3.0, 3.0)
+
+
+def test_numpy_typed_settings_are_stored_as_plain_values_and_saved():
+    s = seed_obstacles().replace(rho0=np.float32(0.25), max_iters=np.int64(100), escape=np.bool_(True))
+    again = Scenario.from_json(s.to_json())
+    assert (again.rho0, again.max_iters, again.escape) == (float(np.float32(0.25)), 100, True)
+    assert type(s.max_iters) is int and type(s.escape) is bool
+
+
+def test_escape_and_stuck_settings_round_trip_and_reach_the_planner():
+    s = seed_obstacles().replace(walk_size=0.05, walk_steps=50, max_escapes=3, stuck_window=300, contact=0.002)
+    again = Scenario.from_json(s.to_json())
+    assert (again.walk_size, again.walk_steps, again.max_escapes, again.stuck_window, again.contact) == \
+        (0.05, 50, 3, 300, 0.002)
+    result = again.plan(max_iters=10)
+    assert result.settings["walk_size"] == 0.05 and result.settings["stuck_window"] == 300
+
+
+def test_arm_none_means_the_report_arm():
+    assert Scenario(start=REPORT_START, goal=REPORT_GOAL, arm=None).arm == Scara()
+
+
+@pytest.mark.parametrize(("text", "words"), [
+    ("", "not valid JSON"),
+    ("null", "must be a JSON object"),
+    ("5", "must be a JSON object"),
+    ('"hello"', "must be a JSON object"),
+    ("[" * 100_000, "nested too deeply"),
+    ('{"start": [0, 0.1, 0.01], "goal": [1, 1, 0.2], "obstacles": [], "arm": {"d3_limits": ["a", 0.3]}}',
+     "'arm.d3_limits'"),
+])
+def test_odd_json_texts_get_a_scenario_error(text, words):
+    with pytest.raises(ScenarioError, match=re.escape(words)):
+        Scenario.from_json(text)
