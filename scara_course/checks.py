@@ -31,6 +31,8 @@ report's (``Scara()``: a1 = a2 = 0.5, d1 = 0.3) unless an ``arm`` is passed.
 
 from __future__ import annotations
 
+import copy
+import functools
 import math
 import numbers
 from collections.abc import Callable
@@ -113,19 +115,56 @@ class _AnswerError(Exception):
     """An answer that could not be compared (raised, None, wrong shape...), with the reason."""
 
 
-def _fmt(value) -> str:
-    """Short text for an array or number in a message."""
+def _fmt(value, precision: int = 4) -> str:
+    """Short text for an array or number in a message, with ``precision`` digits."""
     if isinstance(value, np.ndarray):
-        return np.array2string(value, precision=4, suppress_small=True, separator=", ").replace("\n", "")
+        return np.array2string(value, precision=precision, suppress_small=True, separator=", ").replace("\n", "")
     if isinstance(value, float):
-        return f"{value:.6g}"
+        return f"{value:.{max(precision, 6)}g}"
     if isinstance(value, tuple):
-        return "(" + ", ".join(_fmt(v) for v in value) + ")"
+        return "(" + ", ".join(_fmt(v, precision) for v in value) + ")"
     return repr(value)
 
 
+def _fmt_pair(expected, got) -> tuple[str, str]:
+    """expected and got as text, with enough digits that two different values print differently.
+
+    A small step (alpha = 1e-4) on a configuration of order one changes only the fifth digit:
+    with four digits a wrong answer would print exactly like the right one.
+    """
+    for precision in (4, 6, 8, 10, 12, 15, 17):
+        e_text, g_text = _fmt(expected, precision), _fmt(got, precision)
+        if e_text != g_text:
+            break
+    return e_text, g_text
+
+
+def _is_complex(arr: np.ndarray) -> bool:
+    """True for a complex array, or an object array (SymPy, Python numbers) holding a non-real entry."""
+    if arr.dtype.kind == "c":
+        return True
+    if arr.dtype.kind != "O":
+        return False
+    for item in arr.flat:
+        if isinstance(item, numbers.Real):
+            continue
+        try:
+            if complex(item).imag != 0:
+                return True
+        except Exception:  # a symbol, a string...: not a number at all, reported as such later
+            continue
+    return False
+
+
 def _as_answer(got, shape: tuple[int, ...]) -> np.ndarray:
-    """The student's return value as a float array of the expected shape, or a _AnswerError."""
+    """The student's return value as a float array of the expected shape, or a _AnswerError.
+
+    The value comes from student code: converting it may raise anything (a SymPy symbol, an
+    object whose ``__float__`` fails...), and every such failure becomes a reason, never a
+    crash. A vector returned as a column or a row (a SymPy ``Matrix``, an ``np.matrix``: shape
+    (3, 1) or (1, 3)) is accepted where a flat vector is expected, a 1-entry array where a
+    number is. Complex numbers are refused (converting them would drop the imaginary part).
+    """
     if got is None:
         raise _AnswerError("your function returned None: did you forget the `return` line?")
     if got is Ellipsis:
@@ -133,15 +172,24 @@ def _as_answer(got, shape: tuple[int, ...]) -> np.ndarray:
     if isinstance(got, (str, bytes)):
         raise _AnswerError(f"your function returned a string ({got!r}); expected numbers, shape {shape}")
     try:
-        arr = np.asarray(got, dtype=float)
-    except (TypeError, ValueError) as exc:
-        raise _AnswerError(f"your answer could not be read as numbers ({exc}); expected shape {shape}") from None
+        raw = np.asarray(got)
+        complex_ = _is_complex(raw)
+        arr = None if complex_ else raw.astype(float)
+    except Exception as exc:  # the answer is student code: any failure to convert is a finding
+        raise _AnswerError(f"your answer could not be read as numbers ({type(exc).__name__}: {exc}); "
+                           f"expected shape {shape}") from None
+    if complex_:
+        raise _AnswerError("your answer contains complex numbers; expected real numbers, shape "
+                           f"{shape} (a square root of a negative number? cmath and ** 0.5 give complex ones)")
+    if arr.shape != shape and len(shape) <= 1 and arr.size == math.prod(shape) and arr.squeeze().shape == shape:
+        arr = arr.reshape(shape)  # a column or a row (SymPy Matrix, np.matrix), or a 1-entry array
     if arr.shape != shape:
         extra = ""
         if arr.ndim == 0:
             extra = " (a single number: a potential or a norm, where a vector was expected?)"
         elif arr.size == math.prod(shape):
-            extra = f" (right number of entries: use np.reshape or return a flat array of shape {shape})"
+            extra = (f" (right number of entries: return a flat array of shape {shape})" if len(shape) == 1
+                     else f" (right number of entries, wrongly arranged: np.reshape it to {shape})")
         raise _AnswerError(f"your answer has shape {arr.shape}, expected {shape}{extra}")
     if not np.all(np.isfinite(arr)):
         raise _AnswerError(f"your answer contains NaN or inf: {_fmt(arr)}")
@@ -208,7 +256,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     for case in cases:
         try:
             try:
-                raw = func(*case.args, **case.kwargs)
+                # copies: an answer that changes q in place must change neither the case nor its hints
+                raw = func(*copy.deepcopy(case.args), **copy.deepcopy(case.kwargs))
             except NotImplementedError:
                 if passed == 0 and first is None:
                     return _not_attempted(name, len(cases), "the function still raises NotImplementedError")
@@ -231,11 +280,12 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     if first is None:
         return _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
     case, got, hint = first
+    expected_text, got_text = _fmt_pair(case.expected, got) if got is not None else (_fmt(case.expected), "")
     lines = [f"{name}: {passed} of {total} inputs right. First failure:",
              f"  input:    {case.label}",
-             f"  expected: {_fmt(case.expected)}"]
+             f"  expected: {expected_text}"]
     if got is not None:
-        lines.append(f"  got:      {_fmt(got)}")
+        lines.append(f"  got:      {got_text}")
     if hint:
         lines.append(f"  hint:     {hint}")
     return _report(name, WRONG, passed, total, lines, hint)
@@ -686,13 +736,65 @@ def check_segment_distance(func) -> CheckResult:
 # -- values ----------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class _Answer:
-    """A named value an exercise asks for: how to compute it, how close is close, hints."""
+    """A named value an exercise asks for: how to compute it, how close is close, hints.
+
+    ``concept`` is the hint shown for a wrong answer that no specific hint recognises: it says
+    where the number comes from, never which way the answer lies or how far off it is.
+    """
 
     question: str
     compute: Callable[[], float]
     tolerance: float = 1e-6  # absolute
     hints: tuple[tuple[Callable[[float, float], bool], str], ...] = ()
-    relative: bool = True  # say "too large, off by 4%"; False for an index, where that means nothing
+    concept: str = ""
+    rtol: float = 0.0  # relative tolerance, for values read off a log slider
+
+
+def _explorer_plan(obstacles=None, **overrides):
+    """A plan with the explorer's keywords (notebook 07): eta drives O2, O3 and the links alike."""
+    from .scenarios import seed_obstacles
+
+    scenario = seed_obstacles()
+    if obstacles is not None:
+        scenario = scenario.replace(obstacles=obstacles)
+    eta = overrides.pop("eta", None)
+    if eta is not None:
+        overrides.update(eta=(eta, eta), eta_body=eta)
+    return scenario.plan(**overrides)
+
+
+@functools.lru_cache(maxsize=1)
+def _explorer_links_eta(clearance: float = 0.15) -> float:
+    """The eta below which, in links mode, the body comes within ``clearance`` of an obstacle.
+
+    Bisection in log10(eta) on the explorer's range [1e-3, 0.5]; the smallest body clearance
+    grows with eta there (checked on the slider's notches).
+    """
+    low, high = -3.0, math.log10(0.5)  # clearance < 0.15 at 1e-3, > 0.15 at 0.5
+    while high - low > 1e-4:
+        mid = 0.5 * (low + high)
+        if _explorer_plan(eta=10**mid, control_points="links").min_body_clearance < clearance:
+            low = mid
+        else:
+            high = mid
+    return 10 ** (0.5 * (low + high))
+
+
+def _goal_influence_radius() -> float:
+    """Smallest distance between a goal origin (O2 or O3 at q_f) and an obstacle, report's scene."""
+    from .scenarios import seed_obstacles
+
+    scenario = seed_obstacles()
+    goal_origins = scenario.arm.origins(scenario.goal)[2:]
+    return float(np.linalg.norm(goal_origins[:, None, :] - scenario.obstacles[None, :, :], axis=-1).min())
+
+
+def _b2_low() -> np.ndarray:
+    from .scenarios import seed_obstacles
+
+    obstacles = seed_obstacles().obstacles.copy()
+    obstacles[1, 2] = 0.05
+    return obstacles
 
 
 def _scenario_plan(kind: str, **overrides):
@@ -747,31 +849,40 @@ def _trap_free_height() -> float:
 
 ANSWERS: dict[str, _Answer] = {
     "reach_outer": _Answer("outer radius of the reachable annulus of the report's arm", lambda: Scara().reach[1],
-                           hints=((lambda got, exp: math.isclose(got, exp**2), "a radius, not its square"),)),
+                           hints=((lambda got, exp: math.isclose(got, exp**2), "a radius, not its square"),),
+                           concept="the farthest the tool gets from the base axis: both links in one line"),
     "reach_inner": _Answer("inner radius of the reachable annulus of the report's arm", lambda: Scara().reach[0],
                            hints=((lambda got, exp: got > 0, "with a1 = a2 the elbow can fold the tool back "
-                                                              "onto the base axis"),)),
+                                                              "onto the base axis"),),
+                           concept="the nearest the tool gets to the base axis: the elbow folded as far as it goes"),
     "rank_singular": _Answer("rank of the O3 Jacobian when theta2 = 0", lambda: _jacobian_rank_at(0.0),
                              hints=((lambda got, exp: got == 3, "at theta2 = 0 the two arm columns of J are "
-                                                                 "parallel: compare them"),)),
+                                                                 "parallel: compare them"),),
+                             concept="the rank is the number of linearly independent columns of J"),
     "free_steps": _Answer("steps of the report's obstacle-free plan", lambda: _scenario_plan("free").iterations,
-                          tolerance=0.5),
+                          tolerance=0.5, concept="plan.iterations of seed_free().plan(), alpha = 1e-4"),
     # a student's own loop (numpy torques) may round differently from the library's: allow a few steps
     "free_steps_coarse": _Answer("steps of the obstacle-free plan with alpha = 1e-3",
                                  lambda: _scenario_plan("free", alpha=1e-3).iterations, tolerance=5.5,
                                  hints=((lambda got, exp: abs(got - 10 * exp) < 100,
-                                         "that is about the count for alpha = 1e-4: use alpha = 1e-3"),)),
+                                         "that is about the count for alpha = 1e-4: use alpha = 1e-3"),),
+                                 concept="count the steps of your loop from the start until "
+                                         "||q - q_f|| < eps = 2 alpha, with alpha = 1e-3 and the clip at the limits"),
     "obstacle_steps": _Answer("steps of the report's plan among three obstacles",
-                              lambda: _scenario_plan("obstacles").iterations, tolerance=0.5),
+                              lambda: _scenario_plan("obstacles").iterations, tolerance=0.5,
+                              concept="plan.iterations of seed_obstacles().plan()"),
     "nearest_obstacle_body": _Answer(
         "index (0, 1 or 2) of the obstacle the arm's body passes closest to, origins-only plan",
-        lambda: float(np.argmin(_scenario_plan("obstacles").clearance["body"])), tolerance=0.5, relative=False,
+        lambda: float(np.argmin(_scenario_plan("obstacles").clearance["body"])), tolerance=0.5,
         hints=((lambda got, exp: got == 2, "that is the closest one to O3; the body includes the quill"),
-               (lambda got, exp: got == 3, "obstacles are numbered from 0: b1 is 0, b2 is 1, b3 is 2"))),
+               (lambda got, exp: got == 3, "obstacles are numbered from 0: b1 is 0, b2 is 1, b3 is 2")),
+        concept="plan.clearance['body'] has one entry per obstacle, numbered from 0"),
     "trap_free_height": _Answer("lowest height of the lamp above O2's circle at which the plan converges "
                                 "without escape (metres)", _trap_free_height, tolerance=5e-3,
                                 hints=((lambda got, exp: got >= 0.2 - 1e-9,
-                                        "lower: the trap disappears before O2 leaves the influence"),)),
+                                        "the trap disappears before O2 leaves the influence"),),
+                                concept="re-plan for a few heights of the lamp: the answer is where the plan "
+                                        "starts to converge"),
     "trap_barrier_width": _Answer("width in theta1 (rad) of the arc of O2's circle inside the lamp's influence, "
                                   "lamp 0.1 above the circle",
                                   # |O2 - lamp|^2 = h^2 + (2 a1 sin(dtheta / 2))^2 <= rho0^2 on both sides
@@ -780,11 +891,34 @@ ANSWERS: dict[str, _Answer] = {
                                   hints=((lambda got, exp: math.isclose(got, exp / 2, rel_tol=1e-2),
                                           "that is half of it: the arc runs on both sides of the lamp"),
                                          (lambda got, exp: math.isclose(got, exp / 4, rel_tol=1e-2),
-                                          "an angle is arc length divided by the radius a1 = 0.5"))),
+                                          "an angle is arc length divided by the radius a1 = 0.5")),
+                                  concept="O2 is inside the influence where its distance to the lamp, "
+                                          "sqrt(h^2 + chord^2), is at most rho0"),
     "quill_clearance_b2": _Answer(
         "smallest distance between b2 and the arm's body along the origins-only plan (metres)",
         lambda: float(_scenario_plan("obstacles").clearance["body"][1]), tolerance=2e-4,
-        hints=((lambda got, exp: got > 0.19, "that is the clearance of O2/O3; measure to the body's segments"),)),
+        hints=((lambda got, exp: got > 0.19, "that is the clearance of O2/O3; measure to the body's segments"),),
+        concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path"),
+    # notebook 07: numbers read off the explorer
+    "explorer_b2_low_steps": _Answer(
+        "steps of the explorer's plan with b2 moved down to z = 0.05 (all else at the defaults)",
+        lambda: _explorer_plan(obstacles=_b2_low()).iterations, tolerance=0.5,
+        hints=((lambda got, exp: got == 34_793, "that is the count with b2 where the report puts it (z = 0.2)"),),
+        concept="move only b2's z slider, to 0.05, and read the steps off the status line"),
+    "explorer_eta_links_15cm": _Answer(
+        "eta below which the body comes within 0.15 m of an obstacle, control points on the links",
+        _explorer_links_eta, tolerance=0.0, rtol=0.15,  # a notch of the log slider is a factor 1.12
+        hints=((lambda got, exp: got >= 0.49, "the default eta = 0.5 keeps the body about 0.2 m away in links mode"),),
+        concept="in links mode lower eta a notch at a time (all else at the defaults) and watch the status "
+                "line's min body clearance: the answer is where it first drops below 0.150 m"),
+    "explorer_rho0_goal_influence": _Answer(
+        "smallest radius of influence rho0 (m) that puts the goal inside an obstacle's influence",
+        # 0.21001: a notch of the rho0 slider either side (0.21, 0.22) is right, the report's 0.2 is not
+        _goal_influence_radius, tolerance=0.01,
+        hints=((lambda got, exp: got <= 0.2 + 1e-9, "at the report's rho0 = 0.2 the plan converges: the goal is "
+                                                    "still a minimum"),),
+        concept="the goal stops being a minimum as soon as an obstacle lies within rho0 of O2 or O3 at the goal: "
+                "the status line's warning names the obstacle and the distance"),
 }
 
 
@@ -809,25 +943,27 @@ def check_value(name: str, value) -> CheckResult:
     label = f"{name} ({answer.question})"
     if value is Ellipsis or value is None:
         return _not_attempted(name, 1, "the answer is still `...`")
-    if isinstance(value, np.ndarray) and value.size == 1 and value.dtype.kind in "iuf":
+    if isinstance(value, np.ndarray) and value.size == 1 and value.dtype.kind in "iufc":
         value = value.item()
+    if isinstance(value, (numbers.Complex, np.complexfloating)) and not isinstance(value, numbers.Real):
+        return _report(name, WRONG, 0, 1, [f"{label}: expected one real number, got the complex number "
+                                           f"{value!r}"], "a real number: drop the imaginary part only if it "
+                                                          "is zero, otherwise look for a square root of a negative")
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.integer, np.floating)):
         return _report(name, WRONG, 0, 1, [f"{label}: expected one number, got {type(value).__name__} "
                                            f"{value!r}"], "a single number")
-    got = float(value)
+    try:
+        got = float(value)
+    except Exception as exc:  # a numbers.Real subclass whose __float__ fails
+        return _report(name, WRONG, 0, 1, [f"{label}: {value!r} could not be read as a number ({exc})"],
+                       "a single number")
     expected = float(answer.compute())
-    if math.isfinite(got) and abs(got - expected) <= answer.tolerance:
+    if math.isfinite(got) and abs(got - expected) <= max(answer.tolerance, answer.rtol * abs(expected)):
         return _report(name, CORRECT, 1, 1, [f"{label}: correct ({_fmt(expected)})."])
-    hint = next((text for test, text in answer.hints if test(got, expected)), "")
-    # the expected value is not printed: it would give the answer away after one wrong try
-    if not math.isfinite(got):
-        how = "it is not a finite number"
-    elif not answer.relative:
-        how = "not this one"
-    elif expected != 0:
-        how = f"{'too large' if got > expected else 'too small'}, off by {abs(got - expected) / abs(expected):.0%}"
-    else:
-        how = f"{'too large' if got > expected else 'too small'}"
+    # neither the expected value nor the direction or size of the error is printed: after a few
+    # tries either would give the answer away without the exercise being done
+    hint = next((text for test, text in answer.hints if test(got, expected)), "") or answer.concept
+    how = "not within tolerance" if math.isfinite(got) else "not a finite number"
     lines = [f"{label}: not right.", f"  got:      {_fmt(got)} ({how})"]
     if hint:
         lines.append(f"  hint:     {hint}")

@@ -10,7 +10,8 @@ Commands (each has ``--help``)::
 
 Errors a user can make (a bad flag, a missing or malformed scenario file, a value the
 planner rejects) end with exit status 2 and one line on stderr naming the problem; never a
-traceback. Warnings are printed as one line each. Progress goes to stderr (``--quiet`` hides it).
+traceback. Warnings are printed as one line each. A closed stdout (``... --json | head``)
+ends quietly with status 141, as if killed by SIGPIPE. Progress goes to stderr (``--quiet`` hides it).
 """
 
 from __future__ import annotations
@@ -37,6 +38,7 @@ FIGURES = {
 }
 EXIT_USAGE = 2
 EXIT_INTERNAL = 1
+EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a program killed by a closed pipe
 
 
 class UsageError(Exception):
@@ -63,7 +65,7 @@ def _progress(total: int, quiet: bool, desc: str):
     from tqdm import tqdm
 
     # disable=None: a bar on a terminal, nothing in a log file or a pipe
-    return tqdm(total=total, desc=desc, file=sys.stderr, disable=True if quiet else None, leave=False, unit="step")
+    return tqdm(total=total, desc=desc, file=sys.stderr, disable=True if quiet else None, leave=False, unit="task")
 
 
 def _output_dir(value: str) -> pathlib.Path:
@@ -154,7 +156,15 @@ def _load_scenario(args):
     from .scenarios import Scenario, seed_free, seed_obstacles
 
     if args.file is not None:
-        return Scenario.from_json(pathlib.Path(args.file))
+        from .errors import ScenarioError
+
+        try:
+            return Scenario.from_json(pathlib.Path(args.file))
+        except ScenarioError as exc:
+            if args.file in str(exc):
+                raise
+            # "scenario is not valid JSON" alone does not say which file
+            raise ScenarioError(f"--file {args.file!r}: {exc}") from None
     return {"seed-free": seed_free, "seed-obstacles": seed_obstacles}[args.scenario]()
 
 
@@ -312,8 +322,23 @@ def _print_warning(message, category, filename, lineno, file=None, line=None):
     print(f"{PROG}: warning: {_one_line(message)}", file=sys.stderr)
 
 
+def _broken_pipe() -> int:
+    """The reader of stdout went away (``scara-course plan --json | head``): exit quietly.
+
+    As the Python documentation recommends, stdout is pointed at devnull, so that the
+    interpreter's final flush does not fail a second time and print a message.
+    """
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (AttributeError, OSError, ValueError):  # stdout without a file descriptor (a test's capture)
+        pass
+    return EXIT_BROKEN_PIPE
+
+
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run ``scara-course``; return the exit status (0 ok, 2 a usage or input error, 1 a bug).
+    """Run ``scara-course``; return the exit status (0 ok, 2 a usage or input error, 1 a bug, 141 stdout closed).
 
     Parameters
     ----------
@@ -327,9 +352,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         try:
             args = parser.parse_args(argv)
             command = f"{PROG} {args.command}"
-            return args.run(args)
+            status = args.run(args)
+            sys.stdout.flush()  # here, so that a closed pipe is noticed inside the try
+            return status
+        except BrokenPipeError:
+            return _broken_pipe()
         except UsageError as exc:
-            print(_one_line(exc), file=sys.stderr)
+            message = _one_line(exc)
+            # argparse's messages carry the prefix already; the commands' own do not
+            print(message if message.startswith(PROG) else f"{command}: error: {message}", file=sys.stderr)
             return EXIT_USAGE
         except (ValueError, TypeError, OSError) as exc:
             # scara_course's own errors are ValueError/TypeError subclasses whose message names the argument

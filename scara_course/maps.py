@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import weakref
 from dataclasses import dataclass
 from functools import cache
 
@@ -424,6 +425,10 @@ def closest_approach(plan) -> list[Approach]:
     obstacles = plan.obstacles
     if not len(obstacles):
         return []
+    cached = _last_approach.get("plan")
+    if cached is not None and cached() is plan:
+        # a plan is immutable, and the explorer's two panels both ask for the same one
+        return list(_last_approach["result"])
     dist = plan.distances()
     rows = dist["body"].argmin(axis=0)  # (M,)
     out = []
@@ -432,4 +437,8 @@ def closest_approach(plan) -> list[Approach]:
         body = plan.arm.body_points(plan.path[row])
         _, point = closest_on_segment(obstacles[b], body[segment], body[segment + 1])
         out.append(Approach(b, int(row), segment, point, float(dist["body"][row, b])))
+    _last_approach.update(plan=weakref.ref(plan), result=tuple(out))
     return out
+
+
+_last_approach: dict = {}  # the last plan (a weak reference) and its approaches

@@ -32,6 +32,7 @@ from matplotlib.animation import FuncAnimation, PillowWriter
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
 from . import maps
@@ -125,7 +126,7 @@ def _fit_3d(ax, points, *, margin=0.05) -> None:
     # equal scale on the three axes makes the arm look flat; zoom in to use the space
     ax.set_box_aspect(tuple(high - low), zoom=1.05)
     for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
-        axis.set_major_locator(MaxNLocator(5))  # fewer ticks: readable, and 3D text is slow to draw
+        axis.set_major_locator(MaxNLocator(4))  # fewer ticks: readable, and 3D text is slow to draw
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
@@ -301,28 +302,62 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     check_choice(method, "method", ("fk", "ik"))
     arm = Scara() if arm is None else arm
     q = cycloidal(REPORT_START if q0 is None else q0, REPORT_GOAL if q1 is None else q1, n)
-    fig, ax = _axes(ax, projection="3d")
+    error_ax = None
+    if ax is None and method == "ik":
+        # the IK figure's own lesson: how far the recomputed joints are from the sampled ones
+        fig = plt.figure(figsize=(12.0, 5.5), layout="constrained")
+        cells = fig.add_gridspec(1, 2, width_ratios=(1.5, 1.0))
+        ax = fig.add_subplot(cells[0], projection="3d")
+        error_ax = fig.add_subplot(cells[1])
+    else:
+        fig, ax = _axes(ax, projection="3d")
     if method == "ik":
         q_ik = arm.ik(arm.end_effector(q), elbow="down")
-        error = float(np.abs(joint_difference(q_ik, q)).max())
+        per_sample = np.abs(joint_difference(q_ik, q))  # (n, 3)
+        error = float(per_sample.max())
+        if error_ax is not None:
+            _plot_ik_error(error_ax, per_sample)
         drawn = q_ik
         title = "The cycloidal motion recomputed by inverse kinematics"
+        units = ("rad", "rad", "m")
         ax.text2D(0.98, 0.92, f"max |q_IK - q| = {error:.1e}", transform=ax.transAxes, fontsize=9, ha="right",
                   bbox=dict(boxstyle="round", facecolor="white", alpha=0.8))
     else:
         drawn = q
         title = "Forward kinematics along the cycloidal trajectory"
+    units = ("rad", "rad", "m")
     artists = draw_trajectory(ax, arm, drawn, snapshots=snapshots)
     points = np.concatenate([arm.body_points(drawn[artists["rows"]]).reshape(-1, 3), [[0, 0, 0]]])
     _fit_3d(ax, points)
-    ax.set_title(f"{title}\n$q_0$ = ({', '.join(f'{v:.3g}' for v in drawn[0])}) to "
-                 f"$q_1$ = ({', '.join(f'{v:.3g}' for v in drawn[-1])}), {len(q)} samples", fontsize=10)
+    def joints(values):
+        return ", ".join(f"{v:.3g} {u}" for v, u in zip(values, units, strict=True))
+
+    ax.set_title(f"{title}\n$q_0$ = ({joints(drawn[0])}) to $q_1$ = ({joints(drawn[-1])}), {len(q)} samples",
+                 fontsize=10)
     handles = [Line2D([], [], color=plt.get_cmap("viridis")(0.0), linewidth=2.5, label="arm at the start"),
                Line2D([], [], color=plt.get_cmap("viridis")(1.0), linewidth=2.5, label="arm at the end"),
                artists["O2"], artists["O3"]]
     ax.legend(handles=handles, loc="upper left", fontsize=8)
     ax.view_init(elev=28, azim=-55)
     return fig
+
+
+def _plot_ik_error(ax, per_sample) -> None:
+    """Per-sample |q_IK - q| of each joint on a log scale (exact zeros drawn at the floor)."""
+    floor = 1e-18
+    samples = np.arange(len(per_sample))
+    for j, (name, unit, color) in enumerate(((r"$\theta_1$", "rad", "C0"), (r"$\theta_2$", "rad", "C1"),
+                                             ("$d_3$", "m", "C2"))):
+        ax.semilogy(samples, np.maximum(per_sample[:, j], floor), marker="o", markersize=3, linewidth=1,
+                    color=color, label=f"{name} ({unit})")
+    eps = np.finfo(float).eps
+    ax.axhline(eps, color="k", linestyle="--", linewidth=1, label=f"machine epsilon {eps:.1e}")
+    ax.set_ylim(floor / 3, 1e-10)
+    ax.set_xlabel("sample along the trajectory")
+    ax.set_ylabel("|q_IK - q| (rad for the angles, m for the stroke)")
+    ax.set_title(f"Inverse kinematics error per sample (zeros drawn at {floor:g})", fontsize=10)
+    ax.legend(fontsize=8, loc="upper right")
+    ax.grid(True, which="both", alpha=0.3)
 
 
 def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution=18) -> dict:
@@ -356,10 +391,11 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
             out["spheres"].append(ax.plot_surface(*_sphere(p, r, resolution), color=c, alpha=0.12, linewidth=0,
                                                   shade=False))
         if labels:
-            out["labels"].append(ax.text(p[0], p[1], p[2] + 0.03, f"$b_{{{b + 1}}}$", color=c, fontsize=10,
+            out["labels"].append(ax.text(p[0] + 0.03, p[1], p[2] + 0.05, f"$b_{{{b + 1}}}$", color=c, fontsize=10,
                                          fontweight="bold", zorder=10))
-    out["points"] = ax.plot(*obstacles.T, linestyle="none", marker="o", markersize=8, color="k",
-                            markerfacecolor="C3", label=r"obstacles ($\rho_0$ spheres)")[0]
+    # a ring: a closest-approach X a few millimetres away stays visible inside it, and the ring around it
+    out["points"] = ax.plot(*obstacles.T, linestyle="none", marker="o", markersize=11, color="k",
+                            markerfacecolor="none", markeredgewidth=1.8, label=r"obstacles ($\rho_0$ spheres)")[0]
     return out
 
 
@@ -404,6 +440,7 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     _check_plan(plan)
     snapshots = check_int(snapshots, "snapshots", low=0)
     fig, ax = _axes(ax, projection="3d", figsize=(9.0, 6.5))
+    ax.set_autoscale_on(False)  # _fit_3d sets the limits; rescaling after every 3D line is slow
     arm, path = plan.arm, plan.path
     content = [arm.body_points(plan.start), arm.body_points(plan.goal), arm.body_points(plan.final)]
     colormap = plt.get_cmap(cmap)
@@ -427,7 +464,6 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
         worst = min(approaches, key=lambda a: a.distance)
         draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6, labels=False,
                  label=f"closest approach (step {worst.row:,})")
-        centre = obstacles.mean(axis=0)
         for approach in approaches:
             b, p = approach.obstacle, approach.point
             c = _obstacle_color(b)
@@ -436,18 +472,27 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
             ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
                     linestyle="none", label="closest approach of the body" if b == 0 else None)
             if distance_labels:
-                anchor = _label_anchor(obstacles[b], centre, rho0[b])
-                ax.plot(*np.stack([p, anchor]).T, color=c, linewidth=0.8)
-                text = f"{_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
-                ax.text(*anchor, text, color=c, fontsize=8, fontweight="bold", ha="center", va="top", zorder=11,
-                        bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor=c, linewidth=0.5,
-                                  alpha=0.85))
-                content.append(anchor)
+                content.append(_label_candidates(obstacles[b], rho0[b]))
     draw_obstacles(ax, obstacles, rho0, resolution=sphere_resolution)
     if len(obstacles):
         content.append(obstacles - rho0[:, None])
         content.append(obstacles + rho0[:, None])
     _fit_3d(ax, np.concatenate([np.reshape(c, (-1, 3)) for c in content]))
+    ax.view_init(elev=elev, azim=azim)
+    if closest and distance_labels and len(obstacles):
+        # labels go where the picture is emptiest: away from the obstacles, the start arm and each other
+        busy = [obstacles, arm.body_points(plan.start), arm.body_points(path[worst.row])]
+        for approach in approaches:
+            b, p = approach.obstacle, approach.point
+            c = _obstacle_color(b)
+            candidates = _label_candidates(obstacles[b], rho0[b])
+            anchor = candidates[np.argmax(_screen_gap(ax, candidates, np.concatenate(busy)))]
+            busy.append(np.repeat(anchor[None], 3, axis=0))  # weigh placed labels more
+            ax.plot(*np.stack([p, anchor]).T, color=c, linewidth=0.8)
+            text = f"{_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
+            ax.text(*anchor, text, color=c, fontsize=8, fontweight="bold", ha="center", va="center", zorder=11,
+                    bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor=c, linewidth=0.5,
+                              alpha=0.85))
     if title is None:
         what = "Path without obstacles" if not len(obstacles) else f"Path among {len(obstacles)} obstacles"
         mode = "control points: " + plan.settings.get("control_points", "origins")
@@ -459,17 +504,26 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
             handles.append(Line2D([], [], color=colormap(0.5), linewidth=1.6,
                                   label=f"{len(snapshot_rows)} snapshots (dark to light: start to goal)"))
         ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.85)
-    ax.view_init(elev=elev, azim=azim)
     return fig
 
 
-def _label_anchor(obstacle, centre, radius):
-    """Where an obstacle's distance label goes: outside its sphere, away from the other obstacles, below."""
-    away = obstacle[:2] - centre[:2]
-    norm = float(np.linalg.norm(away))
-    away = away / norm if norm > 1e-9 else np.array([1.0, 0.0])
-    return np.array([obstacle[0] + 1.05 * radius * away[0], obstacle[1] + 1.05 * radius * away[1],
-                     obstacle[2] - 0.9 * radius])
+def _label_candidates(obstacle, radius) -> np.ndarray:
+    """Places for an obstacle's distance label, shape (16, 3): just outside its sphere, above or below."""
+    angles = np.linspace(0.0, 2.0 * np.pi, 8, endpoint=False)
+    ring = np.column_stack([np.cos(angles), np.sin(angles), np.zeros(8)]) * 1.1 * radius
+    return np.concatenate([obstacle + ring + [0.0, 0.0, dz * radius] for dz in (-0.8, 0.8)])
+
+
+def _screen_gap(ax, points, busy) -> np.ndarray:
+    """For each point, its smallest on-screen distance (display units) to the busy points."""
+    from mpl_toolkits.mplot3d import proj3d
+
+    def screen(xyz):
+        x, y, _ = proj3d.proj_transform(*np.asarray(xyz, dtype=float).T, ax.get_proj())
+        return ax.transData.transform(np.column_stack([x, y]))
+
+    a, b = screen(points), screen(busy)
+    return np.linalg.norm(a[:, None] - b[None], axis=-1).min(axis=1)
 
 
 def plot_joints(plan, *, axes=None) -> Figure:
@@ -583,7 +637,7 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
                 zorder=6)
         across = a.row / last
         ha = "left" if across < 0.25 else "right" if across > 0.75 else "center"
-        ax.annotate(f"$b_{{{b + 1}}}$: {_mm(a.distance)} ({SEGMENT_LABELS[a.segment]}, step {a.row:,})",
+        ax.annotate(f"$b_{{{b + 1}}}$: {_mm(a.distance)} ({SEGMENT_LABELS[a.segment]})",
                     (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha, va="bottom",
                     color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
                     arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
@@ -593,19 +647,19 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
         ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right", va="top",
                 fontsize=7, color="0.3", style="italic",
                 bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.85))
-    handles = [Line2D([], [], color=_obstacle_color(b), linewidth=2, label=f"$b_{{{b + 1}}}$")
-               for b in range(len(obstacles))]
-    handles += [Line2D([], [], color="0.3", linewidth=1.8, label="body"),
+    # no entry per obstacle: the minima's labels name each obstacle in its colour
+    handles = [Line2D([], [], color="0.3", linewidth=1.8, label="body"),
                 Line2D([], [], color="0.3", linewidth=1.0, linestyle="--", label="$O_2$"),
                 Line2D([], [], color="0.3", linewidth=1.0, linestyle=":", label="$O_3$"),
                 Line2D([], [], color="k", linestyle="-.", linewidth=1, label=rf"$\rho_0$ = {rho0[0]:g} m"),
                 Line2D([], [], marker="X", color="0.5", markeredgecolor="k", linestyle="none",
                        label="closest approach of the body")]
     # below the axes: inside it would sit on the curves, which fill the clipped range
-    ax.legend(handles=handles, fontsize=7, ncol=4, loc="upper center", bbox_to_anchor=(0.5, -0.13),
+    ax.legend(handles=handles, fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13),
               frameon=False, columnspacing=1.2, handlelength=2.2)
     ax.set_ylim(0.0, top)
     ax.set_xlim(-0.02 * last, 1.02 * last)
+    ax.xaxis.set_major_locator(MaxNLocator(5, integer=True))
     ax.grid(True, alpha=0.3)
     ax.set_title(f"Clearance along the path: min body clearance {_mm(plan.min_body_clearance)}", fontsize=10)
     return fig
@@ -688,7 +742,7 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
         m = maps.split_wrapped(out["minima_q"][:, :2], span)
         out["minima"] = ax.plot(m[:, 0], m[:, 1], marker="o", markersize=16, markerfacecolor="none",
                                 markeredgecolor="red", markeredgewidth=2, linestyle="none", zorder=4,
-                                label=f"local minima of the slice ({len(out['minima_q'])})")[0]
+                                label=_minima_label(out["minima_q"], field.goal, grid.spacing))[0]
     ax.set_xlim(extent[:2])
     ax.set_ylim(extent[2:])
     ax.set_xlabel(r"$\theta_1$ (rad)")
@@ -696,6 +750,17 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
     ax.set_title(rf"Total potential over $(\theta_1, \theta_2)$ at $d_3$ = {grid.d3:.3g} m", fontsize=10)
     ax.legend(loc="lower left", fontsize=8, framealpha=0.85)
     return out
+
+
+def _minima_label(minima, goal, spacing) -> str:
+    """Name the slice's minima: which one is the goal, how many are spurious."""
+    near = np.all(np.abs(joint_difference(minima, goal)[:, :2]) <= 2 * np.asarray(spacing), axis=1)
+    spurious = int((~near).sum())
+    if near.any() and not spurious:
+        return "1 local minimum: the goal (no spurious minimum)" if len(minima) == 1 else \
+            f"{len(minima)} local minima, all at the goal"
+    what = "the goal and " if near.any() else ""
+    return f"{len(minima)} local minima: {what}{spurious} spurious"
 
 
 def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap="magma") -> dict:
@@ -723,13 +788,14 @@ def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap
     """
     field = maps.field_of(source)
     grid = maps.workspace_grid(field, z=z, n=n)
+    # the discs' rims are where U_rep falls to 0: bilinear smoothing would blur them into the mask
     u = np.ma.masked_less_equal(grid.potential, 0.0)
     h = grid.x[1] - grid.x[0]
     extent = (grid.x[0] - h / 2, grid.x[-1] + h / 2, grid.y[0] - h / 2, grid.y[-1] + h / 2)
     out = {"grid": grid, "circles": [], "O2": None, "O3": None, "obstacles": None}
     ax.set_facecolor("0.93")
     out["image"] = ax.imshow(u, origin="lower", extent=extent, norm=_log_norm(grid.potential, 1e-3), cmap=cmap,
-                             aspect="equal", interpolation="nearest")
+                             aspect="equal", interpolation="antialiased")
     if colorbar:
         _root(ax).colorbar(out["image"], ax=ax, label=rf"repulsive potential ($\eta$ = {grid.eta:g}, log scale)",
                            shrink=0.85)
@@ -754,16 +820,21 @@ def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap
     if path and isinstance(source, _plan_type()):
         origins = field.arm.origins(source.path[_rows(len(source.path))])
         out["O2"] = ax.plot(*origins[:, 2, :2].T, color=O2_COLOR, linestyle="--", linewidth=1.3,
-                            label="trace of $O_2$ (z = $d_1$)")[0]
-        out["O3"] = ax.plot(*origins[:, 3, :2].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")[0]
+                            label="trace of $O_2$ (at z = $d_1$, projected)")[0]
+        out["O3"] = ax.plot(*origins[:, 3, :2].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$ (projected)")[0]
         body = field.arm.body_points(source.start)
         ax.plot(*body[1:4, :2].T, color=START_COLOR, linewidth=2.5, label="start arm (top view)")
     ax.set_xlim(extent[:2])
     ax.set_ylim(extent[2:])
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(f"Repulsive potential on the plane z = {grid.z:.3g} m", fontsize=10)
-    ax.legend(loc="lower left", fontsize=7, framealpha=0.85)
+    where = "the obstacles' mean height" if z is None and len(obstacles) else "a horizontal plane"
+    ax.set_title(f"Repulsive potential on z = {grid.z:.3g} m ({where})\n"
+                 "top view, traces projected onto the plane", fontsize=10)
+    handles, _ = ax.get_legend_handles_labels()
+    handles.append(Patch(facecolor=ax.get_facecolor(), edgecolor="0.6",
+                         label=r"$U_{rep}$ = 0 (outside every $\rho_0$)"))
+    ax.legend(handles=handles, loc="lower left", fontsize=7, framealpha=0.85)
     return out
 
 
@@ -777,7 +848,8 @@ def potential_map(plan_or_scenario, *, d3=None, n=200, z=None, figsize=(13.0, 5.
     d3 : float, optional
         Stroke of the C-space slice; default the goal's.
     n : int
-        Grid points per axis of both panels.
+        Grid points per axis of the C-space panel; the workspace panel uses at least 500
+        (it is cheap, and its discs come out round).
     z : float, optional
         Height of the workspace slice; default the obstacles' mean height.
     figsize : (float, float)
@@ -792,7 +864,8 @@ def potential_map(plan_or_scenario, *, d3=None, n=200, z=None, figsize=(13.0, 5.
         raise InputTypeError(f"plan_or_scenario must be a Plan or a Scenario, got {type(plan_or_scenario).__name__}")
     fig, (left, right) = plt.subplots(1, 2, figsize=figsize, layout="constrained")
     cspace_map(left, plan_or_scenario, d3=d3, n=n)
-    workspace_slice(right, plan_or_scenario, z=z, n=n)
+    # the workspace grid is cheap (no kinematics): a finer one gives round discs
+    workspace_slice(right, plan_or_scenario, z=z, n=max(n, 500))
     return fig
 
 

@@ -118,7 +118,7 @@ class ObstacleExplorer(widgets.VBox):
         How many updates were attempted and how many pictures drawn.
     """
 
-    def __init__(self, scenario=None, *, figsize=(11.0, 4.6), dpi=80, snapshots=2):
+    def __init__(self, scenario=None, *, figsize=(12.0, 4.8), dpi=80, snapshots=2):
         if scenario is None:
             scenario = seed_obstacles()
         if not isinstance(scenario, Scenario):
@@ -167,7 +167,8 @@ class ObstacleExplorer(widgets.VBox):
                                                     style=_SLIDER_STYLE)
         self.control_points.add_class("scara-links")
         self.escape = widgets.ToggleButton(value=bool(scenario.escape), description="escape local minima",
-                                           icon="random", tooltip="seeded random walks out of local minima")
+                                           icon="random", tooltip="seeded random walks out of local minima",
+                                           layout=widgets.Layout(width="auto"))
         self.escape.add_class("scara-escape")
         for control in (self.control_points, self.escape):
             control.observe(self._on_change, names="value")
@@ -368,19 +369,40 @@ class ObstacleExplorer(widgets.VBox):
         from . import plotting
 
         fig = self.figure
-        fig.clear()
-        grid = fig.add_gridspec(1, 2, width_ratios=(1.6, 1.0), left=0.0, right=0.98, bottom=0.12, top=0.86,
-                                wspace=0.18)
-        left = fig.add_subplot(grid[0], projection="3d")
-        right = fig.add_subplot(grid[1])
-        plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False,
+        if len(fig.axes) != 2:
+            # made once and cleared on each update: building a 3D axes anew costs more than clearing it
+            fig.clear()
+            grid = fig.add_gridspec(1, 2, width_ratios=(1.9, 1.0), left=0.0, right=0.985, bottom=0.25, top=0.86,
+                                    wspace=0.24)
+            fig.add_subplot(grid[0], projection="3d")
+            fig.add_subplot(grid[1])
+        left, right = fig.axes
+        for ax in (left, right):
+            _remove_artists(ax)
+        worst = " · magenta: arm at the closest approach · X: nearest body point" if len(result.obstacles) else ""
+        # coarse spheres and no distance labels in 3D (the clearance panel has them): text and
+        # translucent polygons are most of the drawing time
+        plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False, distance_labels=False,
+                           sphere_resolution=12,
                            title=f"{result.status}, {result.iterations:,} steps "
                            f"(control points: {result.settings['control_points']})\n"
-                           "blue: start, grey: goal, green: trace of O3, X: closest approach of the body")
+                           f"blue: start · grey: goal · green: trace of O3{worst}")
+        left.title.set_fontsize(9)
         # the scene is flat (equal scales): zoom in to use the panel
-        left.set_box_aspect([np.ptp(lim) for lim in (left.get_xlim(), left.get_ylim(), left.get_zlim())], zoom=1.25)
+        left.set_position(left.get_subplotspec().get_position(fig).expanded(1.0, 1.22).translated(0.0, -0.05))
+        left.set_box_aspect([np.ptp(lim) for lim in (left.get_xlim(), left.get_ylim(), left.get_zlim())], zoom=1.4)
         plotting.plot_clearance(result, ax=right)
         buffer = io.BytesIO()
-        fig.savefig(buffer, format="png")
+        # fast zlib level: the PNG goes to the browser at once, a few kB more cost less than the time
+        fig.savefig(buffer, format="png", pil_kwargs={"compress_level": 1})
         self.image.value = buffer.getvalue()
         self.renders += 1
+
+
+def _remove_artists(ax) -> None:
+    """Empty an axes but keep its ticks: ``ax.cla()`` rebuilds every tick, a third of a redraw."""
+    for artist in [*ax.lines, *ax.collections, *ax.texts, *ax.patches, *ax.images]:
+        artist.remove()
+    if ax.get_legend() is not None:
+        ax.get_legend().remove()
+    ax.set_autoscale_on(True)

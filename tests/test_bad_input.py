@@ -274,7 +274,8 @@ def test_obstacle_exactly_on_o2_or_o3_is_a_collision_without_warnings(where):
 def test_start_with_the_body_on_an_obstacle(segment, fraction, part):
     body = ARM.body_points(REPORT_START)
     b = (1 - fraction) * body[segment] + fraction * body[segment + 1] + [0.0, 0.0005, 0.0]  # within contact
-    with pytest.raises(CollisionError, match=rf"^start puts the arm's {part} at 0.000[45]\d* m from obstacle b3 at ") as info:
+    message = rf"^start puts the arm's {part} at 0.000[45]\d* m from obstacle b3 at "
+    with pytest.raises(CollisionError, match=message) as info:
         plan(REPORT_START, REPORT_GOAL, _with_obstacle(b, index=2))
     assert "in collision" in str(info.value)
 
@@ -282,7 +283,8 @@ def test_start_with_the_body_on_an_obstacle(segment, fraction, part):
 def test_goal_with_the_body_on_an_obstacle():
     body = ARM.body_points(REPORT_GOAL)
     b = 0.5 * (body[2] + body[3])
-    with pytest.raises(CollisionError, match=r"^goal puts the arm's link 2 at [-+.e\d]+ m from obstacle b1 at ") as info:
+    message = r"^goal puts the arm's link 2 at [-+.e\d]+ m from obstacle b1 at "
+    with pytest.raises(CollisionError, match=message) as info:
         plan(REPORT_START, REPORT_GOAL, [b])
     assert type(info.value) is CollisionError
 

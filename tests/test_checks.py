@@ -248,7 +248,7 @@ def test_check_value_right_wrong_and_open(capsys):
     wrong = checks.check_value("free_steps", free - 1000)
     assert not wrong and wrong.status == "wrong"
     out = capsys.readouterr().out
-    assert "too small" in out
+    assert "not within tolerance" in out and wrong.hint
     assert f"{free}" not in wrong.message and f"{free:,}" not in wrong.message  # the answer is not given away
     assert checks.check_value("free_steps", ...).status == "not attempted"
 
@@ -284,7 +284,175 @@ def test_coarse_step_count_allows_a_students_own_loop():
 
 def test_answers_have_questions():
     for name, answer in checks.ANSWERS.items():
-        assert answer.question and answer.tolerance >= 0, name
+        assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
+        assert answer.concept, name  # a wrong answer always gets a hint that does not give it away
+
+
+# -- (a) check_value gives nothing away ---------------------------------------------------------
+def without_got(result, got):
+    return [line for line in result.message.splitlines() if "got:" not in line], result.hint
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(factor=st.floats(0.05, 0.95))
+def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys):
+    """Too small and too large by any amount: the same words, no expected value, no percentage."""
+    expected = sc.Scara().reach[1]
+    low, high = checks.check_value("reach_outer", expected * factor), checks.check_value("reach_outer",
+                                                                                         expected / factor)
+    assert not low and not high
+    assert without_got(low, expected * factor) == without_got(high, expected / factor)
+    for result in (low, high):
+        text = result.message.lower()
+        assert "not within tolerance" in text and result.hint == checks.ANSWERS["reach_outer"].concept
+        assert "%" not in text and "large" not in text and "small" not in text and "off by" not in text
+        assert checks._fmt(float(expected)) not in result.message.split("got:")[0]
+    capsys.readouterr()
+
+
+def test_check_value_explorer_answers(capsys):
+    """The numbers notebook 07 asks to read off the explorer: the explorer's own plans give them."""
+    from scara_course.widgets import obstacle_explorer
+
+    explorer = obstacle_explorer(figsize=(2, 1), dpi=20)
+    explorer.obstacle_sliders[1][2].value = 0.05
+    assert checks.check_value("explorer_b2_low_steps", explorer.plan.iterations)
+    eta = checks.ANSWERS["explorer_eta_links_15cm"].compute()
+    with explorer.hold_updates():
+        explorer.obstacle_sliders[1][2].value = float(OBSTACLES[1, 2])
+        explorer.control_points.value = "links"
+        explorer.eta.value = eta * 1.03
+    assert explorer.plan.min_body_clearance >= 0.15
+    explorer.eta.value = eta / 1.03
+    assert explorer.plan.min_body_clearance < 0.15
+    notch = 10**-0.05  # one notch of the log slider
+    assert checks.check_value("explorer_eta_links_15cm", eta * notch)
+    assert not checks.check_value("explorer_eta_links_15cm", eta * notch**3)
+    radius = checks.ANSWERS["explorer_rho0_goal_influence"].compute()
+    with explorer.hold_updates():
+        explorer.control_points.value = "origins"
+        explorer.eta.value = 0.5
+        explorer.rho0.value = radius + 0.005
+    assert explorer.plan.status == "goal_in_influence"
+    assert checks.check_value("explorer_rho0_goal_influence", round(radius + 0.005, 2))
+    assert not checks.check_value("explorer_rho0_goal_influence", 0.2)
+    capsys.readouterr()
+
+
+# -- (b) the inputs an answer gets are copies ------------------------------------------------------
+def step_uphill_in_place(q, tau, alpha):
+    q -= alpha * tau / np.linalg.norm(tau)  # changes the caller's array
+    return q
+
+
+def step_in_place(q, tau, alpha):
+    q += alpha * tau / np.linalg.norm(tau)
+    tau *= 0.0  # and spoils tau too
+    return q
+
+
+def test_an_answer_that_changes_its_inputs_in_place_is_judged_on_its_result(capsys):
+    assert checks.check_descent_step(step_in_place)
+    result = checks.check_descent_step(step_uphill_in_place)
+    assert not result and "downhill" in result.hint
+    again = checks.check_descent_step(step_uphill_in_place)  # the cases were not changed by the first run
+    assert again.message == result.message
+    capsys.readouterr()
+
+
+# -- (c) complex results are refused, without a ComplexWarning ------------------------------------
+@pytest.mark.parametrize("answer", [
+    lambda q: ARM.end_effector(q).astype(complex),
+    lambda q: ARM.end_effector(q) + 1e-3j,
+    lambda q: [complex(x, 1.0) for x in ARM.end_effector(q)],
+    lambda q: [__import__("sympy").I, 0, 0],
+], ids=["complex-dtype", "imaginary-part", "python-complex", "sympy-I"])
+def test_a_complex_answer_is_refused_clearly(answer, capsys):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a ComplexWarning (dropped imaginary part) would fail here
+        result = checks.check_forward_kinematics(answer)
+    assert not result and result.passed == 0 and "complex" in result.hint
+    assert "complex" in capsys.readouterr().out
+
+
+def test_check_value_refuses_a_complex_number(capsys):
+    for value in (1 + 0j, np.complex128(1.0), np.array([1.0 + 0j])):
+        result = checks.check_value("reach_outer", value)
+        assert not result and "complex" in result.message
+    capsys.readouterr()
+
+
+# -- (d) whatever converting the answer raises is reported ------------------------------------------
+class ArrayRaises:
+    def __array__(self, *args, **kwargs):
+        raise RuntimeError("no array for you")
+
+
+class FloatRaises:
+    def __float__(self):
+        raise ZeroDivisionError("float of nothing")
+
+
+@pytest.mark.parametrize("value", [
+    ArrayRaises(),
+    [FloatRaises()] * 3,
+    [__import__("sympy").Symbol("x"), 0, 0],
+], ids=["__array__-raises", "__float__-raises", "sympy-symbol"])
+def test_an_answer_that_cannot_be_converted_is_reported_not_raised(value, capsys):
+    result = checks.check_forward_kinematics(lambda q: value)
+    assert not result and result.status == "wrong" and "could not be read as numbers" in result.hint
+    capsys.readouterr()
+
+
+# -- (e) expected and got never print alike -----------------------------------------------------
+def printed(result, key):
+    return next(line.split(":", 1)[1].strip() for line in result.message.splitlines()
+                if line.strip().startswith(key + ":"))
+
+
+@pytest.mark.parametrize("answer", [step_uphill, step_unnormalised, lambda q, tau, alpha: np.asarray(q) + 1e-5],
+                         ids=["uphill", "unnormalised", "tiny-offset"])
+def test_a_descent_step_failure_prints_expected_and_got_differently(answer, capsys):
+    result = checks.check_descent_step(answer)
+    assert not result
+    assert printed(result, "expected") != printed(result, "got")
+    capsys.readouterr()
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(offset=st.floats(1e-5, 1.0), entry=st.integers(0, 2))
+def test_any_wrong_vector_prints_differently_from_the_expected_one(offset, entry, capsys):
+    def off(q):
+        p = ARM.end_effector(q)
+        p[entry] += offset
+        return p
+
+    result = checks.check_forward_kinematics(off)
+    assert not result and printed(result, "expected") != printed(result, "got")
+    capsys.readouterr()
+
+
+# -- (f) a column or a row where a vector is expected ---------------------------------------------
+@pytest.mark.filterwarnings("ignore::PendingDeprecationWarning")  # np.matrix, as a student may use it
+def test_a_column_vector_is_accepted_where_a_vector_is_expected(capsys):
+    import sympy
+
+    assert checks.check_forward_kinematics(lambda q: sympy.Matrix(ARM.end_effector(q)))  # (3, 1)
+    assert checks.check_forward_kinematics(lambda q: np.matrix(ARM.end_effector(q)).T)  # (3, 1)
+    assert checks.check_forward_kinematics(lambda q: np.matrix(ARM.end_effector(q)))  # (1, 3)
+    assert checks.check_torque(lambda q, goal: torque_attractive(q, goal).reshape(3, 1))
+    assert checks.check_segment_distance(lambda p, a, b: [segment(p, a, b)])  # one entry for a number
+    capsys.readouterr()
+
+
+def test_a_wrongly_arranged_answer_is_told_its_shape(capsys):
+    nine = checks.check_jacobian(lambda q: ARM.jacobian(q, 3).ravel())
+    assert not nine and "(9,)" in nine.hint and "np.reshape" in nine.hint
+    six = checks.check_forward_kinematics(lambda q: np.tile(ARM.end_effector(q), (2, 1)))
+    assert not six and "(2, 3)" in six.hint
+    capsys.readouterr()
 
 
 def test_public_functions_are_documented():

@@ -134,6 +134,7 @@ def test_plan_text_summary_and_plot(quick_scenario, tmp_path, capsys):
     out = capsys.readouterr().out
     assert out.startswith("quick: converged")
     assert out.count("clearance O2") == 3
+    assert "min body clearance 0.004 m" in out.splitlines()[0]  # Plan.summary() gives the unit
     assert_png(plot)
 
 
@@ -182,7 +183,7 @@ def test_bad_scenario_files_exit_2_naming_the_problem(tmp_path, capsys):
     colliding = tmp_path / "colliding.json"
     colliding.write_text(json.dumps({"start": [0, 0.1, 0], "goal": [1, 1, 0.1], "obstacles": [[0.5, 0, 0.3]]}),
                          encoding="utf-8")
-    for path, words in ((missing, ["does not exist"]), (broken, ["not valid JSON"]), (no_goal, ["'goal'"]),
+    for path, words in ((missing, ["does not exist"]), (broken, ["not valid JSON", str(broken)]), (no_goal, ["'goal'"]),
                         (extra, ["'speed'"]), (colliding, ["start", "collision"]), (tmp_path, ["cannot be read"])):
         assert cli.main(["plan", "--file", str(path)]) == 2, path
         captured = capsys.readouterr()
@@ -199,8 +200,36 @@ def test_output_errors_exit_2(tmp_path, capsys):
              (["plan", "--scenario", "seed-free", "--plot", str(tmp_path / "no" / "plot.png")], "does not exist"))
     for argv, word in cases:
         assert cli.main(argv) == 2
-        assert_one_line_error(capsys.readouterr().err, word)
+        # the same prefix as every other error of the command
+        assert_one_line_error(capsys.readouterr().err, f"scara-course {argv[0]}: error:", word)
     assert not (tmp_path / "plot.svg").exists()
+
+
+def test_a_closed_stdout_ends_quietly():
+    # the reader goes away before the JSON is written (as with `| head` on a long output)
+    command = [sys.executable, "-m", "scara_course.cli", "plan", "--scenario", "seed-free", "--max-iters", "50",
+               "--json"]
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               env={**os.environ, "MPLBACKEND": "Agg"})
+    process.stdout.close()
+    stderr = process.stderr.read()
+    process.stderr.close()
+    assert process.wait(timeout=120) == cli.EXIT_BROKEN_PIPE
+    assert stderr == b""  # no traceback, no "Exception ignored" from the final flush
+
+
+def test_progress_counts_tasks(monkeypatch):
+    import tqdm
+
+    made = {}
+
+    class Recorder:
+        def __init__(self, **kwargs):
+            made.update(kwargs)
+
+    monkeypatch.setattr(tqdm, "tqdm", Recorder)
+    cli._progress(9, quiet=True, desc="figures")
+    assert made["unit"] == "task" and made["total"] == 9
 
 
 def test_make_assignments_without_nbgrader(monkeypatch, tmp_path, capsys):

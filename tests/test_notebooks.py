@@ -25,8 +25,10 @@ EXPECTED = ["01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "0
             "05_repulsive_field", "06_gradient_descent", "07_explorer", "08_local_minima", "09_links_not_origins"]
 IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
-UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif|use_interactive_backend"
-                      r"|ipywidgets|perf_counter|%time|%%time")
+# (use_interactive_backend prints which backend it chose, unless verbose=False)
+UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif"
+                      r"|use_interactive_backend\((?!verbose=False\))|ipywidgets|perf_counter|%time|%%time")
+EXPLORER = "07_explorer"
 
 
 def ids(paths):
@@ -70,10 +72,7 @@ def test_committed_without_outputs_counts_or_widget_state(path):
 
 @pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
 def test_first_code_cell_selects_inline_figures(path):
-    first = code_cells(read(path))[0].source.splitlines()
-    if first[0] == IGNORE:  # notebook 07: the backend cell is ignored by nbval (it prints which backend)
-        first = first[1:]
-    assert first[0] == "%matplotlib inline"
+    assert code_cells(read(path))[0].source.splitlines()[0] == "%matplotlib inline"
 
 
 @pytest.mark.parametrize("path", ALL, ids=ids(ALL))
@@ -89,15 +88,31 @@ def test_each_notebook_has_goals_asserts_and_exercises(path):
     nb = read(path)
     markdown = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
     code = "\n".join(c.source for c in code_cells(nb))
-    if path.stem == "07_explorer":  # a three-cell app: its exercises are the "things to try"
-        assert len(code_cells(nb)) == 2 and "obstacle_explorer()" in code
-        assert len(re.findall(r"^\d\. ", markdown, flags=re.M)) >= 2
-        return
     assert "Learning goals" in markdown and "$$" in markdown
     assert len(re.findall(r"^### Exercise \d", markdown, flags=re.M)) >= 2
     assert re.search(r"^assert ", code, flags=re.M)
-    assert "check_" in code
-    assert "plt.show()" in code
+    assert len(re.findall(r"check_\w+\(", code)) >= 2
+    if path.stem != EXPLORER:  # the explorer draws into an ipywidgets.Image, not with pyplot
+        assert "plt.show()" in code
+
+
+def test_the_explorer_notebook_shows_one_explorer_and_tests_another():
+    """07 is a voila app: one explorer on the page (browser tests select its controls by CSS class).
+
+    The cells that drive the explorer from code use a second instance, which must never be the
+    value of a cell (it would be displayed too); the backend message means nothing to a student.
+    """
+    nb = read(ROOT / "notebooks" / f"{EXPLORER}.ipynb")
+    cells = code_cells(nb)
+    instances = {m.group(1) for c in cells for m in re.finditer(r"^(\w+) = obstacle_explorer\(", c.source, re.M)}
+    assert len(instances) >= 2
+    last_lines = [c.source.rstrip().splitlines()[-1].strip() for c in cells]
+    shown = [line for line in last_lines if line in instances or re.match(r"display\(", line)]
+    assert shown == ["explorer"]
+    code = "\n".join(c.source for c in cells)
+    assert "use_interactive_backend(verbose=False)" in code and "print(" not in cells[0].source
+    probe = (instances - {"explorer"}).pop()
+    assert len(re.findall(rf"^\s*(with )?{probe}\.", code, flags=re.M)) >= 4  # several slider changes
 
 
 @pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))

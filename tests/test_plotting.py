@@ -83,6 +83,15 @@ def test_draw_arm_frames_are_the_dh_axes():
         direction = np.array([xs[1] - xs[0], ys[1] - ys[0], zs[1] - zs[0]])
         np.testing.assert_allclose(direction / np.linalg.norm(direction), frames[i, :3, axis], atol=1e-12)
         np.testing.assert_allclose([xs[0], ys[0], zs[0]], frames[i, :3, 3], atol=1e-12)
+        assert line.get_color() == plotting.FRAME_COLORS[axis]  # x red, y green, z blue
+    # with frames the arm is neutral grey, so the coloured triads stand out
+    assert artists["link1"].get_color() == plotting.FRAME_ARM_COLOR
+    names = [t.get_text() for t in artists["frame_labels"]]
+    assert {"$x_0$", "$y_0$", "$z_0$", "$x_3$", "$y_3$", "$z_3$"} <= set(names)
+    (joint,) = [t for t in artists["frame_labels"] if t.get_text().startswith("joint 1")]
+    top = arm.body_points(q)[1]  # the top of the column, where joint 1 sits
+    assert np.linalg.norm(np.asarray(joint.get_position_3d()) - top) < 0.05
+    assert ax.get_xlabel() == "x (m)" and ax.get_zlabel() == "z (m)"
     plt.close(fig)
 
 
@@ -112,6 +121,14 @@ def test_fk_and_ik_figures_draw_the_same_motion():
     assert float(note.get_text().split("=")[1]) < 1e-12
     q = sc.trajectory.cycloidal(sc.seed_free().start, sc.seed_free().goal, 40)
     np.testing.assert_allclose(traces["fk"], sc.Scara().end_effector(q))
+    assert "rad" in figs["fk"].axes[0].get_title() and " m)" in figs["fk"].axes[0].get_title()
+    # the IK figure's second panel: the per-sample error of each joint, on a log scale
+    assert len(figs["fk"].axes) == 1 and len(figs["ik"].axes) == 2
+    error_ax = figs["ik"].axes[1]
+    assert error_ax.get_yscale() == "log" and "rad" in error_ax.get_ylabel() and "m" in error_ax.get_ylabel()
+    curves = [line for line in error_ax.get_lines() if len(line.get_ydata()) == 40]
+    assert [c.get_label() for c in curves] == [r"$\theta_1$ (rad)", r"$\theta_2$ (rad)", "$d_3$ (m)"]
+    assert max(c.get_ydata().max() for c in curves) == pytest.approx(float(note.get_text().split("=")[1]), rel=0.05)
     for fig in figs.values():
         plt.close(fig)
 
@@ -140,9 +157,21 @@ def test_plot_plan_shows_arms_traces_obstacles_and_closest_approach(plans):
     spheres = [c for c in ax.collections if isinstance(c, Poly3DCollection)]
     assert len(spheres) == len(plan.obstacles)
     # one distance label per obstacle, equal to the body clearance
-    texts = [t.get_text() for t in ax.texts if " mm" in t.get_text()]
-    assert len(texts) == 3
-    assert "3.8 mm\n(quill)" in texts  # the report's plan: the quill passes 4 mm from b2
+    labels_mm = [t for t in ax.texts if " mm" in t.get_text()]
+    assert len(labels_mm) == 3
+    assert "3.8 mm (quill)" in [t.get_text() for t in labels_mm]  # the report's plan: the quill passes 4 mm from b2
+    # the arm at the nearest approach (to b2), highlighted, with its step in the legend
+    approach = min(maps.closest_approach(plan), key=lambda a: a.distance)
+    assert approach.obstacle == 1
+    (highlight,) = lines_labelled(ax, f"closest approach (step {approach.row:,})")
+    body = plan.arm.body_points(plan.path[approach.row])
+    np.testing.assert_allclose(np.column_stack(highlight.get_data_3d()), body[1:3])
+    # each label is offset from its marker (a leader line joins them), never on it
+    for a in maps.closest_approach(plan):
+        (label,) = [t for t in labels_mm if t.get_text().startswith(plotting._mm(a.distance))]
+        assert np.linalg.norm(np.asarray(label.get_position_3d()) - a.point) > 0.1
+    legend_texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("snapshots" in t for t in legend_texts)
     (trace,) = lines_labelled(ax, "trace of $O_3$")
     xs, ys, zs = trace.get_data_3d()
     np.testing.assert_allclose([xs[-1], ys[-1], zs[-1]], plan.arm.end_effector(plan.final))
@@ -212,6 +241,31 @@ def test_plot_clearance_draws_every_distance_and_rho0(plans):
     assert ax.get_ylabel() == "distance to obstacle (m)" and ax.get_xlabel() == "step"
     assert_drawn(fig)
     plt.close(fig)
+
+
+def test_plot_clearance_shows_millimetres_with_labels_apart(plans):
+    plan = plans["obstacles"]
+    fig = plotting.plot_clearance(plan)
+    ax = fig.axes[0]
+    # the y axis stops near rho0, so the 4 mm and 15 mm minima are visible; the clipping is said
+    assert ax.get_ylim()[1] <= 3 * 0.2
+    assert any(t.get_text().startswith("curves clipped at") for t in ax.texts)
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    labels = [t for t in ax.texts if " mm" in t.get_text()]
+    assert sorted(t.get_text().split(":")[0] for t in labels) == ["$b_{1}$", "$b_{2}$", "$b_{3}$"]
+    assert any("3.8 mm (quill)" in t.get_text() for t in labels)
+    boxes = [t.get_bbox_patch().get_window_extent(renderer) for t in labels]
+    inside = ax.get_window_extent(renderer)
+    for i, box in enumerate(boxes):
+        assert inside.x0 <= box.x0 and box.x1 <= inside.x1 and inside.y0 <= box.y0 and box.y1 <= inside.y1
+        for other in boxes[i + 1:]:
+            assert not box.overlaps(other)
+    markers = [line for line in ax.get_lines() if line.get_marker() == "X"]
+    for box, marker in zip(boxes, markers, strict=True):  # a label never covers its own marker
+        x, y = ax.transData.transform((marker.get_xdata()[0], marker.get_ydata()[0]))
+        assert not box.contains(x, y)
+    plt.close(fig)
     fig = plotting.plot_clearance(plans["free"])
     assert any(t.get_text() == "no obstacles" for t in fig.axes[0].texts)
     plt.close(fig)
@@ -236,6 +290,7 @@ def test_cspace_map_marks_the_grid_minima(plans):
     out = plotting.cspace_map(ax, plans["obstacles"], n=80)
     assert len(out["minima_q"]) >= 1
     assert len(out["minima"].get_xdata()) == len(out["minima_q"])
+    assert out["minima"].get_label() == "1 local minimum: the goal (no spurious minimum)"
     np.testing.assert_allclose(np.asarray(out["image"].get_array()),
                                np.minimum(out["grid"].potential, out["image"].norm.vmax))
     assert out["path"] is not None
@@ -257,7 +312,14 @@ def test_workspace_slice_cuts_the_spheres_it_crosses():
     # the plane z = 0.25 is within rho0 = 0.2 of b1 (z 0.248) and b2 (z 0.2), not of b3 (z 0)
     assert len(out["circles"]) == 2
     assert out["grid"].z == 0.25
-    assert "z = 0.25 m" in ax.get_title()
+    assert "z = 0.25 m" in ax.get_title() and "mean height" not in ax.get_title()
+    plt.close(fig)
+    fig, ax = plt.subplots()
+    plotting.workspace_slice(ax, scenario.plan(alpha=1e-3), n=50)
+    assert "z = 0.149 m (the obstacles' mean height)" in ax.get_title() and "projected" in ax.get_title()
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any(t.startswith("$U_{rep}$ = 0") for t in legend)
+    assert "trace of $O_3$ (projected)" in legend
     plt.close(fig)
 
 

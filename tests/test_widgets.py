@@ -85,6 +85,18 @@ def test_setting_a_slider_replans(quick):
     assert quick.plan.settings["alpha"] == pytest.approx(2e-3)
 
 
+def test_the_3d_panel_leaves_distances_to_the_clearance_panel(quick):
+    left, right = quick.figure.axes
+    assert not [t for t in left.texts if " mm" in t.get_text()]
+    assert any(line.get_label().startswith("closest approach (step") for line in left.get_lines())
+    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm" in t.get_text()) == [
+        "$b_{1}$", "$b_{2}$", "$b_{3}$"]
+    assert right.get_ylim()[1] <= 3 * quick.rho0.value
+    # the 3D panel is the wider one
+    assert left.get_position(original=True).width > 1.5 * right.get_position(original=True).width
+    assert quick.escape.layout.width == "auto"  # its label is not cut off
+
+
 def test_toggles_switch_mode_and_escape(quick):
     quick.control_points.value = "links"
     assert quick.plan.settings["control_points"] == "links"
@@ -96,6 +108,7 @@ def test_toggles_switch_mode_and_escape(quick):
 def test_fifty_updates_reuse_one_figure(quick):
     figures_before = len(plt.get_fignums())
     renders = quick.renders
+    figure, axes = quick.figure, list(quick.figure.axes)
     rng = np.random.default_rng(0)
     slider = quick.obstacle_sliders[2][1]  # b3's y, far from the arm's start and goal
     for value in rng.uniform(0.3, 0.6, size=50):
@@ -103,8 +116,12 @@ def test_fifty_updates_reuse_one_figure(quick):
         assert quick.error is None, quick.error
     assert quick.renders == renders + 50
     assert len(plt.get_fignums()) == figures_before
-    assert quick.figure is quick.figure  # the same Figure object throughout
-    assert len(quick.figure.axes) == 2
+    assert quick.figure is figure  # the same Figure object throughout
+    assert quick.figure.axes == axes  # and the same two axes, cleared, not rebuilt
+    left, right = axes
+    # nothing piles up: one update's worth of artists, the same count as the first time
+    assert len(left.texts) == 3 + len(quick.plan.obstacles)  # O0 = O1, O2, O3 and b1..b3
+    assert len([t for t in right.texts if " mm" in t.get_text()]) == len(quick.plan.obstacles)
 
 
 def test_rejected_values_show_a_message_and_never_raise(quick):
