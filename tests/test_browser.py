@@ -469,6 +469,10 @@ def lab_server(playwright, explorer_notebook, tmp_path_factory):
     (settings / "notification.jupyterlab-settings").write_text(
         json.dumps({"fetchNews": "false", "checkForUpdates": False})
     )
+    # draw every cell: with the default windowing, cells scrolled off screen have no text to wait for
+    tracker = settings.parent / "notebook-extension"
+    tracker.mkdir(parents=True)
+    (tracker / "tracker.jupyterlab-settings").write_text(json.dumps({"windowingMode": "none"}))
     server = Server(
         [
             venv_tool("jupyter"),
