@@ -350,7 +350,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     with warnings.catch_warnings():
         warnings.showwarning = _print_warning
         try:
-            args = parser.parse_args(argv)
+            words = list(sys.argv[1:] if argv is None else argv)
+            if words and words[0].startswith("-") and words[0] not in ("-h", "--help", "--version"):
+                # name the stray option, rather than "COMMAND is required"
+                parser.error(f"unrecognized arguments: {words[0]}")
+            args = parser.parse_args(words)
             command = f"{PROG} {args.command}"
             status = args.run(args)
             sys.stdout.flush()  # here, so that a closed pipe is noticed inside the try

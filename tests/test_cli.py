@@ -273,3 +273,8 @@ def test_an_internal_error_is_one_line_too(monkeypatch, capsys):
     monkeypatch.delenv("SCARA_COURSE_DEBUG", raising=False)
     assert cli.main(["plan", "--scenario", "seed-free"]) == 1
     assert_one_line_error(capsys.readouterr().err, "internal error", "RuntimeError", "something unexpected")
+
+
+def test_a_stray_option_before_the_command_is_named(capsys):
+    assert cli.main(["--bogus"]) == 2
+    assert_one_line_error(capsys.readouterr().err, "unrecognized arguments: --bogus")
