@@ -73,6 +73,17 @@ def _stalled(path, q, k, window, progress, alpha):
     return np.linalg.norm(_wrapped(q - path[k - window])) < progress * window * alpha
 
 
+def _numpy_repulsive(point, obstacles, gain, rho0):
+    """The repulsive force on one point, obstacle by obstacle (shared by the per-step baselines)."""
+    force = np.zeros(3)
+    for b in obstacles:
+        diff = point - b
+        rho = np.linalg.norm(diff)
+        if 0.0 < rho <= rho0:
+            force += gain * (1.0 / rho - 1.0 / rho0) / rho**2 * diff / rho
+    return force
+
+
 def numpy_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
                alpha=1e-4, eps=2e-4, max_iters=200_000, window=200, progress=0.1, links=False, eta_body=0.5,
                lower=(-np.inf, -np.inf, 0.0), upper=(np.inf, np.inf, 0.3)):
@@ -161,15 +172,6 @@ def numpy_plan_closed_form(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, ze
                 np.array([[-a1 * s1 - a2 * s12, -a2 * s12, 0.0], [a1 * c1 + a2 * c12, a2 * c12, 0.0],
                           [0.0, 0.0, -1.0]]))
 
-    def repulsive(point, gain):
-        force = np.zeros(3)
-        for b in obstacles:
-            diff = point - b
-            rho = np.linalg.norm(diff)
-            if 0.0 < rho <= rho0:
-                force += gain * (1.0 / rho - 1.0 / rho0) / rho**2 * diff / rho
-        return force
-
     q = np.array(start, dtype=float)
     goal = np.array(goal, dtype=float)
     g2, g3 = origins(goal)
@@ -180,8 +182,8 @@ def numpy_plan_closed_form(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, ze
             break
         o2, o3 = origins(q)
         j2, j3 = jacobians(q)
-        f2 = -zeta[0] * (o2 - g2) + repulsive(o2, eta[0])
-        f3 = -zeta[1] * (o3 - g3) + repulsive(o3, eta[1])
+        f2 = -zeta[0] * (o2 - g2) + _numpy_repulsive(o2, obstacles, eta[0], rho0)
+        f3 = -zeta[1] * (o3 - g3) + _numpy_repulsive(o3, obstacles, eta[1], rho0)
         tau = j2.T @ f2 + j3.T @ f3
         q = np.clip(q + alpha * tau / np.linalg.norm(tau), lower, upper)
         path.append(q)
@@ -203,15 +205,6 @@ def rtb_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5),
         frames = robot.fkine_all(q)
         return frames[2].t, frames[3].t  # fkine_all lists the base frame first
 
-    def repulsive(point, gain):
-        force = np.zeros(3)
-        for b in obstacles:
-            diff = point - b
-            rho = np.linalg.norm(diff)
-            if 0.0 < rho <= rho0:
-                force += gain * (1.0 / rho - 1.0 / rho0) / rho**2 * diff / rho
-        return force
-
     q = np.array(start, dtype=float)
     goal = np.array(goal, dtype=float)
     g2, g3 = origins(goal)
@@ -224,8 +217,8 @@ def rtb_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5),
         j2 = np.zeros((3, 3))
         j2[:, :2] = upper_arm.jacob0(q[:2])[:3]
         j3 = robot.jacob0(q)[:3]
-        f2 = -zeta[0] * (o2 - g2) + repulsive(o2, eta[0])
-        f3 = -zeta[1] * (o3 - g3) + repulsive(o3, eta[1])
+        f2 = -zeta[0] * (o2 - g2) + _numpy_repulsive(o2, obstacles, eta[0], rho0)
+        f3 = -zeta[1] * (o3 - g3) + _numpy_repulsive(o3, obstacles, eta[1], rho0)
         tau = j2.T @ f2 + j3.T @ f3
         q = np.clip(q + alpha * tau / np.linalg.norm(tau), (-np.inf, -np.inf, 0.0), (np.inf, np.inf, d1))
         path.append(q)
