@@ -751,7 +751,7 @@ class _Answer:
 
 
 def _explorer_plan(obstacles=None, **overrides):
-    """A plan with the explorer's keywords (notebook 07): eta drives O2, O3 and the links alike."""
+    """A plan with the explorer's keywords (notebook 09): eta drives O2, O3 and the links alike."""
     from .scenarios import seed_obstacles
 
     scenario = seed_obstacles()
@@ -807,13 +807,13 @@ def _jacobian_rank_at(theta2: float) -> float:
     return float(np.linalg.matrix_rank(Scara().jacobian([0.4, theta2, 0.1], 3)))
 
 
-# notebook 08's trap: a point obstacle ("lamp") a height h above the circle O2 moves on
+# notebook 07's trap: a point obstacle ("lamp") a height h above the circle O2 moves on
 TRAP_START = (-0.8, 0.9, 0.1)
 TRAP_GOAL = (0.8, 0.9, 0.1)
 
 
 def trap_obstacle(h: float, angle: float = 0.0, arm: Scara | None = None) -> np.ndarray:
-    """The trap of notebook 08: a point obstacle h above the circle O2 moves on.
+    """The trap of notebook 07: a point obstacle h above the circle O2 moves on.
 
     Parameters
     ----------
@@ -899,7 +899,7 @@ ANSWERS: dict[str, _Answer] = {
         lambda: float(_scenario_plan("obstacles").clearance["body"][1]), tolerance=2e-4,
         hints=((lambda got, exp: got > 0.19, "that is the clearance of O2/O3; measure to the body's segments"),),
         concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path"),
-    # notebook 07: numbers read off the explorer
+    # notebook 09: numbers read off the explorer
     "explorer_b2_low_steps": _Answer(
         "steps of the explorer's plan with b2 moved down to z = 0.05 (all else at the defaults)",
         lambda: _explorer_plan(obstacles=_b2_low()).iterations, tolerance=0.5,

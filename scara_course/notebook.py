@@ -1,6 +1,6 @@
 """Notebook helpers: the matplotlib backend a course notebook runs with.
 
-The explorer (notebook 07) is nicer with ipympl's interactive figures, but ipympl is an
+The explorer (notebook 09) is nicer with ipympl's interactive figures, but ipympl is an
 optional extra (``pip install 'scara-course[lab]'``). :func:`use_interactive_backend`
 switches to it when it can be imported and otherwise keeps the static inline backend, so
 the notebook runs either way (under nbval too).

@@ -2,7 +2,7 @@
 
 Two ways in, both driven in headless Debian Chromium through Playwright:
 
-* Voilà serves ``notebooks/07_explorer.ipynb`` as a web app; the test moves an obstacle slider with
+* Voilà serves ``notebooks/09_explorer.ipynb`` as a web app; the test moves an obstacle slider with
   the keyboard and drags the ρ0 slider with the mouse, and waits each time for the status line to
   report a new plan and for the plotted picture to change;
 * JupyterLab opens the same notebook, runs all its cells and must show the explorer's widgets
@@ -40,7 +40,7 @@ pytestmark = [pytest.mark.browser, pytest.mark.timeout(150)]
 
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = REPO / "notebooks"
-EXPLORER = "07_explorer.ipynb"
+EXPLORER = "09_explorer.ipynb"
 
 #: The explorer's status line (``scara_course.widgets``) after a finished plan: class ``scara-ok``
 #: (converged) or ``scara-warn`` (stopped elsewhere), never ``scara-error`` (input rejected), and
@@ -389,7 +389,7 @@ def explorer_notebook():
 
 @pytest.fixture(scope="module")
 def voila_server(playwright, explorer_notebook, tmp_path_factory):
-    """``voila notebooks/07_explorer.ipynb`` on a free loopback port, run from the repository root."""
+    """``voila notebooks/09_explorer.ipynb`` on a free loopback port, run from the repository root."""
     home = tmp_path_factory.mktemp("voila-home")
     server = Server(
         [
@@ -595,10 +595,10 @@ def test_jupyterlab_runs_the_explorer_notebook(lab_server, page, screenshots, ca
 
 
 def test_voila_route_of_the_jupyter_server_serves_the_explorer(lab_server, page, screenshots, capsys):
-    """Binder's ``?urlpath=voila/render/notebooks/07_explorer.ipynb``: Voilà as an extension of the server.
+    """Binder's ``?urlpath=voila/render/notebooks/09_explorer.ipynb``: Voilà as an extension of the server.
 
     Here the server's root is the copy of ``notebooks/``, so the notebook as shipped is at
-    ``voila/render/07_explorer.ipynb``.
+    ``voila/render/09_explorer.ipynb``.
     """
     page.set_viewport_size({"width": 1280, "height": 1250})
     page.goto(f"{lab_server.url}/voila/render/{EXPLORER}", wait_until="domcontentloaded")

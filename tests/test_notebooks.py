@@ -22,13 +22,13 @@ COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
 ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*.ipynb"))
 ALL = COURSE + ASSIGNMENTS
 EXPECTED = ["01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
-            "05_repulsive_field", "06_gradient_descent", "07_explorer", "08_local_minima", "09_links_not_origins"]
+            "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer"]
 IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
 # (use_interactive_backend prints which backend it chose, unless verbose=False)
 UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif"
                       r"|use_interactive_backend\((?!verbose=False\))|ipywidgets|perf_counter|%time|%%time")
-EXPLORER = "07_explorer"
+EXPLORER = "09_explorer"
 
 
 def ids(paths):
@@ -197,14 +197,14 @@ def test_explorer_notebook_passes_nbval_when_ipympl_cannot_be_imported(tmp_path)
     blocker = tmp_path / "blocker"
     blocker.mkdir()
     (blocker / "ipympl.py").write_text('raise ImportError("ipympl blocked by the test")\n')
-    nb = read(ROOT / "notebooks" / "07_explorer.ipynb")
+    nb = read(ROOT / "notebooks" / "09_explorer.ipynb")
     nb.cells.append(nbformat.v4.new_code_cell(
         "import matplotlib, sys\n"
         "assert backend == 'inline', backend\n"
         "assert 'inline' in matplotlib.get_backend(), matplotlib.get_backend()\n"
         "assert 'ipympl' not in sys.modules\n"
         "assert explorer.plan.converged and explorer.error is None"))
-    copy = tmp_path / "07_explorer_without_ipympl.ipynb"
+    copy = tmp_path / "09_explorer_without_ipympl.ipynb"
     nbformat.write(nb, str(copy))
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]).rstrip(
         os.pathsep))
