@@ -31,6 +31,8 @@ report's (``Scara()``: a1 = a2 = 0.5, d1 = 0.3) unless an ``arm`` is passed.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import copy
 import functools
 import math
@@ -40,7 +42,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import fields
+from . import fields, student
 from .geometry import closest_on_segment
 from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
 from .trajectory import cycloidal
@@ -62,6 +64,9 @@ __all__ = [
     "check_value",
     "trap_obstacle",
 ]
+
+# set only by student.function, around its quiet re-check: nothing printed, nothing recorded
+_QUIET = contextvars.ContextVar("scara_course_checks_quiet", default=False)
 
 RTOL = 1e-6
 ATOL = 1e-9
@@ -222,9 +227,20 @@ def _generic_hint(got: np.ndarray, expected: np.ndarray, names: tuple[str, ...] 
     return ""
 
 
+@contextlib.contextmanager
+def _quietly():
+    """Checks inside print nothing and record nothing (student.function's re-check)."""
+    token = _QUIET.set(True)
+    try:
+        yield
+    finally:
+        _QUIET.reset(token)
+
+
 def _report(name: str, status: str, passed: int, total: int, lines: list[str], hint: str = "") -> CheckResult:
     message = "\n".join(lines)
-    print(message)
+    if not _QUIET.get():
+        print(message)
     return CheckResult(name, status, passed, total, message, hint)
 
 
@@ -236,7 +252,7 @@ def _not_attempted(name: str, total: int, what: str) -> CheckResult:
 def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
          mistakes: list[tuple[str, Callable]] = (), accept: Callable | None = None,
          same: Callable = _close, detectors: list[tuple[str, Callable]] = (),
-         names: tuple[str, ...] | None = None) -> CheckResult:
+         names: tuple[str, ...] | None = None, exercise: str | bool | None = None) -> CheckResult:
     """Call func on every case, compare, and print the verdict with a hint for the first failure.
 
     ``mistakes`` are (hint, wrong_answer(case)) pairs: when the student's answer equals a known
@@ -245,6 +261,7 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     ``same(a, b)`` is how a known wrong answer is recognised; ``shape`` may depend on the case.
     ``detectors`` are (hint, predicate(case, got)) pairs for mistakes easier to test than to
     reproduce; ``names`` label the entries of a vector answer in the generic hint.
+    A passing answer is saved under ``exercise`` (:func:`scara_course.student.record`).
     """
     if not callable(func):
         if func is Ellipsis or func is None:
@@ -278,7 +295,10 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
             first = (case, got, hint or _generic_hint(got, case.expected, names))
     total = len(cases)
     if first is None:
-        return _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
+        result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
+        if exercise and not _QUIET.get():
+            student.record(exercise, func)
+        return result
     case, got, hint = first
     expected_text, got_text = _fmt_pair(case.expected, got) if got is not None else (_fmt(case.expected), "")
     lines = [f"{name}: {passed} of {total} inputs right. First failure:",
@@ -338,6 +358,7 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
     -------
     CheckResult
     """
+    default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     a1, a2, d1 = arm.params
     cases = [_Case(_label_q(q), (q,), arm.end_effector(q), extra={"q": q})
@@ -363,7 +384,7 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
         ("that is O2, the elbow; the exercise asks for O3, the tool point",
          lambda c: arm.origins(c.extra["q"])[2]),
     ]
-    return _run("forward kinematics", func, cases, (3,), mistakes)
+    return _run("forward kinematics", func, cases, (3,), mistakes, exercise=default and "forward_kinematics")
 
 
 def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
@@ -383,6 +404,7 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
     -------
     CheckResult
     """
+    default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     cases = []
     for k, q in enumerate(_configurations(2, 8)):
@@ -421,7 +443,7 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
     detectors = [("theta2 is off by pi: atan(sin / cos) loses the sign of cos(theta2); "
                   "use atan2(sin(theta2), cos(theta2))", theta2_off_by_pi)]
     return _run("inverse kinematics", func, cases, (3,), mistakes, accept=accept, same=_same_modulo_turns,
-                detectors=detectors, names=JOINT_NAMES)
+                detectors=detectors, names=JOINT_NAMES, exercise=default and "inverse_kinematics")
 
 
 def _same_modulo_turns(a, b) -> bool:
@@ -445,6 +467,7 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
     -------
     CheckResult
     """
+    default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     cases = [_Case(_label_q(q), (q,), arm.jacobian(q, origin), extra={"q": q})
              for q in [np.array([0.3, 0.0, 0.1]), *_configurations(3, 6)]]
@@ -467,7 +490,8 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
         ("rows are the x, y, z of the point, columns the joints: yours is transposed", lambda c: c.expected.T),
         ("theta1 turns both links: column 1 has a1 and a2 terms", column_one_link1_only),
     ]
-    return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes)
+    return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes,
+                exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin))
 
 
 def check_cycloidal(func) -> CheckResult:
@@ -508,7 +532,7 @@ def check_cycloidal(func) -> CheckResult:
          lambda c: profile(c, lambda t: np.linspace(0.0, 1.0, c.extra["n"] + 1)[:-1, None]
                            - np.sin(2 * np.pi * np.linspace(0.0, 1.0, c.extra["n"] + 1)[:-1, None]) / (2 * np.pi))),
     ]
-    return _run("cycloidal trajectory", func, cases, lambda case: (case.extra["n"], 3), mistakes)
+    return _run("cycloidal trajectory", func, cases, lambda case: (case.extra["n"], 3), mistakes, exercise="cycloidal")
 
 
 # -- fields ----------------------------------------------------------------------------------
@@ -539,7 +563,7 @@ def check_attractive_force(func) -> CheckResult:
         ("zeta is missing: the force is zeta times the offset", lambda c: c.expected / c.args[2]),
         ("no 1/2 in the force: d/dx of (1/2) zeta x^2 is zeta x", lambda c: 0.5 * c.expected),
     ]
-    return _run("attractive force", func, cases, (3,), mistakes)
+    return _run("attractive force", func, cases, (3,), mistakes, exercise="attractive_force")
 
 
 def check_repulsive_force(func) -> CheckResult:
@@ -597,7 +621,7 @@ def check_repulsive_force(func) -> CheckResult:
         ("beyond the radius of influence (rho > rho0) the force is zero", no_cutoff),
         ("grad rho is the unit vector (o - b)/rho: divide the offset by rho", unnormalised),
     ]
-    return _run("repulsive force", func, cases, (3,), mistakes)
+    return _run("repulsive force", func, cases, (3,), mistakes, exercise="repulsive_force")
 
 
 def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
@@ -618,6 +642,7 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
     -------
     CheckResult
     """
+    default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     goal = np.array([math.pi / 2, 2 * math.pi / 3, 0.3])
     obs = np.zeros((0, 3)) if obstacles is None else np.asarray(obstacles, dtype=float).reshape(-1, 3)
@@ -658,7 +683,8 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
          lambda c: -c.expected),
         ("O2 counts too: tau = J2^T F2 + J3^T F3", only_o3),
     ]
-    return _run("joint torque", func, cases, (3,), mistakes, names=("tau1", "tau2", "tau3"))
+    return _run("joint torque", func, cases, (3,), mistakes, names=("tau1", "tau2", "tau3"),
+                exercise=default and ("attractive_torque" if obstacles is None else "torque"))
 
 
 def check_descent_step(func) -> CheckResult:
@@ -688,7 +714,7 @@ def check_descent_step(func) -> CheckResult:
         ("you returned the step, not the new configuration: add it to q",
          lambda c: c.args[2] * c.args[1] / np.linalg.norm(c.args[1])),
     ]
-    return _run("descent step", func, cases, (3,), mistakes, names=JOINT_NAMES)
+    return _run("descent step", func, cases, (3,), mistakes, names=JOINT_NAMES, exercise="descent_step")
 
 
 def check_segment_distance(func) -> CheckResult:
@@ -730,7 +756,7 @@ def check_segment_distance(func) -> CheckResult:
          to_line),
         ("inside the segment the nearest point is the foot of the perpendicular, not an end", nearest_end),
     ]
-    return _run("distance to a segment", func, cases, (), mistakes)
+    return _run("distance to a segment", func, cases, (), mistakes, exercise="segment_distance")
 
 
 # -- values ----------------------------------------------------------------------------------

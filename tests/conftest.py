@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+
 import matplotlib.pyplot as plt
 import pytest
 
@@ -35,3 +37,16 @@ def no_figure_leak(monkeypatch):
     leaked = set(plt.get_fignums()) - before
     plt.close("all")
     assert not leaked, f"figures left open: {sorted(leaked)}"
+
+
+
+@pytest.fixture(scope="session", autouse=True)
+def _student_answers_in_tmp(tmp_path_factory):
+    """A check that passes saves the answer in my_scara.py: in a temporary directory, not the repo."""
+    old = os.environ.get("SCARA_COURSE_STUDENT_DIR")
+    os.environ["SCARA_COURSE_STUDENT_DIR"] = str(tmp_path_factory.mktemp("student"))
+    yield
+    if old is None:
+        os.environ.pop("SCARA_COURSE_STUDENT_DIR", None)
+    else:
+        os.environ["SCARA_COURSE_STUDENT_DIR"] = old
