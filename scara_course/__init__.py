@@ -17,6 +17,7 @@ from .errors import (
     InputTypeError,
     InputValueError,
     JointLimitError,
+    LibraryAnswerError,
     ScenarioError,
     UnreachableError,
 )
@@ -31,6 +32,7 @@ __all__ = [
     "InputTypeError",
     "InputValueError",
     "JointLimitError",
+    "LibraryAnswerError",
     "Plan",
     "Scara",
     "Scenario",

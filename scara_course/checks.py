@@ -42,7 +42,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import fields, student
+from . import _guard, fields, student
+from ._guard import Question
+from .errors import LibraryAnswerError
 from .geometry import closest_on_segment
 from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
 from .trajectory import cycloidal
@@ -71,7 +73,55 @@ _QUIET = contextvars.ContextVar("scara_course_checks_quiet", default=False)
 RTOL = 1e-6
 ATOL = 1e-9
 CORRECT, WRONG, NOT_ATTEMPTED = "correct", "wrong", "not attempted"
+CALLS_STUB, CALLS_LIBRARY = "calls a stub", "calls the library"
+STATUSES = (CORRECT, WRONG, NOT_ATTEMPTED, CALLS_STUB, CALLS_LIBRARY)
 JOINT_NAMES = ("theta1", "theta2", "d3")
+
+
+# -- what each question refuses while the answer runs (see scara_course._guard) ----------------
+_K, _G = "scara_course.kinematics:Scara.", "scara_course._generated:"
+_F, _S = "scara_course.fields:", "scara_course.symbolic:"
+_PLANNERS = ("scara_course.planner:plan", "scara_course.scenarios:Scenario.plan", "scara_course.batch:plan_many",
+             "scara_course._descent:descend", "scara_course._descent:descend_many")
+_TORQUES = (_F + "torque", _F + "Field.torque", _F + "potential", _F + "Field.potential",
+            _G + "origins_torque_scalar", _G + "origins_torque_trig_scalar")
+_QUESTIONS = {q.exercise: q for q in (
+    Question("forward_kinematics",
+             (_K + "origins", _K + "end_effector", _K + "body_points", _G + "origins_array", _G + "body_points_array",
+              _G + "body_points_scalar", _G + "origins_trig_scalar", _G + "body_trig_scalar",
+              _S + "origin", _S + "origins", _S + "cumulative_transforms"),
+             "write x3, y3, z3 from the DH table yourself (cos, sin of theta1 and theta1 + theta2)",
+             ("scara_course.kinematics:wrap_angle",)),
+    Question("inverse_kinematics", (_K + "ik",),
+             "write the closed form yourself: cos(theta2) from x^2 + y^2, then atan2 for the angles",
+             (_K + "end_effector", _K + "origins", "scara_course.kinematics:wrap_angle",
+              "scara_course.kinematics:joint_difference")),
+    Question("jacobian",
+             (_K + "jacobian", _K + "link_point_jacobian", *(f"{_G}jacobian_{i}_array" for i in range(4)),
+              *(f"{_G}link_point_jacobian_{link}_array" for link in ("column", "link1", "link2", "quill")),
+              _S + "jacobian", _S + "geometric_jacobian", _S + "link_point_jacobian"),
+             "differentiate x, y, z of the origin by theta1, theta2, d3 yourself (one column per joint)",
+             (_K + "origins", _K + "end_effector")),
+    Question("cycloidal", ("scara_course.trajectory:cycloidal",),
+             "write q0 + (q1 - q0) (tau - sin(2 pi tau) / (2 pi)) yourself, tau = np.linspace(0, 1, n)"),
+    Question("attractive_force", (_F + "attractive_force", _F + "attractive_gain", _F + "attractive_potential"),
+             "write -zeta (o - o_goal) yourself"),
+    Question("repulsive_force", (_F + "repulsive_force", _F + "repulsive_magnitude", _F + "repulsive_potential",
+                                 _F + "repulsive_energy"),
+             "write eta (1/rho - 1/rho0) / rho^2 times the unit vector (o - b) / rho yourself, 0 beyond rho0"),
+    Question("torque", _TORQUES, "write the sum of J^T F over O2 and O3 yourself",
+             (_K + "origins", _K + "jacobian", _F + "attractive_force", _F + "repulsive_force", _F + "make_field")),
+    Question("descent_step", _PLANNERS, "write q + alpha tau / ||tau|| yourself"),
+    Question("segment_distance", ("scara_course.geometry:closest_on_segment", "scara_course.geometry:body_distances"),
+             "write s = (p - a).(b - a) / ||b - a||^2, clip it to [0, 1] and measure to a + s (b - a) yourself"),
+    Question("link_point_jacobian",
+             (_K + "link_point_jacobian", _K + "jacobian", _S + "link_point_jacobian", _S + "jacobian",
+              _S + "geometric_jacobian",
+              *(f"{_G}link_point_jacobian_{link}_array" for link in ("column", "link1", "link2", "quill")),
+              *(f"{_G}jacobian_{i}_array" for i in range(4))),
+             "differentiate the point a + s (b - a) of the link by theta1, theta2, d3 yourself",
+             (_K + "origins", _K + "body_points", _S + "link_point")),
+)}
 
 
 @dataclass(frozen=True)
@@ -82,7 +132,10 @@ class CheckResult:
     ----------
     name : str
         What was checked (the exercise).
-    status : {"correct", "wrong", "not attempted"}
+    status : {"correct", "wrong", "not attempted", "calls a stub", "calls the library"}
+        "calls a stub": the answer is written but calls a function that still raises
+        NotImplementedError; "calls the library": it calls the library function that is the
+        answer (see each check's *Refuses*).
     passed, total : int
         Inputs that passed, inputs tried (an input that raised counts as failed).
     message : str
@@ -252,7 +305,8 @@ def _not_attempted(name: str, total: int, what: str) -> CheckResult:
 def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
          mistakes: list[tuple[str, Callable]] = (), accept: Callable | None = None,
          same: Callable = _close, detectors: list[tuple[str, Callable]] = (),
-         names: tuple[str, ...] | None = None, exercise: str | bool | None = None) -> CheckResult:
+         names: tuple[str, ...] | None = None, exercise: str | bool | None = None,
+         question: Question | None = None) -> CheckResult:
     """Call func on every case, compare, and print the verdict with a hint for the first failure.
 
     ``mistakes`` are (hint, wrong_answer(case)) pairs: when the student's answer equals a known
@@ -262,6 +316,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     ``detectors`` are (hint, predicate(case, got)) pairs for mistakes easier to test than to
     reproduce; ``names`` label the entries of a vector answer in the generic hint.
     A passing answer is saved under ``exercise`` (:func:`scara_course.student.record`).
+    While the answer runs, the library functions ``question`` refuses refuse to run
+    (:mod:`scara_course._guard`); calling one ends the check with its name.
     """
     if not callable(func):
         if func is Ellipsis or func is None:
@@ -274,8 +330,18 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
         try:
             try:
                 # copies: an answer that changes q in place must change neither the case nor its hints
-                raw = func(*copy.deepcopy(case.args), **copy.deepcopy(case.kwargs))
-            except NotImplementedError:
+                args, kwargs = copy.deepcopy(case.args), copy.deepcopy(case.kwargs)
+                raw = (_guard.call_answer(question, func, *args, **kwargs) if question is not None
+                       else func(*args, **kwargs))
+            except LibraryAnswerError as refusal:
+                return _report(name, CALLS_LIBRARY, 0, len(cases), [f"{name}: {refusal}"], str(refusal))
+            except NotImplementedError as exc:
+                stub = _stub_called(func, exc)
+                if stub is not None:
+                    return _report(name, CALLS_STUB, 0, len(cases),
+                                   [f"{name}: your function calls {stub}, which is still the stub (it raises "
+                                    f"NotImplementedError): answer that exercise first, then run this cell again."],
+                                   f"{stub} is still the stub: answer it first")
                 if passed == 0 and first is None:
                     return _not_attempted(name, len(cases), "the function still raises NotImplementedError")
                 raise _AnswerError("your function raised NotImplementedError on this input") from None
@@ -309,6 +375,48 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     if hint:
         lines.append(f"  hint:     {hint}")
     return _report(name, WRONG, passed, total, lines, hint)
+
+
+def _own_code(func):
+    """The code object of the answer itself (through bound methods, partials and wrappers), or None."""
+    seen = 0
+    while seen < 10:
+        seen += 1
+        if isinstance(func, functools.partial):
+            func = func.func
+        elif hasattr(func, "__func__"):
+            func = func.__func__
+        elif hasattr(func, "__wrapped__"):
+            func = func.__wrapped__
+        else:
+            break
+    code = getattr(func, "__code__", None)
+    if code is None:  # an object with a __call__ method
+        code = getattr(type(func).__dict__.get("__call__"), "__code__", None)
+    return code
+
+
+def _stub_called(func, exc: BaseException) -> str | None:
+    """The name of the function that raised NotImplementedError, if it is not the answer itself.
+
+    The answer's own stub (or a lambda around a stub, as the assignments' hidden tests wrap
+    answers) is "not attempted"; an answer that calls another exercise's unfinished stub is
+    written, and told which one.
+    """
+    own = _own_code(func)
+    frames = [tb.tb_frame.f_code for tb in _walk(exc.__traceback__)]
+    frames = [code for code in frames if code is not _guard._INVOKE and code is not _run.__code__]
+    if not frames or frames[-1] is own:
+        return None
+    if own is not None and own.co_name == "<lambda>" and len(frames) == 2 and frames[0] is own:
+        return None
+    return frames[-1].co_name
+
+
+def _walk(tb):
+    while tb is not None:
+        yield tb
+        tb = tb.tb_next
 
 
 def _matches(wrong: Callable, case: _Case, got: np.ndarray, same: Callable = _close) -> bool:
@@ -384,7 +492,8 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
         ("that is O2, the elbow; the exercise asks for O3, the tool point",
          lambda c: arm.origins(c.extra["q"])[2]),
     ]
-    return _run("forward kinematics", func, cases, (3,), mistakes, exercise=default and "forward_kinematics")
+    return _run("forward kinematics", func, cases, (3,), mistakes, exercise=default and "forward_kinematics",
+                question=_QUESTIONS["forward_kinematics"])
 
 
 def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
@@ -443,7 +552,8 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
     detectors = [("theta2 is off by pi: atan(sin / cos) loses the sign of cos(theta2); "
                   "use atan2(sin(theta2), cos(theta2))", theta2_off_by_pi)]
     return _run("inverse kinematics", func, cases, (3,), mistakes, accept=accept, same=_same_modulo_turns,
-                detectors=detectors, names=JOINT_NAMES, exercise=default and "inverse_kinematics")
+                detectors=detectors, names=JOINT_NAMES, exercise=default and "inverse_kinematics",
+                question=_QUESTIONS["inverse_kinematics"])
 
 
 def _same_modulo_turns(a, b) -> bool:
@@ -491,7 +601,8 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
         ("theta1 turns both links: column 1 has a1 and a2 terms", column_one_link1_only),
     ]
     return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes,
-                exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin))
+                exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin),
+                question=_QUESTIONS["jacobian"])
 
 
 def check_cycloidal(func) -> CheckResult:
@@ -532,7 +643,8 @@ def check_cycloidal(func) -> CheckResult:
          lambda c: profile(c, lambda t: np.linspace(0.0, 1.0, c.extra["n"] + 1)[:-1, None]
                            - np.sin(2 * np.pi * np.linspace(0.0, 1.0, c.extra["n"] + 1)[:-1, None]) / (2 * np.pi))),
     ]
-    return _run("cycloidal trajectory", func, cases, lambda case: (case.extra["n"], 3), mistakes, exercise="cycloidal")
+    return _run("cycloidal trajectory", func, cases, lambda case: (case.extra["n"], 3), mistakes, exercise="cycloidal",
+                question=_QUESTIONS["cycloidal"])
 
 
 # -- fields ----------------------------------------------------------------------------------
@@ -563,7 +675,8 @@ def check_attractive_force(func) -> CheckResult:
         ("zeta is missing: the force is zeta times the offset", lambda c: c.expected / c.args[2]),
         ("no 1/2 in the force: d/dx of (1/2) zeta x^2 is zeta x", lambda c: 0.5 * c.expected),
     ]
-    return _run("attractive force", func, cases, (3,), mistakes, exercise="attractive_force")
+    return _run("attractive force", func, cases, (3,), mistakes, exercise="attractive_force",
+                question=_QUESTIONS["attractive_force"])
 
 
 def check_repulsive_force(func) -> CheckResult:
@@ -621,7 +734,8 @@ def check_repulsive_force(func) -> CheckResult:
         ("beyond the radius of influence (rho > rho0) the force is zero", no_cutoff),
         ("grad rho is the unit vector (o - b)/rho: divide the offset by rho", unnormalised),
     ]
-    return _run("repulsive force", func, cases, (3,), mistakes, exercise="repulsive_force")
+    return _run("repulsive force", func, cases, (3,), mistakes, exercise="repulsive_force",
+                question=_QUESTIONS["repulsive_force"])
 
 
 def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
@@ -684,7 +798,8 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
         ("O2 counts too: tau = J2^T F2 + J3^T F3", only_o3),
     ]
     return _run("joint torque", func, cases, (3,), mistakes, names=("tau1", "tau2", "tau3"),
-                exercise=default and ("attractive_torque" if obstacles is None else "torque"))
+                exercise=default and ("attractive_torque" if obstacles is None else "torque"),
+                question=_QUESTIONS["torque"])
 
 
 def check_descent_step(func) -> CheckResult:
@@ -714,7 +829,8 @@ def check_descent_step(func) -> CheckResult:
         ("you returned the step, not the new configuration: add it to q",
          lambda c: c.args[2] * c.args[1] / np.linalg.norm(c.args[1])),
     ]
-    return _run("descent step", func, cases, (3,), mistakes, names=JOINT_NAMES, exercise="descent_step")
+    return _run("descent step", func, cases, (3,), mistakes, names=JOINT_NAMES, exercise="descent_step",
+                question=_QUESTIONS["descent_step"])
 
 
 def check_segment_distance(func) -> CheckResult:
@@ -756,7 +872,8 @@ def check_segment_distance(func) -> CheckResult:
          to_line),
         ("inside the segment the nearest point is the foot of the perpendicular, not an end", nearest_end),
     ]
-    return _run("distance to a segment", func, cases, (), mistakes, exercise="segment_distance")
+    return _run("distance to a segment", func, cases, (), mistakes, exercise="segment_distance",
+                question=_QUESTIONS["segment_distance"])
 
 
 # -- values ----------------------------------------------------------------------------------
@@ -994,3 +1111,19 @@ def check_value(name: str, value) -> CheckResult:
     if hint:
         lines.append(f"  hint:     {hint}")
     return _report(name, WRONG, 0, 1, lines, hint)
+
+
+def _document_refusals() -> None:
+    """Each check's docstring ends with what its question refuses and allows (one source: _QUESTIONS)."""
+    import textwrap
+
+    for check, exercise in ((check_forward_kinematics, "forward_kinematics"),
+                            (check_inverse_kinematics, "inverse_kinematics"), (check_jacobian, "jacobian"),
+                            (check_cycloidal, "cycloidal"), (check_attractive_force, "attractive_force"),
+                            (check_repulsive_force, "repulsive_force"), (check_torque, "torque"),
+                            (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance")):
+        text = textwrap.fill(_QUESTIONS[exercise].describe(), 96, initial_indent="    ", subsequent_indent="    ")
+        check.__doc__ = check.__doc__.rstrip() + "\n\n    Notes\n    -----\n" + text + "\n"
+
+
+_document_refusals()

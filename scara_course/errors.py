@@ -14,6 +14,7 @@ __all__ = [
     "InputTypeError",
     "InputValueError",
     "JointLimitError",
+    "LibraryAnswerError",
     "ScenarioError",
     "UnreachableError",
 ]
@@ -33,6 +34,10 @@ class UnreachableError(InputValueError):
 
 class JointLimitError(InputValueError):
     """A configuration (or an IK answer) lies beyond the arm's joint limits."""
+
+
+class LibraryAnswerError(InputValueError):
+    """While a student's answer runs inside a check, it called the library function that is the answer."""
 
 
 class CollisionError(InputValueError):

@@ -6,13 +6,12 @@ import math
 
 import numpy as np
 import pytest
+import reference_answers as ref
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
 from scara_course import checks, fields
-from scara_course.geometry import closest_on_segment
-from scara_course.trajectory import cycloidal
 
 ARM = sc.Scara()
 
@@ -21,44 +20,16 @@ def stub(*args, **kwargs):
     raise NotImplementedError
 
 
-# -- right answers (the library itself, or a plain re-implementation) -------------------------
-def fk(q):
-    return ARM.end_effector(q)
-
-
-def ik(p, elbow):
-    return ARM.ik(p, elbow)
-
-
-def jacobian3(q):
-    return ARM.jacobian(q, 3)
-
-
-def attractive(o, g, zeta):
-    return -zeta * (np.asarray(o) - np.asarray(g))
-
-
-def repulsive(o, b, eta, rho0):
-    offset = np.asarray(o) - np.asarray(b)
-    rho = np.linalg.norm(offset)
-    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) / rho**2 * offset / rho
-
-
-def torque_attractive(q, goal):
-    here, there = ARM.origins(q), ARM.origins(goal)
-    return sum(ARM.jacobian(q, i).T @ attractive(here[i], there[i], z) for i, z in ((2, 3.0), (3, 2.5)))
-
-
-def torque_full(q, goal, obstacles):
-    return fields.torque(q, goal, obstacles)
-
-
-def step(q, tau, alpha):
-    return np.asarray(q) + alpha * np.asarray(tau) / np.linalg.norm(tau)
-
-
-def segment(p, a, b):
-    return float(np.linalg.norm(p - closest_on_segment(p, a, b)[1]))
+# -- right answers: hand-written (the checks refuse the library's own functions as answers) ---------
+fk = ref.forward_kinematics
+ik = ref.inverse_kinematics
+jacobian3 = ref.jacobian3
+attractive = ref.attractive_force
+repulsive = ref.repulsive_force
+torque_attractive = ref.attractive_torque
+torque_full = ref.torque
+step = ref.descent_step
+segment = ref.segment_distance
 
 
 OBSTACLES = sc.seed_obstacles().obstacles
@@ -66,7 +37,7 @@ RIGHT = [
     (checks.check_forward_kinematics, fk, ()),
     (checks.check_inverse_kinematics, ik, ()),
     (checks.check_jacobian, jacobian3, ()),
-    (checks.check_cycloidal, cycloidal, ()),
+    (checks.check_cycloidal, ref.cycloidal, ()),
     (checks.check_attractive_force, attractive, ()),
     (checks.check_repulsive_force, repulsive, ()),
     (checks.check_torque, torque_attractive, ()),
@@ -129,19 +100,19 @@ def report_fk(q):
 
 
 def fk_z_up(q):
-    p = ARM.end_effector(q)
+    p = fk(q)
     return [p[0], p[1], 0.3 + q[2]]
 
 
 def ik_with_atan(p, elbow):
-    q = ARM.ik(p, elbow)
+    q = ik(p, elbow)
     if p[0] < 0:
         q = q + np.array([math.pi, 0.0, 0.0])  # what atan(y / x) does in the left half-plane
     return q
 
 
 def ik_other_elbow(p, elbow):
-    return ARM.ik(p, "up" if elbow == "down" else "down")
+    return ik(p, "up" if elbow == "down" else "down")
 
 
 def ik_report_theta2(p, elbow):
@@ -153,11 +124,11 @@ def ik_report_theta2(p, elbow):
 
 
 def jacobian_transposed(q):
-    return ARM.jacobian(q, 3).T
+    return jacobian3(q).T
 
 
 def jacobian_stroke_up(q):
-    j = ARM.jacobian(q, 3).copy()
+    j = jacobian3(q).copy()
     j[2, 2] = 1.0
     return j
 
@@ -179,8 +150,8 @@ def repulsive_no_cutoff(o, b, eta, rho0):
 
 
 def torque_jf(q, goal):
-    here, there = ARM.origins(q), ARM.origins(goal)
-    return sum(ARM.jacobian(q, i) @ attractive(here[i], there[i], z) for i, z in ((2, 3.0), (3, 2.5)))
+    return (ref.jacobian2(q) @ attractive(ref.elbow_position(q), ref.elbow_position(goal), 3.0)
+            + jacobian3(q) @ attractive(fk(q), fk(goal), 2.5))
 
 
 def step_uphill(q, tau, alpha):
@@ -230,15 +201,15 @@ def test_a_known_mistake_gets_its_hint(check, answer, extra, words, capsys):
 
 def test_inverse_kinematics_accepts_extra_turns():
     turns = np.array([2 * math.pi, -2 * math.pi, 0.0])
-    assert checks.check_inverse_kinematics(lambda p, elbow: ARM.ik(p, elbow) + turns)
+    assert checks.check_inverse_kinematics(lambda p, elbow: ik(p, elbow) + turns)
 
 
 def test_checks_respect_another_arm():
     other = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
-    assert checks.check_forward_kinematics(other.end_effector, arm=other)
-    assert not checks.check_forward_kinematics(ARM.end_effector, arm=other)
-    assert checks.check_inverse_kinematics(other.ik, arm=other)
-    assert checks.check_jacobian(lambda q: other.jacobian(q, 2), origin=2, arm=other)
+    assert checks.check_forward_kinematics(lambda q: fk(q, 0.7, 0.4, 0.5), arm=other)
+    assert not checks.check_forward_kinematics(fk, arm=other)
+    assert checks.check_inverse_kinematics(lambda p, elbow: ik(p, elbow, 0.7, 0.4, 0.5), arm=other)
+    assert checks.check_jacobian(lambda q: ref.jacobian2(q, 0.7), origin=2, arm=other)
 
 
 # -- values ----------------------------------------------------------------------------------
@@ -362,9 +333,9 @@ def test_an_answer_that_changes_its_inputs_in_place_is_judged_on_its_result(caps
 
 # -- (c) complex results are refused, without a ComplexWarning ------------------------------------
 @pytest.mark.parametrize("answer", [
-    lambda q: ARM.end_effector(q).astype(complex),
-    lambda q: ARM.end_effector(q) + 1e-3j,
-    lambda q: [complex(x, 1.0) for x in ARM.end_effector(q)],
+    lambda q: fk(q).astype(complex),
+    lambda q: fk(q) + 1e-3j,
+    lambda q: [complex(x, 1.0) for x in fk(q)],
     lambda q: [__import__("sympy").I, 0, 0],
 ], ids=["complex-dtype", "imaginary-part", "python-complex", "sympy-I"])
 def test_a_complex_answer_is_refused_clearly(answer, capsys):
@@ -425,7 +396,7 @@ def test_a_descent_step_failure_prints_expected_and_got_differently(answer, caps
 @given(offset=st.floats(1e-5, 1.0), entry=st.integers(0, 2))
 def test_any_wrong_vector_prints_differently_from_the_expected_one(offset, entry, capsys):
     def off(q):
-        p = ARM.end_effector(q)
+        p = fk(q)
         p[entry] += offset
         return p
 
@@ -439,18 +410,18 @@ def test_any_wrong_vector_prints_differently_from_the_expected_one(offset, entry
 def test_a_column_vector_is_accepted_where_a_vector_is_expected(capsys):
     import sympy
 
-    assert checks.check_forward_kinematics(lambda q: sympy.Matrix(ARM.end_effector(q)))  # (3, 1)
-    assert checks.check_forward_kinematics(lambda q: np.matrix(ARM.end_effector(q)).T)  # (3, 1)
-    assert checks.check_forward_kinematics(lambda q: np.matrix(ARM.end_effector(q)))  # (1, 3)
+    assert checks.check_forward_kinematics(lambda q: sympy.Matrix(fk(q)))  # (3, 1)
+    assert checks.check_forward_kinematics(lambda q: np.matrix(fk(q)).T)  # (3, 1)
+    assert checks.check_forward_kinematics(lambda q: np.matrix(fk(q)))  # (1, 3)
     assert checks.check_torque(lambda q, goal: torque_attractive(q, goal).reshape(3, 1))
     assert checks.check_segment_distance(lambda p, a, b: [segment(p, a, b)])  # one entry for a number
     capsys.readouterr()
 
 
 def test_a_wrongly_arranged_answer_is_told_its_shape(capsys):
-    nine = checks.check_jacobian(lambda q: ARM.jacobian(q, 3).ravel())
+    nine = checks.check_jacobian(lambda q: jacobian3(q).ravel())
     assert not nine and "(9,)" in nine.hint and "np.reshape" in nine.hint
-    six = checks.check_forward_kinematics(lambda q: np.tile(ARM.end_effector(q), (2, 1)))
+    six = checks.check_forward_kinematics(lambda q: np.tile(fk(q), (2, 1)))
     assert not six and "(2, 3)" in six.hint
     capsys.readouterr()
 
