@@ -15,20 +15,38 @@ import sys
 import types
 
 import nbformat
+import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
+SOLUTIONS = sorted((ROOT / "solutions").glob("*.ipynb"))
 ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*.ipynb"))
-ALL = COURSE + ASSIGNMENTS
-EXPECTED = ["01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
+ALL = COURSE + SOLUTIONS + ASSIGNMENTS
+START = "00_start_here"  # the map of the course: no exercises, no figures
+EXPECTED = [START, "01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
             "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer"]
 IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
 # (use_interactive_backend prints which backend it chose, unless verbose=False)
 UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif"
-                      r"|use_interactive_backend\((?!verbose=False\))|ipywidgets|perf_counter|%time|%%time")
+                      r"|use_interactive_backend\((?!verbose=False\))|ipywidgets|interactive_output"
+                      r"|perf_counter|timeit\.|%time|%%time")
 EXPLORER = "09_explorer"
+STAGES = [p for p in COURSE if p.stem != START]
+PAGES = sorted((ROOT / "notebooks").glob("*.md"))
+# the first code cell of every notebook: inline figures, and the package installed where it is missing
+FIRST_CELL = ("%matplotlib inline\n"
+              "# On Colab, or wherever the course's package is missing, this installs it; elsewhere it does nothing.\n"
+              "import importlib.util\n"
+              "\n"
+              'if importlib.util.find_spec("scara_course") is None:\n'
+              '    %pip install --quiet "scara-course @ git+{url}"')
+# an exercise not yet answered: a stub that raises, or a value left as ...
+STUB = re.compile(r"raise NotImplementedError|^\w+ = \.\.\.(\s*#.*)?$", re.M)
+REPORT_SECTIONS = ["The DH table", "T03 typo", "Inverse kinematics: atan2", "Attractive force sign",
+                   "Repulsive force square", "Notation", "Stopping rule", "Three joints: R, R, P",
+                   "Collision-free claim"]
 
 
 def ids(paths):
@@ -43,10 +61,10 @@ def code_cells(nb):
     return [c for c in nb.cells if c.cell_type == "code"]
 
 
-def test_course_notebooks_are_numbered_01_to_09():
+def test_course_notebooks_are_numbered_from_00():
     assert [p.stem for p in COURSE] == EXPECTED
     numbers = [int(p.name[:2]) for p in COURSE]
-    assert numbers == list(range(1, len(COURSE) + 1))
+    assert numbers == list(range(len(COURSE)))
 
 
 def test_there_are_assignments_for_kinematics_fields_and_planner():
@@ -83,7 +101,7 @@ def test_widget_animation_and_timing_cells_are_ignored_by_nbval(path):
         assert "NBVAL_CHECK_OUTPUT" not in cell.source  # asserts do the checking, not stored outputs
 
 
-@pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
+@pytest.mark.parametrize("path", STAGES, ids=ids(STAGES))
 def test_each_notebook_has_goals_asserts_and_exercises(path):
     nb = read(path)
     markdown = "\n".join(c.source for c in nb.cells if c.cell_type == "markdown")
@@ -119,7 +137,125 @@ def test_the_explorer_notebook_shows_one_explorer_and_tests_another():
 def test_figures_are_shown_at_the_end_of_their_cell(path):
     for cell in code_cells(read(path)):
         if re.search(r"plt\.(subplots|figure)\(|plotting\.(plot_|potential_map)", cell.source):
-            assert "plt.show()" in cell.source or "to_jshtml" in cell.source, cell.source[:80]
+            # a slider's figure is closed at once and shown by its draw function, inside the widget
+            drawn_by_widget = "interactive_output" in cell.source and "plt.close(fig)" in cell.source
+            assert "plt.show()" in cell.source or "to_jshtml" in cell.source or drawn_by_widget, cell.source[:80]
+
+
+@pytest.mark.parametrize("path", COURSE + SOLUTIONS, ids=ids(COURSE + SOLUTIONS))
+def test_first_code_cell_installs_the_package_where_it_is_missing(path):
+    from scara_course.links import repository_url
+
+    assert code_cells(read(path))[0].source == FIRST_CELL.format(url=repository_url())
+
+
+@pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
+def test_each_notebook_ends_with_a_summary_and_a_link_to_the_next(path):
+    last = read(path).cells[-1]
+    assert last.cell_type == "markdown"
+    if path.stem != START:
+        assert "## Summary" in last.source
+    k = COURSE.index(path)
+    if k + 1 < len(COURSE):
+        assert f"]({COURSE[k + 1].name})" in last.source, f"no link to {COURSE[k + 1].name}"
+
+
+def _exercise_cells(nb):
+    return [c for c in code_cells(nb) if STUB.search(c.source)]
+
+
+def test_every_notebook_with_exercises_has_a_solution():
+    with_exercises = [p.name for p in STAGES if _exercise_cells(read(p))]
+    assert [p.name for p in SOLUTIONS] == with_exercises
+
+
+@pytest.mark.parametrize("path", SOLUTIONS, ids=ids(SOLUTIONS))
+def test_a_solution_answers_every_exercise_and_asserts_each_check(path):
+    nb = read(path)
+    assert not _exercise_cells(nb), "a stub is left"
+    calls = [line.strip() for c in code_cells(nb) for line in c.source.splitlines() if re.search(r"check_\w+\(", line)]
+    loose = [line for line in calls if not re.match(r"(assert |result = |first = |second = )", line)]
+    assert not loose, f"checks whose verdict is not asserted: {loose}"
+    course = read(ROOT / "notebooks" / path.name)
+    asked = sum(len(re.findall(r"check_\w+\(", c.source)) for c in _exercise_cells(course))
+    assert sum(line.startswith("assert check_") for line in calls) >= asked
+
+
+@pytest.mark.parametrize("path", SOLUTIONS, ids=ids(SOLUTIONS))
+def test_a_solution_is_its_notebook_with_the_exercises_answered(path):
+    """Every cell of the course notebook that is not an exercise stub appears in its solution, in order."""
+    def relinked(source):  # a solution links to the course pages in notebooks/
+        return re.sub(r"\]\((?!\.\./|https?:)([\w-]+\.md)", r"](../notebooks/\1", source)
+
+    kept = [c for c in read(ROOT / "notebooks" / path.name).cells if not STUB.search(c.source)]
+    remaining = iter(c.source for c in read(path).cells)
+    for cell in kept:
+        wanted = relinked(cell.source) if cell.cell_type == "markdown" else cell.source
+        assert any(wanted == source for source in remaining), f"missing or out of order: {cell.source[:80]!r}"
+
+
+def _anchors(page: pathlib.Path) -> set[str]:
+    """GitHub's anchors of a markdown page's headings: lower case, punctuation dropped, spaces to hyphens."""
+    headings = re.findall(r"^#+ (.+)$", page.read_text(encoding="utf-8"), flags=re.M)
+    return {re.sub(r"[^\w\- ]", "", h.strip().lower()).replace(" ", "-") for h in headings}
+
+
+def _links(text: str):
+    return re.findall(r"\]\((?!https?:)([^)#\s]+\.(?:md|ipynb))(?:#([\w-]+))?\)", text)
+
+
+@pytest.mark.parametrize("path", COURSE + SOLUTIONS + PAGES, ids=ids(COURSE + SOLUTIONS + PAGES))
+def test_links_to_course_pages_and_notebooks_resolve(path):
+    if path.suffix == ".md":
+        text = path.read_text(encoding="utf-8")
+    else:
+        text = "\n".join(c.source for c in read(path).cells if c.cell_type == "markdown")
+    for target, anchor in _links(text):
+        page = (path.parent / target).resolve()
+        assert page.exists(), f"{target} does not exist"
+        if anchor:
+            assert anchor in _anchors(page), f"{target} has no section #{anchor}"
+
+
+def test_the_report_page_has_the_sections_the_hints_link_to():
+    page = ROOT / "notebooks" / "report_and_errata.md"
+    assert re.findall(r"^## (.+)$", page.read_text(encoding="utf-8"), flags=re.M) == REPORT_SECTIONS
+    cited = {m for f in (ROOT / "scara_course").glob("*.py")
+             for m in re.findall(r"report_and_errata\.md#([\w-]+)", f.read_text(encoding="utf-8"))}
+    assert cited <= _anchors(page), f"hints cite sections the page lacks: {cited - _anchors(page)}"
+
+
+def _right_forward_kinematics(q):
+    t1, t2, d3 = q
+    return np.array([0.5 * np.cos(t1) + 0.5 * np.cos(t1 + t2), 0.5 * np.sin(t1) + 0.5 * np.sin(t1 + t2), 0.3 - d3])
+
+
+def _typo_forward_kinematics(q):  # the report's T03 typo: a2 + sin instead of a2 sin
+    t1, t2, d3 = q
+    return np.array([0.5 * np.cos(t1) + 0.5 * np.cos(t1 + t2), 0.5 * np.sin(t1) + 0.5 + np.sin(t1 + t2), 0.3 - d3])
+
+
+@pytest.mark.timeout(300)
+@pytest.mark.parametrize("saved", ["right", "wrong"])
+def test_a_later_notebook_runs_the_students_saved_function_only_when_it_passes(saved, tmp_path, monkeypatch):
+    """Notebook 02 verifies IK with the forward kinematics saved in my_scara.py, if that still passes."""
+    from nbclient import NotebookClient
+
+    from scara_course import student
+
+    monkeypatch.setenv("SCARA_COURSE_STUDENT_DIR", str(tmp_path))
+
+    student.record("forward_kinematics", _right_forward_kinematics if saved == "right" else _typo_forward_kinematics)
+    nb = read(ROOT / "notebooks" / "02_inverse_kinematics.ipynb")
+    used = next(k for k, c in enumerate(nb.cells) if 'student.function("forward_kinematics"' in c.source)
+    nb.cells = nb.cells[: used + 1]  # up to the cell that verifies IK with the saved function (and asserts it)
+    NotebookClient(nb, timeout=240, kernel_name="python3",
+                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    printed = "".join(o.get("text", "") for c in code_cells(nb) for o in c.outputs if o.get("name") == "stdout")
+    if saved == "right":
+        assert "using your forward_kinematics from my_scara.py" in printed
+    else:
+        assert "using the library's forward_kinematics (yours fails its check" in printed
 
 
 # -- ipympl absent -------------------------------------------------------------------------------
