@@ -35,6 +35,7 @@ import contextlib
 import contextvars
 import copy
 import functools
+import inspect
 import math
 import numbers
 from collections.abc import Callable
@@ -43,14 +44,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _guard, fields, student
+from ._checks import check_obstacles
 from ._guard import Question
-from .errors import LibraryAnswerError
+from .errors import InputValueError, LibraryAnswerError
 from .geometry import closest_on_segment
 from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
 from .trajectory import cycloidal
 
 __all__ = [
-    "ANSWERS",
+
     "TRAP_GOAL",
     "TRAP_START",
     "CheckResult",
@@ -60,6 +62,7 @@ __all__ = [
     "check_forward_kinematics",
     "check_inverse_kinematics",
     "check_jacobian",
+    "check_link_point_jacobian",
     "check_repulsive_force",
     "check_segment_distance",
     "check_torque",
@@ -76,6 +79,9 @@ CORRECT, WRONG, NOT_ATTEMPTED = "correct", "wrong", "not attempted"
 CALLS_STUB, CALLS_LIBRARY = "calls a stub", "calls the library"
 STATUSES = (CORRECT, WRONG, NOT_ATTEMPTED, CALLS_STUB, CALLS_LIBRARY)
 JOINT_NAMES = ("theta1", "theta2", "d3")
+# the course's page on the report and its errata; hints point to its sections
+_ERRATA = "notebooks/report_and_errata.md"
+_MATRIX_NAMES = (("x", "y", "z"), JOINT_NAMES)  # rows: the point's coordinates; columns: the joints
 
 
 # -- what each question refuses while the answer runs (see scara_course._guard) ----------------
@@ -258,25 +264,50 @@ def _close(a, b) -> bool:
     return bool(np.allclose(a, b, rtol=RTOL, atol=ATOL))
 
 
-def _generic_hint(got: np.ndarray, expected: np.ndarray, names: tuple[str, ...] | None = None) -> str:
-    """A hint from the shape of the error alone, when no known mistake matched."""
+def _size_words(ratio: float) -> str:
+    """'2.5 times the expected size' or, near 1, '0.02 % longer than expected' (never '1 times')."""
+    if 0.5 <= ratio <= 2.0:
+        percent = abs(ratio - 1.0) * 100
+        return f"{percent:.2g} % {'longer' if ratio > 1 else 'shorter'} than the expected one"
+    return f"{ratio:.3g} times the size of the expected one"
+
+
+def _entry_labels(wrong: np.ndarray, names) -> list[str]:
+    if wrong.shape[1] == 1:
+        return [names[i] if i < len(names) else f"entry {i}" for (i,) in wrong]
+    rows, columns = names
+    return [f"row {rows(i) if callable(rows) else rows[i]}, column {columns[j]}" for i, j in wrong]
+
+
+def _generic_hint(got: np.ndarray, expected: np.ndarray, names=None, directional: bool = False) -> str:
+    """A hint from the shape of the error alone, when no known mistake matched.
+
+    ``directional``: the answer is a force, a torque or a step, so its size and direction
+    mean something; a position's or a configuration's do not (q + a wrong step points almost
+    the same way as q + the right one).
+    """
     if _close(got, -expected):
         return "sign: your answer is the negative of the expected one"
     if got.ndim == 2 and got.shape[0] == got.shape[1] and _close(got.T, expected):
-        return "your matrix is the transpose of the expected one"
+        return "your matrix is the transpose of the expected one (rows and columns exchanged)"
     e_norm, g_norm = np.linalg.norm(expected), np.linalg.norm(got)
-    if e_norm > 0 and g_norm > 0:
+    if directional and e_norm > 0 and g_norm > 0:
         cosine = float(np.vdot(got, expected) / (e_norm * g_norm))
         if cosine > 1 - 1e-9:
-            return f"right direction, wrong size: yours is {g_norm / e_norm:.4g} times the expected one"
+            return f"right direction, wrong size: yours is {_size_words(g_norm / e_norm)}"
         if cosine < -1 + 1e-9:
-            return f"opposite direction (sign), and {g_norm / e_norm:.4g} times the expected size"
+            return f"opposite direction (sign), and {_size_words(g_norm / e_norm)}"
+    if directional and e_norm == 0 and g_norm > 0:
+        return "the expected answer is zero here (nothing acts at this input)"
     wrong = np.argwhere(~np.isclose(got, expected, rtol=RTOL, atol=ATOL))
     if expected.ndim == 1:
         names = names or (("x", "y", "z") if expected.size == 3 else tuple(map(str, range(expected.size))))
-        return "entries that differ: " + ", ".join(names[i] for (i,) in wrong)
+        return "entries that differ: " + ", ".join(_entry_labels(wrong, names))
     if expected.ndim == 2:
-        return "entries that differ (row, column): " + ", ".join(f"({i}, {j})" for i, j in wrong)
+        names = names or ((lambda i: str(i)), tuple(map(str, range(expected.shape[1]))))
+        labels = _entry_labels(wrong, names)
+        more = f" and {len(labels) - 6} more" if len(labels) > 6 else ""
+        return "entries that differ: " + "; ".join(labels[:6]) + more
     return ""
 
 
@@ -306,7 +337,7 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
          mistakes: list[tuple[str, Callable]] = (), accept: Callable | None = None,
          same: Callable = _close, detectors: list[tuple[str, Callable]] = (),
          names: tuple[str, ...] | None = None, exercise: str | bool | None = None,
-         question: Question | None = None) -> CheckResult:
+         question: Question | None = None, directional: bool = False) -> CheckResult:
     """Call func on every case, compare, and print the verdict with a hint for the first failure.
 
     ``mistakes`` are (hint, wrong_answer(case)) pairs: when the student's answer equals a known
@@ -358,7 +389,7 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
         if first is None:
             hint = next((text for text, wrong in mistakes if _matches(wrong, case, got, same)), "")
             hint = hint or next((text for text, test in detectors if _detects(test, case, got)), "")
-            first = (case, got, hint or _generic_hint(got, case.expected, names))
+            first = (case, got, hint or _generic_hint(got, case.expected, names, directional))
     total = len(cases)
     if first is None:
         result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
@@ -435,15 +466,17 @@ def _detects(test: Callable, case: _Case, got: np.ndarray) -> bool:
         return False
 
 
-def _configurations(seed: int, n: int) -> list[np.ndarray]:
-    """n seeded configurations covering all four quadrants of theta1 and both elbows."""
+def _configurations(seed: int, n: int, d1: float = 0.3) -> list[np.ndarray]:
+    """n seeded configurations: all four quadrants of theta1, both elbows, the quill at both ends too."""
     rng = np.random.default_rng(seed)
     quadrants = np.array([0.4, 1.9, -2.5, -0.9])
     qs = []
     for k in range(n):
         theta1 = quadrants[k % 4] + rng.uniform(-0.3, 0.3)
         theta2 = rng.uniform(0.3, 2.8) * (1 if k % 2 == 0 else -1)
-        qs.append(np.array([theta1, theta2, rng.uniform(0.0, 0.3)]))
+        d3 = rng.uniform(0.0, d1)
+        d3 = {1: 0.0, 2: d1}.get(k % 4, d3)  # the quill at the top (d3 = 0) and at the floor (d3 = d1)
+        qs.append(np.array([theta1, theta2, d3]))
     return qs
 
 
@@ -451,9 +484,47 @@ def _label_q(q) -> str:
     return f"q = {_fmt(np.asarray(q))}"
 
 
+_OTHER_ARM = {"a1": 0.7, "a2": 0.4, "d1": 0.5}
+
+
+def _arms(func, arm: Scara, default: bool) -> list[tuple[Scara, dict]]:
+    """(arm, keyword arguments) the inputs use: the arm, and another one when the answer takes them.
+
+    An answer whose signature has ``a1``, ``a2`` or ``d1`` parameters (the notebooks' stubs
+    do) is also called with another arm's lengths, so that a1 and a2 cannot be confused on
+    the report's arm, where both are 0.5.
+    """
+    if not default:
+        return [(arm, {})]
+    try:
+        parameters = inspect.signature(func).parameters
+    except (TypeError, ValueError):  # a builtin or an object without a signature
+        return [(arm, {})]
+    kinds = (inspect.Parameter.POSITIONAL_OR_KEYWORD, inspect.Parameter.KEYWORD_ONLY)
+    given = {k: v for k, v in _OTHER_ARM.items() if k in parameters and parameters[k].kind in kinds}
+    return [(arm, {})] + ([(Scara(**given), given)] if given else [])
+
+
+def _ignores_arm(arm: Scara, expected_for_default: Callable):
+    """Detector: on another arm's input the answer equals the report's arm's answer."""
+    def test(case, got):
+        if not case.kwargs:
+            return False
+        return _close(got, expected_for_default(case)) and not _close(got, case.expected)
+    return test
+
+
+def _ignores_arm_hint(case_kwargs_names: str) -> str:
+    return (f"your function ignores its {case_kwargs_names} arguments: use them in place of the report's "
+            "numbers (0.5, 0.5, 0.3)")
+
+
 # -- kinematics ------------------------------------------------------------------------------
 def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
     """Check ``func(q) -> O3``: the tool point, shape (3,), for q = (theta1, theta2, d3).
+
+    If ``func`` takes ``a1``, ``a2``, ``d1`` keyword arguments (as the notebooks' stubs do),
+    some inputs pass another arm's lengths through them.
 
     Parameters
     ----------
@@ -468,32 +539,50 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
     """
     default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
-    a1, a2, d1 = arm.params
-    cases = [_Case(_label_q(q), (q,), arm.end_effector(q), extra={"q": q})
-             for q in [np.array([0.0, 0.0, 0.0]), *_configurations(1, 7)]]
+    cases = []
+    for which, (this, kwargs) in enumerate(_arms(func, arm, default)):
+        qs = [np.array([0.0, 0.0, 0.0]), *_configurations(1 + which, 7, this.d1)]
+        cases += [_Case(_label_q(q) + (f", {_fmt_kwargs(kwargs)}" if kwargs else ""), (q,), this.end_effector(q),
+                        kwargs, extra={"q": q, "arm": this}) for q in (qs if not kwargs else qs[1:5])]
 
     def variant(x, y, z):
-        return lambda c: np.array([x(*c.extra["q"]), y(*c.extra["q"]), z(*c.extra["q"])])
+        def wrong(c):
+            a1, a2, d1 = c.extra["arm"].params
+            t1, t2, d = c.extra["q"]
+            return np.array([x(a1, a2, d1, t1, t2, d), y(a1, a2, d1, t1, t2, d), z(a1, a2, d1, t1, t2, d)])
+        return wrong
 
-    c1, s1 = math.cos, math.sin
+    c, s = math.cos, math.sin
+    x3 = lambda a1, a2, d1, t1, t2, d: a1 * c(t1) + a2 * c(t1 + t2)  # noqa: E731 - a table of formulas
+    y3 = lambda a1, a2, d1, t1, t2, d: a1 * s(t1) + a2 * s(t1 + t2)  # noqa: E731
+    z3 = lambda a1, a2, d1, t1, t2, d: d1 - d  # noqa: E731
+    deg = math.degrees
     mistakes = [
-        ("the quill moves down as d3 grows: z3 = d1 - d3",
-         variant(lambda t1, t2, d: a1 * c1(t1) + a2 * c1(t1 + t2), lambda t1, t2, d: a1 * s1(t1) + a2 * s1(t1 + t2),
-                 lambda t1, t2, d: d1 + d)),
+        ("the quill moves down as d3 grows: z3 = d1 - d3", variant(x3, y3, lambda a1, a2, d1, t1, t2, d: d1 + d)),
         ("angles add along the chain: link 2 points along theta1 + theta2, not theta2",
-         variant(lambda t1, t2, d: a1 * c1(t1) + a2 * c1(t2), lambda t1, t2, d: a1 * s1(t1) + a2 * s1(t2),
-                 lambda t1, t2, d: d1 - d)),
-        ("the report's typo in T_0^3: the y entry is a1 sin(theta1) + a2 sin(theta1 + theta2), not a2 + sin(...)",
-         variant(lambda t1, t2, d: a1 * c1(t1) + a2 * c1(t1 + t2), lambda t1, t2, d: a1 * s1(t1) + a2 + s1(t1 + t2),
-                 lambda t1, t2, d: d1 - d)),
+         variant(lambda a1, a2, d1, t1, t2, d: a1 * c(t1) + a2 * c(t2),
+                 lambda a1, a2, d1, t1, t2, d: a1 * s(t1) + a2 * s(t2), z3)),
+        ("the report's typo in T_0^3 (see "
+         f"{_ERRATA}#t03-typo): the y entry is a1 sin(theta1) + a2 sin(theta1 + theta2), not a2 + sin(...)",
+         variant(x3, lambda a1, a2, d1, t1, t2, d: a1 * s(t1) + a2 + s(t1 + t2), z3)),
         ("x uses cosines and y uses sines: yours are swapped",
-         variant(lambda t1, t2, d: a1 * s1(t1) + a2 * s1(t1 + t2), lambda t1, t2, d: a1 * c1(t1) + a2 * c1(t1 + t2),
-                 lambda t1, t2, d: d1 - d)),
+         variant(lambda *a: y3(*a), lambda *a: x3(*a), z3)),
+        ("a1 and a2 are swapped: link 1 (length a1) turns with theta1, link 2 (length a2) with theta1 + theta2",
+         variant(lambda a1, a2, d1, t1, t2, d: a2 * c(t1) + a1 * c(t1 + t2),
+                 lambda a1, a2, d1, t1, t2, d: a2 * s(t1) + a1 * s(t1 + t2), z3)),
+        ("the angles are in radians: math.cos and np.cos take radians, so do not convert them to degrees",
+         variant(lambda a1, a2, d1, t1, t2, d: x3(a1, a2, d1, deg(t1), deg(t2), d),
+                 lambda a1, a2, d1, t1, t2, d: y3(a1, a2, d1, deg(t1), deg(t2), d), z3)),
         ("that is O2, the elbow; the exercise asks for O3, the tool point",
-         lambda c: arm.origins(c.extra["q"])[2]),
+         lambda c: c.extra["arm"].origins(c.extra["q"])[2]),
     ]
-    return _run("forward kinematics", func, cases, (3,), mistakes, exercise=default and "forward_kinematics",
-                question=_QUESTIONS["forward_kinematics"])
+    detectors = [(_ignores_arm_hint("a1, a2, d1"), _ignores_arm(arm, lambda c: arm.end_effector(c.extra["q"])))]
+    return _run("forward kinematics", func, cases, (3,), mistakes, detectors=detectors,
+                exercise=default and "forward_kinematics", question=_QUESTIONS["forward_kinematics"])
+
+
+def _fmt_kwargs(kwargs: dict) -> str:
+    return ", ".join(f"{k} = {v:g}" for k, v in kwargs.items())
 
 
 def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
@@ -501,6 +590,9 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
 
     Right means: the forward kinematics of the answer is p, and theta2 has the sign of the
     branch (``"down"``: sin theta2 >= 0, ``"up"``: <= 0). Angles may differ by multiples of 2 pi.
+    The targets cover all four quadrants, both elbows, the quill at both ends of its stroke
+    and the arm at full stretch with a rounding overshoot (cos theta2 a hair above 1). If
+    ``func`` takes ``a1``, ``a2``, ``d1`` keywords, some targets are for another arm.
 
     Parameters
     ----------
@@ -516,16 +608,27 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
     default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     cases = []
-    for k, q in enumerate(_configurations(2, 8)):
-        p = arm.end_effector(q)
-        elbow = "down" if k % 2 == 0 else "up"
-        cases.append(_Case(f"p = {_fmt(p)}, elbow = {elbow!r}", (p, elbow), arm.ik(p, elbow), extra={"p": p}))
+    for which, (this, kwargs) in enumerate(_arms(func, arm, default)):
+        qs = _configurations(2 + which, 8, this.d1)
+        targets = [this.end_effector(q) for q in qs]
+        stretch = (this.a1 + this.a2) * (1 + 1e-12)  # full stretch, a rounding overshoot beyond it
+        targets.append(np.array([stretch * math.cos(2.0), stretch * math.sin(2.0), 0.5 * this.d1]))
+        if this.a1 != this.a2:  # folded: the inner radius, a rounding overshoot inside it
+            inner = abs(this.a1 - this.a2) * (1 - 1e-12)
+            targets.append(np.array([inner * math.cos(-2.8), inner * math.sin(-2.8), this.d1]))
+        if kwargs:
+            targets = targets[:4] + targets[8:]
+        for k, p in enumerate(targets):
+            elbow = "down" if k % 2 == 0 else "up"
+            label = f"p = {_fmt(p)}, elbow = {elbow!r}" + (f", {_fmt_kwargs(kwargs)}" if kwargs else "")
+            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra={"p": p, "arm": this}))
 
     def accept(case, got):
         elbow = case.args[1]
         branch_ok = math.sin(got[1]) >= -1e-9 if elbow == "down" else math.sin(got[1]) <= 1e-9
         wrapped = np.where(REVOLUTE, wrap_angle(got), got)  # extra turns are right, and not degrees
-        return branch_ok and _close(arm.end_effector(wrapped), case.extra["p"])
+        return branch_ok and bool(np.allclose(case.extra["arm"].end_effector(wrapped), case.extra["p"],
+                                              rtol=RTOL, atol=1e-7))
 
     def atan_quadrant(case):
         q = case.expected.copy()
@@ -534,23 +637,40 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
             raise ValueError  # atan(y/x) agrees with atan2 here: not this mistake
         return np.array([q[0] + math.pi, q[1], q[2]])  # atan(y/x) is off by pi when x < 0
 
+    def atan2_xy(case):  # atan2(x, y) for the direction of p: pi/2 - the right angle
+        q = case.expected.copy()
+        p = case.extra["p"]
+        q[0] = q[0] - math.atan2(p[1], p[0]) + math.atan2(p[0], p[1])
+        return q
+
     def other_elbow(case):
-        return arm.ik(case.extra["p"], "up" if case.args[1] == "down" else "down")
+        return case.extra["arm"].ik(case.extra["p"], "up" if case.args[1] == "down" else "down")
+
+    def degrees(case):
+        q = case.expected.copy()
+        return np.array([math.degrees(q[0]), math.degrees(q[1]), q[2]])
 
     mistakes = [
-        ("use atan2(y, x): atan(y / x) puts theta1 in the wrong half-plane when x < 0", atan_quadrant),
+        ("use atan2(y, x): atan(y / x) puts theta1 in the wrong half-plane when x < 0 (see "
+         f"{_ERRATA}#inverse-kinematics-atan2)", atan_quadrant),
+        ("atan2 takes y first: the direction of p is atan2(y, x), not atan2(x, y)", atan2_xy),
         ("wrong elbow: 'down' has sin(theta2) = +sqrt(1 - cos^2), 'up' has -sqrt(...) "
          "(the report keeps only the + branch)", other_elbow),
+        ("the angles are in radians: math.atan2 gives radians, so do not convert them to degrees", degrees),
         ("the stroke: z3 = d1 - d3, so d3 = d1 - z (the report leaves d3 out)",
          lambda c: np.array([c.expected[0], c.expected[1], c.extra["p"][2]])),
         ("the stroke: z3 = d1 - d3, so d3 = d1 - z",
-         lambda c: np.array([c.expected[0], c.expected[1], c.extra["p"][2] - arm.d1])),
+         lambda c: np.array([c.expected[0], c.expected[1], c.extra["p"][2] - c.extra["arm"].d1])),
     ]
+
     def theta2_off_by_pi(case, got):  # atan(s / c) instead of atan2(s, c)
         return any(abs(wrap_angle(got[1] - sign * case.expected[1] + math.pi)) < 1e-6 for sign in (1, -1))
 
     detectors = [("theta2 is off by pi: atan(sin / cos) loses the sign of cos(theta2); "
-                  "use atan2(sin(theta2), cos(theta2))", theta2_off_by_pi)]
+                  "use atan2(sin(theta2), cos(theta2))", theta2_off_by_pi),
+                 (_ignores_arm_hint("a1, a2, d1"), _ignores_arm(arm, lambda c: arm.ik(c.extra["p"], c.args[1])
+                                                                if arm.reach[0] <= math.hypot(*c.extra["p"][:2])
+                                                                <= arm.reach[1] else np.full(3, np.nan)))]
     return _run("inverse kinematics", func, cases, (3,), mistakes, accept=accept, same=_same_modulo_turns,
                 detectors=detectors, names=JOINT_NAMES, exercise=default and "inverse_kinematics",
                 question=_QUESTIONS["inverse_kinematics"])
@@ -563,6 +683,9 @@ def _same_modulo_turns(a, b) -> bool:
 
 def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResult:
     r"""Check ``func(q) -> J``: the linear-velocity Jacobian :math:`\partial O_i/\partial q`, shape (3, 3).
+
+    Rows are x, y, z of the origin, columns the joints theta1, theta2, d3. If ``func`` takes
+    ``a1``, ``a2`` keywords (as the notebooks' stubs do), some inputs pass another arm's lengths.
 
     Parameters
     ----------
@@ -579,8 +702,11 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
     """
     default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
-    cases = [_Case(_label_q(q), (q,), arm.jacobian(q, origin), extra={"q": q})
-             for q in [np.array([0.3, 0.0, 0.1]), *_configurations(3, 6)]]
+    cases = []
+    for which, (this, kwargs) in enumerate(_arms(func, arm, default)):
+        qs = [np.array([0.3, 0.0, 0.1]), *_configurations(3 + which, 6, this.d1)]
+        cases += [_Case(_label_q(q) + (f", {_fmt_kwargs(kwargs)}" if kwargs else ""), (q,), this.jacobian(q, origin),
+                        kwargs, extra={"q": q, "arm": this}) for q in (qs if not kwargs else qs[1:5])]
 
     def flip_stroke(case):
         j = case.expected.copy()
@@ -592,17 +718,75 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
     def column_one_link1_only(case):  # d(O3)/d(theta1) written as if only link 1 turned
         j = case.expected.copy()
         t1 = case.extra["q"][0]
-        j[:, 0] = [-arm.a1 * math.sin(t1), arm.a1 * math.cos(t1), 0.0]
+        a1 = case.extra["arm"].a1
+        j[:, 0] = [-a1 * math.sin(t1), a1 * math.cos(t1), 0.0]
         return j
 
+    def columns_swapped(case):
+        return case.expected[:, [1, 0, 2]]
+
     mistakes = [
-        ("the quill moves O3 down: the (z, d3) entry is -1", flip_stroke),
-        ("rows are the x, y, z of the point, columns the joints: yours is transposed", lambda c: c.expected.T),
-        ("theta1 turns both links: column 1 has a1 and a2 terms", column_one_link1_only),
+        ("the quill moves O3 down: the entry in row z, column d3 is -1", flip_stroke),
+        ("rows are the x, y, z of the point, columns the joints: yours is transposed (use .T)",
+         lambda c: c.expected.T),
+        ("theta1 turns both links: column theta1 has a1 and a2 terms", column_one_link1_only),
+        ("columns theta1 and theta2 are swapped: column j is dO/d(q_j), in the order theta1, theta2, d3",
+         columns_swapped),
     ]
-    return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes,
-                exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin),
-                question=_QUESTIONS["jacobian"])
+    detectors = [(_ignores_arm_hint("a1, a2"), _ignores_arm(arm, lambda c: arm.jacobian(c.extra["q"], origin)))]
+    return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes, detectors=detectors, names=_MATRIX_NAMES,
+                exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin), question=_QUESTIONS["jacobian"])
+
+
+LINKS = ("column", "link1", "link2", "quill")
+
+
+def check_link_point_jacobian(func, link: str = "link2", arm: Scara | None = None) -> CheckResult:
+    r"""Check ``func(q, s) -> J``: the Jacobian of the point at fraction s along a body segment, shape (3, 3).
+
+    The point is :math:`P(s) = (1 - s)A + sB` between the segment's ends A and B (see
+    :meth:`Scara.body_points`: column base - column top - O2 - quill top - O3), and
+    :math:`J = \partial P/\partial q`, the matrix a floating repulsive control point needs
+    (``Scara.link_point_jacobian``; ``symbolic.link_point_jacobian`` derives it). The inputs
+    include both ends, s = 0 and s = 1, and the quill at both ends of its stroke.
+
+    Parameters
+    ----------
+    func : callable
+        ``func(q, s)``, q of shape (3,), s a float in [0, 1]; for example a function made by
+        ``sympy.lambdify((q, s), ...)`` (its result is converted to a float array).
+    link : {"column", "link1", "link2", "quill"}
+        Which segment.
+    arm : Scara, optional
+        Default ``Scara()``.
+
+    Returns
+    -------
+    CheckResult
+    """
+    if link not in LINKS:
+        raise InputValueError(f"link must be one of {', '.join(map(repr, LINKS))}; got {link!r}")
+    default = arm is None  # only answers for the report's arm are saved for later notebooks
+    arm = arm or Scara()
+    qs = [np.array([0.4, 1.1, 0.0]), np.array([-2.2, -0.7, arm.d1]), *_configurations(11, 6)]
+    fractions = [0.0, 1.0, 0.3, 0.75, 0.5, 1.0, 0.0, 0.9]
+    cases = [_Case(f"{_label_q(q)}, s = {s:g}", (q, s), arm.link_point_jacobian(q, link, s), extra={"q": q, "s": s})
+             for q, s in zip(qs, fractions, strict=True)]
+
+    def at_end(case):  # s left out: the Jacobian of the far end B
+        return arm.link_point_jacobian(case.extra["q"], link, 1.0)
+
+    def scaled(case):  # s times the Jacobian of B: forgets that A moves too
+        return case.extra["s"] * arm.link_point_jacobian(case.extra["q"], link, 1.0)
+
+    mistakes = [
+        ("rows are the x, y, z of the point, columns the joints: yours is transposed", lambda c: c.expected.T),
+        ("s is missing: that is the Jacobian of the segment's far end; P(s) = (1 - s) A + s B", at_end),
+        ("the first end A moves too: J = (1 - s) dA/dq + s dB/dq, not s dB/dq", scaled),
+    ]
+    return _run(f"Jacobian of the point at s along {link}", func, cases, (3, 3), mistakes,
+                names=_MATRIX_NAMES, exercise=default and f"link_point_jacobian_{link}",
+                question=_QUESTIONS["link_point_jacobian"])
 
 
 def check_cycloidal(func) -> CheckResult:
@@ -738,12 +922,58 @@ def check_repulsive_force(func) -> CheckResult:
                 question=_QUESTIONS["repulsive_force"])
 
 
+def _near(point: np.ndarray, rho: float, rng: np.random.Generator) -> np.ndarray:
+    """A point at distance rho from point, in a seeded random direction."""
+    direction = rng.normal(size=3)
+    return point + rho * direction / np.linalg.norm(direction)
+
+
+def _torque_inputs(arm: Scara, obstacles: np.ndarray, rho0: float) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(q, goal, obstacles) triples on which every term of the torque matters.
+
+    Configurations in all four quadrants of theta1, both elbows, the quill at both ends of its
+    stroke; several goals. With obstacles: the caller's (with inputs near them), and obstacle
+    sets the check places itself, so that O2 and O3 are each inside rho0 of an obstacle on
+    several inputs (alone and together, one obstacle and two at once), with an obstacle just
+    beyond rho0 too (where the force must be zero).
+    """
+    rng = np.random.default_rng(17)
+    goals = [np.array([math.pi / 2, 2 * math.pi / 3, 0.3]), np.array([-2.4, -1.3, 0.05]), np.array([0.6, 2.2, 0.15])]
+    qs = _configurations(7, 6)
+    qs[1][2], qs[2][2] = 0.0, arm.d1  # the quill at the top and at the floor
+    if obstacles is None:
+        return [(q, goals[k % len(goals)], None) for k, q in enumerate(qs)]
+    triples = [(q, goals[k % len(goals)], obstacles) for k, q in enumerate(qs[:3])]
+    for b in obstacles[:3]:  # near the caller's obstacles
+        try:
+            q = arm.ik(b * np.array([0.92, 0.92, 1.0]))
+        except ValueError:
+            continue
+        triples.append((q, goals[0], obstacles))
+    for k, q in enumerate(qs):
+        o2, o3 = arm.origins(q)[2:]
+        far = _near(o3, 2.0, rng)  # out of everything's reach
+        near_o2, near_o3 = _near(o2, rho0 * rng.uniform(0.35, 0.8), rng), _near(o3, rho0 * rng.uniform(0.35, 0.8), rng)
+        if np.linalg.norm(near_o2 - o3) <= rho0 or np.linalg.norm(near_o3 - o2) <= rho0:
+            near_o2, near_o3 = _near(o2, 0.5 * rho0, rng), _near(o3, 0.5 * rho0, rng)
+        sets = (
+            [near_o2, far],  # O2 alone inside
+            [near_o3, _near(o3, 1.3 * rho0, rng)],  # O3 inside one, just beyond rho0 of the other
+            [near_o2, near_o3, _near(o2, 0.7 * rho0, rng)],  # both, and two obstacles on O2
+        )
+        chosen = np.array(sets[k % 3])
+        triples.append((q, goals[k % len(goals)], chosen))
+    return triples
+
+
 def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
     r"""Check a joint-torque function, :math:`\tau = \sum_i J_i^T F_i` over O2 and O3, shape (3,).
 
     Without ``obstacles`` the answer is ``func(q, goal)`` and only the attractive forces count
     (with the report's gains zeta = (3, 2.5)); with them it is ``func(q, goal, obstacles)``
-    and the repulsive forces (eta = (0.5, 0.5), rho0 = 0.2) count too.
+    and the repulsive forces (eta = (0.5, 0.5), rho0 = 0.2) count too. Besides ``obstacles``,
+    the check passes obstacle sets of its own, placed so that O2 and O3 are each inside the
+    radius of influence on several inputs.
 
     Parameters
     ----------
@@ -758,48 +988,70 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
     """
     default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
-    goal = np.array([math.pi / 2, 2 * math.pi / 3, 0.3])
-    obs = np.zeros((0, 3)) if obstacles is None else np.asarray(obstacles, dtype=float).reshape(-1, 3)
-    qs = _configurations(7, 6)
-    if len(obs):  # put some inputs inside an obstacle's influence so the repulsion matters
-        for k in range(min(3, len(obs))):
-            p = obs[k] * np.array([0.92, 0.92, 1.0])  # a little towards the base axis
-            try:
-                qs.append(arm.ik(p))
-            except ValueError:
-                pass
-    field_ = fields.make_field(goal, obs, arm=arm)
+    zeta, eta, rho0 = (3.0, 2.5), (0.5, 0.5), 0.2
+    obs = None if obstacles is None else check_obstacles(obstacles)
     cases = []
-    for q in qs:
-        args = (q, goal) if obstacles is None else (q, goal, obs)
-        cases.append(_Case(_label_q(q) + f", goal = {_fmt(goal)}", args, field_.torque(q), extra={"q": q}))
+    for q, goal, these in _torque_inputs(arm, obs, rho0):
+        field_ = fields.make_field(goal, () if these is None else these, arm=arm, zeta=zeta, eta=eta, rho0=rho0)
+        args = (q, goal) if these is None else (q, goal, these)
+        label = _label_q(q) + f", goal = {_fmt(goal)}" + ("" if these is None else f", obstacles = {_fmt(these)}")
+        cases.append(_Case(label, args, field_.torque(q), extra={"q": q, "goal": goal, "field": field_}))
 
-    def jf(case):  # J F instead of J^T F
-        q = case.extra["q"]
-        o = arm.origins(q)
-        total = np.zeros(3)
+    def forces(case, *, gains=zeta, squared=False, repel=(True, True), cutoff=True):
+        """The forces on O2 and O3 for this case, with one mistake or none."""
+        f = case.extra["field"]
+        o = arm.origins(case.extra["q"])
+        out = []
         for k, i in enumerate((2, 3)):
-            force = fields.attractive_force(o[i], field_.goal_origins[k], field_.zeta[k])
-            force = force + fields.repulsive_force(o[i], obs, field_.eta[k], field_.rho0)
-            total += arm.jacobian(q, i) @ force
-        return total
+            force = fields.attractive_force(o[i], f.goal_origins[k], gains[k])
+            for b in f.obstacles if repel[k] else ():
+                offset = o[i] - b
+                rho = float(np.linalg.norm(offset))
+                if rho <= rho0 or not cutoff:
+                    bracket = 1 / rho - 1 / rho0
+                    force = force + eta[k] * (bracket**2 if squared else bracket) / rho**2 * offset / rho
+            out.append(force)
+        return out
 
-    def only_o3(case):
+    def total(case, jacobians=(2, 3), transpose=True, **kw):
         q = case.extra["q"]
-        o = arm.origins(q)[3]
-        force = fields.attractive_force(o, field_.goal_origins[1], field_.zeta[1])
-        force = force + fields.repulsive_force(o, obs, field_.eta[1], field_.rho0)
-        return arm.jacobian(q, 3).T @ force
+        tau = np.zeros(3)
+        for force, i in zip(forces(case, **kw), jacobians, strict=True):
+            if i is None:
+                continue
+            j = arm.jacobian(q, i)
+            tau = tau + (j.T @ force if transpose else j @ force)
+        return tau
 
+    repulsion = obstacles is not None
     mistakes = [
-        ("transpose: a workspace force maps to joint torques through J^T F, not J F", jf),
+        ("transpose: a workspace force maps to joint torques through J^T F, not J F",
+         lambda c: total(c, transpose=False)),
         ("sign: the torque is J^T F with F = -grad U; yours points uphill (check the attractive force's sign)",
          lambda c: -c.expected),
-        ("O2 counts too: tau = J2^T F2 + J3^T F3", only_o3),
+        ("O2 counts too: tau = J2^T F2 + J3^T F3 (yours has only the O3 term)", lambda c: total(c, (None, 3))),
+        ("O3 counts too: tau = J2^T F2 + J3^T F3 (yours has only the O2 term)", lambda c: total(c, (2, None))),
+        ("J2 and J3 are swapped: the force on O2 goes through J2^T, the force on O3 through J3^T",
+         lambda c: total(c, (3, 2))),
+        ("the gains are swapped: zeta2 = 3 pulls O2, zeta3 = 2.5 pulls O3", lambda c: total(c, gains=zeta[::-1])),
     ]
+    if repulsion:
+        mistakes += [
+            ("the repulsive forces are missing: add each obstacle's repulsive force on O2 and on O3",
+             lambda c: total(c, repel=(False, False))),
+            ("the obstacles push O2 too: add each obstacle's repulsive force on O2 (yours repels only O3)",
+             lambda c: total(c, repel=(False, True))),
+            ("the obstacles push O3 too: add each obstacle's repulsive force on O3 (yours repels only O2)",
+             lambda c: total(c, repel=(True, False))),
+            ("you squared the bracket in the repulsive force (the report's mistake, see "
+             f"{_ERRATA}#repulsive-force-square): eta (1/rho - 1/rho0) / rho^2 times the unit vector",
+             lambda c: total(c, squared=True)),
+            ("beyond the radius of influence (rho > rho0 = 0.2) an obstacle's force is zero",
+             lambda c: total(c, cutoff=False)),
+        ]
     return _run("joint torque", func, cases, (3,), mistakes, names=("tau1", "tau2", "tau3"),
                 exercise=default and ("attractive_torque" if obstacles is None else "torque"),
-                question=_QUESTIONS["torque"])
+                question=_QUESTIONS["torque"], directional=True)
 
 
 def check_descent_step(func) -> CheckResult:
@@ -990,7 +1242,7 @@ def _trap_free_height() -> float:
     return free
 
 
-ANSWERS: dict[str, _Answer] = {
+_ANSWERS: dict[str, _Answer] = {
     "reach_outer": _Answer("outer radius of the reachable annulus of the report's arm", lambda: Scara().reach[1],
                            hints=((lambda got, exp: math.isclose(got, exp**2), "a radius, not its square"),),
                            concept="the farthest the tool gets from the base axis: both links in one line"),
@@ -1079,10 +1331,10 @@ def check_value(name: str, value) -> CheckResult:
     -------
     CheckResult
     """
-    answer = ANSWERS.get(name)
+    answer = _ANSWERS.get(name)
     if answer is None:
         return _report(str(name), WRONG, 0, 1, [f"check_value: no question named {name!r}; "
-                                                f"the names are {', '.join(sorted(ANSWERS))}"])
+                                                f"the names are {', '.join(sorted(_ANSWERS))}"])
     label = f"{name} ({answer.question})"
     if value is Ellipsis or value is None:
         return _not_attempted(name, 1, "the answer is still `...`")

@@ -254,7 +254,7 @@ def test_coarse_step_count_allows_a_students_own_loop():
 
 
 def test_answers_have_questions():
-    for name, answer in checks.ANSWERS.items():
+    for name, answer in checks._ANSWERS.items():
         assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
         assert answer.concept, name  # a wrong answer always gets a hint that does not give it away
 
@@ -275,7 +275,7 @@ def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys
     assert without_got(low, expected * factor) == without_got(high, expected / factor)
     for result in (low, high):
         text = result.message.lower()
-        assert "not within tolerance" in text and result.hint == checks.ANSWERS["reach_outer"].concept
+        assert "not within tolerance" in text and result.hint == checks._ANSWERS["reach_outer"].concept
         assert "%" not in text and "large" not in text and "small" not in text and "off by" not in text
         assert checks._fmt(float(expected)) not in result.message.split("got:")[0]
     capsys.readouterr()
@@ -288,7 +288,7 @@ def test_check_value_explorer_answers(capsys):
     explorer = obstacle_explorer(figsize=(2, 1), dpi=20)
     explorer.obstacle_sliders[1][2].value = 0.05
     assert checks.check_value("explorer_b2_low_steps", explorer.plan.iterations)
-    eta = checks.ANSWERS["explorer_eta_links_15cm"].compute()
+    eta = checks._ANSWERS["explorer_eta_links_15cm"].compute()
     with explorer.hold_updates():
         explorer.obstacle_sliders[1][2].value = float(OBSTACLES[1, 2])
         explorer.control_points.value = "links"
@@ -299,7 +299,7 @@ def test_check_value_explorer_answers(capsys):
     notch = 10**-0.05  # one notch of the log slider
     assert checks.check_value("explorer_eta_links_15cm", eta * notch)
     assert not checks.check_value("explorer_eta_links_15cm", eta * notch**3)
-    radius = checks.ANSWERS["explorer_rho0_goal_influence"].compute()
+    radius = checks._ANSWERS["explorer_rho0_goal_influence"].compute()
     with explorer.hold_updates():
         explorer.control_points.value = "origins"
         explorer.eta.value = 0.5
@@ -437,3 +437,181 @@ def test_public_functions_are_documented():
             import inspect
 
             assert set(inspect.signature(obj).parameters) <= documented, name
+
+
+# -- the library is not the student's answer (scara_course._guard) ---------------------------------
+OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
+LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
+    (checks.check_forward_kinematics, ARM.end_effector, {}, "scara_course.Scara.end_effector"),
+    (checks.check_forward_kinematics, lambda q: sc.Scara(a1=0.5, a2=0.5, d1=0.3).end_effector(q), {},
+     "scara_course.Scara.end_effector"),
+    (checks.check_forward_kinematics, lambda q: ARM.origins(q)[3], {}, "scara_course.Scara.origins"),
+    (checks.check_forward_kinematics, lambda q: ARM.body_points(q)[4], {}, "scara_course.Scara.body_points"),
+    (checks.check_forward_kinematics, OTHER.end_effector, {"arm": OTHER}, "scara_course.Scara.end_effector"),
+    (checks.check_inverse_kinematics, ARM.ik, {}, "scara_course.Scara.ik"),
+    (checks.check_inverse_kinematics, lambda p, elbow: sc.Scara().ik(p, elbow=elbow), {}, "scara_course.Scara.ik"),
+    (checks.check_jacobian, lambda q: ARM.jacobian(q, 3), {}, "scara_course.Scara.jacobian"),
+    (checks.check_jacobian, lambda q: ARM.jacobian(q, 2), {"origin": 2}, "scara_course.Scara.jacobian"),
+    (checks.check_jacobian, lambda q: ARM.link_point_jacobian(q, "quill", 1.0), {},
+     "scara_course.Scara.link_point_jacobian"),
+    (checks.check_cycloidal, sc.trajectory.cycloidal, {}, "scara_course.trajectory.cycloidal"),
+    (checks.check_attractive_force, fields.attractive_force, {}, "scara_course.fields.attractive_force"),
+    (checks.check_attractive_force, lambda o, g, z: -z * (fields.attractive_potential(o, g, 2.0) * 0 + (o - g)) * 1, {},
+     "scara_course.fields.attractive_potential"),
+    (checks.check_repulsive_force, lambda o, b, eta, rho0: fields.repulsive_force(o, [b], eta, rho0), {},
+     "scara_course.fields.repulsive_force"),
+    (checks.check_torque, lambda q, goal: fields.torque(q, goal, []), {}, "scara_course.fields.torque"),
+    (checks.check_torque, fields.torque, {"obstacles": OBSTACLES}, "scara_course.fields.torque"),
+    (checks.check_torque, lambda q, goal, obstacles: fields.make_field(goal, obstacles).torque(q),
+     {"obstacles": OBSTACLES}, "scara_course.fields.Field.torque"),
+    (checks.check_descent_step, lambda q, tau, alpha: sc.plan(q, q + tau, alpha=alpha, max_iters=1).path[1], {},
+     "scara_course.planner.plan"),
+    (checks.check_segment_distance,
+     lambda p, a, b: float(np.linalg.norm(p - sc.geometry.closest_on_segment(p, a, b)[1])), {},
+     "scara_course.geometry.closest_on_segment"),
+    (checks.check_segment_distance, lambda p, a, b: float(sc.geometry.body_distances([a, b], [p]).min()), {},
+     "scara_course.geometry.body_distances"),
+]
+
+
+@pytest.mark.parametrize(("check", "answer", "extra", "name"), LIBRARY_ANSWERS,
+                         ids=[f"{c.__name__}-{n.rsplit('.', 1)[1]}-{k}"
+                              for k, (c, _, _, n) in enumerate(LIBRARY_ANSWERS)])
+def test_the_library_as_the_answer_is_refused_by_name(check, answer, extra, name, capsys):
+    result = check(answer, **extra)
+    assert not result and result.status == "calls the library" and result.passed == 0
+    assert f"your answer calls {name}: " in result.hint and "yourself" in result.hint
+    assert name in capsys.readouterr().out
+
+
+def test_every_check_refuses_the_library_function_itself():
+    covered = {check for check, *_ in LIBRARY_ANSWERS}
+    assert covered == {getattr(checks, name) for name in checks.__all__ if name.startswith("check_")} - {
+        checks.check_value, checks.check_link_point_jacobian}
+    for link in ("link1", "quill"):
+        result = checks.check_link_point_jacobian(lambda q, s, link=link: ARM.link_point_jacobian(q, link, s),
+                                                  link=link)
+        assert result.status == "calls the library" and "scara_course.Scara.link_point_jacobian" in result.hint
+
+
+def test_an_alias_or_a_partial_of_the_library_is_still_the_library():
+    import functools
+
+    from scara_course.fields import torque as my_torque  # bound under another name before the check
+
+    assert checks.check_torque(my_torque, obstacles=OBSTACLES).status == "calls the library"
+    partial = functools.partial(ARM.jacobian, i=3)
+    assert "Scara.jacobian" in checks.check_jacobian(partial).hint
+    vectorised = checks.check_forward_kinematics(lambda q: np.apply_along_axis(ARM.end_effector, 0, q))
+    assert "Scara.end_effector" in vectorised.hint
+
+
+def test_the_private_generated_kinematics_are_refused_too():
+    from scara_course import _generated as gen
+
+    result = checks.check_forward_kinematics(lambda q: gen.origins_array(*q, 0.5, 0.5, 0.3)[3])
+    assert "scara_course._generated.origins_array" in result.hint
+    result = checks.check_jacobian(lambda q: gen.jacobian_3_array(*q, 0.5, 0.5, 0.3))
+    assert "scara_course._generated.jacobian_3_array" in result.hint
+
+    def torque(q, goal, obstacles):  # the generated J^T F with the library's own forces
+        o = ARM.origins(q)
+        forces = [fields.attractive_force(o[i], ARM.origins(goal)[i], z) for i, z in ((2, 3.0), (3, 2.5))]
+        return np.array(gen.origins_torque_scalar(*q, 0.5, 0.5, 0.3, *forces[0], *forces[1]))
+
+    assert "origins_torque_scalar" in checks.check_torque(torque, obstacles=OBSTACLES).hint
+
+
+def test_an_answer_that_catches_the_refusal_or_removes_the_guard_is_still_refused():
+    import sys
+
+    def catches(q, goal):
+        try:
+            return fields.torque(q, goal)
+        except Exception:
+            return torque_attractive(q, goal)
+
+    def switches_off(q, goal):
+        sys.setprofile(None)
+        return fields.torque(q, goal)
+
+    assert "scara_course.fields.torque" in checks.check_torque(catches).hint
+    assert "switched off" in checks.check_torque(switches_off).hint
+    assert sys.getprofile() is None  # and the check put back what was there before
+
+
+def test_what_a_question_allows_is_allowed(capsys):
+    """The torque question allows the arm's origins and Jacobians and the library's forces."""
+    def torque(q, goal, obstacles):
+        here, there = ARM.origins(q), ARM.origins(goal)
+        tau = np.zeros(3)
+        for i, zeta in ((2, 3.0), (3, 2.5)):
+            force = fields.attractive_force(here[i], there[i], zeta) + fields.repulsive_force(here[i], obstacles,
+                                                                                              0.5, 0.2)
+            tau += ARM.jacobian(q, i).T @ force
+        return tau
+
+    assert checks.check_torque(torque, obstacles=OBSTACLES)
+    assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
+    for question in checks._QUESTIONS.values():
+        refused = question.codes()
+        for dotted in question.allows:
+            assert sc._guard._code(dotted) not in refused, (question.exercise, dotted)
+    capsys.readouterr()
+
+
+def test_the_library_calling_itself_is_never_refused():
+    """Scara.end_effector calls Scara.origins; fields.torque calls the Jacobians: allowed inside."""
+    def ik_checked_by_fk(p, elbow):  # the IK question allows FK; end_effector calls origins internally
+        q = ik(p, elbow)
+        assert np.allclose(ARM.end_effector(q), p)
+        return q
+
+    assert checks.check_inverse_kinematics(ik_checked_by_fk)
+
+
+def test_outside_a_check_nothing_is_refused():
+    import sys
+
+    before = sys.getprofile()
+    checks.check_forward_kinematics(ARM.end_effector)
+    assert sys.getprofile() is before and sc._guard._RUNNING.get() is None
+    assert np.allclose(ARM.end_effector([0.0, 0.0, 0.0]), [1.0, 0.0, 0.3])
+
+
+def test_a_check_inside_an_answer_guards_its_own_question_only(capsys):
+    """student.function inside an answer runs another check; the outer question holds after it."""
+    def descent_step(q, tau, alpha):
+        checks.check_attractive_force(fields.attractive_force)  # refused in there, not here
+        return step(q, tau, alpha)
+
+    assert checks.check_descent_step(descent_step)
+    out = capsys.readouterr().out
+    assert "your answer calls scara_course.fields.attractive_force" in out
+
+
+def test_the_value_answers_are_not_public():
+    assert not hasattr(checks, "ANSWERS") and "ANSWERS" not in checks.__all__
+
+
+def test_the_planner_loop_does_not_go_through_the_public_functions():
+    """The guard costs nothing outside checks; and plan() calls no public per-step function either."""
+    import sys
+
+    watched = {fields.torque.__code__, fields.Field.torque.__code__, sc.Scara.jacobian.__code__,
+               sc.Scara.origins.__code__, fields.attractive_force.__code__, fields.repulsive_force.__code__}
+    counts = []
+    for max_iters in (10, 2000):
+        calls = [0]
+
+        def profile(frame, event, arg, calls=calls):
+            if event == "call" and frame.f_code in watched:
+                calls[0] += 1
+
+        sys.setprofile(profile)
+        try:
+            sc.seed_obstacles().plan(max_iters=max_iters, backend="python")
+        finally:
+            sys.setprofile(None)
+        counts.append(calls[0])
+    assert counts[0] == counts[1]  # a constant number of setup calls, none per step
