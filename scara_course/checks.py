@@ -4,7 +4,8 @@ Each ``check_*`` function takes a student's answer (a function, or a value for
 :func:`check_value`), compares it with the library on several inputs and **prints** what is
 right or, for the first input that fails, the input, the expected and the obtained answer and
 a hint (for example "sign: your force points away from the goal"). Known mistakes, several
-of them the seed report's own (see ERRATA), are recognised by name.
+of them the seed report's own (see the course's page ``notebooks/report_and_errata.md``), are
+recognised by name.
 
 The convention of every exercise cell
 -------------------------------------
@@ -220,7 +221,25 @@ def _is_complex(arr: np.ndarray) -> bool:
     return False
 
 
-def _as_answer(got, shape: tuple[int, ...]) -> np.ndarray:
+def _arrangement_hint(arr: np.ndarray, shape: tuple[int, ...], expected: np.ndarray | None) -> str:
+    """How to rearrange entries that are all there: only a fix that gives the expected answer is named."""
+    if len(shape) == 1:
+        return f" (right number of entries: return a flat array of shape {shape}, e.g. np.ravel(...))"
+    fixes = [(".T (rows and columns exchanged)", lambda a: a.T),
+             (f"np.reshape(..., {shape})", lambda a: a.reshape(shape)),
+             (f"np.reshape(..., {shape[::-1]}).T", lambda a: a.reshape(shape[::-1]).T)]
+    if expected is not None and np.all(np.isfinite(arr)):
+        for text, fix in fixes:
+            try:
+                fixed = fix(arr)
+            except ValueError:
+                continue
+            if fixed.shape == shape and _close(fixed, expected):
+                return f" (the right entries, wrongly arranged: return {text})"
+    return " (the right number of entries, wrongly arranged: rows are the x, y, z or the time steps)"
+
+
+def _as_answer(got, shape: tuple[int, ...], expected: np.ndarray | None = None) -> np.ndarray:
     """The student's return value as a float array of the expected shape, or a _AnswerError.
 
     The value comes from student code: converting it may raise anything (a SymPy symbol, an
@@ -252,8 +271,7 @@ def _as_answer(got, shape: tuple[int, ...]) -> np.ndarray:
         if arr.ndim == 0:
             extra = " (a single number: a potential or a norm, where a vector was expected?)"
         elif arr.size == math.prod(shape):
-            extra = (f" (right number of entries: return a flat array of shape {shape})" if len(shape) == 1
-                     else f" (right number of entries, wrongly arranged: np.reshape it to {shape})")
+            extra = _arrangement_hint(arr, shape, expected)
         raise _AnswerError(f"your answer has shape {arr.shape}, expected {shape}{extra}")
     if not np.all(np.isfinite(arr)):
         raise _AnswerError(f"your answer contains NaN or inf: {_fmt(arr)}")
@@ -378,7 +396,7 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
                 raise _AnswerError("your function raised NotImplementedError on this input") from None
             except Exception as exc:  # the answer is student code: any exception is a finding
                 raise _AnswerError(f"your function raised {type(exc).__name__}: {exc}") from None
-            got = _as_answer(raw, shape(case) if callable(shape) else shape)
+            got = _as_answer(raw, shape(case) if callable(shape) else shape, case.expected)
         except _AnswerError as failure:
             first = first or (case, None, str(failure))
             continue
@@ -851,16 +869,19 @@ def check_attractive_force(func) -> CheckResult:
     """
     pts, goals = _points(4, 6), _points(5, 6)
     zetas = (3.0, 2.5, 1.0, 0.7, 4.0, 2.0)
+    goals[3] = pts[3].copy()  # at the goal: no pull at all
     cases = [_Case(f"o = {_fmt(o)}, o_goal = {_fmt(g)}, zeta = {z}", (o, g, z), fields.attractive_force(o, g, z))
              for o, g, z in zip(pts, goals, zetas, strict=True)]
     mistakes = [
-        ("sign: your force points away from the goal (the report's sign error, ERRATA): "
+        ("sign: your force points away from the goal (the report's sign error, see "
+         f"{_ERRATA}#attractive-force-sign): "
          "F = -zeta (O - O_f), so the descent runs downhill", lambda c: -c.expected),
         ("zeta is missing: the force is zeta times the offset", lambda c: c.expected / c.args[2]),
         ("no 1/2 in the force: d/dx of (1/2) zeta x^2 is zeta x", lambda c: 0.5 * c.expected),
+        ("zeta appears once: F = -zeta (O - O_f), not -zeta^2 (O - O_f)", lambda c: c.expected * c.args[2]),
     ]
     return _run("attractive force", func, cases, (3,), mistakes, exercise="attractive_force",
-                question=_QUESTIONS["attractive_force"])
+                question=_QUESTIONS["attractive_force"], directional=True)
 
 
 def check_repulsive_force(func) -> CheckResult:
@@ -888,6 +909,10 @@ def check_repulsive_force(func) -> CheckResult:
         expected = fields.repulsive_force(o, b[None, :], eta, rho0)
         cases.append(_Case(f"o = {_fmt(o)}, b = {_fmt(b)}, eta = {eta}, rho0 = {rho0} (rho = {rho})",
                            (o, b, eta, rho0), expected, extra={"rho": rho}))
+    # exactly on the edge of the influence, rho = rho0 (the offset is exact in floating point): no force
+    edge = (np.array([0.0, 0.2, 0.0]), np.zeros(3), 0.5, 0.2)
+    cases.insert(3, _Case(f"o = {_fmt(edge[0])}, b = {_fmt(edge[1])}, eta = 0.5, rho0 = 0.2 (rho = rho0 = 0.2)",
+                          edge, fields.repulsive_force(edge[0], edge[1][None, :], 0.5, 0.2), extra={"rho": 0.2}))
 
     def squared(case):
         o, b, eta, rho0 = case.args
@@ -910,16 +935,25 @@ def check_repulsive_force(func) -> CheckResult:
             raise ValueError
         return eta * (1 / rho - 1 / rho0) / rho**2 * (o - b)
 
+    def one_rho(case):  # 1/rho where the chain rule gives 1/rho^2
+        o, b, eta, rho0 = case.args
+        rho = case.extra["rho"]
+        if rho >= rho0:
+            raise ValueError
+        return eta * (1 / rho - 1 / rho0) / rho * (o - b) / rho
+
     mistakes = [
-        ("you squared the bracket (the report's mistake in section 2.2): the force is the gradient of "
+        ("you squared the bracket (the report's mistake in section 2.2, see "
+         f"{_ERRATA}#repulsive-force-square): the force is the gradient of "
          "(1/2) eta (1/rho - 1/rho0)^2, so the bracket appears once", squared),
+        ("the chain rule: d(1/rho)/d rho = -1/rho^2, so the bracket is divided by rho^2, not by rho", one_rho),
         ("sign: your force pulls o towards the obstacle; grad rho = (o - b)/rho points away from b",
          lambda c: -c.expected),
         ("beyond the radius of influence (rho > rho0) the force is zero", no_cutoff),
         ("grad rho is the unit vector (o - b)/rho: divide the offset by rho", unnormalised),
     ]
     return _run("repulsive force", func, cases, (3,), mistakes, exercise="repulsive_force",
-                question=_QUESTIONS["repulsive_force"])
+                question=_QUESTIONS["repulsive_force"], directional=True)
 
 
 def _near(point: np.ndarray, rho: float, rng: np.random.Generator) -> np.ndarray:
@@ -1073,16 +1107,36 @@ def check_descent_step(func) -> CheckResult:
         tau = rng.normal(size=3) * rng.uniform(0.1, 5.0)
         cases.append(_Case(f"q = {_fmt(q)}, tau = {_fmt(tau)}, alpha = {alpha}", (q, tau, alpha),
                            q + alpha * tau / np.linalg.norm(tau)))
+    def along(c, scale):
+        q, tau, alpha = c.args
+        return q + alpha * tau * scale(tau)
+
     mistakes = [
         ("tau = -grad U already points downhill: step along +tau, not -tau",
-         lambda c: c.args[0] - c.args[2] * c.args[1] / np.linalg.norm(c.args[1])),
+         lambda c: along(c, lambda t: -1 / np.linalg.norm(t))),
         ("normalise: divide tau by its norm, so every step has length alpha",
-         lambda c: c.args[0] + c.args[2] * c.args[1]),
+         lambda c: along(c, lambda t: 1.0)),
+        ("divide tau by its norm ||tau||, not by its square: every step has length alpha",
+         lambda c: along(c, lambda t: 1 / np.linalg.norm(t) ** 2)),
+        ("the norm is the Euclidean one, np.linalg.norm(tau) = sqrt(tau1^2 + tau2^2 + tau3^2), "
+         "not the sum of |tau_i|", lambda c: along(c, lambda t: 1 / np.abs(t).sum())),
+        ("the norm is the Euclidean one, np.linalg.norm(tau), not the largest |tau_i|",
+         lambda c: along(c, lambda t: 1 / np.abs(t).max())),
         ("you returned the step, not the new configuration: add it to q",
          lambda c: c.args[2] * c.args[1] / np.linalg.norm(c.args[1])),
     ]
+
+    def step_size(case, got):  # the step points along tau but is not alpha long
+        q, tau, alpha = case.args
+        step = got - q
+        length = float(np.linalg.norm(step))
+        cosine = float(np.dot(step, tau) / (length * np.linalg.norm(tau))) if length > 0 else 0.0
+        return cosine > 1 - 1e-9 and not math.isclose(length, alpha, rel_tol=1e-6)
+
+    detectors = [("your step q_next - q points along tau but its length is not alpha: "
+                  "q_next = q + alpha tau / ||tau||", step_size)]
     return _run("descent step", func, cases, (3,), mistakes, names=JOINT_NAMES, exercise="descent_step",
-                question=_QUESTIONS["descent_step"])
+                question=_QUESTIONS["descent_step"], detectors=detectors)
 
 
 def check_segment_distance(func) -> CheckResult:
@@ -1123,6 +1177,8 @@ def check_segment_distance(func) -> CheckResult:
         ("clip s to [0, 1]: beyond an end of the segment the nearest point is that end, not a point of the line",
          to_line),
         ("inside the segment the nearest point is the foot of the perpendicular, not an end", nearest_end),
+        ("that is the squared distance: take its square root (np.linalg.norm of p minus the nearest point)",
+         lambda c: c.expected**2),
     ]
     return _run("distance to a segment", func, cases, (), mistakes, exercise="segment_distance",
                 question=_QUESTIONS["segment_distance"])
