@@ -45,7 +45,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _guard, fields, student
-from ._checks import check_obstacles
+from ._checks import _in_package, check_obstacles
 from ._guard import Question
 from .errors import InputValueError, LibraryAnswerError
 from .geometry import closest_on_segment
@@ -374,7 +374,7 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
         return _report(name, WRONG, 0, len(cases),
                        [f"{name}: expected a function, got {type(func).__name__} {func!r}"],
                        "pass the function itself (no parentheses after its name)")
-    passed, first = 0, None
+    passed, first, answered = 0, None, []
     for case in cases:
         try:
             try:
@@ -401,14 +401,16 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
             first = first or (case, None, str(failure))
             continue
         ok = accept(case, got) if accept is not None else _close(got, case.expected)
+        answered.append((case, got, ok))
         if ok:
             passed += 1
             continue
         if first is None:
-            hint = next((text for text, wrong in mistakes if _matches(wrong, case, got, same)), "")
-            hint = hint or next((text for text, test in detectors if _detects(test, case, got)), "")
-            first = (case, got, hint or _generic_hint(got, case.expected, names, directional))
+            first = (case, got, "")
     total = len(cases)
+    if first is not None and first[1] is not None:
+        first = (first[0], first[1], _hint(answered, mistakes, detectors, same)
+                 or _generic_hint(first[1], first[0].expected, names, directional))
     if first is None:
         result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
         if exercise and not _QUIET.get():
@@ -453,8 +455,8 @@ def _stub_called(func, exc: BaseException) -> str | None:
     written, and told which one.
     """
     own = _own_code(func)
-    frames = [tb.tb_frame.f_code for tb in _walk(exc.__traceback__)]
-    frames = [code for code in frames if code is not _guard._INVOKE and code is not _run.__code__]
+    frames = [tb.tb_frame for tb in _walk(exc.__traceback__)]
+    frames = [frame.f_code for frame in frames if not _in_package(frame)]  # the check's own frames left out
     if not frames or frames[-1] is own:
         return None
     if own is not None and own.co_name == "<lambda>" and len(frames) == 2 and frames[0] is own:
@@ -468,13 +470,32 @@ def _walk(tb):
         tb = tb.tb_next
 
 
-def _matches(wrong: Callable, case: _Case, got: np.ndarray, same: Callable = _close) -> bool:
-    """True when got equals the known wrong answer for this case (and that differs from right)."""
-    try:
-        value = np.asarray(wrong(case), dtype=float)
-    except (ArithmeticError, ValueError):
-        return False
-    return value.shape == got.shape and same(got, value) and not same(value, case.expected)
+def _hint(answered: list, mistakes, detectors, same: Callable) -> str:
+    """The hint of the known mistake that explains the answer on every input, or "".
+
+    A mistake is named only if it reproduces every answer (where it is defined) and at least
+    one wrong one; a detector only if it fires on every wrong answer. Judging on the first
+    failure alone would name a part of the mistake: an answer without any repulsion looks,
+    where only O2 is near an obstacle, like one without the repulsion on O2.
+    """
+    failing = [(case, got) for case, got, ok in answered if not ok]
+    for text, wrong in mistakes:
+        explained = 0
+        for case, got, ok in answered:
+            try:
+                value = np.asarray(wrong(case), dtype=float)
+            except (ArithmeticError, ValueError, IndexError):
+                continue
+            if value.shape != got.shape or not same(got, value):
+                break
+            explained += not ok
+        else:
+            if explained:
+                return text
+    for text, test in detectors:
+        if failing and all(_detects(test, case, got) for case, got in failing):
+            return text
+    return ""
 
 
 def _detects(test: Callable, case: _Case, got: np.ndarray) -> bool:
@@ -674,6 +695,9 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
         ("atan2 takes y first: the direction of p is atan2(y, x), not atan2(x, y)", atan2_xy),
         ("wrong elbow: 'down' has sin(theta2) = +sqrt(1 - cos^2), 'up' has -sqrt(...) "
          "(the report keeps only the + branch)", other_elbow),
+        ("wrong elbow: yours always gives the 'down' branch (the report keeps only sin(theta2) = +sqrt(1 - cos^2)); "
+         "for elbow = 'up' use sin(theta2) = -sqrt(1 - cos^2)",
+         lambda c: c.extra["arm"].ik(c.extra["p"], "down")),
         ("the angles are in radians: math.atan2 gives radians, so do not convert them to degrees", degrees),
         ("the stroke: z3 = d1 - d3, so d3 = d1 - z (the report leaves d3 out)",
          lambda c: np.array([c.expected[0], c.expected[1], c.extra["p"][2]])),
@@ -681,14 +705,19 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
          lambda c: np.array([c.expected[0], c.expected[1], c.extra["p"][2] - c.extra["arm"].d1])),
     ]
 
+    def ignores_arm(case, got):  # on another arm's target, the report's arm's angles and stroke
+        if not case.kwargs:
+            return False
+        wrapped = np.where(REVOLUTE, wrap_angle(got), got)
+        return bool(np.allclose(arm.end_effector(wrapped)[:2], case.extra["p"][:2], rtol=RTOL, atol=1e-7)
+                    or np.isclose(got[2], arm.d1 - case.extra["p"][2]))
+
     def theta2_off_by_pi(case, got):  # atan(s / c) instead of atan2(s, c)
         return any(abs(wrap_angle(got[1] - sign * case.expected[1] + math.pi)) < 1e-6 for sign in (1, -1))
 
     detectors = [("theta2 is off by pi: atan(sin / cos) loses the sign of cos(theta2); "
                   "use atan2(sin(theta2), cos(theta2))", theta2_off_by_pi),
-                 (_ignores_arm_hint("a1, a2, d1"), _ignores_arm(arm, lambda c: arm.ik(c.extra["p"], c.args[1])
-                                                                if arm.reach[0] <= math.hypot(*c.extra["p"][:2])
-                                                                <= arm.reach[1] else np.full(3, np.nan)))]
+                 (_ignores_arm_hint("a1, a2, d1"), ignores_arm)]
     return _run("inverse kinematics", func, cases, (3,), mistakes, accept=accept, same=_same_modulo_turns,
                 detectors=detectors, names=JOINT_NAMES, exercise=default and "inverse_kinematics",
                 question=_QUESTIONS["inverse_kinematics"])
@@ -884,6 +913,11 @@ def check_attractive_force(func) -> CheckResult:
                 question=_QUESTIONS["attractive_force"], directional=True)
 
 
+# dividing the bracket by rho instead of rho^2 and forgetting the unit vector give the same numbers
+_ONE_RHO_MISSING = ("a factor 1/rho is missing: F = eta (1/rho - 1/rho0) / rho^2 times the unit vector "
+                    "grad rho = (o - b) / rho (the chain rule gives the 1/rho^2; divide the offset by rho)")
+
+
 def check_repulsive_force(func) -> CheckResult:
     r"""Check ``func(o, b, eta, rho0) -> F``: the repulsive force of one point obstacle b on o.
 
@@ -946,11 +980,11 @@ def check_repulsive_force(func) -> CheckResult:
         ("you squared the bracket (the report's mistake in section 2.2, see "
          f"{_ERRATA}#repulsive-force-square): the force is the gradient of "
          "(1/2) eta (1/rho - 1/rho0)^2, so the bracket appears once", squared),
-        ("the chain rule: d(1/rho)/d rho = -1/rho^2, so the bracket is divided by rho^2, not by rho", one_rho),
+        (_ONE_RHO_MISSING, one_rho),
         ("sign: your force pulls o towards the obstacle; grad rho = (o - b)/rho points away from b",
          lambda c: -c.expected),
         ("beyond the radius of influence (rho > rho0) the force is zero", no_cutoff),
-        ("grad rho is the unit vector (o - b)/rho: divide the offset by rho", unnormalised),
+        (_ONE_RHO_MISSING, unnormalised),
     ]
     return _run("repulsive force", func, cases, (3,), mistakes, exercise="repulsive_force",
                 question=_QUESTIONS["repulsive_force"], directional=True)

@@ -615,3 +615,323 @@ def test_the_planner_loop_does_not_go_through_the_public_functions():
             sys.setprofile(None)
         counts.append(calls[0])
     assert counts[0] == counts[1]  # a constant number of setup calls, none per step
+
+
+# -- every named hint, followed literally, makes the answer pass ---------------------------------------
+def _c(x):
+    return math.cos(x)
+
+
+def _s(x):
+    return math.sin(x)
+
+
+def fk_from(x, y, z):
+    return lambda q: np.array([x(*q), y(*q), z(*q)])
+
+
+X3 = lambda t1, t2, d: 0.5 * _c(t1) + 0.5 * _c(t1 + t2)  # noqa: E731
+Y3 = lambda t1, t2, d: 0.5 * _s(t1) + 0.5 * _s(t1 + t2)  # noqa: E731
+Z3 = lambda t1, t2, d: 0.3 - d  # noqa: E731
+
+
+def fk_ignoring_arm(q, a1=0.5, a2=0.5, d1=0.3):
+    return fk(q)
+
+
+def fk_degrees(q):
+    t1, t2, d = q
+    return fk([math.degrees(t1), math.degrees(t2), d])
+
+
+def ik_atan(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, _ = p
+    q = ik(p, elbow, a1, a2, d1)
+    q[0] += math.atan(y / x) - math.atan2(y, x)
+    return q
+
+
+def ik_atan2_xy(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, _ = p
+    q = ik(p, elbow, a1, a2, d1)
+    q[0] += math.atan2(x, y) - math.atan2(y, x)
+    return q
+
+
+def ik_theta2_atan(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    q[1] = math.atan(math.sin(q[1]) / math.cos(q[1]))
+    return q
+
+
+def ik_one_elbow(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    return ik(p, "down", a1, a2, d1)
+
+
+def ik_degrees(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    return np.array([math.degrees(q[0]), math.degrees(q[1]), q[2]])
+
+
+def ik_stroke_z(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    return np.array([q[0], q[1], p[2]])
+
+
+def ik_stroke_minus(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    return np.array([q[0], q[1], p[2] - d1])
+
+
+def ik_ignoring_arm(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    return ik(p, elbow)
+
+
+def j3_stroke_up(q, a1=0.5, a2=0.5):
+    j = jacobian3(q, a1, a2)
+    j[2, 2] = 1.0
+    return j
+
+
+def j3_link1_only(q, a1=0.5, a2=0.5):
+    j = jacobian3(q, a1, a2)
+    j[:, 0] = [-a1 * _s(q[0]), a1 * _c(q[0]), 0.0]
+    return j
+
+
+def j3_columns_swapped(q, a1=0.5, a2=0.5):
+    return jacobian3(q, a1, a2)[:, [1, 0, 2]]
+
+
+def j3_ignoring_arm(q, a1=0.5, a2=0.5):
+    return jacobian3(q)
+
+
+def cycloid_with(shape, samples=lambda n: np.linspace(0.0, 1.0, n)):
+    def answer(q0, q1, n):
+        tau = samples(n)
+        return np.asarray(q0) + np.outer(shape(tau), np.asarray(q1) - np.asarray(q0))
+    return answer
+
+
+def right_shape(t):
+    return t - np.sin(2 * np.pi * t) / (2 * np.pi)
+
+
+def rep_with(bracket_power=1, rho_power=2, unit=True, cutoff=True):
+    def answer(o, b, eta, rho0):
+        offset = np.asarray(o, dtype=float) - np.asarray(b, dtype=float)
+        rho = np.linalg.norm(offset)
+        if cutoff and rho > rho0:
+            return np.zeros(3)
+        return eta * (1 / rho - 1 / rho0) ** bracket_power / rho**rho_power * (offset / rho if unit else offset)
+    return answer
+
+
+def torque_with(jacobians=("2", "3"), transpose=True, gains=(3.0, 2.5), repel=(True, True), squared=False,
+                cutoff=True):
+    def answer(q, goal, obstacles=()):
+        o = {"2": ref.elbow_position(q), "3": fk(q)}
+        target = {"2": ref.elbow_position(goal), "3": fk(goal)}
+        jac = {"2": ref.jacobian2(q), "3": jacobian3(q)}
+        tau = np.zeros(3)
+        for k, (origin, through) in enumerate(zip(("2", "3"), jacobians, strict=True)):
+            if through is None:
+                continue
+            force = attractive(o[origin], target[origin], gains[k])
+            for b in obstacles if repel[k] else ():
+                force = force + rep_with(2 if squared else 1, cutoff=cutoff)(o[origin], b, 0.5, 0.2)
+            tau += jac[through].T @ force if transpose else jac[through] @ force
+        return tau
+    return answer
+
+
+def step_with(scale):
+    return lambda q, tau, alpha: np.asarray(q) + alpha * np.asarray(tau) * scale(np.asarray(tau))
+
+
+def link2_with(s_factor=lambda s: s, a_moves=True):
+    def answer(q, s):
+        t1, t2, _ = q
+        a = np.array([[-0.5 * _s(t1), 0, 0], [0.5 * _c(t1), 0, 0], [0, 0, 0]]) if a_moves else np.zeros((3, 3))
+        b_minus_a = np.array([[-0.5 * _s(t1 + t2)] * 2 + [0], [0.5 * _c(t1 + t2)] * 2 + [0], [0, 0, 0]])
+        return a + s_factor(s) * b_minus_a
+    return answer
+
+
+TORQUE_OBSTACLES = {"obstacles": OBSTACLES}
+# (check, its keywords, the wrong answer, words of its hint, the answer with the hint followed literally)
+HINTS = [
+    (checks.check_forward_kinematics, {}, fk_from(X3, Y3, lambda t1, t2, d: 0.3 + d), "z3 = d1 - d3",
+     fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, fk_from(lambda t1, t2, d: 0.5 * _c(t1) + 0.5 * _c(t2),
+                                                  lambda t1, t2, d: 0.5 * _s(t1) + 0.5 * _s(t2), Z3),
+     "theta1 + theta2, not theta2", fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, fk_from(X3, lambda t1, t2, d: 0.5 * _s(t1) + 0.5 + _s(t1 + t2), Z3),
+     "#t03-typo", fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, fk_from(Y3, X3, Z3), "yours are swapped", fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a2, a1, d1), "a1 and a2 are swapped",
+     lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a1, a2, d1)),
+    (checks.check_forward_kinematics, {}, fk_degrees, "do not convert them to degrees", fk),
+    (checks.check_forward_kinematics, {}, ref.elbow_position, "that is O2", fk),
+    (checks.check_forward_kinematics, {}, fk_ignoring_arm, "ignores its a1, a2, d1", fk),
+    (checks.check_inverse_kinematics, {}, ik_atan, "use atan2(y, x)", ik),
+    (checks.check_inverse_kinematics, {}, ik_atan2_xy, "atan2(y, x), not atan2(x, y)", ik),
+    (checks.check_inverse_kinematics, {}, ik_theta2_atan, "theta2 is off by pi", ik),
+    (checks.check_inverse_kinematics, {}, ik_one_elbow, "always gives the 'down' branch", ik),
+    (checks.check_inverse_kinematics, {}, ik_degrees, "do not convert them to degrees", ik),
+    (checks.check_inverse_kinematics, {}, ik_stroke_z, "the report leaves d3 out", ik),
+    (checks.check_inverse_kinematics, {}, ik_stroke_minus, "d3 = d1 - z", ik),
+    (checks.check_inverse_kinematics, {}, ik_ignoring_arm, "ignores its a1, a2, d1", ik),
+    (checks.check_jacobian, {}, j3_stroke_up, "row z, column d3 is -1", jacobian3),
+    (checks.check_jacobian, {}, lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T, "(use .T)",
+     lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T),
+    (checks.check_jacobian, {}, j3_link1_only, "column theta1 has a1 and a2 terms", jacobian3),
+    (checks.check_jacobian, {}, j3_columns_swapped, "columns theta1 and theta2 are swapped", jacobian3),
+    (checks.check_jacobian, {}, j3_ignoring_arm, "ignores its a1, a2", jacobian3),
+    (checks.check_jacobian, {}, lambda q: jacobian3(q).ravel(), "np.reshape(..., (3, 3))",
+     lambda q: np.reshape(jacobian3(q).ravel(), (3, 3))),
+    (checks.check_jacobian, {}, lambda q: jacobian3(q).T.ravel(), "np.reshape(..., (3, 3)).T",
+     lambda q: np.reshape(jacobian3(q).T.ravel(), (3, 3)).T),
+    (checks.check_cycloidal, {}, cycloid_with(lambda t: t - np.sin(2 * np.pi * t)), "divided by 2 pi",
+     cycloid_with(right_shape)),
+    (checks.check_cycloidal, {}, cycloid_with(lambda t: t + np.sin(2 * np.pi * t) / (2 * np.pi)),
+     "sign of the sine term", cycloid_with(right_shape)),
+    (checks.check_cycloidal, {}, cycloid_with(lambda t: t), "straight line in time", cycloid_with(right_shape)),
+    (checks.check_cycloidal, {}, cycloid_with(right_shape, lambda n: np.linspace(0, 1, n + 1)[:-1]),
+     "np.linspace(0, 1, n)", cycloid_with(right_shape, lambda n: np.linspace(0, 1, n))),
+    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return .T",
+     lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T),
+    (checks.check_attractive_force, {}, lambda o, g, z: z * (np.asarray(o) - g), "#attractive-force-sign",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_attractive_force, {}, lambda o, g, z: -(np.asarray(o) - g), "zeta is missing",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_attractive_force, {}, lambda o, g, z: -0.5 * z * (np.asarray(o) - g), "no 1/2",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_attractive_force, {}, lambda o, g, z: -z**2 * (np.asarray(o) - g), "zeta appears once",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_repulsive_force, {}, rep_with(bracket_power=2), "#repulsive-force-square", rep_with()),
+    (checks.check_repulsive_force, {}, rep_with(rho_power=1), "a factor 1/rho is missing", rep_with()),
+    (checks.check_repulsive_force, {}, lambda *a: -rep_with()(*a), "grad rho = (o - b)/rho points away",
+     lambda *a: rep_with()(*a)),
+    (checks.check_repulsive_force, {}, rep_with(cutoff=False), "the force is zero", rep_with()),
+    (checks.check_repulsive_force, {}, rep_with(unit=False), "a factor 1/rho is missing", rep_with()),
+    (checks.check_torque, {}, torque_with(transpose=False), "J^T F, not J F", torque_with()),
+    (checks.check_torque, {}, lambda *a: -torque_with()(*a), "yours points uphill", torque_with()),
+    (checks.check_torque, {}, torque_with(("2", None)), "only the O2 term", torque_with()),
+    (checks.check_torque, {}, torque_with((None, "3")), "only the O3 term", torque_with()),
+    (checks.check_torque, {}, torque_with(("3", "2")), "J2 and J3 are swapped", torque_with()),
+    (checks.check_torque, {}, torque_with(gains=(2.5, 3.0)), "the gains are swapped", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(False, False)), "repulsive forces are missing",
+     torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(False, True)), "push O2 too", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(True, False)), "push O3 too", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(squared=True), "squared the bracket", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(cutoff=False), "an obstacle's force is zero",
+     torque_with()),
+    (checks.check_descent_step, {}, step_with(lambda t: -1 / np.linalg.norm(t)), "step along +tau",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1.0), "divide tau by its norm, so",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.linalg.norm(t) ** 2), "not by its square",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.abs(t).sum()), "not the sum of |tau_i|",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.abs(t).max()), "not the largest |tau_i|",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, lambda q, tau, alpha: alpha * np.asarray(tau) / np.linalg.norm(tau),
+     "add it to q", lambda q, tau, alpha: q + alpha * np.asarray(tau) / np.linalg.norm(tau)),
+    (checks.check_descent_step, {}, step_with(lambda t: 2 / np.linalg.norm(t)), "its length is not alpha",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_segment_distance, {}, segment_to_line, "clip s to [0, 1]", segment),
+    (checks.check_segment_distance, {}, lambda p, a, b: min(np.linalg.norm(p - a), np.linalg.norm(p - b)),
+     "foot of the perpendicular", segment),
+    (checks.check_segment_distance, {}, lambda p, a, b: segment(p, a, b) ** 2, "take its square root",
+     lambda p, a, b: math.sqrt(segment(p, a, b) ** 2)),
+    (checks.check_link_point_jacobian, {}, lambda q, s: link2_with()(q, s).T, "transposed",
+     lambda q, s: link2_with()(q, s).T.T),
+    (checks.check_link_point_jacobian, {}, link2_with(lambda s: 1.0), "s is missing", link2_with()),
+    (checks.check_link_point_jacobian, {}, lambda q, s: s * link2_with()(q, 1.0), "the first end A moves too",
+     link2_with()),
+    (checks.check_inverse_kinematics, {}, lambda p, elbow="down", a1=0.5, a2=0.5, d1=0.3: ik(
+        p, {"down": "up", "up": "down"}[elbow], a1, a2, d1), "wrong elbow", ik),
+    (checks.check_forward_kinematics, {}, lambda q: -fk(q), "the negative of the expected one",
+     lambda q: -1 * (-fk(q))),
+    (checks.check_forward_kinematics, {}, lambda q: None, "forget the `return`", fk),
+    (checks.check_forward_kinematics, {}, fk(np.zeros(3)), "no parentheses after its name", fk),
+]
+
+
+@pytest.mark.parametrize(("check", "extra", "wrong", "words", "fixed"), HINTS,
+                         ids=[f"{h[0].__name__}-{h[3][:24]}" for h in HINTS])
+def test_a_named_hint_followed_literally_makes_the_answer_pass(check, extra, wrong, words, fixed, capsys):
+    before = check(wrong, **extra)
+    assert not before and words in before.hint, before.hint
+    assert check(fixed, **extra), f"following {before.hint!r} does not make the answer pass"
+    capsys.readouterr()
+
+
+def test_every_hint_a_check_can_give_is_followed_by_a_test(monkeypatch):
+    """The hints of every check's mistakes and detectors: each one is in the table above."""
+    seen = []
+
+    def record(name, func, cases, shape, mistakes=(), accept=None, same=None, detectors=(), **kw):
+        seen.extend(text for text, _ in [*mistakes, *detectors])
+        return checks.CheckResult(name, "correct", 0, 0, "")
+
+    monkeypatch.setattr(checks, "_run", record)
+    for check, extra, *_ in HINTS:
+        check(stub, **extra)
+    for link in checks.LINKS:
+        checks.check_link_point_jacobian(stub, link=link)
+    tested = [words for *_, words, _ in HINTS]
+    untested = sorted({text for text in seen if not any(words in text for words in tested)})
+    assert not untested, "hints no test follows:\n" + "\n".join(untested)
+
+
+def test_no_hint_says_one_times(capsys):
+    """The issue's three: a forward-difference Jacobian, a step over ||tau||^2, a step with the L1 norm."""
+    def forward_difference(q):
+        h = 1e-4
+        return np.column_stack([(fk(q + h * e) - fk(q)) / h for e in np.eye(3)])
+
+    for result in (checks.check_jacobian(forward_difference),
+                   checks.check_descent_step(step_with(lambda t: 1 / np.linalg.norm(t) ** 2)),
+                   checks.check_descent_step(step_with(lambda t: 1 / np.abs(t).sum())),
+                   checks.check_torque(lambda q, goal: 1.0001 * torque_attractive(q, goal))):
+        assert not result and "1 times" not in result.message and result.hint
+    assert "% longer than the expected one" in result.hint
+    capsys.readouterr()
+
+
+# -- regressions: the four problems of issue 17 ---------------------------------------------------------
+def test_regression_a_torque_without_the_repulsion_on_o2_fails(capsys):
+    """It was "correct on all 9 inputs": no input had O2 within rho0 of an obstacle."""
+    result = checks.check_torque(torque_with(repel=(False, True)), obstacles=OBSTACLES)
+    assert not result and "push O2 too" in result.hint
+    capsys.readouterr()
+
+
+def test_regression_a_transposed_cycloid_is_told_to_transpose_not_to_reshape(capsys):
+    """It said "np.reshape it to (2, 3)" for a (3, n) answer; reshaping still fails, .T is the fix."""
+    result = checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T)
+    assert not result and "return .T" in result.hint and "np.reshape" not in result.hint
+    assert checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T)
+    capsys.readouterr()
+
+
+def test_regression_an_answer_calling_an_unfinished_stub_is_not_called_unattempted(capsys):
+    def attractive_force(o, o_goal, zeta):
+        raise NotImplementedError
+
+    def attractive_torque(q, goal):  # written, but it calls the stub of the exercise before
+        f2 = attractive_force(ref.elbow_position(q), ref.elbow_position(goal), 3.0)
+        f3 = attractive_force(fk(q), fk(goal), 2.5)
+        return ref.jacobian2(q).T @ f2 + jacobian3(q).T @ f3
+
+    result = checks.check_torque(attractive_torque)
+    assert not result and result.status == "calls a stub" and "attractive_force" in result.message
+    assert "not attempted" not in result.message
+    assert checks.check_torque(stub).status == "not attempted"  # the answer's own stub still is
+    assert checks.check_forward_kinematics(lambda q: stub(q)).status == "not attempted"  # a lambda around it too
+    capsys.readouterr()
