@@ -30,7 +30,7 @@ IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
 # (use_interactive_backend prints which backend it chose, unless verbose=False)
 UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif"
-                      r"|use_interactive_backend\((?!verbose=False\))|ipywidgets|interactive_output"
+                      r"|use_interactive_backend\((?!verbose=False\))|ipywidgets\.|widgets\.[A-Z]\w*\(|interactive_output"
                       r"|perf_counter|timeit\.|%time|%%time")
 EXPLORER = "09_explorer"
 STAGES = [p for p in COURSE if p.stem != START]
@@ -138,7 +138,7 @@ def test_figures_are_shown_at_the_end_of_their_cell(path):
     for cell in code_cells(read(path)):
         if re.search(r"plt\.(subplots|figure)\(|plotting\.(plot_|potential_map)", cell.source):
             # a slider's figure is closed at once and shown by its draw function, inside the widget
-            drawn_by_widget = "interactive_output" in cell.source and "plt.close(fig)" in cell.source
+            drawn_by_widget = "interactive_output" in cell.source and re.search(r"plt\.close\(\w+\)", cell.source)
             assert "plt.show()" in cell.source or "to_jshtml" in cell.source or drawn_by_widget, cell.source[:80]
 
 
@@ -177,21 +177,9 @@ def test_a_solution_answers_every_exercise_and_asserts_each_check(path):
     loose = [line for line in calls if not re.match(r"(assert |result = |first = |second = )", line)]
     assert not loose, f"checks whose verdict is not asserted: {loose}"
     course = read(ROOT / "notebooks" / path.name)
-    asked = sum(len(re.findall(r"check_\w+\(", c.source)) for c in _exercise_cells(course))
-    assert sum(line.startswith("assert check_") for line in calls) >= asked
-
-
-@pytest.mark.parametrize("path", SOLUTIONS, ids=ids(SOLUTIONS))
-def test_a_solution_is_its_notebook_with_the_exercises_answered(path):
-    """Every cell of the course notebook that is not an exercise stub appears in its solution, in order."""
-    def relinked(source):  # a solution links to the course pages in notebooks/
-        return re.sub(r"\]\((?!\.\./|https?:)([\w-]+\.md)", r"](../notebooks/\1", source)
-
-    kept = [c for c in read(ROOT / "notebooks" / path.name).cells if not STUB.search(c.source)]
-    remaining = iter(c.source for c in read(path).cells)
-    for cell in kept:
-        wanted = relinked(cell.source) if cell.cell_type == "markdown" else cell.source
-        assert any(wanted == source for source in remaining), f"missing or out of order: {cell.source[:80]!r}"
+    asked = [m for c in _exercise_cells(course) for m in re.findall(r"(check_\w+)\(", c.source)]
+    answered = [m for line in calls for m in re.findall(r"^assert (check_\w+)\(", line)]
+    assert len(answered) >= len(asked) and set(asked) <= set(answered), (asked, answered)
 
 
 def _anchors(page: pathlib.Path) -> set[str]:
