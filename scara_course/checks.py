@@ -54,6 +54,9 @@ from .trajectory import cycloidal
 
 __all__ = [
 
+    "LOOP_GOAL",
+    "LOOP_OBSTACLES",
+    "LOOP_START",
     "TRAP_GOAL",
     "TRAP_START",
     "CheckResult",
@@ -1318,6 +1321,34 @@ def trap_obstacle(h: float, angle: float = 0.0, arm: Scara | None = None) -> np.
     return np.array([[arm.a1 * math.cos(angle), arm.a1 * math.sin(angle), arm.d1 + h]])
 
 
+# notebook 06, exercise 2: a loop whose count depends on the clip (the quill reaches the floor under
+# the obstacle) and on the angle wrap (theta1 goes from -2.84 down through -pi to the goal's 2.74)
+LOOP_START = (-2.84, 1.2, 0.2)
+LOOP_GOAL = (2.74, 2.0, 0.3)
+LOOP_OBSTACLES = ((-0.65315, -0.46313, 0.14),)
+
+
+@functools.lru_cache(maxsize=8)
+def _exercise_loop(clip: bool = True, wrap: bool = True, library: bool = False) -> int:
+    """Steps of the exercise's loop (or, ``library``, of plan()) on LOOP_*: alpha = 1e-3, at most 5,000."""
+    from .planner import plan
+
+    if library:
+        return plan(LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, alpha=1e-3, max_iters=5000, backend="python").iterations
+    arm = Scara()
+    field_ = fields.make_field(LOOP_GOAL, LOOP_OBSTACLES)
+    q, goal, steps = np.array(LOOP_START), np.array(LOOP_GOAL), 0
+    while steps < 5000:
+        offset = joint_difference(q, goal) if wrap else q - goal
+        if np.linalg.norm(offset) < 2e-3:
+            break
+        tau = field_.torque(q)
+        q = q + 1e-3 * tau / np.linalg.norm(tau)
+        q = arm.clip(q) if clip else q
+        steps += 1
+    return steps
+
+
 def _trap_free_height() -> float:
     """Lowest lamp height (to 1e-4) at which the trap's plan converges without escape."""
     from .planner import plan
@@ -1347,12 +1378,26 @@ _ANSWERS: dict[str, _Answer] = {
     "free_steps": _Answer("steps of the report's obstacle-free plan", lambda: _scenario_plan("free").iterations,
                           tolerance=0.5, concept="plan.iterations of seed_free().plan(), alpha = 1e-4"),
     # a student's own loop (numpy torques) may round differently from the library's: allow a few steps
+    # exact: a student's loop (field.torque, the normalised step, arm.clip, joint_difference) does the
+    # library's arithmetic up to rounding, and its count equals plan(alpha=1e-3).iterations (measured: 3,110)
     "free_steps_coarse": _Answer("steps of the obstacle-free plan with alpha = 1e-3",
-                                 lambda: _scenario_plan("free", alpha=1e-3).iterations, tolerance=5.5,
+                                 lambda: _scenario_plan("free", alpha=1e-3).iterations, tolerance=0.5,
                                  hints=((lambda got, exp: abs(got - 10 * exp) < 100,
                                          "that is about the count for alpha = 1e-4: use alpha = 1e-3"),),
                                  concept="count the steps of your loop from the start until "
                                          "||q - q_f|| < eps = 2 alpha, with alpha = 1e-3 and the clip at the limits"),
+    # exact, like free_steps_coarse; on this path the quill is pushed against the floor and theta1 crosses pi
+    "loop_steps_clip_wrap": _Answer(
+        "steps of your loop from LOOP_START to LOOP_GOAL among LOOP_OBSTACLES, alpha = 1e-3, clipped after each step",
+        lambda: _exercise_loop(), tolerance=0.5,
+        hints=((lambda got, exp: got >= 5000, "your loop ran to its 5,000-step limit: "
+                "compare the angles modulo 2 pi in the stopping test, np.linalg.norm(joint_difference(q, goal))"),
+               (lambda got, exp: got == _exercise_loop(clip=False), "clip after every step, q = arm.clip(q): "
+                "on this path the obstacle pushes the quill down against the floor (d3 = d1)"),
+               (lambda got, exp: got == _exercise_loop(library=True), "that is the library's plan; the planner "
+                "projects the torque at a limit, the exercise clips the configuration after the step")),
+        concept="count the steps of your loop from LOOP_START until ||joint_difference(q, LOOP_GOAL)|| < 2e-3, "
+                "with field = fields.make_field(LOOP_GOAL, LOOP_OBSTACLES), alpha = 1e-3 and arm.clip after each step"),
     "obstacle_steps": _Answer("steps of the report's plan among three obstacles",
                               lambda: _scenario_plan("obstacles").iterations, tolerance=0.5,
                               concept="plan.iterations of seed_obstacles().plan()"),

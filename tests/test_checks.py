@@ -238,21 +238,6 @@ def test_check_value_hints_and_bad_input(capsys):
     capsys.readouterr()
 
 
-def test_coarse_step_count_allows_a_students_own_loop():
-    """A plain numpy loop (the notebook-06 exercise) lands within the tolerance of the library count."""
-    scenario = sc.seed_free()
-    field = fields.make_field(scenario.goal)
-    q = scenario.start.copy()
-    steps = 0
-    from scara_course.kinematics import joint_difference
-
-    while np.linalg.norm(joint_difference(q, scenario.goal)) >= 2e-3 and steps < 5000:
-        tau = field.torque(q)
-        q = ARM.clip(q + 1e-3 * tau / np.linalg.norm(tau))
-        steps += 1
-    assert checks.check_value("free_steps_coarse", steps)
-
-
 def test_answers_have_questions():
     for name, answer in checks._ANSWERS.items():
         assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
@@ -934,4 +919,43 @@ def test_regression_an_answer_calling_an_unfinished_stub_is_not_called_unattempt
     assert "not attempted" not in result.message
     assert checks.check_torque(stub).status == "not attempted"  # the answer's own stub still is
     assert checks.check_forward_kinematics(lambda q: stub(q)).status == "not attempted"  # a lambda around it too
+    capsys.readouterr()
+
+
+# -- value checks: exact counts, and inputs that expose the clip and the wrap -----------------------------
+def students_loop(start, goal, obstacles=(), clip=True, wrap=True, alpha=1e-3, max_steps=5000):
+    """Notebook 06's exercise 2 written as a student would, with the hand-written step."""
+    from scara_course.kinematics import joint_difference
+
+    field = fields.make_field(goal, obstacles)
+    q, steps = np.array(start, dtype=float), 0
+    while steps < max_steps:
+        offset = joint_difference(q, goal) if wrap else q - np.asarray(goal)
+        if np.linalg.norm(offset) < 2 * alpha:
+            break
+        q = step(q, field.torque(q), alpha)
+        q = ARM.clip(q) if clip else q
+        steps += 1
+    return steps
+
+
+def test_the_loop_question_sees_the_clip_and_the_wrap(capsys):
+    start, goal, obstacles = checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES
+    right = students_loop(start, goal, obstacles)
+    assert checks.check_value("loop_steps_clip_wrap", right)
+    assert not checks.check_value("loop_steps_clip_wrap", right + 1)  # a count is exact
+    no_clip = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, clip=False))
+    assert not no_clip and "arm.clip" in no_clip.hint
+    no_wrap = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, wrap=False))
+    assert not no_wrap and "modulo 2 pi" in no_wrap.hint
+    library = sc.plan(start, goal, obstacles, alpha=1e-3, max_iters=5000).iterations
+    assert library != right and "projects" in checks.check_value("loop_steps_clip_wrap", library).hint
+    capsys.readouterr()
+
+
+def test_the_free_loop_count_is_exact(capsys):
+    scenario = sc.seed_free()
+    right = students_loop(scenario.start, scenario.goal)
+    assert checks.check_value("free_steps_coarse", right)
+    assert not checks.check_value("free_steps_coarse", right + 1)
     capsys.readouterr()
