@@ -67,6 +67,7 @@ __all__ = [
     "check_inverse_kinematics",
     "check_jacobian",
     "check_link_point_jacobian",
+    "check_plan_path",
     "check_repulsive_force",
     "check_segment_distance",
     "check_torque",
@@ -122,6 +123,8 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("torque", _TORQUES, "write the sum of J^T F over O2 and O3 yourself",
              (_K + "origins", _K + "jacobian", _F + "attractive_force", _F + "repulsive_force", _F + "make_field")),
     Question("descent_step", _PLANNERS, "write q + alpha tau / ||tau|| yourself"),
+    Question("plan_path", _PLANNERS, "write the loop yourself: step, clip, stop within eps of the goal",
+             (_F + "make_field", _F + "Field.torque", _K + "clip", "scara_course.kinematics:joint_difference")),
     Question("segment_distance", ("scara_course.geometry:closest_on_segment", "scara_course.geometry:body_distances"),
              "write s = (p - a).(b - a) / ||b - a||^2, clip it to [0, 1] and measure to a + s (b - a) yourself"),
     Question("link_point_jacobian",
@@ -311,7 +314,8 @@ def _generic_hint(got: np.ndarray, expected: np.ndarray, names=None, directional
         return "sign: your answer is the negative of the expected one"
     if got.ndim == 2 and got.shape[0] == got.shape[1] and _close(got.T, expected):
         return "your matrix is the transpose of the expected one (rows and columns exchanged)"
-    e_norm, g_norm = np.linalg.norm(expected), np.linalg.norm(got)
+    with np.errstate(all="ignore"):  # an answer of 1e308s: the norms overflow, the hint stays readable
+        e_norm, g_norm = np.linalg.norm(expected), np.linalg.norm(got)
     if directional and e_norm > 0 and g_norm > 0:
         cosine = float(np.vdot(got, expected) / (e_norm * g_norm))
         if cosine > 1 - 1e-9:
@@ -1176,6 +1180,56 @@ def check_descent_step(func) -> CheckResult:
                 question=_QUESTIONS["descent_step"], detectors=detectors)
 
 
+def _loop_path(start, goal, obstacles, alpha: float, eps: float, max_iters: int) -> np.ndarray:
+    """The planning loop as the exercise states it: normalised steps, clipped after each one."""
+    arm = Scara()
+    field_ = fields.make_field(goal, obstacles)
+    path = [np.asarray(start, dtype=float)]
+    while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+        tau = field_.torque(path[-1])
+        path.append(arm.clip(path[-1] + alpha * tau / np.linalg.norm(tau)))
+    return np.array(path)
+
+
+def check_plan_path(func) -> CheckResult:
+    r"""Check ``func(start, goal, obstacles, alpha, eps, max_iters) -> path``: the planning loop, shape (K + 1, 3).
+
+    The path runs from the start to the first configuration within ``eps`` of the goal (angles
+    compared modulo 2 pi), each step :math:`q + \alpha\tau/\lVert\tau\rVert` with
+    :math:`\tau` = ``fields.make_field(goal, obstacles).torque(q)``, clipped to the joint limits
+    after the step; at most ``max_iters`` steps. The inputs include a path on which the clip
+    and the angle wrap matter (:data:`LOOP_START` ...), and one stopped by ``max_iters``.
+
+    Parameters
+    ----------
+    func : callable
+        Called with keyword arguments ``alpha``, ``eps`` and ``max_iters``.
+
+    Returns
+    -------
+    CheckResult
+    """
+    from .scenarios import seed_free
+
+    free = seed_free()
+    inputs = [(free.start, free.goal, (), 5e-3, 1e-2, 20_000),
+              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 4e-3, 8e-3, 20_000),
+              (free.start, free.goal, (), 1e-3, 2e-3, 50)]
+    cases = []
+    for start, goal, obstacles, alpha, eps, max_iters in inputs:
+        args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
+        kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
+        cases.append(_Case(f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
+                           f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}", args,
+                           _loop_path(*args, alpha, eps, max_iters), kwargs))
+
+    def shape(case):
+        return case.expected.shape
+
+    return _run("planning loop", func, cases, shape, question=_QUESTIONS["plan_path"],
+                names=((lambda i: f"step {i}"), JOINT_NAMES), exercise="plan_path")
+
+
 def check_segment_distance(func) -> CheckResult:
     r"""Check ``func(p, a, b) -> distance``: from the point p to the segment ab, a float.
 
@@ -1508,7 +1562,8 @@ def _document_refusals() -> None:
                             (check_inverse_kinematics, "inverse_kinematics"), (check_jacobian, "jacobian"),
                             (check_cycloidal, "cycloidal"), (check_attractive_force, "attractive_force"),
                             (check_repulsive_force, "repulsive_force"), (check_torque, "torque"),
-                            (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance")):
+                            (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance"),
+                            (check_link_point_jacobian, "link_point_jacobian"), (check_plan_path, "plan_path")):
         text = textwrap.fill(_QUESTIONS[exercise].describe(), 96, initial_indent="    ", subsequent_indent="    ")
         check.__doc__ = check.__doc__.rstrip() + "\n\n    Notes\n    -----\n" + text + "\n"
 

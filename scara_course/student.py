@@ -23,6 +23,7 @@ name                        signature                                        not
 ``torque``                  ``torque(q, goal, obstacles) -> tau``            05, exercise 2
 ``descent_step``            ``descent_step(q, tau, alpha) -> q_next``        06, exercise 1
 ``segment_distance``        ``segment_distance(p, a, b) -> rho``, a float    08, exercise 1
+``plan_path``               ``plan_path(start, goal, obstacles=(), ...)``    assignment 3, question 2
 ==========================  ===============================================  =========================
 
 ``link_point_jacobian_*`` is four names, one per body segment: ``link_point_jacobian_column``,
@@ -109,6 +110,8 @@ EXERCISES: dict[str, Exercise] = {
                              _check("check_descent_step")),
     "segment_distance": Exercise("segment_distance(p, a, b) -> rho, a float", "08",
                                  _check("check_segment_distance")),
+    "plan_path": Exercise("plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000) -> path",
+                          "assignment 3", _check("check_plan_path")),
 }
 
 

@@ -456,6 +456,8 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
      "scara_course.geometry.closest_on_segment"),
     (checks.check_segment_distance, lambda p, a, b: float(sc.geometry.body_distances([a, b], [p]).min()), {},
      "scara_course.geometry.body_distances"),
+    (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
+        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planner.plan"),
 ]
 
 
@@ -958,4 +960,33 @@ def test_the_free_loop_count_is_exact(capsys):
     right = students_loop(scenario.start, scenario.goal)
     assert checks.check_value("free_steps_coarse", right)
     assert not checks.check_value("free_steps_coarse", right + 1)
+    capsys.readouterr()
+
+
+def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+    """Assignment 3's loop, written by hand (the field's torque is allowed)."""
+    from scara_course.kinematics import joint_difference
+
+    eps = 2 * alpha if eps is None else eps
+    field = fields.make_field(goal, obstacles)
+    path = [np.asarray(start, dtype=float)]
+    while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+        path.append(ARM.clip(step(path[-1], field.torque(path[-1]), alpha)))
+    return np.array(path)
+
+
+def test_the_planning_loop_check(capsys):
+    assert checks.check_plan_path(plan_path)
+
+    def without_clip(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+        from scara_course.kinematics import joint_difference
+
+        field = fields.make_field(goal, obstacles)
+        path = [np.asarray(start, dtype=float)]
+        while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+            path.append(step(path[-1], field.torque(path[-1]), alpha))
+        return np.array(path)
+
+    result = checks.check_plan_path(without_clip)
+    assert not result and result.passed == 2 and "shape" in result.hint
     capsys.readouterr()
