@@ -53,7 +53,6 @@ from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
 from .trajectory import cycloidal
 
 __all__ = [
-
     "LOOP_GOAL",
     "LOOP_OBSTACLES",
     "LOOP_START",
