@@ -990,3 +990,31 @@ def test_the_planning_loop_check(capsys):
     result = checks.check_plan_path(without_clip)
     assert not result and result.passed == 2 and "shape" in result.hint
     capsys.readouterr()
+
+
+# -- hints point to the course's own page on the report -------------------------------------------------
+ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-force-sign", "repulsive-force-square",
+           "notation", "stopping-rule", "three-joints-r-r-p", "collision-free-claim"}
+
+
+def _hint_texts():
+    import inspect as inspect_
+
+    return inspect_.getsource(checks)
+
+
+def test_hints_point_to_the_course_page_not_to_a_missing_errata():
+    import re
+    from pathlib import Path
+
+    source = _hint_texts()
+    assert "ERRATA" not in source.replace("_ERRATA", "")
+    used = set(re.findall(r"\{_ERRATA\}#([a-z0-9-]+)", source))
+    assert used and used <= ANCHORS, used - ANCHORS
+    page = Path(__file__).resolve().parents[1] / checks._ERRATA
+    if not page.exists():
+        pytest.skip(f"{checks._ERRATA} is written by the content team; its anchors are checked once it exists")
+    slugs = {re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
+             for line in page.read_text().splitlines() if line.startswith("#")}
+    explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))
+    assert used <= slugs | explicit, f"anchors the page lacks: {sorted(used - slugs - explicit)}"
