@@ -99,7 +99,7 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("forward_kinematics",
              (_K + "origins", _K + "end_effector", _K + "body_points", _G + "origins_array", _G + "body_points_array",
               _G + "body_points_scalar", _G + "origins_trig_scalar", _G + "body_trig_scalar",
-              _S + "origin", _S + "origins", _S + "cumulative_transforms"),
+              _S + "origin", _S + "origins", _S + "cumulative_transforms", "scara_course.maps:frame_transforms"),
              "write x3, y3, z3 from the DH table yourself (cos, sin of theta1 and theta1 + theta2)",
              ("scara_course.kinematics:wrap_angle",)),
     Question("inverse_kinematics", (_K + "ik",),
