@@ -149,3 +149,17 @@ def link_point_jacobian_quill(q, s, a1=A1, a2=A2, d1=D1):
         [a1 * c1 + a2 * c12, a2 * c12, 0.0],
         [0.0, 0.0, -s],
     ])
+
+
+def torque_loop(q, goal, obstacles):
+    """The same torque written as a loop over the two control points (as assignment 2's solution is)."""
+    here = (elbow_position(q), forward_kinematics(q))
+    there = (elbow_position(goal), forward_kinematics(goal))
+    jacobians = (jacobian2(q), jacobian3(q))
+    total = np.zeros(3)
+    for k in range(2):
+        force = attractive_force(here[k], there[k], ZETA[k])
+        for b in obstacles:
+            force = force + repulsive_force(here[k], b, ETA[k], RHO0)
+        total = total + jacobians[k].T @ force
+    return total

@@ -6,7 +6,7 @@ two arguments of a call, change an index by one, square or cube a factor, change
 use degrees for radians, transpose, shift a count by one, swap sin and cos, swap min and max,
 flip a comparison. Every mutant goes through the exercise's check; the check must reject it,
 unless it is listed in ``EQUIVALENT`` with the reason it computes the same answer on every
-valid input. The score per check is printed (run with ``-s`` to see the table).
+valid input. The score per check is printed in the test output.
 """
 
 from __future__ import annotations
@@ -36,6 +36,7 @@ SUBJECTS = [
     ("repulsive_force", ref.repulsive_force, checks.check_repulsive_force),
     ("attractive_torque", ref.attractive_torque, checks.check_torque),
     ("torque", ref.torque, lambda f: checks.check_torque(f, obstacles=OBSTACLES)),
+    ("torque_loop", ref.torque_loop, lambda f: checks.check_torque(f, obstacles=OBSTACLES)),
     ("descent_step", ref.descent_step, checks.check_descent_step),
     ("segment_distance", ref.segment_distance, checks.check_segment_distance),
     ("link_point_jacobian_link1", ref.link_point_jacobian_link1,
@@ -69,6 +70,7 @@ EQUIVALENT: dict[str, dict[str, str]] = {
         "line 7: ETA[1]: index 1 -> 0": "the question's eta is (0.5, 0.5): the same gain for O2 and O3",
         "line 8: return: transposed": _ONE_D,
     },
+    "torque_loop": {"line 12: return: transposed": _ONE_D},
     "descent_step": {"line 3: return: transposed": _ONE_D},
     "segment_distance": {
         "line 4: np.dot(p - a, d): arguments 1 and 2 swapped": "the dot product is symmetric",
@@ -269,14 +271,15 @@ SCORES: dict[str, tuple[int, int, int]] = {}
 
 
 @pytest.mark.parametrize(("exercise", "func", "check"), SUBJECTS, ids=[s[0] for s in SUBJECTS])
-def test_every_mutant_of_a_right_answer_is_rejected(exercise, func, check):
+def test_every_mutant_of_a_right_answer_is_rejected(exercise, func, check, capsys):
     with checks._quietly():
         assert check(func), f"the reference answer itself fails: {exercise}"
     killed, survivors, equivalent = score(exercise, func, check)
     SCORES[exercise] = (len(killed), len(survivors), len(equivalent))
     total = len(killed) + len(survivors)
-    print(f"\nmutation score {exercise}: {len(killed)}/{total} rejected"
-          f" ({100 * len(killed) / max(total, 1):.0f}%), {len(equivalent)} equivalent")
+    with capsys.disabled():  # the score is part of the test output, in CI too
+        print(f"\nmutation score {exercise}: {len(killed)}/{total} rejected"
+              f" ({100 * len(killed) / max(total, 1):.0f}%), {len(equivalent)} equivalent")
     assert total >= 10, "too few mutants: the mutation operators do not reach this answer"
     assert not survivors, f"{exercise}: mutants the check accepts:\n  " + "\n  ".join(survivors)
     for description, accepted in equivalent:
