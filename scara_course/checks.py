@@ -1506,12 +1506,16 @@ _ANSWERS: dict[str, _Answer] = {
 
 
 def check_value(name: str, value) -> CheckResult:
-    """Check a value an exercise asks for, by name (see :data:`ANSWERS` for the names).
+    """Check a value an exercise asks for, by name (an unknown name is answered with the list of names).
+
+    The expected values are computed when asked for, and neither they nor the direction or
+    size of an error are printed; a count of steps is compared exactly, a value read off a
+    slider or a plot within the tolerance its question states.
 
     Parameters
     ----------
     name : str
-        Which question, a key of :data:`ANSWERS`.
+        Which question (for example ``"free_steps_coarse"``, ``"loop_steps_clip_wrap"``).
     value : float or int
         The student's answer; ``...`` means not attempted yet.
 
