@@ -603,7 +603,8 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
     z3 = lambda a1, a2, d1, t1, t2, d: d1 - d  # noqa: E731
     deg = math.degrees
     mistakes = [
-        ("the quill moves down as d3 grows: z3 = d1 - d3", variant(x3, y3, lambda a1, a2, d1, t1, t2, d: d1 + d)),
+        (f"the quill moves down as d3 grows: z3 = d1 - d3 (see {_ERRATA}#the-dh-table)",
+         variant(x3, y3, lambda a1, a2, d1, t1, t2, d: d1 + d)),
         ("angles add along the chain: link 2 points along theta1 + theta2, not theta2",
          variant(lambda a1, a2, d1, t1, t2, d: a1 * c(t1) + a2 * c(t2),
                  lambda a1, a2, d1, t1, t2, d: a1 * s(t1) + a2 * s(t2), z3)),
@@ -1438,7 +1439,8 @@ _ANSWERS: dict[str, _Answer] = {
                                  hints=((lambda got, exp: abs(got - 10 * exp) < 100,
                                          "that is about the count for alpha = 1e-4: use alpha = 1e-3"),),
                                  concept="count the steps of your loop from the start until "
-                                         "||q - q_f|| < eps = 2 alpha, with alpha = 1e-3 and the clip at the limits"),
+                                         "||q - q_f|| < eps = 2 alpha, with alpha = 1e-3 and the clip at the limits "
+                                         f"(see {_ERRATA}#stopping-rule)"),
     # exact, like free_steps_coarse; on this path the quill is pushed against the floor and theta1 crosses pi
     "loop_steps_clip_wrap": _Answer(
         "steps of your loop from LOOP_START to LOOP_GOAL among LOOP_OBSTACLES, alpha = 1e-3, clipped after each step",
@@ -1481,7 +1483,8 @@ _ANSWERS: dict[str, _Answer] = {
         "smallest distance between b2 and the arm's body along the origins-only plan (metres)",
         lambda: float(_scenario_plan("obstacles").clearance["body"][1]), tolerance=2e-4,
         hints=((lambda got, exp: got > 0.19, "that is the clearance of O2/O3; measure to the body's segments"),),
-        concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path"),
+        concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path "
+                f"(see {_ERRATA}#collision-free-claim)"),
     # notebook 09: numbers read off the explorer
     "explorer_b2_low_steps": _Answer(
         "steps of the explorer's plan with b2 moved down to z = 0.05 (all else at the defaults)",
