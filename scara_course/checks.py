@@ -420,7 +420,10 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     if first is None:
         result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
         if exercise and not _QUIET.get():
-            student.record(exercise, func)
+            try:
+                student.record(exercise, func)
+            except OSError as exc:  # a read-only directory must not turn a right answer into a crash
+                print(f"my_scara.py: {exercise} not saved ({exc.strerror or exc})")
         return result
     case, got, hint = first
     expected_text, got_text = _fmt_pair(case.expected, got) if got is not None else (_fmt(case.expected), "")

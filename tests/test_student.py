@@ -188,3 +188,10 @@ def test_every_exercise_name_of_the_course_is_registered():
     assert names <= set(student.EXERCISES)
     for name in student.EXERCISES:
         assert name in student.__doc__
+
+
+def test_a_directory_that_cannot_be_written_is_a_note_not_a_crash(here, monkeypatch, capsys):
+    tmp_path, nb = here
+    monkeypatch.setenv(student.ENV, str(tmp_path / "notebook.py"))  # a file, not a directory
+    assert checks.check_descent_step(nb["descent_step"])
+    assert "descent_step not saved" in capsys.readouterr().out
