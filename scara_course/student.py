@@ -195,14 +195,14 @@ def _importable(value, alias: str) -> str | None:
     return f"from {module} import {qualname}" + ("" if qualname == alias else f" as {alias}")
 
 
-def _dependencies(func, own_name: str, seen: set[str]) -> tuple[list[str], list[str], list[str]]:
+def _dependencies(func, own_name: str, seen: set[str], saved: set[str] = frozenset()) -> tuple[list, list, list]:
     """Lines that define the globals func uses: (imports, definitions, notes)."""
     from .kinematics import Scara
 
     imports, definitions, notes = [], [], []
     globals_ = getattr(func, "__globals__", {})
     for name in sorted(_global_names(func.__code__)):
-        if name in seen or name not in globals_ or name in EXERCISES or name == own_name:
+        if name in seen or name not in globals_ or name in saved or name == own_name:
             continue  # another saved answer is found in the file itself, by its name
         seen.add(name)
         value = globals_[name]
@@ -222,7 +222,7 @@ def _dependencies(func, own_name: str, seen: set[str]) -> tuple[list[str], list[
                          if getattr(value, key) != getattr(default, key)]
             definitions.append(f"{name} = sc.Scara({', '.join(keywords)})")
         elif isinstance(value, types.FunctionType) and value.__code__.co_name != "<lambda>" and _source(value):
-            sub_imports, sub_definitions, sub_notes = _dependencies(value, name, seen)
+            sub_imports, sub_definitions, sub_notes = _dependencies(value, name, seen, saved)
             imports += sub_imports
             definitions += sub_definitions
             notes += sub_notes
@@ -275,14 +275,15 @@ def record(name: str, func) -> pathlib.Path | None:
     if source is None:
         _note(f"{name} not saved (its source cannot be read)")
         return None
-    imports, definitions, notes = _dependencies(func, name, set())
+    file = path()
+    old = file.read_text(encoding="utf-8") if file.exists() else ""
+    blocks = _blocks(old)
+    # another exercise's answer it calls comes from its own block when saved, else with this one
+    imports, definitions, notes = _dependencies(func, name, set(), set(blocks) - {name})
     parts = [*dict.fromkeys(imports), *definitions, source.rstrip("\n")]
     if func.__name__ != name:
         parts.append(f"{name} = {func.__name__}")
     block = f"# --- answer: {name}\n" + "\n\n".join(parts) + f"\n# --- end: {name}\n"
-    file = path()
-    old = file.read_text(encoding="utf-8") if file.exists() else ""
-    blocks = _blocks(old)
     blocks[name] = block
     _write(file, HEADER + "".join(f"\n\n{text}" for text in blocks.values()))
     for text in notes:

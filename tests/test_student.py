@@ -195,3 +195,13 @@ def test_a_directory_that_cannot_be_written_is_a_note_not_a_crash(here, monkeypa
     monkeypatch.setenv(student.ENV, str(tmp_path / "notebook.py"))  # a file, not a directory
     assert checks.check_descent_step(nb["descent_step"])
     assert "descent_step not saved" in capsys.readouterr().out
+
+
+def test_an_answer_that_calls_an_unsaved_answer_brings_it_along(here, capsys):
+    tmp_path, nb = here
+    assert checks.check_torque(nb["total_torque"], obstacles=OBSTACLES)  # its forces were never checked
+    text = saved(tmp_path)
+    assert "def attractive_force" in text and "def repulsive_force" in text
+    capsys.readouterr()
+    assert student.function("torque", fields.torque) is not fields.torque
+    assert capsys.readouterr().out == "using your torque from my_scara.py\n"
