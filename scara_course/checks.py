@@ -1194,6 +1194,29 @@ def _loop_path(start, goal, obstacles, alpha: float, eps: float, max_iters: int)
     return np.array(path)
 
 
+@functools.lru_cache(maxsize=1)
+def _plan_path_cases() -> tuple:
+    """The planning loop's inputs and paths (computed once: a few hundred steps each).
+
+    Steps large enough that a check stays fast; max_iters a few times the steps needed, so
+    that a loop that never stops (angles compared without the wrap) ends soon.
+    """
+    from .scenarios import seed_free
+
+    free = seed_free()
+    inputs = [(free.start, free.goal, (), 1e-2, 2e-2, 1000),
+              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 1e-2, 2e-2, 1000),  # the clip and the wrap matter here
+              (free.start, free.goal, (), 1e-3, 2e-3, 50)]  # stopped by max_iters
+    cases = []
+    for start, goal, obstacles, alpha, eps, max_iters in inputs:
+        args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
+        kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
+        label = (f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
+                 f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}")
+        cases.append((label, args, _loop_path(*args, alpha, eps, max_iters), kwargs))
+    return tuple(cases)
+
+
 def check_plan_path(func) -> CheckResult:
     r"""Check ``func(start, goal, obstacles, alpha, eps, max_iters) -> path``: the planning loop, shape (K + 1, 3).
 
@@ -1212,19 +1235,7 @@ def check_plan_path(func) -> CheckResult:
     -------
     CheckResult
     """
-    from .scenarios import seed_free
-
-    free = seed_free()
-    inputs = [(free.start, free.goal, (), 5e-3, 1e-2, 20_000),
-              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 4e-3, 8e-3, 20_000),
-              (free.start, free.goal, (), 1e-3, 2e-3, 50)]
-    cases = []
-    for start, goal, obstacles, alpha, eps, max_iters in inputs:
-        args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
-        kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
-        cases.append(_Case(f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
-                           f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}", args,
-                           _loop_path(*args, alpha, eps, max_iters), kwargs))
+    cases = [_Case(label, args, expected.copy(), dict(kwargs)) for label, args, expected, kwargs in _plan_path_cases()]
 
     def shape(case):
         return case.expected.shape
