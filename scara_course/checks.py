@@ -404,7 +404,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
                 raise _AnswerError(f"your function raised {type(exc).__name__}: {exc}") from None
             got = _as_answer(raw, shape(case) if callable(shape) else shape, case.expected)
         except _AnswerError as failure:
-            first = first or (case, None, str(failure))
+            why = case.extra.get("on_error")  # what about this input makes answers fail
+            first = first or (case, None, f"{failure}; {why}" if why else str(failure))
             continue
         ok = accept(case, got) if accept is not None else _close(got, case.expected)
         answered.append((case, got, ok))
@@ -665,12 +666,17 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
         if this.a1 != this.a2:  # folded: the inner radius, a rounding overshoot inside it
             inner = abs(this.a1 - this.a2) * (1 - 1e-12)
             targets.append(np.array([inner * math.cos(-2.8), inner * math.sin(-2.8), this.d1]))
+        edges = len(targets) - 8
         if kwargs:
             targets = targets[:4] + targets[8:]
         for k, p in enumerate(targets):
             elbow = "down" if k % 2 == 0 else "up"
             label = f"p = {_fmt(p)}, elbow = {elbow!r}" + (f", {_fmt_kwargs(kwargs)}" if kwargs else "")
-            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra={"p": p, "arm": this}))
+            extra = {"p": p, "arm": this}
+            if k >= len(targets) - edges:
+                extra["on_error"] = ("at full stretch (or folded) rounding puts cos(theta2) a hair beyond +-1: "
+                                     "clip it to [-1, 1] before the square root")
+            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra=extra))
 
     def accept(case, got):
         elbow = case.args[1]

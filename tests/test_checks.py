@@ -670,6 +670,13 @@ def ik_stroke_minus(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
     return np.array([q[0], q[1], p[2] - d1])
 
 
+def ik_unclipped(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, z = p
+    c2 = (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)
+    s2 = math.sqrt(1 - c2 * c2) * (1 if elbow == "down" else -1)
+    return np.array([math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * c2), math.atan2(s2, c2), d1 - z])
+
+
 def ik_ignoring_arm(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
     return ik(p, elbow)
 
@@ -770,6 +777,7 @@ HINTS = [
     (checks.check_inverse_kinematics, {}, ik_stroke_z, "the report leaves d3 out", ik),
     (checks.check_inverse_kinematics, {}, ik_stroke_minus, "d3 = d1 - z", ik),
     (checks.check_inverse_kinematics, {}, ik_ignoring_arm, "ignores its a1, a2, d1", ik),
+    (checks.check_inverse_kinematics, {}, ik_unclipped, "clip it to [-1, 1] before the square root", ik),
     (checks.check_jacobian, {}, j3_stroke_up, "row z, column d3 is -1", jacobian3),
     (checks.check_jacobian, {}, lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T, "(use .T)",
      lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T),
