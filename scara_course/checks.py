@@ -53,7 +53,9 @@ from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
 from .trajectory import cycloidal
 
 __all__ = [
-
+    "LOOP_GOAL",
+    "LOOP_OBSTACLES",
+    "LOOP_START",
     "TRAP_GOAL",
     "TRAP_START",
     "CheckResult",
@@ -64,6 +66,7 @@ __all__ = [
     "check_inverse_kinematics",
     "check_jacobian",
     "check_link_point_jacobian",
+    "check_plan_path",
     "check_repulsive_force",
     "check_segment_distance",
     "check_torque",
@@ -96,7 +99,7 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("forward_kinematics",
              (_K + "origins", _K + "end_effector", _K + "body_points", _G + "origins_array", _G + "body_points_array",
               _G + "body_points_scalar", _G + "origins_trig_scalar", _G + "body_trig_scalar",
-              _S + "origin", _S + "origins", _S + "cumulative_transforms"),
+              _S + "origin", _S + "origins", _S + "cumulative_transforms", "scara_course.maps:frame_transforms"),
              "write x3, y3, z3 from the DH table yourself (cos, sin of theta1 and theta1 + theta2)",
              ("scara_course.kinematics:wrap_angle",)),
     Question("inverse_kinematics", (_K + "ik",),
@@ -119,6 +122,8 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("torque", _TORQUES, "write the sum of J^T F over O2 and O3 yourself",
              (_K + "origins", _K + "jacobian", _F + "attractive_force", _F + "repulsive_force", _F + "make_field")),
     Question("descent_step", _PLANNERS, "write q + alpha tau / ||tau|| yourself"),
+    Question("plan_path", _PLANNERS, "write the loop yourself: step, clip, stop within eps of the goal",
+             (_F + "make_field", _F + "Field.torque", _K + "clip", "scara_course.kinematics:joint_difference")),
     Question("segment_distance", ("scara_course.geometry:closest_on_segment", "scara_course.geometry:body_distances"),
              "write s = (p - a).(b - a) / ||b - a||^2, clip it to [0, 1] and measure to a + s (b - a) yourself"),
     Question("link_point_jacobian",
@@ -308,7 +313,8 @@ def _generic_hint(got: np.ndarray, expected: np.ndarray, names=None, directional
         return "sign: your answer is the negative of the expected one"
     if got.ndim == 2 and got.shape[0] == got.shape[1] and _close(got.T, expected):
         return "your matrix is the transpose of the expected one (rows and columns exchanged)"
-    e_norm, g_norm = np.linalg.norm(expected), np.linalg.norm(got)
+    with np.errstate(all="ignore"):  # an answer of 1e308s: the norms overflow, the hint stays readable
+        e_norm, g_norm = np.linalg.norm(expected), np.linalg.norm(got)
     if directional and e_norm > 0 and g_norm > 0:
         cosine = float(np.vdot(got, expected) / (e_norm * g_norm))
         if cosine > 1 - 1e-9:
@@ -398,7 +404,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
                 raise _AnswerError(f"your function raised {type(exc).__name__}: {exc}") from None
             got = _as_answer(raw, shape(case) if callable(shape) else shape, case.expected)
         except _AnswerError as failure:
-            first = first or (case, None, str(failure))
+            why = case.extra.get("on_error")  # what about this input makes answers fail
+            first = first or (case, None, f"{failure}; {why}" if why else str(failure))
             continue
         ok = accept(case, got) if accept is not None else _close(got, case.expected)
         answered.append((case, got, ok))
@@ -414,7 +421,10 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
     if first is None:
         result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
         if exercise and not _QUIET.get():
-            student.record(exercise, func)
+            try:
+                student.record(exercise, func)
+            except OSError as exc:  # a read-only directory must not turn a right answer into a crash
+                print(f"my_scara.py: {exercise} not saved ({exc.strerror or exc})")
         return result
     case, got, hint = first
     expected_text, got_text = _fmt_pair(case.expected, got) if got is not None else (_fmt(case.expected), "")
@@ -597,7 +607,8 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
     z3 = lambda a1, a2, d1, t1, t2, d: d1 - d  # noqa: E731
     deg = math.degrees
     mistakes = [
-        ("the quill moves down as d3 grows: z3 = d1 - d3", variant(x3, y3, lambda a1, a2, d1, t1, t2, d: d1 + d)),
+        (f"the quill moves down as d3 grows: z3 = d1 - d3 (see {_ERRATA}#the-dh-table)",
+         variant(x3, y3, lambda a1, a2, d1, t1, t2, d: d1 + d)),
         ("angles add along the chain: link 2 points along theta1 + theta2, not theta2",
          variant(lambda a1, a2, d1, t1, t2, d: a1 * c(t1) + a2 * c(t2),
                  lambda a1, a2, d1, t1, t2, d: a1 * s(t1) + a2 * s(t2), z3)),
@@ -655,12 +666,17 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
         if this.a1 != this.a2:  # folded: the inner radius, a rounding overshoot inside it
             inner = abs(this.a1 - this.a2) * (1 - 1e-12)
             targets.append(np.array([inner * math.cos(-2.8), inner * math.sin(-2.8), this.d1]))
+        edges = len(targets) - 8
         if kwargs:
             targets = targets[:4] + targets[8:]
         for k, p in enumerate(targets):
             elbow = "down" if k % 2 == 0 else "up"
             label = f"p = {_fmt(p)}, elbow = {elbow!r}" + (f", {_fmt_kwargs(kwargs)}" if kwargs else "")
-            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra={"p": p, "arm": this}))
+            extra = {"p": p, "arm": this}
+            if k >= len(targets) - edges:
+                extra["on_error"] = ("at full stretch (or folded) rounding puts cos(theta2) a hair beyond +-1: "
+                                     "clip it to [-1, 1] before the square root")
+            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra=extra))
 
     def accept(case, got):
         elbow = case.args[1]
@@ -1173,6 +1189,67 @@ def check_descent_step(func) -> CheckResult:
                 question=_QUESTIONS["descent_step"], detectors=detectors)
 
 
+def _loop_path(start, goal, obstacles, alpha: float, eps: float, max_iters: int) -> np.ndarray:
+    """The planning loop as the exercise states it: normalised steps, clipped after each one."""
+    arm = Scara()
+    field_ = fields.make_field(goal, obstacles)
+    path = [np.asarray(start, dtype=float)]
+    while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+        tau = field_.torque(path[-1])
+        path.append(arm.clip(path[-1] + alpha * tau / np.linalg.norm(tau)))
+    return np.array(path)
+
+
+@functools.lru_cache(maxsize=1)
+def _plan_path_cases() -> tuple:
+    """The planning loop's inputs and paths (computed once: a few hundred steps each).
+
+    Steps large enough that a check stays fast; max_iters a few times the steps needed, so
+    that a loop that never stops (angles compared without the wrap) ends soon.
+    """
+    from .scenarios import seed_free
+
+    free = seed_free()
+    inputs = [(free.start, free.goal, (), 1e-2, 2e-2, 1000),
+              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 1e-2, 2e-2, 1000),  # the clip and the wrap matter here
+              (free.start, free.goal, (), 1e-3, 2e-3, 50)]  # stopped by max_iters
+    cases = []
+    for start, goal, obstacles, alpha, eps, max_iters in inputs:
+        args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
+        kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
+        label = (f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
+                 f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}")
+        cases.append((label, args, _loop_path(*args, alpha, eps, max_iters), kwargs))
+    return tuple(cases)
+
+
+def check_plan_path(func) -> CheckResult:
+    r"""Check ``func(start, goal, obstacles, alpha, eps, max_iters) -> path``: the planning loop, shape (K + 1, 3).
+
+    The path runs from the start to the first configuration within ``eps`` of the goal (angles
+    compared modulo 2 pi), each step :math:`q + \alpha\tau/\lVert\tau\rVert` with
+    :math:`\tau` = ``fields.make_field(goal, obstacles).torque(q)``, clipped to the joint limits
+    after the step; at most ``max_iters`` steps. The inputs include a path on which the clip
+    and the angle wrap matter (:data:`LOOP_START` ...), and one stopped by ``max_iters``.
+
+    Parameters
+    ----------
+    func : callable
+        Called with keyword arguments ``alpha``, ``eps`` and ``max_iters``.
+
+    Returns
+    -------
+    CheckResult
+    """
+    cases = [_Case(label, args, expected.copy(), dict(kwargs)) for label, args, expected, kwargs in _plan_path_cases()]
+
+    def shape(case):
+        return case.expected.shape
+
+    return _run("planning loop", func, cases, shape, question=_QUESTIONS["plan_path"],
+                names=((lambda i: f"step {i}"), JOINT_NAMES), exercise="plan_path")
+
+
 def check_segment_distance(func) -> CheckResult:
     r"""Check ``func(p, a, b) -> distance``: from the point p to the segment ab, a float.
 
@@ -1318,6 +1395,34 @@ def trap_obstacle(h: float, angle: float = 0.0, arm: Scara | None = None) -> np.
     return np.array([[arm.a1 * math.cos(angle), arm.a1 * math.sin(angle), arm.d1 + h]])
 
 
+# notebook 06, exercise 2: a loop whose count depends on the clip (the quill reaches the floor under
+# the obstacle) and on the angle wrap (theta1 goes from -2.84 down through -pi to the goal's 2.74)
+LOOP_START = (-2.84, 1.2, 0.2)
+LOOP_GOAL = (2.74, 2.0, 0.3)
+LOOP_OBSTACLES = ((-0.65315, -0.46313, 0.14),)
+
+
+@functools.lru_cache(maxsize=8)
+def _exercise_loop(clip: bool = True, wrap: bool = True, library: bool = False) -> int:
+    """Steps of the exercise's loop (or, ``library``, of plan()) on LOOP_*: alpha = 1e-3, at most 5,000."""
+    from .planner import plan
+
+    if library:
+        return plan(LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, alpha=1e-3, max_iters=5000, backend="python").iterations
+    arm = Scara()
+    field_ = fields.make_field(LOOP_GOAL, LOOP_OBSTACLES)
+    q, goal, steps = np.array(LOOP_START), np.array(LOOP_GOAL), 0
+    while steps < 5000:
+        offset = joint_difference(q, goal) if wrap else q - goal
+        if np.linalg.norm(offset) < 2e-3:
+            break
+        tau = field_.torque(q)
+        q = q + 1e-3 * tau / np.linalg.norm(tau)
+        q = arm.clip(q) if clip else q
+        steps += 1
+    return steps
+
+
 def _trap_free_height() -> float:
     """Lowest lamp height (to 1e-4) at which the trap's plan converges without escape."""
     from .planner import plan
@@ -1347,12 +1452,27 @@ _ANSWERS: dict[str, _Answer] = {
     "free_steps": _Answer("steps of the report's obstacle-free plan", lambda: _scenario_plan("free").iterations,
                           tolerance=0.5, concept="plan.iterations of seed_free().plan(), alpha = 1e-4"),
     # a student's own loop (numpy torques) may round differently from the library's: allow a few steps
+    # exact: a student's loop (field.torque, the normalised step, arm.clip, joint_difference) does the
+    # library's arithmetic up to rounding, and its count equals plan(alpha=1e-3).iterations (measured: 3,110)
     "free_steps_coarse": _Answer("steps of the obstacle-free plan with alpha = 1e-3",
-                                 lambda: _scenario_plan("free", alpha=1e-3).iterations, tolerance=5.5,
+                                 lambda: _scenario_plan("free", alpha=1e-3).iterations, tolerance=0.5,
                                  hints=((lambda got, exp: abs(got - 10 * exp) < 100,
                                          "that is about the count for alpha = 1e-4: use alpha = 1e-3"),),
                                  concept="count the steps of your loop from the start until "
-                                         "||q - q_f|| < eps = 2 alpha, with alpha = 1e-3 and the clip at the limits"),
+                                         "||q - q_f|| < eps = 2 alpha, with alpha = 1e-3 and the clip at the limits "
+                                         f"(see {_ERRATA}#stopping-rule)"),
+    # exact, like free_steps_coarse; on this path the quill is pushed against the floor and theta1 crosses pi
+    "loop_steps_clip_wrap": _Answer(
+        "steps of your loop from LOOP_START to LOOP_GOAL among LOOP_OBSTACLES, alpha = 1e-3, clipped after each step",
+        lambda: _exercise_loop(), tolerance=0.5,
+        hints=((lambda got, exp: got >= 5000, "your loop ran to its 5,000-step limit: "
+                "compare the angles modulo 2 pi in the stopping test, np.linalg.norm(joint_difference(q, goal))"),
+               (lambda got, exp: got == _exercise_loop(clip=False), "clip after every step, q = arm.clip(q): "
+                "on this path the obstacle pushes the quill down against the floor (d3 = d1)"),
+               (lambda got, exp: got == _exercise_loop(library=True), "that is the library's plan; the planner "
+                "projects the torque at a limit, the exercise clips the configuration after the step")),
+        concept="count the steps of your loop from LOOP_START until ||joint_difference(q, LOOP_GOAL)|| < 2e-3, "
+                "with field = fields.make_field(LOOP_GOAL, LOOP_OBSTACLES), alpha = 1e-3 and arm.clip after each step"),
     "obstacle_steps": _Answer("steps of the report's plan among three obstacles",
                               lambda: _scenario_plan("obstacles").iterations, tolerance=0.5,
                               concept="plan.iterations of seed_obstacles().plan()"),
@@ -1383,7 +1503,8 @@ _ANSWERS: dict[str, _Answer] = {
         "smallest distance between b2 and the arm's body along the origins-only plan (metres)",
         lambda: float(_scenario_plan("obstacles").clearance["body"][1]), tolerance=2e-4,
         hints=((lambda got, exp: got > 0.19, "that is the clearance of O2/O3; measure to the body's segments"),),
-        concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path"),
+        concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path "
+                f"(see {_ERRATA}#collision-free-claim)"),
     # notebook 09: numbers read off the explorer
     "explorer_b2_low_steps": _Answer(
         "steps of the explorer's plan with b2 moved down to z = 0.05 (all else at the defaults)",
@@ -1408,12 +1529,16 @@ _ANSWERS: dict[str, _Answer] = {
 
 
 def check_value(name: str, value) -> CheckResult:
-    """Check a value an exercise asks for, by name (see :data:`ANSWERS` for the names).
+    """Check a value an exercise asks for, by name (an unknown name is answered with the list of names).
+
+    The expected values are computed when asked for, and neither they nor the direction or
+    size of an error are printed; a count of steps is compared exactly, a value read off a
+    slider or a plot within the tolerance its question states.
 
     Parameters
     ----------
     name : str
-        Which question, a key of :data:`ANSWERS`.
+        Which question (for example ``"free_steps_coarse"``, ``"loop_steps_clip_wrap"``).
     value : float or int
         The student's answer; ``...`` means not attempted yet.
 
@@ -1463,7 +1588,8 @@ def _document_refusals() -> None:
                             (check_inverse_kinematics, "inverse_kinematics"), (check_jacobian, "jacobian"),
                             (check_cycloidal, "cycloidal"), (check_attractive_force, "attractive_force"),
                             (check_repulsive_force, "repulsive_force"), (check_torque, "torque"),
-                            (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance")):
+                            (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance"),
+                            (check_link_point_jacobian, "link_point_jacobian"), (check_plan_path, "plan_path")):
         text = textwrap.fill(_QUESTIONS[exercise].describe(), 96, initial_indent="    ", subsequent_indent="    ")
         check.__doc__ = check.__doc__.rstrip() + "\n\n    Notes\n    -----\n" + text + "\n"
 

@@ -238,21 +238,6 @@ def test_check_value_hints_and_bad_input(capsys):
     capsys.readouterr()
 
 
-def test_coarse_step_count_allows_a_students_own_loop():
-    """A plain numpy loop (the notebook-06 exercise) lands within the tolerance of the library count."""
-    scenario = sc.seed_free()
-    field = fields.make_field(scenario.goal)
-    q = scenario.start.copy()
-    steps = 0
-    from scara_course.kinematics import joint_difference
-
-    while np.linalg.norm(joint_difference(q, scenario.goal)) >= 2e-3 and steps < 5000:
-        tau = field.torque(q)
-        q = ARM.clip(q + 1e-3 * tau / np.linalg.norm(tau))
-        steps += 1
-    assert checks.check_value("free_steps_coarse", steps)
-
-
 def test_answers_have_questions():
     for name, answer in checks._ANSWERS.items():
         assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
@@ -471,6 +456,8 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
      "scara_course.geometry.closest_on_segment"),
     (checks.check_segment_distance, lambda p, a, b: float(sc.geometry.body_distances([a, b], [p]).min()), {},
      "scara_course.geometry.body_distances"),
+    (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
+        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planner.plan"),
 ]
 
 
@@ -683,6 +670,13 @@ def ik_stroke_minus(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
     return np.array([q[0], q[1], p[2] - d1])
 
 
+def ik_unclipped(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, z = p
+    c2 = (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)
+    s2 = math.sqrt(1 - c2 * c2) * (1 if elbow == "down" else -1)
+    return np.array([math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * c2), math.atan2(s2, c2), d1 - z])
+
+
 def ik_ignoring_arm(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
     return ik(p, elbow)
 
@@ -783,6 +777,7 @@ HINTS = [
     (checks.check_inverse_kinematics, {}, ik_stroke_z, "the report leaves d3 out", ik),
     (checks.check_inverse_kinematics, {}, ik_stroke_minus, "d3 = d1 - z", ik),
     (checks.check_inverse_kinematics, {}, ik_ignoring_arm, "ignores its a1, a2, d1", ik),
+    (checks.check_inverse_kinematics, {}, ik_unclipped, "clip it to [-1, 1] before the square root", ik),
     (checks.check_jacobian, {}, j3_stroke_up, "row z, column d3 is -1", jacobian3),
     (checks.check_jacobian, {}, lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T, "(use .T)",
      lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T),
@@ -935,3 +930,99 @@ def test_regression_an_answer_calling_an_unfinished_stub_is_not_called_unattempt
     assert checks.check_torque(stub).status == "not attempted"  # the answer's own stub still is
     assert checks.check_forward_kinematics(lambda q: stub(q)).status == "not attempted"  # a lambda around it too
     capsys.readouterr()
+
+
+# -- value checks: exact counts, and inputs that expose the clip and the wrap -----------------------------
+def students_loop(start, goal, obstacles=(), clip=True, wrap=True, alpha=1e-3, max_steps=5000):
+    """Notebook 06's exercise 2 written as a student would, with the hand-written step."""
+    from scara_course.kinematics import joint_difference
+
+    field = fields.make_field(goal, obstacles)
+    q, steps = np.array(start, dtype=float), 0
+    while steps < max_steps:
+        offset = joint_difference(q, goal) if wrap else q - np.asarray(goal)
+        if np.linalg.norm(offset) < 2 * alpha:
+            break
+        q = step(q, field.torque(q), alpha)
+        q = ARM.clip(q) if clip else q
+        steps += 1
+    return steps
+
+
+def test_the_loop_question_sees_the_clip_and_the_wrap(capsys):
+    start, goal, obstacles = checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES
+    right = students_loop(start, goal, obstacles)
+    assert checks.check_value("loop_steps_clip_wrap", right)
+    assert not checks.check_value("loop_steps_clip_wrap", right + 1)  # a count is exact
+    no_clip = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, clip=False))
+    assert not no_clip and "arm.clip" in no_clip.hint
+    no_wrap = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, wrap=False))
+    assert not no_wrap and "modulo 2 pi" in no_wrap.hint
+    library = sc.plan(start, goal, obstacles, alpha=1e-3, max_iters=5000).iterations
+    assert library != right and "projects" in checks.check_value("loop_steps_clip_wrap", library).hint
+    capsys.readouterr()
+
+
+def test_the_free_loop_count_is_exact(capsys):
+    scenario = sc.seed_free()
+    right = students_loop(scenario.start, scenario.goal)
+    assert checks.check_value("free_steps_coarse", right)
+    assert not checks.check_value("free_steps_coarse", right + 1)
+    capsys.readouterr()
+
+
+def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+    """Assignment 3's loop, written by hand (the field's torque is allowed)."""
+    from scara_course.kinematics import joint_difference
+
+    eps = 2 * alpha if eps is None else eps
+    field = fields.make_field(goal, obstacles)
+    path = [np.asarray(start, dtype=float)]
+    while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+        path.append(ARM.clip(step(path[-1], field.torque(path[-1]), alpha)))
+    return np.array(path)
+
+
+def test_the_planning_loop_check(capsys):
+    assert checks.check_plan_path(plan_path)
+
+    def without_clip(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+        from scara_course.kinematics import joint_difference
+
+        field = fields.make_field(goal, obstacles)
+        path = [np.asarray(start, dtype=float)]
+        while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+            path.append(step(path[-1], field.torque(path[-1]), alpha))
+        return np.array(path)
+
+    result = checks.check_plan_path(without_clip)
+    assert not result and result.passed == 2 and "shape" in result.hint
+    capsys.readouterr()
+
+
+# -- hints point to the course's own page on the report -------------------------------------------------
+ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-force-sign", "repulsive-force-square",
+           "notation", "stopping-rule", "three-joints-r-r-p", "collision-free-claim"}
+
+
+def _hint_texts():
+    import inspect as inspect_
+
+    return inspect_.getsource(checks)
+
+
+def test_hints_point_to_the_course_page_not_to_a_missing_errata():
+    import re
+    from pathlib import Path
+
+    source = _hint_texts()
+    assert "ERRATA" not in source.replace("_ERRATA", "")
+    used = set(re.findall(r"\{_ERRATA\}#([a-z0-9-]+)", source))
+    assert used and used <= ANCHORS, used - ANCHORS
+    page = Path(__file__).resolve().parents[1] / checks._ERRATA
+    if not page.exists():
+        pytest.skip(f"{checks._ERRATA} is written by the content team; its anchors are checked once it exists")
+    slugs = {re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
+             for line in page.read_text().splitlines() if line.startswith("#")}
+    explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))
+    assert used <= slugs | explicit, f"anchors the page lacks: {sorted(used - slugs - explicit)}"
