@@ -6,13 +6,12 @@ import math
 
 import numpy as np
 import pytest
+import reference_answers as ref
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
 from scara_course import checks, fields
-from scara_course.geometry import closest_on_segment
-from scara_course.trajectory import cycloidal
 
 ARM = sc.Scara()
 
@@ -21,44 +20,16 @@ def stub(*args, **kwargs):
     raise NotImplementedError
 
 
-# -- right answers (the library itself, or a plain re-implementation) -------------------------
-def fk(q):
-    return ARM.end_effector(q)
-
-
-def ik(p, elbow):
-    return ARM.ik(p, elbow)
-
-
-def jacobian3(q):
-    return ARM.jacobian(q, 3)
-
-
-def attractive(o, g, zeta):
-    return -zeta * (np.asarray(o) - np.asarray(g))
-
-
-def repulsive(o, b, eta, rho0):
-    offset = np.asarray(o) - np.asarray(b)
-    rho = np.linalg.norm(offset)
-    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) / rho**2 * offset / rho
-
-
-def torque_attractive(q, goal):
-    here, there = ARM.origins(q), ARM.origins(goal)
-    return sum(ARM.jacobian(q, i).T @ attractive(here[i], there[i], z) for i, z in ((2, 3.0), (3, 2.5)))
-
-
-def torque_full(q, goal, obstacles):
-    return fields.torque(q, goal, obstacles)
-
-
-def step(q, tau, alpha):
-    return np.asarray(q) + alpha * np.asarray(tau) / np.linalg.norm(tau)
-
-
-def segment(p, a, b):
-    return float(np.linalg.norm(p - closest_on_segment(p, a, b)[1]))
+# -- right answers: hand-written (the checks refuse the library's own functions as answers) ---------
+fk = ref.forward_kinematics
+ik = ref.inverse_kinematics
+jacobian3 = ref.jacobian3
+attractive = ref.attractive_force
+repulsive = ref.repulsive_force
+torque_attractive = ref.attractive_torque
+torque_full = ref.torque
+step = ref.descent_step
+segment = ref.segment_distance
 
 
 OBSTACLES = sc.seed_obstacles().obstacles
@@ -66,7 +37,7 @@ RIGHT = [
     (checks.check_forward_kinematics, fk, ()),
     (checks.check_inverse_kinematics, ik, ()),
     (checks.check_jacobian, jacobian3, ()),
-    (checks.check_cycloidal, cycloidal, ()),
+    (checks.check_cycloidal, ref.cycloidal, ()),
     (checks.check_attractive_force, attractive, ()),
     (checks.check_repulsive_force, repulsive, ()),
     (checks.check_torque, torque_attractive, ()),
@@ -129,19 +100,19 @@ def report_fk(q):
 
 
 def fk_z_up(q):
-    p = ARM.end_effector(q)
+    p = fk(q)
     return [p[0], p[1], 0.3 + q[2]]
 
 
 def ik_with_atan(p, elbow):
-    q = ARM.ik(p, elbow)
+    q = ik(p, elbow)
     if p[0] < 0:
         q = q + np.array([math.pi, 0.0, 0.0])  # what atan(y / x) does in the left half-plane
     return q
 
 
 def ik_other_elbow(p, elbow):
-    return ARM.ik(p, "up" if elbow == "down" else "down")
+    return ik(p, "up" if elbow == "down" else "down")
 
 
 def ik_report_theta2(p, elbow):
@@ -153,11 +124,11 @@ def ik_report_theta2(p, elbow):
 
 
 def jacobian_transposed(q):
-    return ARM.jacobian(q, 3).T
+    return jacobian3(q).T
 
 
 def jacobian_stroke_up(q):
-    j = ARM.jacobian(q, 3).copy()
+    j = jacobian3(q).copy()
     j[2, 2] = 1.0
     return j
 
@@ -179,8 +150,8 @@ def repulsive_no_cutoff(o, b, eta, rho0):
 
 
 def torque_jf(q, goal):
-    here, there = ARM.origins(q), ARM.origins(goal)
-    return sum(ARM.jacobian(q, i) @ attractive(here[i], there[i], z) for i, z in ((2, 3.0), (3, 2.5)))
+    return (ref.jacobian2(q) @ attractive(ref.elbow_position(q), ref.elbow_position(goal), 3.0)
+            + jacobian3(q) @ attractive(fk(q), fk(goal), 2.5))
 
 
 def step_uphill(q, tau, alpha):
@@ -230,15 +201,15 @@ def test_a_known_mistake_gets_its_hint(check, answer, extra, words, capsys):
 
 def test_inverse_kinematics_accepts_extra_turns():
     turns = np.array([2 * math.pi, -2 * math.pi, 0.0])
-    assert checks.check_inverse_kinematics(lambda p, elbow: ARM.ik(p, elbow) + turns)
+    assert checks.check_inverse_kinematics(lambda p, elbow: ik(p, elbow) + turns)
 
 
 def test_checks_respect_another_arm():
     other = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
-    assert checks.check_forward_kinematics(other.end_effector, arm=other)
-    assert not checks.check_forward_kinematics(ARM.end_effector, arm=other)
-    assert checks.check_inverse_kinematics(other.ik, arm=other)
-    assert checks.check_jacobian(lambda q: other.jacobian(q, 2), origin=2, arm=other)
+    assert checks.check_forward_kinematics(lambda q: fk(q, 0.7, 0.4, 0.5), arm=other)
+    assert not checks.check_forward_kinematics(fk, arm=other)
+    assert checks.check_inverse_kinematics(lambda p, elbow: ik(p, elbow, 0.7, 0.4, 0.5), arm=other)
+    assert checks.check_jacobian(lambda q: ref.jacobian2(q, 0.7), origin=2, arm=other)
 
 
 # -- values ----------------------------------------------------------------------------------
@@ -267,23 +238,8 @@ def test_check_value_hints_and_bad_input(capsys):
     capsys.readouterr()
 
 
-def test_coarse_step_count_allows_a_students_own_loop():
-    """A plain numpy loop (the notebook-06 exercise) lands within the tolerance of the library count."""
-    scenario = sc.seed_free()
-    field = fields.make_field(scenario.goal)
-    q = scenario.start.copy()
-    steps = 0
-    from scara_course.kinematics import joint_difference
-
-    while np.linalg.norm(joint_difference(q, scenario.goal)) >= 2e-3 and steps < 5000:
-        tau = field.torque(q)
-        q = ARM.clip(q + 1e-3 * tau / np.linalg.norm(tau))
-        steps += 1
-    assert checks.check_value("free_steps_coarse", steps)
-
-
 def test_answers_have_questions():
-    for name, answer in checks.ANSWERS.items():
+    for name, answer in checks._ANSWERS.items():
         assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
         assert answer.concept, name  # a wrong answer always gets a hint that does not give it away
 
@@ -304,7 +260,7 @@ def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys
     assert without_got(low, expected * factor) == without_got(high, expected / factor)
     for result in (low, high):
         text = result.message.lower()
-        assert "not within tolerance" in text and result.hint == checks.ANSWERS["reach_outer"].concept
+        assert "not within tolerance" in text and result.hint == checks._ANSWERS["reach_outer"].concept
         assert "%" not in text and "large" not in text and "small" not in text and "off by" not in text
         assert checks._fmt(float(expected)) not in result.message.split("got:")[0]
     capsys.readouterr()
@@ -317,7 +273,7 @@ def test_check_value_explorer_answers(capsys):
     explorer = obstacle_explorer(figsize=(2, 1), dpi=20)
     explorer.obstacle_sliders[1][2].value = 0.05
     assert checks.check_value("explorer_b2_low_steps", explorer.plan.iterations)
-    eta = checks.ANSWERS["explorer_eta_links_15cm"].compute()
+    eta = checks._ANSWERS["explorer_eta_links_15cm"].compute()
     with explorer.hold_updates():
         explorer.obstacle_sliders[1][2].value = float(OBSTACLES[1, 2])
         explorer.control_points.value = "links"
@@ -328,7 +284,7 @@ def test_check_value_explorer_answers(capsys):
     notch = 10**-0.05  # one notch of the log slider
     assert checks.check_value("explorer_eta_links_15cm", eta * notch)
     assert not checks.check_value("explorer_eta_links_15cm", eta * notch**3)
-    radius = checks.ANSWERS["explorer_rho0_goal_influence"].compute()
+    radius = checks._ANSWERS["explorer_rho0_goal_influence"].compute()
     with explorer.hold_updates():
         explorer.control_points.value = "origins"
         explorer.eta.value = 0.5
@@ -362,9 +318,9 @@ def test_an_answer_that_changes_its_inputs_in_place_is_judged_on_its_result(caps
 
 # -- (c) complex results are refused, without a ComplexWarning ------------------------------------
 @pytest.mark.parametrize("answer", [
-    lambda q: ARM.end_effector(q).astype(complex),
-    lambda q: ARM.end_effector(q) + 1e-3j,
-    lambda q: [complex(x, 1.0) for x in ARM.end_effector(q)],
+    lambda q: fk(q).astype(complex),
+    lambda q: fk(q) + 1e-3j,
+    lambda q: [complex(x, 1.0) for x in fk(q)],
     lambda q: [__import__("sympy").I, 0, 0],
 ], ids=["complex-dtype", "imaginary-part", "python-complex", "sympy-I"])
 def test_a_complex_answer_is_refused_clearly(answer, capsys):
@@ -425,7 +381,7 @@ def test_a_descent_step_failure_prints_expected_and_got_differently(answer, caps
 @given(offset=st.floats(1e-5, 1.0), entry=st.integers(0, 2))
 def test_any_wrong_vector_prints_differently_from_the_expected_one(offset, entry, capsys):
     def off(q):
-        p = ARM.end_effector(q)
+        p = fk(q)
         p[entry] += offset
         return p
 
@@ -439,18 +395,18 @@ def test_any_wrong_vector_prints_differently_from_the_expected_one(offset, entry
 def test_a_column_vector_is_accepted_where_a_vector_is_expected(capsys):
     import sympy
 
-    assert checks.check_forward_kinematics(lambda q: sympy.Matrix(ARM.end_effector(q)))  # (3, 1)
-    assert checks.check_forward_kinematics(lambda q: np.matrix(ARM.end_effector(q)).T)  # (3, 1)
-    assert checks.check_forward_kinematics(lambda q: np.matrix(ARM.end_effector(q)))  # (1, 3)
+    assert checks.check_forward_kinematics(lambda q: sympy.Matrix(fk(q)))  # (3, 1)
+    assert checks.check_forward_kinematics(lambda q: np.matrix(fk(q)).T)  # (3, 1)
+    assert checks.check_forward_kinematics(lambda q: np.matrix(fk(q)))  # (1, 3)
     assert checks.check_torque(lambda q, goal: torque_attractive(q, goal).reshape(3, 1))
     assert checks.check_segment_distance(lambda p, a, b: [segment(p, a, b)])  # one entry for a number
     capsys.readouterr()
 
 
 def test_a_wrongly_arranged_answer_is_told_its_shape(capsys):
-    nine = checks.check_jacobian(lambda q: ARM.jacobian(q, 3).ravel())
+    nine = checks.check_jacobian(lambda q: jacobian3(q).ravel())
     assert not nine and "(9,)" in nine.hint and "np.reshape" in nine.hint
-    six = checks.check_forward_kinematics(lambda q: np.tile(ARM.end_effector(q), (2, 1)))
+    six = checks.check_forward_kinematics(lambda q: np.tile(fk(q), (2, 1)))
     assert not six and "(2, 3)" in six.hint
     capsys.readouterr()
 
@@ -466,3 +422,607 @@ def test_public_functions_are_documented():
             import inspect
 
             assert set(inspect.signature(obj).parameters) <= documented, name
+
+
+# -- the library is not the student's answer (scara_course._guard) ---------------------------------
+OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
+LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
+    (checks.check_forward_kinematics, ARM.end_effector, {}, "scara_course.Scara.end_effector"),
+    (checks.check_forward_kinematics, lambda q: sc.Scara(a1=0.5, a2=0.5, d1=0.3).end_effector(q), {},
+     "scara_course.Scara.end_effector"),
+    (checks.check_forward_kinematics, lambda q: ARM.origins(q)[3], {}, "scara_course.Scara.origins"),
+    (checks.check_forward_kinematics, lambda q: ARM.body_points(q)[4], {}, "scara_course.Scara.body_points"),
+    (checks.check_forward_kinematics, OTHER.end_effector, {"arm": OTHER}, "scara_course.Scara.end_effector"),
+    (checks.check_inverse_kinematics, ARM.ik, {}, "scara_course.Scara.ik"),
+    (checks.check_inverse_kinematics, lambda p, elbow: sc.Scara().ik(p, elbow=elbow), {}, "scara_course.Scara.ik"),
+    (checks.check_jacobian, lambda q: ARM.jacobian(q, 3), {}, "scara_course.Scara.jacobian"),
+    (checks.check_jacobian, lambda q: ARM.jacobian(q, 2), {"origin": 2}, "scara_course.Scara.jacobian"),
+    (checks.check_jacobian, lambda q: ARM.link_point_jacobian(q, "quill", 1.0), {},
+     "scara_course.Scara.link_point_jacobian"),
+    (checks.check_cycloidal, sc.trajectory.cycloidal, {}, "scara_course.trajectory.cycloidal"),
+    (checks.check_attractive_force, fields.attractive_force, {}, "scara_course.fields.attractive_force"),
+    (checks.check_attractive_force, lambda o, g, z: -z * (fields.attractive_potential(o, g, 2.0) * 0 + (o - g)) * 1, {},
+     "scara_course.fields.attractive_potential"),
+    (checks.check_repulsive_force, lambda o, b, eta, rho0: fields.repulsive_force(o, [b], eta, rho0), {},
+     "scara_course.fields.repulsive_force"),
+    (checks.check_torque, lambda q, goal: fields.torque(q, goal, []), {}, "scara_course.fields.torque"),
+    (checks.check_torque, fields.torque, {"obstacles": OBSTACLES}, "scara_course.fields.torque"),
+    (checks.check_torque, lambda q, goal, obstacles: fields.make_field(goal, obstacles).torque(q),
+     {"obstacles": OBSTACLES}, "scara_course.fields.Field.torque"),
+    (checks.check_descent_step, lambda q, tau, alpha: sc.plan(q, q + tau, alpha=alpha, max_iters=1).path[1], {},
+     "scara_course.planner.plan"),
+    (checks.check_segment_distance,
+     lambda p, a, b: float(np.linalg.norm(p - sc.geometry.closest_on_segment(p, a, b)[1])), {},
+     "scara_course.geometry.closest_on_segment"),
+    (checks.check_segment_distance, lambda p, a, b: float(sc.geometry.body_distances([a, b], [p]).min()), {},
+     "scara_course.geometry.body_distances"),
+    (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
+        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planner.plan"),
+]
+
+
+@pytest.mark.parametrize(("check", "answer", "extra", "name"), LIBRARY_ANSWERS,
+                         ids=[f"{c.__name__}-{n.rsplit('.', 1)[1]}-{k}"
+                              for k, (c, _, _, n) in enumerate(LIBRARY_ANSWERS)])
+def test_the_library_as_the_answer_is_refused_by_name(check, answer, extra, name, capsys):
+    result = check(answer, **extra)
+    assert not result and result.status == "calls the library" and result.passed == 0
+    assert f"your answer calls {name}: " in result.hint and "yourself" in result.hint
+    assert name in capsys.readouterr().out
+
+
+def test_every_check_refuses_the_library_function_itself():
+    covered = {check for check, *_ in LIBRARY_ANSWERS}
+    assert covered == {getattr(checks, name) for name in checks.__all__ if name.startswith("check_")} - {
+        checks.check_value, checks.check_link_point_jacobian}
+    for link in ("link1", "quill"):
+        result = checks.check_link_point_jacobian(lambda q, s, link=link: ARM.link_point_jacobian(q, link, s),
+                                                  link=link)
+        assert result.status == "calls the library" and "scara_course.Scara.link_point_jacobian" in result.hint
+
+
+def test_an_alias_or_a_partial_of_the_library_is_still_the_library():
+    import functools
+
+    from scara_course.fields import torque as my_torque  # bound under another name before the check
+
+    assert checks.check_torque(my_torque, obstacles=OBSTACLES).status == "calls the library"
+    partial = functools.partial(ARM.jacobian, i=3)
+    assert "Scara.jacobian" in checks.check_jacobian(partial).hint
+    vectorised = checks.check_forward_kinematics(lambda q: np.apply_along_axis(ARM.end_effector, 0, q))
+    assert "Scara.end_effector" in vectorised.hint
+
+
+def test_the_private_generated_kinematics_are_refused_too():
+    from scara_course import _generated as gen
+
+    result = checks.check_forward_kinematics(lambda q: gen.origins_array(*q, 0.5, 0.5, 0.3)[3])
+    assert "scara_course._generated.origins_array" in result.hint
+    result = checks.check_jacobian(lambda q: gen.jacobian_3_array(*q, 0.5, 0.5, 0.3))
+    assert "scara_course._generated.jacobian_3_array" in result.hint
+
+    def torque(q, goal, obstacles):  # the generated J^T F with the library's own forces
+        o = ARM.origins(q)
+        forces = [fields.attractive_force(o[i], ARM.origins(goal)[i], z) for i, z in ((2, 3.0), (3, 2.5))]
+        return np.array(gen.origins_torque_scalar(*q, 0.5, 0.5, 0.3, *forces[0], *forces[1]))
+
+    assert "origins_torque_scalar" in checks.check_torque(torque, obstacles=OBSTACLES).hint
+
+
+def test_an_answer_that_catches_the_refusal_or_removes_the_guard_is_still_refused():
+    import sys
+
+    def catches(q, goal):
+        try:
+            return fields.torque(q, goal)
+        except Exception:
+            return torque_attractive(q, goal)
+
+    def switches_off(q, goal):
+        sys.setprofile(None)
+        return fields.torque(q, goal)
+
+    assert "scara_course.fields.torque" in checks.check_torque(catches).hint
+    assert "switched off" in checks.check_torque(switches_off).hint
+    assert sys.getprofile() is None  # and the check put back what was there before
+
+
+def test_what_a_question_allows_is_allowed(capsys):
+    """The torque question allows the arm's origins and Jacobians and the library's forces."""
+    def torque(q, goal, obstacles):
+        here, there = ARM.origins(q), ARM.origins(goal)
+        tau = np.zeros(3)
+        for i, zeta in ((2, 3.0), (3, 2.5)):
+            force = fields.attractive_force(here[i], there[i], zeta) + fields.repulsive_force(here[i], obstacles,
+                                                                                              0.5, 0.2)
+            tau += ARM.jacobian(q, i).T @ force
+        return tau
+
+    assert checks.check_torque(torque, obstacles=OBSTACLES)
+    assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
+    for question in checks._QUESTIONS.values():
+        refused = question.codes()
+        for dotted in question.allows:
+            assert sc._guard._code(dotted) not in refused, (question.exercise, dotted)
+    capsys.readouterr()
+
+
+def test_the_library_calling_itself_is_never_refused():
+    """Scara.end_effector calls Scara.origins; fields.torque calls the Jacobians: allowed inside."""
+    def ik_checked_by_fk(p, elbow):  # the IK question allows FK; end_effector calls origins internally
+        q = ik(p, elbow)
+        assert np.allclose(ARM.end_effector(q), p)
+        return q
+
+    assert checks.check_inverse_kinematics(ik_checked_by_fk)
+
+
+def test_outside_a_check_nothing_is_refused():
+    import sys
+
+    before = sys.getprofile()
+    checks.check_forward_kinematics(ARM.end_effector)
+    assert sys.getprofile() is before and sc._guard._RUNNING.get() is None
+    assert np.allclose(ARM.end_effector([0.0, 0.0, 0.0]), [1.0, 0.0, 0.3])
+
+
+def test_a_check_inside_an_answer_guards_its_own_question_only(capsys):
+    """student.function inside an answer runs another check; the outer question holds after it."""
+    def descent_step(q, tau, alpha):
+        checks.check_attractive_force(fields.attractive_force)  # refused in there, not here
+        return step(q, tau, alpha)
+
+    assert checks.check_descent_step(descent_step)
+    out = capsys.readouterr().out
+    assert "your answer calls scara_course.fields.attractive_force" in out
+
+
+def test_the_value_answers_are_not_public():
+    assert not hasattr(checks, "ANSWERS") and "ANSWERS" not in checks.__all__
+
+
+def test_the_planner_loop_does_not_go_through_the_public_functions():
+    """The guard costs nothing outside checks; and plan() calls no public per-step function either."""
+    import sys
+
+    watched = {fields.torque.__code__, fields.Field.torque.__code__, sc.Scara.jacobian.__code__,
+               sc.Scara.origins.__code__, fields.attractive_force.__code__, fields.repulsive_force.__code__}
+    counts = []
+    for max_iters in (10, 2000):
+        calls = [0]
+
+        def profile(frame, event, arg, calls=calls):
+            if event == "call" and frame.f_code in watched:
+                calls[0] += 1
+
+        sys.setprofile(profile)
+        try:
+            sc.seed_obstacles().plan(max_iters=max_iters, backend="python")
+        finally:
+            sys.setprofile(None)
+        counts.append(calls[0])
+    assert counts[0] == counts[1]  # a constant number of setup calls, none per step
+
+
+# -- every named hint, followed literally, makes the answer pass ---------------------------------------
+def _c(x):
+    return math.cos(x)
+
+
+def _s(x):
+    return math.sin(x)
+
+
+def fk_from(x, y, z):
+    return lambda q: np.array([x(*q), y(*q), z(*q)])
+
+
+X3 = lambda t1, t2, d: 0.5 * _c(t1) + 0.5 * _c(t1 + t2)  # noqa: E731
+Y3 = lambda t1, t2, d: 0.5 * _s(t1) + 0.5 * _s(t1 + t2)  # noqa: E731
+Z3 = lambda t1, t2, d: 0.3 - d  # noqa: E731
+
+
+def fk_ignoring_arm(q, a1=0.5, a2=0.5, d1=0.3):
+    return fk(q)
+
+
+def fk_degrees(q):
+    t1, t2, d = q
+    return fk([math.degrees(t1), math.degrees(t2), d])
+
+
+def ik_atan(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, _ = p
+    q = ik(p, elbow, a1, a2, d1)
+    q[0] += math.atan(y / x) - math.atan2(y, x)
+    return q
+
+
+def ik_atan2_xy(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, _ = p
+    q = ik(p, elbow, a1, a2, d1)
+    q[0] += math.atan2(x, y) - math.atan2(y, x)
+    return q
+
+
+def ik_theta2_atan(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    q[1] = math.atan(math.sin(q[1]) / math.cos(q[1]))
+    return q
+
+
+def ik_one_elbow(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    return ik(p, "down", a1, a2, d1)
+
+
+def ik_degrees(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    return np.array([math.degrees(q[0]), math.degrees(q[1]), q[2]])
+
+
+def ik_stroke_z(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    return np.array([q[0], q[1], p[2]])
+
+
+def ik_stroke_minus(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    q = ik(p, elbow, a1, a2, d1)
+    return np.array([q[0], q[1], p[2] - d1])
+
+
+def ik_unclipped(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, z = p
+    c2 = (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)
+    s2 = math.sqrt(1 - c2 * c2) * (1 if elbow == "down" else -1)
+    return np.array([math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * c2), math.atan2(s2, c2), d1 - z])
+
+
+def ik_ignoring_arm(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    return ik(p, elbow)
+
+
+def j3_stroke_up(q, a1=0.5, a2=0.5):
+    j = jacobian3(q, a1, a2)
+    j[2, 2] = 1.0
+    return j
+
+
+def j3_link1_only(q, a1=0.5, a2=0.5):
+    j = jacobian3(q, a1, a2)
+    j[:, 0] = [-a1 * _s(q[0]), a1 * _c(q[0]), 0.0]
+    return j
+
+
+def j3_columns_swapped(q, a1=0.5, a2=0.5):
+    return jacobian3(q, a1, a2)[:, [1, 0, 2]]
+
+
+def j3_ignoring_arm(q, a1=0.5, a2=0.5):
+    return jacobian3(q)
+
+
+def cycloid_with(shape, samples=lambda n: np.linspace(0.0, 1.0, n)):
+    def answer(q0, q1, n):
+        tau = samples(n)
+        return np.asarray(q0) + np.outer(shape(tau), np.asarray(q1) - np.asarray(q0))
+    return answer
+
+
+def right_shape(t):
+    return t - np.sin(2 * np.pi * t) / (2 * np.pi)
+
+
+def rep_with(bracket_power=1, rho_power=2, unit=True, cutoff=True):
+    def answer(o, b, eta, rho0):
+        offset = np.asarray(o, dtype=float) - np.asarray(b, dtype=float)
+        rho = np.linalg.norm(offset)
+        if cutoff and rho > rho0:
+            return np.zeros(3)
+        return eta * (1 / rho - 1 / rho0) ** bracket_power / rho**rho_power * (offset / rho if unit else offset)
+    return answer
+
+
+def torque_with(jacobians=("2", "3"), transpose=True, gains=(3.0, 2.5), repel=(True, True), squared=False,
+                cutoff=True):
+    def answer(q, goal, obstacles=()):
+        o = {"2": ref.elbow_position(q), "3": fk(q)}
+        target = {"2": ref.elbow_position(goal), "3": fk(goal)}
+        jac = {"2": ref.jacobian2(q), "3": jacobian3(q)}
+        tau = np.zeros(3)
+        for k, (origin, through) in enumerate(zip(("2", "3"), jacobians, strict=True)):
+            if through is None:
+                continue
+            force = attractive(o[origin], target[origin], gains[k])
+            for b in obstacles if repel[k] else ():
+                force = force + rep_with(2 if squared else 1, cutoff=cutoff)(o[origin], b, 0.5, 0.2)
+            tau += jac[through].T @ force if transpose else jac[through] @ force
+        return tau
+    return answer
+
+
+def step_with(scale):
+    return lambda q, tau, alpha: np.asarray(q) + alpha * np.asarray(tau) * scale(np.asarray(tau))
+
+
+def link2_with(s_factor=lambda s: s, a_moves=True):
+    def answer(q, s):
+        t1, t2, _ = q
+        a = np.array([[-0.5 * _s(t1), 0, 0], [0.5 * _c(t1), 0, 0], [0, 0, 0]]) if a_moves else np.zeros((3, 3))
+        b_minus_a = np.array([[-0.5 * _s(t1 + t2)] * 2 + [0], [0.5 * _c(t1 + t2)] * 2 + [0], [0, 0, 0]])
+        return a + s_factor(s) * b_minus_a
+    return answer
+
+
+TORQUE_OBSTACLES = {"obstacles": OBSTACLES}
+# (check, its keywords, the wrong answer, words of its hint, the answer with the hint followed literally)
+HINTS = [
+    (checks.check_forward_kinematics, {}, fk_from(X3, Y3, lambda t1, t2, d: 0.3 + d), "z3 = d1 - d3",
+     fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, fk_from(lambda t1, t2, d: 0.5 * _c(t1) + 0.5 * _c(t2),
+                                                  lambda t1, t2, d: 0.5 * _s(t1) + 0.5 * _s(t2), Z3),
+     "theta1 + theta2, not theta2", fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, fk_from(X3, lambda t1, t2, d: 0.5 * _s(t1) + 0.5 + _s(t1 + t2), Z3),
+     "#t03-typo", fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, fk_from(Y3, X3, Z3), "yours are swapped", fk_from(X3, Y3, Z3)),
+    (checks.check_forward_kinematics, {}, lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a2, a1, d1), "a1 and a2 are swapped",
+     lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a1, a2, d1)),
+    (checks.check_forward_kinematics, {}, fk_degrees, "do not convert them to degrees", fk),
+    (checks.check_forward_kinematics, {}, ref.elbow_position, "that is O2", fk),
+    (checks.check_forward_kinematics, {}, fk_ignoring_arm, "ignores its a1, a2, d1", fk),
+    (checks.check_inverse_kinematics, {}, ik_atan, "use atan2(y, x)", ik),
+    (checks.check_inverse_kinematics, {}, ik_atan2_xy, "atan2(y, x), not atan2(x, y)", ik),
+    (checks.check_inverse_kinematics, {}, ik_theta2_atan, "theta2 is off by pi", ik),
+    (checks.check_inverse_kinematics, {}, ik_one_elbow, "always gives the 'down' branch", ik),
+    (checks.check_inverse_kinematics, {}, ik_degrees, "do not convert them to degrees", ik),
+    (checks.check_inverse_kinematics, {}, ik_stroke_z, "the report leaves d3 out", ik),
+    (checks.check_inverse_kinematics, {}, ik_stroke_minus, "d3 = d1 - z", ik),
+    (checks.check_inverse_kinematics, {}, ik_ignoring_arm, "ignores its a1, a2, d1", ik),
+    (checks.check_inverse_kinematics, {}, ik_unclipped, "clip it to [-1, 1] before the square root", ik),
+    (checks.check_jacobian, {}, j3_stroke_up, "row z, column d3 is -1", jacobian3),
+    (checks.check_jacobian, {}, lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T, "(use .T)",
+     lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T),
+    (checks.check_jacobian, {}, j3_link1_only, "column theta1 has a1 and a2 terms", jacobian3),
+    (checks.check_jacobian, {}, j3_columns_swapped, "columns theta1 and theta2 are swapped", jacobian3),
+    (checks.check_jacobian, {}, j3_ignoring_arm, "ignores its a1, a2", jacobian3),
+    (checks.check_jacobian, {}, lambda q: jacobian3(q).ravel(), "np.reshape(..., (3, 3))",
+     lambda q: np.reshape(jacobian3(q).ravel(), (3, 3))),
+    (checks.check_jacobian, {}, lambda q: jacobian3(q).T.ravel(), "np.reshape(..., (3, 3)).T",
+     lambda q: np.reshape(jacobian3(q).T.ravel(), (3, 3)).T),
+    (checks.check_cycloidal, {}, cycloid_with(lambda t: t - np.sin(2 * np.pi * t)), "divided by 2 pi",
+     cycloid_with(right_shape)),
+    (checks.check_cycloidal, {}, cycloid_with(lambda t: t + np.sin(2 * np.pi * t) / (2 * np.pi)),
+     "sign of the sine term", cycloid_with(right_shape)),
+    (checks.check_cycloidal, {}, cycloid_with(lambda t: t), "straight line in time", cycloid_with(right_shape)),
+    (checks.check_cycloidal, {}, cycloid_with(right_shape, lambda n: np.linspace(0, 1, n + 1)[:-1]),
+     "np.linspace(0, 1, n)", cycloid_with(right_shape, lambda n: np.linspace(0, 1, n))),
+    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return .T",
+     lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T),
+    (checks.check_attractive_force, {}, lambda o, g, z: z * (np.asarray(o) - g), "#attractive-force-sign",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_attractive_force, {}, lambda o, g, z: -(np.asarray(o) - g), "zeta is missing",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_attractive_force, {}, lambda o, g, z: -0.5 * z * (np.asarray(o) - g), "no 1/2",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_attractive_force, {}, lambda o, g, z: -z**2 * (np.asarray(o) - g), "zeta appears once",
+     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (checks.check_repulsive_force, {}, rep_with(bracket_power=2), "#repulsive-force-square", rep_with()),
+    (checks.check_repulsive_force, {}, rep_with(rho_power=1), "a factor 1/rho is missing", rep_with()),
+    (checks.check_repulsive_force, {}, lambda *a: -rep_with()(*a), "grad rho = (o - b)/rho points away",
+     lambda *a: rep_with()(*a)),
+    (checks.check_repulsive_force, {}, rep_with(cutoff=False), "the force is zero", rep_with()),
+    (checks.check_repulsive_force, {}, rep_with(unit=False), "a factor 1/rho is missing", rep_with()),
+    (checks.check_torque, {}, torque_with(transpose=False), "J^T F, not J F", torque_with()),
+    (checks.check_torque, {}, lambda *a: -torque_with()(*a), "yours points uphill", torque_with()),
+    (checks.check_torque, {}, torque_with(("2", None)), "only the O2 term", torque_with()),
+    (checks.check_torque, {}, torque_with((None, "3")), "only the O3 term", torque_with()),
+    (checks.check_torque, {}, torque_with(("3", "2")), "J2 and J3 are swapped", torque_with()),
+    (checks.check_torque, {}, torque_with(gains=(2.5, 3.0)), "the gains are swapped", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(False, False)), "repulsive forces are missing",
+     torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(False, True)), "push O2 too", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(True, False)), "push O3 too", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(squared=True), "squared the bracket", torque_with()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(cutoff=False), "an obstacle's force is zero",
+     torque_with()),
+    (checks.check_descent_step, {}, step_with(lambda t: -1 / np.linalg.norm(t)), "step along +tau",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1.0), "divide tau by its norm, so",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.linalg.norm(t) ** 2), "not by its square",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.abs(t).sum()), "not the sum of |tau_i|",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.abs(t).max()), "not the largest |tau_i|",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_descent_step, {}, lambda q, tau, alpha: alpha * np.asarray(tau) / np.linalg.norm(tau),
+     "add it to q", lambda q, tau, alpha: q + alpha * np.asarray(tau) / np.linalg.norm(tau)),
+    (checks.check_descent_step, {}, step_with(lambda t: 2 / np.linalg.norm(t)), "its length is not alpha",
+     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_segment_distance, {}, segment_to_line, "clip s to [0, 1]", segment),
+    (checks.check_segment_distance, {}, lambda p, a, b: min(np.linalg.norm(p - a), np.linalg.norm(p - b)),
+     "foot of the perpendicular", segment),
+    (checks.check_segment_distance, {}, lambda p, a, b: segment(p, a, b) ** 2, "take its square root",
+     lambda p, a, b: math.sqrt(segment(p, a, b) ** 2)),
+    (checks.check_link_point_jacobian, {}, lambda q, s: link2_with()(q, s).T, "transposed",
+     lambda q, s: link2_with()(q, s).T.T),
+    (checks.check_link_point_jacobian, {}, link2_with(lambda s: 1.0), "s is missing", link2_with()),
+    (checks.check_link_point_jacobian, {}, lambda q, s: s * link2_with()(q, 1.0), "the first end A moves too",
+     link2_with()),
+    (checks.check_inverse_kinematics, {}, lambda p, elbow="down", a1=0.5, a2=0.5, d1=0.3: ik(
+        p, {"down": "up", "up": "down"}[elbow], a1, a2, d1), "wrong elbow", ik),
+    (checks.check_forward_kinematics, {}, lambda q: -fk(q), "the negative of the expected one",
+     lambda q: -1 * (-fk(q))),
+    (checks.check_forward_kinematics, {}, lambda q: None, "forget the `return`", fk),
+    (checks.check_forward_kinematics, {}, fk(np.zeros(3)), "no parentheses after its name", fk),
+]
+
+
+@pytest.mark.parametrize(("check", "extra", "wrong", "words", "fixed"), HINTS,
+                         ids=[f"{h[0].__name__}-{h[3][:24]}" for h in HINTS])
+def test_a_named_hint_followed_literally_makes_the_answer_pass(check, extra, wrong, words, fixed, capsys):
+    before = check(wrong, **extra)
+    assert not before and words in before.hint, before.hint
+    assert check(fixed, **extra), f"following {before.hint!r} does not make the answer pass"
+    capsys.readouterr()
+
+
+def test_every_hint_a_check_can_give_is_followed_by_a_test(monkeypatch):
+    """The hints of every check's mistakes and detectors: each one is in the table above."""
+    seen = []
+
+    def record(name, func, cases, shape, mistakes=(), accept=None, same=None, detectors=(), **kw):
+        seen.extend(text for text, _ in [*mistakes, *detectors])
+        return checks.CheckResult(name, "correct", 0, 0, "")
+
+    monkeypatch.setattr(checks, "_run", record)
+    for check, extra, *_ in HINTS:
+        check(stub, **extra)
+    for link in checks.LINKS:
+        checks.check_link_point_jacobian(stub, link=link)
+    tested = [words for *_, words, _ in HINTS]
+    untested = sorted({text for text in seen if not any(words in text for words in tested)})
+    assert not untested, "hints no test follows:\n" + "\n".join(untested)
+
+
+def test_no_hint_says_one_times(capsys):
+    """The issue's three: a forward-difference Jacobian, a step over ||tau||^2, a step with the L1 norm."""
+    def forward_difference(q):
+        h = 1e-4
+        return np.column_stack([(fk(q + h * e) - fk(q)) / h for e in np.eye(3)])
+
+    for result in (checks.check_jacobian(forward_difference),
+                   checks.check_descent_step(step_with(lambda t: 1 / np.linalg.norm(t) ** 2)),
+                   checks.check_descent_step(step_with(lambda t: 1 / np.abs(t).sum())),
+                   checks.check_torque(lambda q, goal: 1.0001 * torque_attractive(q, goal))):
+        assert not result and "1 times" not in result.message and result.hint
+    assert "% longer than the expected one" in result.hint
+    capsys.readouterr()
+
+
+# -- regressions: the four problems of issue 17 ---------------------------------------------------------
+def test_regression_a_torque_without_the_repulsion_on_o2_fails(capsys):
+    """It was "correct on all 9 inputs": no input had O2 within rho0 of an obstacle."""
+    result = checks.check_torque(torque_with(repel=(False, True)), obstacles=OBSTACLES)
+    assert not result and "push O2 too" in result.hint
+    capsys.readouterr()
+
+
+def test_regression_a_transposed_cycloid_is_told_to_transpose_not_to_reshape(capsys):
+    """It said "np.reshape it to (2, 3)" for a (3, n) answer; reshaping still fails, .T is the fix."""
+    result = checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T)
+    assert not result and "return .T" in result.hint and "np.reshape" not in result.hint
+    assert checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T)
+    capsys.readouterr()
+
+
+def test_regression_an_answer_calling_an_unfinished_stub_is_not_called_unattempted(capsys):
+    def attractive_force(o, o_goal, zeta):
+        raise NotImplementedError
+
+    def attractive_torque(q, goal):  # written, but it calls the stub of the exercise before
+        f2 = attractive_force(ref.elbow_position(q), ref.elbow_position(goal), 3.0)
+        f3 = attractive_force(fk(q), fk(goal), 2.5)
+        return ref.jacobian2(q).T @ f2 + jacobian3(q).T @ f3
+
+    result = checks.check_torque(attractive_torque)
+    assert not result and result.status == "calls a stub" and "attractive_force" in result.message
+    assert "not attempted" not in result.message
+    assert checks.check_torque(stub).status == "not attempted"  # the answer's own stub still is
+    assert checks.check_forward_kinematics(lambda q: stub(q)).status == "not attempted"  # a lambda around it too
+    capsys.readouterr()
+
+
+# -- value checks: exact counts, and inputs that expose the clip and the wrap -----------------------------
+def students_loop(start, goal, obstacles=(), clip=True, wrap=True, alpha=1e-3, max_steps=5000):
+    """Notebook 06's exercise 2 written as a student would, with the hand-written step."""
+    from scara_course.kinematics import joint_difference
+
+    field = fields.make_field(goal, obstacles)
+    q, steps = np.array(start, dtype=float), 0
+    while steps < max_steps:
+        offset = joint_difference(q, goal) if wrap else q - np.asarray(goal)
+        if np.linalg.norm(offset) < 2 * alpha:
+            break
+        q = step(q, field.torque(q), alpha)
+        q = ARM.clip(q) if clip else q
+        steps += 1
+    return steps
+
+
+def test_the_loop_question_sees_the_clip_and_the_wrap(capsys):
+    start, goal, obstacles = checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES
+    right = students_loop(start, goal, obstacles)
+    assert checks.check_value("loop_steps_clip_wrap", right)
+    assert not checks.check_value("loop_steps_clip_wrap", right + 1)  # a count is exact
+    no_clip = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, clip=False))
+    assert not no_clip and "arm.clip" in no_clip.hint
+    no_wrap = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, wrap=False))
+    assert not no_wrap and "modulo 2 pi" in no_wrap.hint
+    library = sc.plan(start, goal, obstacles, alpha=1e-3, max_iters=5000).iterations
+    assert library != right and "projects" in checks.check_value("loop_steps_clip_wrap", library).hint
+    capsys.readouterr()
+
+
+def test_the_free_loop_count_is_exact(capsys):
+    scenario = sc.seed_free()
+    right = students_loop(scenario.start, scenario.goal)
+    assert checks.check_value("free_steps_coarse", right)
+    assert not checks.check_value("free_steps_coarse", right + 1)
+    capsys.readouterr()
+
+
+def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+    """Assignment 3's loop, written by hand (the field's torque is allowed)."""
+    from scara_course.kinematics import joint_difference
+
+    eps = 2 * alpha if eps is None else eps
+    field = fields.make_field(goal, obstacles)
+    path = [np.asarray(start, dtype=float)]
+    while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+        path.append(ARM.clip(step(path[-1], field.torque(path[-1]), alpha)))
+    return np.array(path)
+
+
+def test_the_planning_loop_check(capsys):
+    assert checks.check_plan_path(plan_path)
+
+    def without_clip(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+        from scara_course.kinematics import joint_difference
+
+        field = fields.make_field(goal, obstacles)
+        path = [np.asarray(start, dtype=float)]
+        while len(path) <= max_iters and np.linalg.norm(joint_difference(path[-1], goal)) >= eps:
+            path.append(step(path[-1], field.torque(path[-1]), alpha))
+        return np.array(path)
+
+    result = checks.check_plan_path(without_clip)
+    assert not result and result.passed == 2 and "shape" in result.hint
+    capsys.readouterr()
+
+
+# -- hints point to the course's own page on the report -------------------------------------------------
+ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-force-sign", "repulsive-force-square",
+           "notation", "stopping-rule", "three-joints-r-r-p", "collision-free-claim"}
+
+
+def _hint_texts():
+    import inspect as inspect_
+
+    return inspect_.getsource(checks)
+
+
+def test_hints_point_to_the_course_page_not_to_a_missing_errata():
+    import re
+    from pathlib import Path
+
+    source = _hint_texts()
+    assert "ERRATA" not in source.replace("_ERRATA", "")
+    used = set(re.findall(r"\{_ERRATA\}#([a-z0-9-]+)", source))
+    assert used and used <= ANCHORS, used - ANCHORS
+    page = Path(__file__).resolve().parents[1] / checks._ERRATA
+    if not page.exists():
+        pytest.skip(f"{checks._ERRATA} is written by the content team; its anchors are checked once it exists")
+    slugs = {re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
+             for line in page.read_text().splitlines() if line.startswith("#")}
+    explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))
+    assert used <= slugs | explicit, f"anchors the page lacks: {sorted(used - slugs - explicit)}"
