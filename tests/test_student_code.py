@@ -2,9 +2,10 @@
 
 Notebook 06 is run top to bottom (nbclient, a fresh kernel) in a temporary folder that holds a
 hand-written ``my_scara.py``: once with right answers, once with wrong ones. The cell that plans the
-report's path with ``scara_course.student.function`` must say whose functions ran, and the plan it
-prints must follow: the student's right functions plan the report's path (34,793 steps, up to rounding),
-wrong ones are refused and the library's run instead, giving the library's count exactly.
+report's scene with ``scara_course.student.function`` must say whose functions ran, and the plan it
+prints must follow: the student's right functions plan the scene like the library (3,479 steps at
+alpha = 1e-3, up to rounding); wrong ones are refused and the library's run instead, giving the
+library's count exactly.
 """
 
 from __future__ import annotations
@@ -14,10 +15,12 @@ import re
 import textwrap
 
 import nbformat
+import pytest
 from nbclient import NotebookClient
 
+import scara_course as sc
+
 NOTEBOOK = pathlib.Path(__file__).resolve().parents[1] / "notebooks" / "06_gradient_descent.ipynb"
-REPORT_STEPS = 34_793  # the report's plan among three obstacles (scara_course.seed_obstacles)
 
 HEADER = '''"""Answers saved when they passed their checks (written by hand for this test)."""
 
@@ -95,29 +98,35 @@ def _run_notebook_06(folder: pathlib.Path, monkeypatch) -> str:
     return "".join(text)
 
 
+@pytest.fixture(scope="module")
+def library_steps() -> int:
+    """The library's plan of the report's scene with alpha = 1e-3, the step the notebook's loop takes."""
+    return sc.seed_obstacles().plan(alpha=1e-3).iterations
+
+
 def _steps(text: str) -> tuple[int, int]:
     found = re.search(r"your planner: ([\d,]+) steps; the library's: ([\d,]+)", text)
     assert found, f"no step count printed:\n{text}"
     return int(found[1].replace(",", "")), int(found[2].replace(",", ""))
 
 
-def test_right_answers_plan_the_report_path(tmp_path, monkeypatch):
+def test_right_answers_plan_the_report_scene(tmp_path, monkeypatch, library_steps):
     (tmp_path / "my_scara.py").write_text(_my_scara(RIGHT), encoding="utf-8")
     text = _run_notebook_06(tmp_path, monkeypatch)
     for name in RIGHT:
         assert f"using your {name} from my_scara.py" in text, text
     assert "using the library's" not in text, text
     mine, library = _steps(text)
-    assert library == REPORT_STEPS
-    assert abs(mine - REPORT_STEPS) <= 5, text          # the student's numpy rounds differently, a few steps at most
+    assert library == library_steps
+    assert abs(mine - library_steps) <= 5, text          # the student's numpy rounds differently, a few steps at most
 
 
-def test_wrong_answers_are_refused_and_the_library_runs(tmp_path, monkeypatch):
+def test_wrong_answers_are_refused_and_the_library_runs(tmp_path, monkeypatch, library_steps):
     (tmp_path / "my_scara.py").write_text(_my_scara(WRONG), encoding="utf-8")
     text = _run_notebook_06(tmp_path, monkeypatch)
     for name in WRONG:
         assert f"using the library's {name} (yours fails its check" in text, text
         assert f"using your {name}" not in text, text
     mine, library = _steps(text)
-    assert library == REPORT_STEPS
-    assert mine == REPORT_STEPS, text                   # the library's functions: the library's plan, exactly
+    assert library == library_steps
+    assert mine == library_steps, text                   # the library's functions: the library's plan, exactly
