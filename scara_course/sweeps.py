@@ -1,6 +1,6 @@
 r"""Sweeps: plan a scenario again and again while one obstacle moves over a grid.
 
-Notebook 08 asks *where can an obstacle stand before the planner fails?* A sweep answers it
+Notebook 07 asks *where can an obstacle stand before the planner fails?* A sweep answers it
 for every point of a grid at once, with :func:`~scara_course.planner.plan_many` (one batched,
 compiled descent with the ``fast`` extra: a few milliseconds per problem)::
 
