@@ -1,0 +1,134 @@
+"""What every planner beyond the potential field shares: the clearance test, dense paths, checks.
+
+:mod:`scara_course.navigation` (the wavefront) and :mod:`scara_course.sampling` (OMPL) both
+return a :class:`~scara_course.Plan` whose path is *dense*: no two consecutive configurations
+more than :data:`MAX_STEP` apart in any joint (the revolute joints compared modulo 2 pi), with the
+body (the four segments of :meth:`Scara.body_points`) at least ``clearance`` from every obstacle
+at every row. This module holds that contract once: the clearance of one configuration or of a
+batch, densification, verification and the start/goal checks.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ._checks import check_configuration, check_scalar
+from .errors import InputTypeError
+from .fields import Field, make_field
+from .geometry import body_distances, closest_on_segment
+from .kinematics import REVOLUTE, Scara, joint_difference
+from .planner import check_collision
+
+__all__ = ["MAX_STEP", "body_clearance", "body_speed", "densify", "path_length", "prepare"]
+
+MAX_STEP = 0.02  # the contract: the largest change of any joint between two consecutive rows
+_DENSIFY_STEP = 0.019  # what densify aims at, so that rounding never pushes a step past MAX_STEP
+
+
+def body_clearance(arm: Scara, q, obstacles: np.ndarray) -> np.ndarray:
+    """Smallest distance from the body to any obstacle, for configurations already checked.
+
+    Parameters
+    ----------
+    arm : Scara
+    q : ndarray, shape (3,) or (N, 3)
+    obstacles : ndarray, shape (M, 3)
+
+    Returns
+    -------
+    ndarray, shape () or (N,)
+        inf without obstacles.
+    """
+    q = np.asarray(q, dtype=float)
+    if not len(obstacles):
+        return np.full(q.shape[:-1], math.inf)
+    if q.ndim == 1:
+        # one configuration (a sampling planner's validity test): broadcasting beats the batch buffers
+        points = arm.body_points(q)
+        _, nearest = closest_on_segment(obstacles[None], points[:-1, None], points[1:, None])
+        return np.sqrt(((nearest - obstacles) ** 2).sum(axis=-1)).min()
+    return body_distances(arm.body_points(q), obstacles).min(axis=(-2, -1))
+
+
+def body_speed(arm: Scara) -> float:
+    """Bound on how far any body point moves per unit of joint-space (Euclidean) length.
+
+    The same bound the planner and the sweeps use: :math:`\\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}`.
+
+    Parameters
+    ----------
+    arm : Scara
+    """
+    return math.sqrt((arm.a1 + arm.a2) ** 2 + arm.a2**2 + 1.0)
+
+
+def densify(waypoints, max_step: float = _DENSIFY_STEP, *, return_segments: bool = False):
+    """Straight joint-space segments between waypoints, cut so that no joint moves more than max_step.
+
+    The revolute joints take the short way round (:func:`joint_difference`) and the result is
+    continuous (unwrapped): row 0 is ``waypoints[0]`` exactly and the last row equals the last
+    waypoint modulo 2 pi.
+
+    Parameters
+    ----------
+    waypoints : ndarray, shape (K, 3)
+    max_step : float
+    return_segments : bool
+        Also return, for each row, the index k of the segment (waypoint k to k + 1) it lies on.
+
+    Returns
+    -------
+    path : ndarray, shape (L, 3), L >= K
+    segments : ndarray of int, shape (L,)
+        Only with ``return_segments``; row 0 belongs to segment 0.
+    """
+    waypoints = np.asarray(waypoints, dtype=float)
+    steps = joint_difference(waypoints[1:], waypoints[:-1])  # (K - 1, 3)
+    counts = np.maximum(1, np.ceil(np.abs(steps).max(axis=1, initial=0.0) / max_step)).astype(int)
+    rows = [waypoints[:1]]
+    position = waypoints[0]
+    for step, count in zip(steps, counts, strict=True):
+        fractions = np.arange(1, count + 1)[:, None] / count
+        rows.append(position + fractions * step)
+        position = position + step
+    path = np.concatenate(rows)
+    # the last row is the goal itself on the prismatic joint, and the goal's angles plus whole turns
+    path[-1] = np.where(REVOLUTE, path[-1] - joint_difference(path[-1], waypoints[-1]), waypoints[-1])
+    if return_segments:
+        return path, np.concatenate([[0], np.repeat(np.arange(len(counts)), counts)])
+    return path
+
+
+def path_length(path) -> float:
+    """Joint-space length of a path: the sum of its steps (angles compared modulo 2 pi).
+
+    Parameters
+    ----------
+    path : array_like, shape (K, 3)
+    """
+    path = np.asarray(path, dtype=float)
+    if len(path) < 2:
+        return 0.0
+    return float(np.linalg.norm(joint_difference(path[1:], path[:-1]), axis=1).sum())
+
+
+def prepare(start, goal, obstacles, arm, clearance) -> tuple[np.ndarray, Field, float]:
+    """Check a planning problem; return the start, a :class:`Field` (goal, obstacles, arm) and the clearance.
+
+    Raises JointLimitError for a start or goal beyond the limits and CollisionError for one whose
+    body is within ``clearance`` of an obstacle (such a problem has no path, whatever the planner).
+    """
+    if arm is not None and not isinstance(arm, Scara):
+        raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
+    field_ = make_field(goal, obstacles, arm=arm)
+    clearance = check_scalar(clearance, "clearance", low=0.0)
+    start = check_configuration(start, "start", allow_batch=False)
+    field_.arm.check_limits(start, "start")
+    field_.arm.check_limits(field_.goal, "goal")
+    # strictly inside the clearance is in collision for these planners (the test below is "<")
+    contact = math.nextafter(clearance, -math.inf) if clearance > 0 else 0.0
+    check_collision(field_, start, "start", contact)
+    check_collision(field_, field_.goal, "goal", contact)
+    return start, field_, clearance
