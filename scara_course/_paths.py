@@ -64,17 +64,20 @@ def body_speed(arm: Scara) -> float:
     return math.sqrt((arm.a1 + arm.a2) ** 2 + arm.a2**2 + 1.0)
 
 
-def densify(waypoints, max_step: float = _DENSIFY_STEP, *, return_segments: bool = False):
+def densify(waypoints, max_step: float = _DENSIFY_STEP, *, periodic=None, return_segments: bool = False):
     """Straight joint-space segments between waypoints, cut so that no joint moves more than max_step.
 
-    The revolute joints take the short way round (:func:`joint_difference`) and the result is
-    continuous (unwrapped): row 0 is ``waypoints[0]`` exactly and the last row equals the last
-    waypoint modulo 2 pi.
+    The periodic joints (default: the revolute ones) take the short way round
+    (:func:`joint_difference`) and the result is continuous (unwrapped): row 0 is
+    ``waypoints[0]`` exactly and the last row equals the last waypoint modulo 2 pi.
 
     Parameters
     ----------
     waypoints : ndarray, shape (K, 3)
     max_step : float
+    periodic : array_like of bool, shape (3,), optional
+        Which joints wrap round; default the revolute ones (a joint limited to less than a
+        turn does not: it goes straight, within its limits).
     return_segments : bool
         Also return, for each row, the index k of the segment (waypoint k to k + 1) it lies on.
 
@@ -85,7 +88,9 @@ def densify(waypoints, max_step: float = _DENSIFY_STEP, *, return_segments: bool
         Only with ``return_segments``; row 0 belongs to segment 0.
     """
     waypoints = np.asarray(waypoints, dtype=float)
-    steps = joint_difference(waypoints[1:], waypoints[:-1])  # (K - 1, 3)
+    periodic = REVOLUTE if periodic is None else np.asarray(periodic, dtype=bool)
+    raw = waypoints[1:] - waypoints[:-1]
+    steps = np.where(periodic, joint_difference(waypoints[1:], waypoints[:-1]), raw)  # (K - 1, 3)
     counts = np.maximum(1, np.ceil(np.abs(steps).max(axis=1, initial=0.0) / max_step)).astype(int)
     rows = [waypoints[:1]]
     position = waypoints[0]
@@ -95,7 +100,7 @@ def densify(waypoints, max_step: float = _DENSIFY_STEP, *, return_segments: bool
         position = position + step
     path = np.concatenate(rows)
     # the last row is the goal itself on the prismatic joint, and the goal's angles plus whole turns
-    path[-1] = np.where(REVOLUTE, path[-1] - joint_difference(path[-1], waypoints[-1]), waypoints[-1])
+    path[-1] = np.where(periodic, path[-1] - joint_difference(path[-1], waypoints[-1]), waypoints[-1])
     if return_segments:
         return path, np.concatenate([[0], np.repeat(np.arange(len(counts)), counts)])
     return path

@@ -278,7 +278,7 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
             break
         chain = _descend(steps, int(reached[0]), nodes[goal_nodes[0]], nodes, periodic, offsets)
         waypoints = np.vstack([start, nodes[chain], goal])
-        dense, segment = densify(waypoints, return_segments=True)
+        dense, segment = densify(waypoints, periodic=periodic, return_segments=True)
         near = body_clearance(arm, dense, obstacles)
         bad = np.unique(segment[near < clearance])
         query += time.perf_counter() - t2

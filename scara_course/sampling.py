@@ -1,0 +1,252 @@
+r"""Sampling-based planning with OMPL, the field's standard library (``pip install 'scara-course[plan]'``).
+
+A sampling planner never builds the whole configuration space: it draws random
+configurations, keeps those the validity test accepts, and joins them by straight motions that
+it checks at a fixed resolution. RRT-Connect (Kuffner and LaValle 2000) grows one tree from the
+start and one from the goal until they meet. It is *probabilistically complete*: if a path
+exists, the chance of missing it shrinks to zero as time goes on; it gives no optimality
+(RRT* and PRM* do, asymptotically) and its paths are jagged until simplified::
+
+    from scara_course import seed_obstacles
+    from scara_course.sampling import plan_sampling
+
+    scenario = seed_obstacles()
+    plan = plan_sampling(scenario.start, scenario.goal, scenario.obstacles, clearance=0.05, seed=0)
+    plan.status, plan.planning_time, plan.validity_checks
+
+**The state space** is two SO(2) joints and a bounded real line for d3 (a revolute joint that
+the arm limits to less than a turn is a bounded real line too).
+
+**The validity test** is the body-clearance test of every planner here
+(:func:`scara_course._paths.body_clearance`: the four segments of the body against every
+obstacle), written in Python and called from OMPL's C++; each call costs about 25 us here, so a
+plan that checks 5,000 states spends 0.1 s in Python (``validity_time`` reports it).
+
+**Motions** are checked at :data:`MOTION_RESOLUTION`: no joint moves more than 0.005 between two
+checked states. Between them any point of the body moves at most
+:math:`\sqrt{3}\,r\,s/2` (:math:`r` the resolution, :math:`s` the bound of
+:func:`scara_course._paths.body_speed`), so a state is accepted only with that much clearance to
+spare, and every point of every motion then keeps ``clearance``: the dense path returned is
+checked again row by row.
+
+**Reproducible for a seed**: OMPL's random generators are reseeded from ``seed`` before each plan
+(``ompl.util.RNG.setSeed``); a planner that stops when it finds a path (RRT-Connect, RRT) gives
+the same path for the same seed. One that runs until ``time_limit`` (RRT*, PRM) depends on how
+many samples the machine draws in that time.
+
+Statuses: ``"converged"`` (an exact solution) or ``"not_found"`` (none within ``time_limit``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._checks import check_choice, check_int, check_scalar
+from ._paths import body_clearance, body_speed, densify, prepare
+from .errors import InputTypeError
+from .kinematics import REVOLUTE
+from .planner import Plan
+
+__all__ = ["MOTION_RESOLUTION", "PLANNERS", "STATUSES", "SamplingPlan", "available", "plan_sampling",
+           "unavailable_reason"]
+
+STATUSES = ("converged", "not_found")
+PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "EST", "BITstar")
+MOTION_RESOLUTION = 0.005  # largest change of any joint between two states checked along a motion
+
+
+def unavailable_reason() -> str | None:
+    """Why OMPL cannot be imported here, or None when it can."""
+    try:
+        import ompl.base  # noqa: F401
+        import ompl.geometric  # noqa: F401
+        import ompl.util  # noqa: F401
+    except Exception as exc:  # an ImportError, or a wheel whose shared library fails to load
+        return f"OMPL cannot be imported ({type(exc).__name__}: {exc}); pip install 'scara-course[plan]'"
+    return None
+
+
+def available() -> bool:
+    """True when OMPL can be imported."""
+    return unavailable_reason() is None
+
+
+@dataclass(frozen=True, eq=False)
+class SamplingPlan(Plan):
+    """A :class:`~scara_course.Plan` from :func:`plan_sampling`, with OMPL's figures.
+
+    Attributes
+    ----------
+    planner : str
+        The OMPL planner used.
+    waypoints : ndarray, shape (K, 3)
+        OMPL's solution (after simplification, if asked) before it was cut into dense steps.
+    planning_time, simplify_time : float
+        Seconds OMPL spent solving and simplifying.
+    validity_checks : int
+        Calls of the Python validity test.
+    validity_time : float
+        Seconds spent inside those calls.
+    """
+
+    planner: str = "RRTConnect"
+    waypoints: np.ndarray | None = None
+    planning_time: float = 0.0
+    simplify_time: float = 0.0
+    validity_checks: int = 0
+    validity_time: float = 0.0
+
+    def to_dict(self) -> dict:
+        """:meth:`Plan.to_dict` plus OMPL's timings and counts."""
+        return {**super().to_dict(), "planner": self.planner, "planning_time": self.planning_time,
+                "simplify_time": self.simplify_time, "validity_checks": self.validity_checks,
+                "validity_time": self.validity_time}
+
+
+def _space(ob, arm):
+    """The state space: SO(2) for a free revolute joint, a bounded real line otherwise; and which is which."""
+    space = ob.CompoundStateSpace()
+    parts, periodic = [], []
+    for (low, high), revolute in zip(arm.limits, REVOLUTE, strict=True):
+        if revolute and high - low >= 2 * math.pi:
+            part = ob.SO2StateSpace()
+            periodic.append(True)
+        else:
+            part = ob.RealVectorStateSpace(1)
+            bounds = ob.RealVectorBounds(1)
+            bounds.setLow(float(low))
+            bounds.setHigh(float(high))
+            part.setBounds(bounds)
+            periodic.append(False)
+        space.addSubspace(part, 1.0)
+        parts.append(part)
+    return space, parts, tuple(periodic)
+
+
+def _read(state, periodic) -> np.ndarray:
+    return np.array([state[i].value if wraps else state[i][0] for i, wraps in enumerate(periodic)])
+
+
+def _write(state, q, periodic) -> None:
+    for i, wraps in enumerate(periodic):
+        if wraps:
+            state[i].value = float((q[i] + math.pi) % (2 * math.pi) - math.pi)
+        else:
+            state[i][0] = float(q[i])
+
+
+def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, planner: str = "RRTConnect",
+                  time_limit: float = 2.0, seed: int = 0, simplify: bool = True) -> SamplingPlan:
+    """Plan from start to goal with an OMPL sampling-based planner.
+
+    Parameters
+    ----------
+    start, goal : array_like, shape (3,)
+        Configurations (theta1, theta2, d3) within the joint limits, with the body at least
+        ``clearance`` from every obstacle.
+    obstacles : array_like, shape (M, 3)
+        Point obstacles; ``()`` for none.
+    arm : Scara, optional
+        Default ``Scara()``.
+    clearance : float
+        Least distance between the body and any obstacle along the whole path (>= 0).
+    planner : str
+        One of :data:`PLANNERS` (OMPL's class names).
+    time_limit : float
+        Seconds OMPL may search (> 0).
+    seed : int
+        Seed of OMPL's random generators (>= 0; OMPL refuses 0, so seed + 1 is passed).
+    simplify : bool
+        Shorten and smooth the solution with OMPL's path simplifier.
+
+    Returns
+    -------
+    SamplingPlan
+        ``status`` ``"converged"`` with a dense, verified path, or ``"not_found"`` (path: the start).
+
+    Raises
+    ------
+    InputValueError, InputTypeError
+        A bad argument; the message names it.
+    JointLimitError
+        start or goal beyond the joint limits.
+    CollisionError
+        start or goal with the body within ``clearance`` of an obstacle.
+    ImportError
+        OMPL is not installed (``pip install 'scara-course[plan]'``) or cannot be loaded.
+    """
+    t0 = time.perf_counter()
+    start, field_, clearance = prepare(start, goal, obstacles, arm, clearance)
+    check_choice(planner, "planner", PLANNERS)
+    time_limit = check_scalar(time_limit, "time_limit", low=0.0, low_inclusive=False, high=3600.0)
+    seed = check_int(seed, "seed", low=0, high=2**31 - 2)
+    if not isinstance(simplify, (bool, np.bool_)):
+        raise InputTypeError(f"simplify must be True or False, got {simplify!r}")
+    reason = unavailable_reason()
+    if reason is not None:
+        raise ImportError(f"plan_sampling needs OMPL: {reason}")
+    from ompl import base as ob
+    from ompl import geometric as og
+    from ompl import util as ou
+
+    arm, obstacles, goal = field_.arm, field_.obstacles, field_.goal
+    # accepted states keep this much to spare, so that the unchecked stretches between them keep clearance
+    spare = body_speed(arm) * math.sqrt(3.0) * MOTION_RESOLUTION / 2.0
+    needed = clearance + spare
+    counter = {"calls": 0, "time": 0.0}
+
+    def is_valid(state) -> bool:
+        t = time.perf_counter()
+        ok = bool(body_clearance(arm, _read(state, periodic), obstacles) >= needed)
+        counter["calls"] += 1
+        counter["time"] += time.perf_counter() - t
+        return ok
+
+    level = ou.getLogLevel()
+    ou.setLogLevel(ou.LogLevel.LOG_NONE)  # OMPL's Info lines (and its notice that a seed was set again)
+    try:
+        ou.RNG.setSeed(seed + 1)
+        space, parts, periodic = _space(ob, arm)
+        setup = og.SimpleSetup(space)
+        setup.setStateValidityChecker(is_valid)
+        info = setup.getSpaceInformation()
+        info.setStateValidityCheckingResolution(MOTION_RESOLUTION / space.getMaximumExtent())
+        for part in parts:  # per joint: a compound space counts the motion's checks joint by joint
+            part.setLongestValidSegmentFraction(MOTION_RESOLUTION / part.getMaximumExtent())
+        begin, end = space.allocState(), space.allocState()
+        _write(begin, start, periodic)
+        _write(end, goal, periodic)
+        setup.setStartAndGoalStates(begin, end)
+        setup.setPlanner(getattr(og, planner)(info))
+        solved = setup.solve(time_limit)
+        exact = bool(solved) and setup.haveExactSolutionPath()
+        planning_time = setup.getLastPlanComputationTime()
+        simplify_time = 0.0
+        waypoints = start[None]
+        if exact:
+            if simplify:
+                setup.simplifySolution()
+                simplify_time = setup.getLastSimplificationTime()
+            solution = setup.getSolutionPath()
+            waypoints = np.array([_read(solution.getState(i), periodic) for i in range(solution.getStateCount())])
+    finally:
+        ou.setLogLevel(level)
+    status, path = "not_found", start[None]
+    if exact:
+        # OMPL's states are wrapped to [-pi, pi); the path starts at the caller's start and ends at the goal
+        waypoints[0], waypoints[-1] = start, goal
+        path = densify(waypoints, periodic=periodic)
+        worst = float(body_clearance(arm, path, obstacles).min()) if len(obstacles) else math.inf
+        if worst < clearance:  # cannot happen by the bound above; a bug if it does
+            raise RuntimeError(f"OMPL's path comes {worst:.4g} m from an obstacle, under clearance {clearance:g}")
+        status = "converged"
+    settings = {"planner": planner, "clearance": clearance, "time_limit": time_limit, "seed": seed,
+                "simplify": bool(simplify), "motion_resolution": MOTION_RESOLUTION}
+    return SamplingPlan(path=path, status=status, escapes=0, escape_rows=(), field=field_, settings=settings,
+                        elapsed=time.perf_counter() - t0, backend="ompl", planner=planner, waypoints=waypoints,
+                        planning_time=planning_time, simplify_time=simplify_time,
+                        validity_checks=counter["calls"], validity_time=counter["time"])
