@@ -62,8 +62,8 @@ MOTION_RESOLUTION = 0.005  # largest change of any joint between two states chec
 def unavailable_reason() -> str | None:
     """Why OMPL cannot be imported here, or None when it can."""
     try:
-        import ompl.base  # noqa: F401
-        import ompl.geometric  # noqa: F401
+        import ompl.base
+        import ompl.geometric
         import ompl.util  # noqa: F401
     except Exception as exc:  # an ImportError, or a wheel whose shared library fails to load
         return f"OMPL cannot be imported ({type(exc).__name__}: {exc}); pip install 'scara-course[plan]'"
