@@ -7,6 +7,7 @@ Commands (each has ``--help``)::
     scara-course plan --file SCENARIO.json ...
     scara-course demo [--out DIR]       the headless main job: plan, write the figures, print a summary
     scara-course make-assignments SRC DEST   student versions of the assignment notebooks
+    scara-course compare [--n N] [--json]   every planner on the same N scenarios, one table
 
 Errors a user can make (a bad flag, a missing or malformed scenario file, a value the
 planner rejects) end with exit status 2 and one line on stderr naming the problem; never a
@@ -234,6 +235,18 @@ def _cmd_demo(args) -> int:
     return 0
 
 
+def _cmd_compare(args) -> int:
+    from .compare import compare
+
+    # like the other commands' bars: on a terminal only, never in a log file or a pipe
+    result = compare(args.n, seed=args.seed, progress=not args.quiet and sys.stderr.isatty())
+    if args.json:
+        print(json.dumps(result.rows, allow_nan=False))
+        return 0
+    print(result.table())
+    return 0
+
+
 def _cmd_make_assignments(args) -> int:
     src = pathlib.Path(args.src)
     if not src.exists():
@@ -287,6 +300,16 @@ def build_parser() -> argparse.ArgumentParser:
     demo.add_argument("--out", default="figures", metavar="DIR", help="folder for the figures (default: figures)")
     demo.add_argument("--quiet", action="store_true", help="no progress bar")
     demo.set_defaults(run=_cmd_demo)
+
+    comp = sub.add_parser("compare", help="run every planner on the same scenarios and print a table",
+                          description="Head to head (scara_course.compare): the potential-field planners, the "
+                          "wavefront and OMPL on the report's scenario, the trap and seeded random obstacle "
+                          "placements; success rate, median planning time, median path length, min body clearance.")
+    comp.add_argument("--n", type=_positive_int, default=12, metavar="N", help="number of scenarios (default 12)")
+    comp.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="seed of the placements")
+    comp.add_argument("--json", action="store_true", help="print a JSON list of rows, one per planner")
+    comp.add_argument("--quiet", action="store_true", help="no progress bar")
+    comp.set_defaults(run=_cmd_compare)
 
     make = sub.add_parser("make-assignments", help="generate student versions of the assignment notebooks",
                           description="Strip the solutions from the assignment notebooks in SRC into DEST "
