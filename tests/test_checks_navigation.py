@@ -1,0 +1,80 @@
+"""Notebook 11's checks: a hand-written answer passes, each known mistake is rejected with its hint."""
+
+from __future__ import annotations
+
+from collections import deque
+
+import numpy as np
+import pytest
+
+from scara_course.checks import check_descend, check_wave
+
+EIGHT = [(a, b) for a in (-1, 0, 1) for b in (-1, 0, 1) if (a, b) != (0, 0)]
+FOUR = [(-1, 0), (1, 0), (0, -1), (0, 1)]
+
+
+def wave_answer(free, goal, moves=EIGHT, through_blocked=False, goal_value=0, unreached=-1):
+    """A student's breadth-first wave, with switches for the mistakes."""
+    free = np.asarray(free)
+    steps = np.full(free.shape, -1)
+    steps[tuple(goal)] = 0
+    queue = deque([tuple(goal)])
+    while queue:
+        i, j = queue.popleft()
+        for di, dj in moves:
+            a, b = i + di, j + dj
+            inside = 0 <= a < free.shape[0] and 0 <= b < free.shape[1]
+            if inside and (through_blocked or free[a, b]) and steps[a, b] < 0:
+                steps[a, b] = steps[i, j] + 1
+                queue.append((a, b))
+    return np.where(steps >= 0, steps + goal_value, unreached)
+
+
+def descend_answer(steps, start, backwards=False, first=True):
+    """A student's descent: to a neighbour one step nearer (the first or the last found)."""
+    nodes = [tuple(start)]
+    while steps[nodes[-1]] > 0:
+        i, j = nodes[-1]
+        around = [(i + a, j + b) for a, b in EIGHT if 0 <= i + a < steps.shape[0] and 0 <= j + b < steps.shape[1]]
+        lower = [node for node in around if steps[node] == steps[i, j] - 1]
+        nodes.append(lower[0] if first else lower[-1])
+    return nodes[::-1] if backwards else nodes
+
+
+def test_a_right_wave_passes(capsys):
+    assert check_wave(wave_answer)
+    assert "correct on all 3 inputs" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(("mutant", "hint"), [
+    (lambda f, g: wave_answer(f, g, moves=FOUR), "8 nodes"),
+    (lambda f, g: wave_answer(f, g, through_blocked=True), "only pass through free nodes"),
+    (lambda f, g: wave_answer(f, g, goal_value=1), "0 steps away"),
+    (lambda f, g: wave_answer(f, g, unreached=0), "must be -1"),
+    (lambda f, g: wave_answer(f, g, unreached=99), "must be -1"),
+])
+def test_each_wave_mistake_is_rejected_with_its_hint(mutant, hint, capsys):
+    result = check_wave(mutant)
+    assert not result and hint in result.hint
+
+
+def test_an_unanswered_wave_is_not_attempted(capsys):
+    def stub(free, goal):
+        raise NotImplementedError
+
+    assert check_wave(stub).status == "not attempted"
+
+
+@pytest.mark.parametrize("first", [True, False])
+def test_any_right_descent_passes(first, capsys):
+    assert check_descend(lambda s, st: descend_answer(s, st, first=first))
+
+
+@pytest.mark.parametrize(("mutant", "hint"), [
+    (lambda s, st: descend_answer(s, st, backwards=True), "start at the start"),
+    (lambda s, st: descend_answer(s, st)[::2] + [descend_answer(s, st)[-1]] * (len(descend_answer(s, st)) // 2),
+     "8 nodes around"),
+])
+def test_each_descent_mistake_is_rejected_with_its_hint(mutant, hint, capsys):
+    result = check_descend(mutant)
+    assert not result and hint in result.hint
