@@ -1091,3 +1091,91 @@ def check_descend(func) -> CheckResult:
          lambda case, got: True),
     ]
     return _run("descend", func, cases, lambda case: case.expected.shape, accept=is_descent, detectors=detectors)
+
+
+# == notebook 10: goals near obstacles (GNRON), the classic field ================================
+__all__ += ["check_goal_in_influence", "check_rho0_limit"]
+
+
+def _gnron_cases() -> list[tuple[str, np.ndarray, np.ndarray, float]]:
+    """Goals and obstacles where O2 alone, O3 alone, neither, and a height difference decide."""
+    from .scenarios import seed_obstacles
+
+    report = seed_obstacles()
+    moved = report.obstacles.copy()
+    moved[2] = (-0.55, 0.37, 0.0)
+    o2_goal = Scara().origins(report.goal)[2]
+    near_o2 = (o2_goal + np.array([0.12, -0.05, 0.0]))[None]  # 0.13 m from O2, far from O3
+    above_o3 = np.array([[-0.45, 0.26, 0.25]])  # over O3 in the plane, 0.25 m above it
+    return [("the report's scenario, rho0 = 0.2", report.goal, report.obstacles, 0.2),
+            ("b3 moved to (-0.55, 0.37, 0), rho0 = 0.2", report.goal, moved, 0.2),
+            ("an obstacle 0.13 m from O2 at the goal, rho0 = 0.2", report.goal, near_o2, 0.2),
+            ("an obstacle above O3 (0.25 m higher), rho0 = 0.2", report.goal, above_o3, 0.2),
+            ("the report's scenario, rho0 = 0.3", report.goal, report.obstacles, 0.3)]
+
+
+def _goal_distances(goal, obstacles, points=(2, 3), planar=False) -> np.ndarray:
+    """Distances from the chosen origins at the goal to every obstacle (planar: x, y only)."""
+    origins = Scara().origins(goal)[list(points)]
+    gap = origins[:, None, :] - np.asarray(obstacles)[None]
+    if planar:
+        gap = gap[..., :2]
+    return np.linalg.norm(gap, axis=-1)
+
+
+def check_goal_in_influence(func) -> CheckResult:
+    """Check ``func(goal, obstacles, rho0) -> bool``: does O2 or O3 at the goal lie within rho0 of an obstacle?
+
+    ``goal`` is a configuration (theta1, theta2, d3) of the report's arm, ``obstacles`` shape
+    (M, 3), ``rho0`` one radius for all. True exactly when the goal is no longer a minimum of the
+    classic field with control points O2 and O3.
+
+    Parameters
+    ----------
+    func : callable
+        The student's function.
+    """
+    from .fields import make_field
+    from .planner import goal_influence
+
+    cases = [_Case(label, (goal.copy(), obstacles.copy(), rho0),
+                   np.array(float(bool(goal_influence(make_field(goal, obstacles, rho0=rho0))))),
+                   extra={"goal": goal, "obstacles": obstacles, "rho0": rho0})
+             for label, goal, obstacles, rho0 in _gnron_cases()]
+
+    def inside(case, **kw) -> float:
+        return float((_goal_distances(case.extra["goal"], case.extra["obstacles"], **kw) <= case.extra["rho0"]).any())
+
+    mistakes = [
+        ("look at O2 too: either control point inside an influence is enough",
+         lambda case: inside(case, points=(3,))),
+        ("look at O3 too: either control point inside an influence is enough",
+         lambda case: inside(case, points=(2,))),
+        ("the distance is in 3-D: the obstacles and the origins have heights (z) too",
+         lambda case: inside(case, planar=True)),
+    ]
+    return _run("goal_in_influence", func, cases, (), mistakes=mistakes)
+
+
+def check_rho0_limit(func) -> CheckResult:
+    """Check ``func(goal, obstacles) -> float``: the largest rho0 for which the goal is still outside every influence.
+
+    That is the smallest distance from O2 or O3 at the goal to an obstacle (the report's arm).
+
+    Parameters
+    ----------
+    func : callable
+        The student's function.
+    """
+    cases = [_Case(label.removesuffix(", rho0 = 0.2"), (goal.copy(), obstacles.copy()),
+                   np.array(_goal_distances(goal, obstacles).min()), extra={"goal": goal, "obstacles": obstacles})
+             for label, goal, obstacles, rho0 in _gnron_cases() if rho0 == 0.2]
+    mistakes = [
+        ("look at O2 too: the nearer of O2 and O3 decides",
+         lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"], points=(3,)).min()),
+        ("look at O3 too: the nearer of O2 and O3 decides",
+         lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"], points=(2,)).min()),
+        ("the distance is in 3-D: the obstacles and the origins have heights (z) too",
+         lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"], planar=True).min()),
+    ]
+    return _run("rho0_limit", func, cases, (), mistakes=mistakes)

@@ -78,3 +78,42 @@ def test_any_right_descent_passes(first, capsys):
 def test_each_descent_mistake_is_rejected_with_its_hint(mutant, hint, capsys):
     result = check_descend(mutant)
     assert not result and hint in result.hint
+
+
+# -- notebook 10 ---------------------------------------------------------------------------------
+def origin_distances(goal, obstacles, points=(2, 3), planar=False):
+    """A student's distances from O2 and O3 at the goal to each obstacle, with switches for the mistakes."""
+    from scara_course import Scara
+
+    gap = Scara().origins(goal)[list(points)][:, None, :] - np.asarray(obstacles)[None]
+    return np.linalg.norm(gap[..., :2] if planar else gap, axis=-1)
+
+
+@pytest.mark.parametrize(("kwargs", "hint"), [
+    ({}, None),
+    ({"points": (3,)}, "look at O2 too"),
+    ({"points": (2,)}, "look at O3 too"),
+    ({"planar": True}, "in 3-D"),
+])
+def test_goal_in_influence_answer_and_mistakes(kwargs, hint, capsys):
+    from scara_course.checks import check_goal_in_influence
+
+    result = check_goal_in_influence(lambda g, o, rho0: bool((origin_distances(g, o, **kwargs) <= rho0).any()))
+    assert bool(result) == (hint is None)
+    if hint:
+        assert hint in result.hint
+
+
+@pytest.mark.parametrize(("kwargs", "hint"), [
+    ({}, None),
+    ({"points": (3,)}, "look at O2 too"),
+    ({"points": (2,)}, "look at O3 too"),
+    ({"planar": True}, "in 3-D"),
+])
+def test_rho0_limit_answer_and_mistakes(kwargs, hint, capsys):
+    from scara_course.checks import check_rho0_limit
+
+    result = check_rho0_limit(lambda g, o: origin_distances(g, o, **kwargs).min())
+    assert bool(result) == (hint is None)
+    if hint:
+        assert hint in result.hint

@@ -22,7 +22,8 @@ COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
 ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*.ipynb"))
 ALL = COURSE + ASSIGNMENTS
 EXPECTED = ["01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
-            "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer"]
+            "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer",
+            "10_goal_aware_repulsion", "11_navigation_and_sampling"]
 IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
 # (use_interactive_backend prints which backend it chose, unless verbose=False)
