@@ -26,8 +26,10 @@ plan that checks 5,000 states spends 0.1 s in Python (``validity_time`` reports 
 checked states. Between them any point of the body moves at most
 :math:`\sqrt{3}\,r\,s/2` (:math:`r` the resolution, :math:`s` the bound of
 :func:`scara_course._paths.body_speed`), so a state is accepted only with that much clearance to
-spare, and every point of every motion then keeps ``clearance``: the dense path returned is
-checked again row by row.
+spare, and every point of every motion then keeps ``clearance``. A start or goal with less to spare
+(it needs only ``clearance`` itself) gets a finer resolution, down to :data:`MIN_RESOLUTION`; the
+dense path returned is checked again row by row, and one that fails (possible only next to a start or
+goal closer than that) is reported as ``"not_found"``.
 
 **Reproducible for a seed**: OMPL's random generators are reseeded from ``seed`` before each plan
 (``ompl.util.RNG.setSeed``); a planner that stops when it finds a path (RRT-Connect, RRT) gives
@@ -51,12 +53,13 @@ from .errors import InputTypeError
 from .kinematics import REVOLUTE
 from .planner import Plan
 
-__all__ = ["MOTION_RESOLUTION", "PLANNERS", "STATUSES", "SamplingPlan", "available", "plan_sampling",
+__all__ = ["MIN_RESOLUTION", "MOTION_RESOLUTION", "PLANNERS", "STATUSES", "SamplingPlan", "available", "plan_sampling",
            "unavailable_reason"]
 
 STATUSES = ("converged", "not_found")
 PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "EST", "BITstar")
 MOTION_RESOLUTION = 0.005  # largest change of any joint between two states checked along a motion
+MIN_RESOLUTION = 0.0005  # the finest it gets, for a start or goal with little clearance to spare
 
 
 def unavailable_reason() -> str | None:
@@ -194,14 +197,22 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
     from ompl import util as ou
 
     arm, obstacles, goal = field_.arm, field_.obstacles, field_.goal
-    # accepted states keep this much to spare, so that the unchecked stretches between them keep clearance
-    spare = body_speed(arm) * math.sqrt(3.0) * MOTION_RESOLUTION / 2.0
+    # accepted states keep this much to spare, so that the unchecked stretches between them keep clearance;
+    # a start or goal with less to spare gets a finer resolution (down to MIN_RESOLUTION) to match it
+    speed = body_speed(arm) * math.sqrt(3.0) / 2.0
+    ends_spare = float(np.min(body_clearance(arm, np.array([start, goal]), obstacles))) - clearance
+    resolution = min(MOTION_RESOLUTION, max(MIN_RESOLUTION, ends_spare / speed))
+    spare = speed * resolution
     needed = clearance + spare
+    ends = [np.where(REVOLUTE, (q + math.pi) % (2 * math.pi) - math.pi, q) for q in (start, goal)]
     counter = {"calls": 0, "time": 0.0}
 
     def is_valid(state) -> bool:
         t = time.perf_counter()
-        ok = bool(body_clearance(arm, _read(state, periodic), obstacles) >= needed)
+        q = _read(state, periodic)
+        near = body_clearance(arm, q, obstacles)
+        # the start and the goal themselves have at least `clearance` (prepare checked it)
+        ok = bool(near >= needed or (near >= clearance and any(np.allclose(q, e, rtol=0, atol=1e-12) for e in ends)))
         counter["calls"] += 1
         counter["time"] += time.perf_counter() - t
         return ok
@@ -214,9 +225,9 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
         setup = og.SimpleSetup(space)
         setup.setStateValidityChecker(is_valid)
         info = setup.getSpaceInformation()
-        info.setStateValidityCheckingResolution(MOTION_RESOLUTION / space.getMaximumExtent())
+        info.setStateValidityCheckingResolution(resolution / space.getMaximumExtent())
         for part in parts:  # per joint: a compound space counts the motion's checks joint by joint
-            part.setLongestValidSegmentFraction(MOTION_RESOLUTION / part.getMaximumExtent())
+            part.setLongestValidSegmentFraction(resolution / part.getMaximumExtent())
         begin, end = space.allocState(), space.allocState()
         _write(begin, start, periodic)
         _write(end, goal, periodic)
@@ -241,11 +252,12 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
         waypoints[0], waypoints[-1] = start, goal
         path = densify(waypoints, periodic=periodic)
         worst = float(body_clearance(arm, path, obstacles).min()) if len(obstacles) else math.inf
-        if worst < clearance:  # cannot happen by the bound above; a bug if it does
-            raise RuntimeError(f"OMPL's path comes {worst:.4g} m from an obstacle, under clearance {clearance:g}")
-        status = "converged"
+        # by the bound above only possible next to a start or goal with less than MIN_RESOLUTION's spare
+        status = "converged" if worst >= clearance else "not_found"
+        if status == "not_found":
+            path = start[None]
     settings = {"planner": planner, "clearance": clearance, "time_limit": time_limit, "seed": seed,
-                "simplify": bool(simplify), "motion_resolution": MOTION_RESOLUTION}
+                "simplify": bool(simplify), "motion_resolution": resolution}
     return SamplingPlan(path=path, status=status, escapes=0, escape_rows=(), field=field_, settings=settings,
                         elapsed=time.perf_counter() - t0, backend="ompl", planner=planner, waypoints=waypoints,
                         planning_time=planning_time, simplify_time=simplify_time,

@@ -42,9 +42,21 @@ def test_the_same_seed_gives_the_same_path_and_another_seed_another(trap_plan):
 
 def test_waypoints_keep_the_spare_clearance_that_covers_unchecked_stretches(trap_plan):
     """OMPL checks motions every MOTION_RESOLUTION per joint; accepted states keep the body's possible travel spare."""
+    assert trap_plan.settings["motion_resolution"] == sampling.MOTION_RESOLUTION  # the start has room to spare
     spare = body_speed(trap_plan.arm) * np.sqrt(3.0) * sampling.MOTION_RESOLUTION / 2.0
     inner = trap_plan.waypoints[1:-1]
     assert np.all(body_clearance(trap_plan.arm, inner, trap_plan.obstacles) >= 0.05 + spare)
+
+
+def test_a_start_with_little_to_spare_gets_a_finer_resolution():
+    """The report's start 52 mm from a moved b1: less than the spare, so motions are checked more finely."""
+    scenario = seed_obstacles()
+    obstacles = scenario.obstacles.copy()
+    obstacles[0, :2] = (0.763, 0.021)
+    assert 0.05 < body_clearance(scenario.arm, scenario.start, obstacles) < 0.0535
+    plan = sampling.plan_sampling(scenario.start, scenario.goal, obstacles, clearance=0.05, seed=1)
+    assert_plan_contract(plan, scenario.start, scenario.goal, 0.05)
+    assert sampling.MIN_RESOLUTION <= plan.settings["motion_resolution"] < sampling.MOTION_RESOLUTION
 
 
 @pytest.mark.parametrize("planner", ["RRT", "PRM"])
