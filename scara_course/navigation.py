@@ -57,6 +57,8 @@ class WavefrontPlan(Plan):
 
     Attributes
     ----------
+    path, status, escapes, escape_rows, field, settings, elapsed, goal_in_influence, backend
+        As in :class:`~scara_course.Plan` (``backend`` names the planner's machinery).
     build_time : float
         Seconds spent measuring the grid and spreading the wave (the navigation function).
     query_time : float

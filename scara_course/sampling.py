@@ -84,6 +84,8 @@ class SamplingPlan(Plan):
 
     Attributes
     ----------
+    path, status, escapes, escape_rows, field, settings, elapsed, goal_in_influence, backend
+        As in :class:`~scara_course.Plan` (``backend`` names the planner's machinery).
     planner : str
         The OMPL planner used.
     waypoints : ndarray, shape (K, 3)
