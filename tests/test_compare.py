@@ -94,3 +94,10 @@ def test_cli_json_prints_one_row_per_planner(capsys, monkeypatch):
 def test_cli_refuses_n_zero(capsys):
     assert main(["compare", "--n", "0"]) == 2
     assert "--n" in capsys.readouterr().err
+
+
+def test_cli_compare_has_help(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["compare", "--help"])
+    assert exit_.value.code == 0
+    assert "usage: scara-course compare" in capsys.readouterr().out
