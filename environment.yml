@@ -16,4 +16,5 @@ dependencies:
   - voila
   - pip
   - pip:
+      - ompl>=2.0  # notebook 11's sampling-based planner (the plan extra)
       - -e .
