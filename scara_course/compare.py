@@ -210,8 +210,9 @@ def compare(n: int = 12, *, seed: int = 0, planners=None, clearance: float = CLE
     try:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", GoalInfluenceWarning)
-            for name in names:  # a first plan outside the clock: numba's cache, OMPL's library
-                PLANNERS[name](problems[0], seed, clearance)
+            warm_up = problems[0].replace(obstacles=np.zeros((0, 3)), name="warm-up")
+            for name in names:  # a first plan outside the clock (numba's cache, OMPL's library), an easy one
+                PLANNERS[name](warm_up, seed, clearance)
             for k, problem in enumerate(problems):
                 for name in names:
                     result = PLANNERS[name](problem, seed + k, clearance)
