@@ -25,7 +25,8 @@ sampled at its nodes) blocks the worse of its two nodes, and the wave is spread 
 *on the grid*: when a verified path through the nodes exists it is found; finer cells find
 narrower passages.
 
-Statuses: ``"converged"`` (the path reaches the goal) or ``"no_path"`` (no path on this grid).
+Statuses: ``"converged"`` (the path reaches the goal) or ``"no_path"`` (no path on this grid, or
+none that survived 200 repairs).
 """
 
 from __future__ import annotations
@@ -287,8 +288,8 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
         if not len(bad):
             status, path = "converged", dense
             break
-        # a stretch between two nodes dipped below the clearance: block its worse node (never a
-        # node of none: the start and the goal are not nodes, so each stretch has at least one)
+        # a stretch dipped below the clearance: block its worse node (every stretch has at least one
+        # node at an end: the start and the goal are the only ends that are not nodes, never joined)
         labels = np.concatenate([[-1], chain, [-1]])
         for k in bad:
             ends = [n for n in (labels[k], labels[k + 1]) if n >= 0]
