@@ -13,7 +13,9 @@ Why a profile hook and not wrappers around the library functions: the hook exist
 student's answer runs, so the library costs nothing more anywhere else (the planner's hot loop in
 :mod:`scara_course._descent` included), functions are recognised by their code objects (an alias
 such as ``from scara_course.fields import torque as t`` is the same code), and generated code
-needs no decoration. Nothing switches it off: there is no flag, the hook and the context variable
+needs no decoration. A function behind :func:`functools.cache` answers a repeated call without
+running any Python code: its cache's hit count, compared before and after, catches that. Nothing
+switches it off: there is no flag, the hook and the context variable
 are set by :func:`call_answer` and reset in its ``finally``. An answer that removes the hook
 itself (``sys.setprofile(None)``) is rejected for it.
 """
@@ -47,9 +49,8 @@ class _Running:
 _RUNNING: contextvars.ContextVar[_Running | None] = contextvars.ContextVar("scara_course_answer", default=None)
 
 
-@functools.cache
-def _code(dotted: str) -> types.CodeType:
-    """The code object of a library function given as ``module.attribute[.attribute]``."""
+def _resolve(dotted: str):
+    """The library object given as ``module:attribute[.attribute]``."""
     module_name, _, rest = dotted.partition(":")
     value = importlib.import_module(module_name)
     for part in rest.split("."):
@@ -58,8 +59,17 @@ def _code(dotted: str) -> types.CodeType:
         value = value.fget
     if isinstance(value, (staticmethod, classmethod)):
         value = value.__func__
-    value = inspect.unwrap(value)
-    return value.__code__
+    return value
+
+
+@functools.cache
+def _code(dotted: str) -> types.CodeType:
+    """The code object of a library function given as ``module:attribute[.attribute]``."""
+    return inspect.unwrap(_resolve(dotted)).__code__
+
+
+def _hits(cached: dict) -> dict:
+    return {label: wrapper.cache_info().hits for label, wrapper in cached.items()}
 
 
 def _label(dotted: str) -> str:
@@ -95,6 +105,11 @@ class Question:
     def codes(self) -> dict[types.CodeType, str]:
         """Refused code objects -> the name the message shows."""
         return {_code(dotted): _label(dotted) for dotted in self.refuses}
+
+    def cached(self) -> dict[str, object]:
+        """Refused functions behind functools.cache: a cache hit runs no Python code, so it is counted."""
+        found = {_label(dotted): _resolve(dotted) for dotted in self.refuses}
+        return {label: value for label, value in found.items() if hasattr(value, "cache_info")}
 
     def message(self, label: str) -> str:
         return f"your answer calls {label}: {self.advice}"
@@ -139,6 +154,8 @@ def call_answer(question: Question, func, *args, **kwargs):
         The answer called one of them (even if it caught the error), or removed the hook.
     """
     running = _Running(question, question.codes())
+    cached = question.cached()
+    hits = _hits(cached)
     token = _RUNNING.set(running)
     previous = sys.getprofile()
     sys.setprofile(_profile)
@@ -154,6 +171,8 @@ def call_answer(question: Question, func, *args, **kwargs):
         removed = running.refused is None and sys.getprofile() is not _profile
         sys.setprofile(previous)
         _RUNNING.reset(token)
+    if running.refused is None:  # a cached library answer served without running: counted by its cache
+        running.refused = next((label for label, n in _hits(cached).items() if n != hits[label]), None)
     if running.refused is not None:
         raise LibraryAnswerError(question.message(running.refused))
     if removed:

@@ -1026,3 +1026,18 @@ def test_hints_point_to_the_course_page_not_to_a_missing_errata():
              for line in page.read_text().splitlines() if line.startswith("#")}
     explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))
     assert used <= slugs | explicit, f"anchors the page lacks: {sorted(used - slugs - explicit)}"
+
+
+def test_a_cached_symbolic_answer_is_refused_even_from_the_cache():
+    import sympy
+
+    from scara_course import symbolic as sym
+
+    sym.jacobian(3)  # in the cache already: calling it again runs no Python code
+
+    def answer(q):
+        expr = sym.substitute(sym.jacobian(3), 0.5, 0.5, 0.3)
+        return np.array(sympy.lambdify(tuple(sym.q), expr)(*q), dtype=float)
+
+    result = checks.check_jacobian(answer)
+    assert result.status == "calls the library" and "scara_course.symbolic.jacobian" in result.hint
