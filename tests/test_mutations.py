@@ -168,12 +168,13 @@ class _Sites(ast.NodeVisitor):
                          ast.Call(node.func, [_degrees(node.args[0])], node.keywords))
             if name == "atan2":
                 self.add(f"{where}{text}: an angle in degrees", node, _degrees(node))
-            for k in range(len(node.args) - 1):
-                args = list(node.args)
-                args[k], args[k + 1] = args[k + 1], args[k]
-                if ast.dump(args[k]) != ast.dump(args[k + 1]):
-                    self.add(f"{where}{text}: arguments {k + 1} and {k + 2} swapped", node,
-                             ast.Call(node.func, args, node.keywords))
+            for k in range(len(node.args)):
+                for m in range(k + 1, len(node.args)):
+                    args = list(node.args)
+                    args[k], args[m] = args[m], args[k]
+                    if ast.dump(args[k]) != ast.dump(args[m]):
+                        self.add(f"{where}{text}: arguments {k + 1} and {m + 1} swapped", node,
+                                 ast.Call(node.func, args, node.keywords))
             if name in ("linspace", "range", "arange", "zeros") and node.args:
                 for delta in (1, -1):
                     args = list(node.args)
