@@ -555,7 +555,7 @@ def _arms(func, arm: Scara, default: bool) -> list[tuple[Scara, dict]]:
     return [(arm, {})] + ([(Scara(**given), given)] if given else [])
 
 
-def _ignores_arm(arm: Scara, expected_for_default: Callable):
+def _ignores_arm(expected_for_default: Callable):
     """Detector: on another arm's input the answer equals the report's arm's answer."""
     def test(case, got):
         if not case.kwargs:
@@ -627,7 +627,7 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
         ("that is O2, the elbow; the exercise asks for O3, the tool point",
          lambda c: c.extra["arm"].origins(c.extra["q"])[2]),
     ]
-    detectors = [(_ignores_arm_hint("a1, a2, d1"), _ignores_arm(arm, lambda c: arm.end_effector(c.extra["q"])))]
+    detectors = [(_ignores_arm_hint("a1, a2, d1"), _ignores_arm(lambda c: arm.end_effector(c.extra["q"])))]
     return _run("forward kinematics", func, cases, (3,), mistakes, detectors=detectors,
                 exercise=default and "forward_kinematics", question=_QUESTIONS["forward_kinematics"])
 
@@ -797,7 +797,7 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
         ("columns theta1 and theta2 are swapped: column j is dO/d(q_j), in the order theta1, theta2, d3",
          columns_swapped),
     ]
-    detectors = [(_ignores_arm_hint("a1, a2"), _ignores_arm(arm, lambda c: arm.jacobian(c.extra["q"], origin)))]
+    detectors = [(_ignores_arm_hint("a1, a2"), _ignores_arm(lambda c: arm.jacobian(c.extra["q"], origin)))]
     return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes, detectors=detectors, names=_MATRIX_NAMES,
                 exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin), question=_QUESTIONS["jacobian"])
 
