@@ -421,7 +421,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
                  or _generic_hint(first[1], first[0].expected, names, directional))
     if first is None:
         result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
-        if exercise and not _QUIET.get():
+        # a lambda is skipped without a note: the assignments' hidden tests wrap answers in lambdas
+        if exercise and not _QUIET.get() and getattr(getattr(func, "__code__", None), "co_name", "") != "<lambda>":
             try:
                 student.record(exercise, func)
             except OSError as exc:  # a read-only directory must not turn a right answer into a crash
