@@ -231,7 +231,7 @@ def _arrangement_hint(arr: np.ndarray, shape: tuple[int, ...], expected: np.ndar
     """How to rearrange entries that are all there: only a fix that gives the expected answer is named."""
     if len(shape) == 1:
         return f" (right number of entries: return a flat array of shape {shape}, e.g. np.ravel(...))"
-    fixes = [(".T (rows and columns exchanged)", lambda a: a.T),
+    fixes = [("its transpose, .T (rows and columns exchanged)", lambda a: a.T),
              (f"np.reshape(..., {shape})", lambda a: a.reshape(shape)),
              (f"np.reshape(..., {shape[::-1]}).T", lambda a: a.reshape(shape[::-1]).T)]
     if expected is not None and np.all(np.isfinite(arr)):

@@ -795,7 +795,7 @@ HINTS = [
     (checks.check_cycloidal, {}, cycloid_with(lambda t: t), "straight line in time", cycloid_with(right_shape)),
     (checks.check_cycloidal, {}, cycloid_with(right_shape, lambda n: np.linspace(0, 1, n + 1)[:-1]),
      "np.linspace(0, 1, n)", cycloid_with(right_shape, lambda n: np.linspace(0, 1, n))),
-    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return .T",
+    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return its transpose, .T",
      lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T),
     (checks.check_attractive_force, {}, lambda o, g, z: z * (np.asarray(o) - g), "#attractive-force-sign",
      lambda o, g, z: -z * (np.asarray(o) - g)),
@@ -910,7 +910,7 @@ def test_regression_a_torque_without_the_repulsion_on_o2_fails(capsys):
 def test_regression_a_transposed_cycloid_is_told_to_transpose_not_to_reshape(capsys):
     """It said "np.reshape it to (2, 3)" for a (3, n) answer; reshaping still fails, .T is the fix."""
     result = checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T)
-    assert not result and "return .T" in result.hint and "np.reshape" not in result.hint
+    assert not result and "return its transpose, .T" in result.hint and "np.reshape" not in result.hint
     assert checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T)
     capsys.readouterr()
 
