@@ -110,7 +110,7 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("jacobian",
              (_K + "jacobian", _K + "link_point_jacobian", *(f"{_G}jacobian_{i}_array" for i in range(4)),
               *(f"{_G}link_point_jacobian_{link}_array" for link in ("column", "link1", "link2", "quill")),
-              _S + "jacobian", _S + "geometric_jacobian", _S + "link_point_jacobian"),
+              _S + "jacobian", _S + "geometric_jacobian", _S + "link_point_jacobian", *_TORQUES),
              "differentiate x, y, z of the origin by theta1, theta2, d3 yourself (one column per joint)",
              (_K + "origins", _K + "end_effector")),
     Question("cycloidal", ("scara_course.trajectory:cycloidal",),
