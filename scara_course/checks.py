@@ -1212,16 +1212,20 @@ def _plan_path_cases() -> tuple:
     from .scenarios import seed_free
 
     free = seed_free()
-    inputs = [(free.start, free.goal, (), 1e-2, 2e-2, 1000),
-              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 1e-2, 2e-2, 1000),  # the clip and the wrap matter here
-              (free.start, free.goal, (), 1e-3, 2e-3, 50)]  # stopped by max_iters
+    inputs = [(free.start, free.goal, (), 1e-2, 2e-2, 1000,
+               "the path ends at the first configuration within eps of the goal, the start is its row 0"),
+              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 1e-2, 2e-2, 1000,
+               "on this path the quill reaches the floor and theta1 passes pi: clip after every step "
+               "(arm.clip) and compare the angles modulo 2 pi (joint_difference)"),
+              (free.start, free.goal, (), 1e-3, 2e-3, 50,
+               "after max_iters steps the loop stops: the path then has max_iters + 1 rows")]
     cases = []
-    for start, goal, obstacles, alpha, eps, max_iters in inputs:
+    for start, goal, obstacles, alpha, eps, max_iters, why in inputs:
         args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
         kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
         label = (f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
                  f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}")
-        cases.append((label, args, _loop_path(*args, alpha, eps, max_iters), kwargs))
+        cases.append((label, args, _loop_path(*args, alpha, eps, max_iters), kwargs, why))
     return tuple(cases)
 
 
@@ -1243,7 +1247,8 @@ def check_plan_path(func) -> CheckResult:
     -------
     CheckResult
     """
-    cases = [_Case(label, args, expected.copy(), dict(kwargs)) for label, args, expected, kwargs in _plan_path_cases()]
+    cases = [_Case(label, args, expected.copy(), dict(kwargs), extra={"on_error": why})
+             for label, args, expected, kwargs, why in _plan_path_cases()]
 
     def shape(case):
         return case.expected.shape

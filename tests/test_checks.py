@@ -996,7 +996,13 @@ def test_the_planning_loop_check(capsys):
         return np.array(path)
 
     result = checks.check_plan_path(without_clip)
-    assert not result and result.passed == 2 and "shape" in result.hint
+    assert not result and result.passed == 2 and "clip after every step" in result.hint
+
+    def without_max_iters(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+        return plan_path(start, goal, obstacles, alpha, eps, 20_000)
+
+    result = checks.check_plan_path(without_max_iters)
+    assert not result and result.passed == 2 and "max_iters + 1 rows" in result.hint
     capsys.readouterr()
 
 
