@@ -25,6 +25,15 @@ An exercise is a stub followed by its check::
   a wrong shape, NaN, a string - each is reported as a failed input, with the reason.
 * The result is a :class:`CheckResult`: true only when every input passed, so an assignment's
   test cell can ``assert check_...(answer)``.
+* An answer that calls another exercise's unfinished stub is "calls a stub", not "not
+  attempted": the message names the stub.
+* While the answer runs, the library functions that *are* its answer refuse to run
+  (:mod:`scara_course._guard`): status "calls the library", and the message names the call.
+  Each check's docstring ends with what its question refuses and what it allows.
+* The inputs make every term of the answer matter (``tests/test_mutations.py`` proves it), and
+  a known mistake is named only when it explains the answer on every input, so that its hint,
+  followed literally, makes the answer pass. A passing function is saved for later notebooks
+  (:mod:`scara_course.student`).
 
 The answer functions' signatures are given in each check's docstring; the arm is the
 report's (``Scara()``: a1 = a2 = 0.5, d1 = 0.3) unless an ``arm`` is passed.
