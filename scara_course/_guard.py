@@ -68,6 +68,15 @@ def _code(dotted: str) -> types.CodeType:
     return inspect.unwrap(_resolve(dotted)).__code__
 
 
+def _code_or_none(dotted: str) -> types.CodeType | None:
+    # a function renamed in a refactoring must not make every check crash in a student's notebook;
+    # tests/test_checks.py resolves every name strictly, so the rename is caught there
+    try:
+        return _code(dotted)
+    except (ImportError, AttributeError, KeyError):
+        return None
+
+
 def _hits(cached: dict) -> dict:
     return {label: wrapper.cache_info().hits for label, wrapper in cached.items()}
 
@@ -104,12 +113,15 @@ class Question:
 
     def codes(self) -> dict[types.CodeType, str]:
         """Refused code objects -> the name the message shows."""
-        return {_code(dotted): _label(dotted) for dotted in self.refuses}
+        codes = {_code_or_none(dotted): _label(dotted) for dotted in self.refuses}
+        codes.pop(None, None)
+        return codes
 
     def cached(self) -> dict[str, object]:
         """Refused functions behind functools.cache: a cache hit runs no Python code, so it is counted."""
-        found = {_label(dotted): _resolve(dotted) for dotted in self.refuses}
-        return {label: value for label, value in found.items() if hasattr(value, "cache_info")}
+        found = {_label(dotted): dotted for dotted in self.refuses if _code_or_none(dotted) is not None}
+        return {label: value for label, value in ((k, _resolve(d)) for k, d in found.items())
+                if hasattr(value, "cache_info")}
 
     def message(self, label: str) -> str:
         return f"your answer calls {label}: {self.advice}"

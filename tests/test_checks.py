@@ -542,6 +542,7 @@ def test_what_a_question_allows_is_allowed(capsys):
     assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
     for question in checks._QUESTIONS.values():
         refused = question.codes()
+        assert len(refused) == len(set(map(sc._guard._code, question.refuses))), question.exercise  # all resolve
         for dotted in question.allows:
             assert sc._guard._code(dotted) not in refused, (question.exercise, dotted)
     capsys.readouterr()
