@@ -143,6 +143,18 @@ _QUESTIONS = {q.exercise: q for q in (
               *(f"{_G}jacobian_{i}_array" for i in range(4))),
              "differentiate the point a + s (b - a) of the link by theta1, theta2, d3 yourself",
              (_K + "origins", _K + "body_points", _S + "link_point")),
+    # notebooks 10 and 11
+    Question("wave", ("scara_course.navigation:wave", "scara_course.navigation:wavefront"),
+             "write the breadth-first wave yourself: a queue from the goal, 0 there, +1 per step to a free node"),
+    Question("descend", ("scara_course.navigation:wave", "scara_course.navigation:wavefront",
+                         "scara_course.navigation:_descend"),
+             "write the descent yourself: from the start, step to a neighbour whose wave value is one less"),
+    Question("goal_in_influence", ("scara_course.planner:goal_influence", *_PLANNERS),
+             "measure the distances from O2 and O3 at the goal to every obstacle yourself",
+             (_K + "origins",)),
+    Question("rho0_limit", ("scara_course.planner:goal_influence", *_PLANNERS),
+             "measure the distances from O2 and O3 at the goal to every obstacle yourself",
+             (_K + "origins",)),
 )}
 
 
@@ -1605,12 +1617,12 @@ def _document_refusals() -> None:
                             (check_cycloidal, "cycloidal"), (check_attractive_force, "attractive_force"),
                             (check_repulsive_force, "repulsive_force"), (check_torque, "torque"),
                             (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance"),
-                            (check_link_point_jacobian, "link_point_jacobian"), (check_plan_path, "plan_path")):
+                            (check_link_point_jacobian, "link_point_jacobian"), (check_plan_path, "plan_path"),
+                            (check_wave, "wave"), (check_descend, "descend"),
+                            (check_goal_in_influence, "goal_in_influence"), (check_rho0_limit, "rho0_limit")):
         text = textwrap.fill(_QUESTIONS[exercise].describe(), 96, initial_indent="    ", subsequent_indent="    ")
         check.__doc__ = check.__doc__.rstrip() + "\n\n    Notes\n    -----\n" + text + "\n"
 
-
-_document_refusals()
 
 
 # == notebook 11: navigation functions and the wavefront (beyond the report) ====================
@@ -1685,7 +1697,8 @@ def check_wave(func) -> CheckResult:
          lambda case: np.where(case.expected >= 0, case.expected + 1, -1)),
     ]
     detectors = [("blocked nodes and nodes the wave never reaches must be -1", unreachable_not_minus_one)]
-    return _run("wave", func, cases, lambda case: case.expected.shape, mistakes=mistakes, detectors=detectors)
+    return _run("wave", func, cases, lambda case: case.expected.shape, mistakes=mistakes, detectors=detectors,
+                question=_QUESTIONS["wave"])
 
 
 def check_descend(func) -> CheckResult:
@@ -1733,7 +1746,8 @@ def check_descend(func) -> CheckResult:
         ("move to a neighbour whose wave value is one less than the current node's",
          lambda case, got: True),
     ]
-    return _run("descend", func, cases, lambda case: case.expected.shape, accept=is_descent, detectors=detectors)
+    return _run("descend", func, cases, lambda case: case.expected.shape, accept=is_descent, detectors=detectors,
+                question=_QUESTIONS["descend"])
 
 
 # == notebook 10: goals near obstacles (GNRON), the classic field ================================
@@ -1797,7 +1811,8 @@ def check_goal_in_influence(func) -> CheckResult:
         ("the distance is in 3-D: the obstacles and the origins have heights (z) too",
          lambda case: inside(case, planar=True)),
     ]
-    return _run("goal_in_influence", func, cases, (), mistakes=mistakes)
+    return _run("goal_in_influence", func, cases, (), mistakes=mistakes,
+                question=_QUESTIONS["goal_in_influence"])
 
 
 def check_rho0_limit(func) -> CheckResult:
@@ -1821,4 +1836,8 @@ def check_rho0_limit(func) -> CheckResult:
         ("the distance is in 3-D: the obstacles and the origins have heights (z) too",
          lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"], planar=True).min()),
     ]
-    return _run("rho0_limit", func, cases, (), mistakes=mistakes)
+    return _run("rho0_limit", func, cases, (), mistakes=mistakes,
+                question=_QUESTIONS["rho0_limit"])
+
+
+_document_refusals()

@@ -11,6 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
+import scara_course.navigation
 from scara_course import checks, fields
 
 ARM = sc.Scara()
@@ -458,6 +459,14 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
      "scara_course.geometry.body_distances"),
     (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
         start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planner.plan"),
+    # notebooks 10 and 11
+    (checks.check_wave, lambda free, goal: sc.navigation.wave(free, goal), {}, "scara_course.navigation.wave"),
+    (checks.check_descend, lambda steps, start: (sc.navigation.wave(steps >= 0, start), [start])[1], {},
+     "scara_course.navigation.wave"),
+    (checks.check_goal_in_influence, lambda goal, obstacles, rho0: bool(sc.planner.goal_influence(
+        fields.make_field(goal, obstacles, rho0=rho0))), {}, "scara_course.planner.goal_influence"),
+    (checks.check_rho0_limit, lambda goal, obstacles: 0.2 if sc.planner.goal_influence(
+        fields.make_field(goal, obstacles)) else 1.0, {}, "scara_course.planner.goal_influence"),
 ]
 
 
