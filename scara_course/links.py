@@ -10,10 +10,16 @@ import functools
 import importlib.metadata
 import pathlib
 import re
+import urllib.parse
 
-from .errors import InputValueError
+from .errors import InputTypeError, InputValueError
 
-__all__ = ["repository_url"]
+__all__ = ["binder_url", "colab_url", "github_owner_and_name", "repository_url"]
+
+#: The branch Colab opens (Colab names a branch; Binder's ``HEAD`` is the default branch).
+DEFAULT_BRANCH = "main"
+BINDER = "https://mybinder.org/v2/gh"
+COLAB = "https://colab.research.google.com/github"
 
 _PYPROJECT = pathlib.Path(__file__).resolve().parents[1] / "pyproject.toml"
 
@@ -42,3 +48,78 @@ def repository_url() -> str:
             raise InputValueError("the installed scara-course names no Repository URL in its metadata")
         url = found[0]
     return url.rstrip("/")
+
+
+def github_owner_and_name() -> tuple[str, str]:
+    """The ``(owner, name)`` of the repository on GitHub, read from :func:`repository_url`.
+
+    Returns
+    -------
+    tuple of str
+        For ``https://github.com/scara-course/scara-course``: ``("scara-course", "scara-course")``.
+    """
+    url = repository_url()
+    found = re.fullmatch(r"https://github\.com/([A-Za-z0-9_.-]+)/([A-Za-z0-9_.-]+?)(?:\.git)?", url)
+    if not found:
+        raise InputValueError(f"the Repository URL {url!r} is not https://github.com/<owner>/<name>; "
+                              "Binder and Colab links need a GitHub repository")
+    return found.group(1), found.group(2)
+
+
+def _repository_path(path) -> str:
+    """A file's path inside the repository, checked: relative, forward slashes, no ``..``."""
+    if isinstance(path, pathlib.PurePath):
+        path = path.as_posix()
+    if not isinstance(path, str):
+        raise InputTypeError(f"path must be a str or a path inside the repository, not {type(path).__name__}")
+    parts = path.split("/")
+    if not path or path.startswith("/") or "\\" in path or any(p in ("", ".", "..") for p in parts):
+        raise InputValueError(f"path must be a relative path inside the repository such as "
+                              f"'notebooks/01_forward_kinematics.ipynb', not {path!r}")
+    return path
+
+
+def binder_url(path, *, voila: bool = False) -> str:
+    """The Binder link that opens ``path`` of the repository's default branch.
+
+    Parameters
+    ----------
+    path : str or pathlib.PurePath
+        The file inside the repository, e.g. ``"notebooks/01_forward_kinematics.ipynb"``.
+    voila : bool, optional
+        Open the notebook as a Voilà web app (``urlpath=voila/render/...``) instead of in JupyterLab
+        (``labpath=...``).
+
+    Returns
+    -------
+    str
+        ``https://mybinder.org/v2/gh/<owner>/<name>/HEAD?labpath=<path>`` (the path URL-encoded).
+    """
+    owner, name = github_owner_and_name()
+    path = _repository_path(path)
+    query = ("urlpath", "voila/render/" + path) if voila else ("labpath", path)
+    return f"{BINDER}/{owner}/{name}/HEAD?{urllib.parse.urlencode([query], quote_via=urllib.parse.quote, safe='')}"
+
+
+def colab_url(path, *, branch: str = DEFAULT_BRANCH) -> str:
+    """The Colab link that opens the notebook ``path`` from GitHub.
+
+    Parameters
+    ----------
+    path : str or pathlib.PurePath
+        The notebook inside the repository, e.g. ``"notebooks/01_forward_kinematics.ipynb"``.
+    branch : str, optional
+        The branch to open (Colab needs one by name).
+
+    Returns
+    -------
+    str
+        ``https://colab.research.google.com/github/<owner>/<name>/blob/<branch>/<path>``.
+    """
+    owner, name = github_owner_and_name()
+    path = _repository_path(path)
+    if not path.endswith(".ipynb"):
+        raise InputValueError(f"path must name a notebook (.ipynb) for Colab, not {path!r}")
+    if not isinstance(branch, str) or not re.fullmatch(r"[A-Za-z0-9._/-]+", branch):
+        raise InputValueError(f"branch must be a branch name such as 'main', not {branch!r}")
+    return f"{COLAB}/{owner}/{name}/blob/{branch}/{urllib.parse.quote(path)}"
