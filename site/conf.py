@@ -63,8 +63,6 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 # -- HTML -------------------------------------------------------------------------------------------
 html_theme = "sphinx_book_theme"
 html_title = "scara-course"
-html_copy_source = False
-html_show_sourcelink = False
 html_theme_options = {
     "repository_url": links.repository_url(),
     "repository_branch": links.DEFAULT_BRANCH,

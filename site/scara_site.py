@@ -19,10 +19,11 @@
 
 from __future__ import annotations
 
+import hashlib
 import html
 import json
 import re
-from pathlib import PurePosixPath
+from pathlib import Path, PurePosixPath
 
 from docutils import nodes
 
@@ -179,6 +180,9 @@ def replace_widgets(app, doctree):
 
 
 def setup(app):
+    # a change to this file changes how pages are read: Sphinx then reads them again (the notebooks'
+    # executed outputs stay in the execution cache)
+    app.add_config_value("scara_site_source", hashlib.sha256(Path(__file__).read_bytes()).hexdigest(), "env")
     app.connect("source-read", add_toctree)
     app.connect("html-collect-pages", landing_page)
     app.connect("html-page-context", add_launch_buttons, priority=502)
