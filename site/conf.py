@@ -27,7 +27,7 @@ from scara_course import links  # noqa: E402
 
 project = "scara-course"
 author = "scara-course developers"
-copyright = "scara-course developers, MIT licence"  # noqa: A001 (Sphinx's name)
+copyright = "scara-course developers, MIT licence"
 
 extensions = ["myst_nb", "sphinx-mathjax-offline", "scara_site"]
 

@@ -14,6 +14,7 @@
 
 from __future__ import annotations
 
+import ast
 import contextlib
 import functools
 import http.server
@@ -156,7 +157,7 @@ def run_install_cell(tmp_path, missing):
     ])
     NotebookClient(nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     calls, found_here = nb.cells[2].outputs[0]["text"].strip().rsplit(" ", 1)
-    return eval(calls), found_here == "True", nb.cells[1].outputs  # noqa: S307 (our own repr of a list of str)
+    return ast.literal_eval(calls), found_here == "True", nb.cells[1].outputs
 
 
 @pytest.mark.timeout(180)
@@ -232,7 +233,8 @@ def site_url(built_site):
 def browser(tmp_path_factory):
     if CHROMIUM is None:
         pytest.skip("Chromium is not installed (Debian: apt-get install chromium); the browser tests need it")
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'")
+    sync_api = pytest.importorskip("playwright.sync_api",
+                                   reason="playwright is not installed: pip install -e '.[test]'")
     with sync_api.sync_playwright() as pw:
         context = pw.chromium.launch_persistent_context(
             str(tmp_path_factory.mktemp("chromium-profile")), executable_path=CHROMIUM, headless=True,
@@ -259,7 +261,8 @@ SURVEY_JS = """async () => {
         links: Array.from(document.querySelectorAll('a[href]')).map(a => a.href),
         ids: Array.from(document.querySelectorAll('[id]')).map(e => e.id),
         images: imgs.length,
-        figures: Array.from(document.querySelectorAll('article .cell_output img')).filter(i => i.naturalWidth > 0).length,
+        figures: Array.from(document.querySelectorAll('article .cell_output img'))
+                      .filter(i => i.naturalWidth > 0).length,
         broken_images: imgs.filter(i => !(i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
         maths: maths.length,
         typeset: maths.filter(m => m.querySelector('mjx-container')).length,
