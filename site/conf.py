@@ -48,8 +48,7 @@ templates_path = [str(HERE / "_templates")]
 # -- MyST and notebook execution --------------------------------------------------------------------
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence"]
 myst_heading_anchors = 3  # links such as report_and_errata.md#attractive-force-sign resolve
-nb_execution_mode = "cache"  # executed once, again only when a notebook's code changes
-nb_execution_cache_path = str(ROOT / "_build" / ".jupyter_cache")
+nb_execution_mode = "cache"  # executed once, again only when a notebook's code changes (cache: _build/.jupyter_cache)
 nb_execution_raise_on_error = True  # a cell that raises fails the build
 nb_execution_timeout = 300
 nb_execution_show_tb = True  # the failing cell's traceback goes to the build log

@@ -175,6 +175,46 @@ def test_install_cell_installs_from_the_repository_where_the_package_is_missing(
 
 
 # --------------------------------------------------------------------------------------------------
+# the build: landing page, failing cells
+# --------------------------------------------------------------------------------------------------
+
+
+def build_small_site(folder, notebooks):
+    """``sphinx-build`` with the site's configuration on a folder holding a README and ``notebooks``."""
+    (folder / "notebooks").mkdir(parents=True)
+    (folder / "README.md").write_text("# A small course\n\nThe README.\n")
+    for name, cells in notebooks.items():
+        nb = nbformat.v4.new_notebook(cells=cells, metadata={"kernelspec": {
+            "name": "python3", "display_name": "Python 3", "language": "python"}})
+        nbformat.write(nb, str(folder / "notebooks" / name))
+    return subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-c", str(ROOT / "site"), str(folder),
+                           str(folder / "_build" / "html")], cwd=folder, capture_output=True, text=True, timeout=300)
+
+
+@pytest.mark.timeout(300)
+def test_the_site_opens_at_start_here_and_lists_the_pages_that_exist(tmp_path):
+    result = build_small_site(tmp_path, {
+        "00_start_here.ipynb": [nbformat.v4.new_markdown_cell("# Start here"), nbformat.v4.new_code_cell("1 + 1")],
+        "glossary.ipynb": [nbformat.v4.new_markdown_cell("# Glossary")],
+    })
+    assert result.returncode == 0, result.stderr[-3000:]
+    out = tmp_path / "_build" / "html"
+    assert 'content="0; url=notebooks/00_start_here.html"' in (out / "index.html").read_text()
+    start = (out / "notebooks" / "00_start_here.html").read_text()
+    assert re.search(r"cell_output.*?<pre><span></span>2\n</pre>", start, re.S)  # executed: 1 + 1 shows 2
+    assert 'href="glossary.html"' in start  # the toctree found the other page (the "Reference" section)
+
+
+@pytest.mark.timeout(300)
+def test_the_build_fails_on_a_cell_that_raises(tmp_path):
+    result = build_small_site(tmp_path, {"01_broken.ipynb": [
+        nbformat.v4.new_markdown_cell("# Broken"), nbformat.v4.new_code_cell("raise ValueError('broken on purpose')")]})
+    assert result.returncode != 0
+    assert "broken on purpose" in result.stdout + result.stderr
+    assert not (tmp_path / "_build" / "html" / "index.html").exists()
+
+
+# --------------------------------------------------------------------------------------------------
 # the built site in a browser
 # --------------------------------------------------------------------------------------------------
 
@@ -292,7 +332,9 @@ def test_every_page_of_the_built_site_works_offline(site_url, browser, tmp_path_
 
     browser.route("**/*", route)
     page = browser.new_page()
-    page.on("response", lambda r: failed.append(f"{r.status} {r.url}") if r.status >= 400 else None)
+    # (a browser's own favicon.ico probe is not a link of the site)
+    page.on("response", lambda r: failed.append(f"{r.status} {r.url}")
+            if r.status >= 400 and not r.url.endswith("/favicon.ico") else None)
     try:
         # the landing page: index.html opens the start-here notebook, else the README
         landing = "notebooks/00_start_here" if (ROOT / "notebooks" / "00_start_here.ipynb").exists() else "README"
