@@ -291,6 +291,17 @@ def notebook_pages():
     return {p.relative_to(ROOT).with_suffix("").as_posix(): p.relative_to(ROOT).as_posix() for p in NOTEBOOKS}
 
 
+def figures_and_maths_in(path):
+    """What a notebook's page must show at least: a figure per cell that calls ``plt.show()``, and a
+    formula per ``$...$`` or ``$$...$$`` in its markdown (counted from the source, code spans left out)."""
+    cells = nbformat.read(str(path), as_version=4).cells
+    plots = sum(1 for c in cells if c.cell_type == "code" and "plt.show()" in c.source)
+    markdown = "\n".join(c.source for c in cells if c.cell_type == "markdown")
+    markdown = re.sub(r"```.*?```|`[^`\n]*`", "", markdown, flags=re.S)  # a $ in code is not maths
+    formulas = len(re.findall(r"\$\$.+?\$\$|\$[^$\n]+?\$", markdown, flags=re.S))
+    return plots, formulas
+
+
 #: In the page: every link, every id, the images and the maths, after MathJax has typeset the page.
 SURVEY_JS = """async () => {
     if (window.MathJax && MathJax.startup && MathJax.startup.promise) { await MathJax.startup.promise; }
@@ -303,6 +314,7 @@ SURVEY_JS = """async () => {
         images: imgs.length,
         figures: Array.from(document.querySelectorAll('article .cell_output img'))
                       .filter(i => i.naturalWidth > 0).length,
+        stills: Array.from(document.querySelectorAll('.scara-widget-still img')).filter(i => i.naturalWidth > 0).length,
         broken_images: imgs.filter(i => !(i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
         maths: maths.length,
         typeset: maths.filter(m => m.querySelector('mjx-container')).length,
@@ -318,7 +330,8 @@ SURVEY_JS = """async () => {
 
 @pytest.mark.browser
 @pytest.mark.timeout(1200)
-def test_every_page_of_the_built_site_works_offline(site_url, browser, tmp_path_factory, capsys):
+def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_factory, capsys):
+    # browser first: without Chromium the test skips before it spends a minute building the site
     shots = tmp_path_factory.mktemp("site-screenshots")
     outside, failed = [], []
 
@@ -377,13 +390,16 @@ def test_every_page_of_the_built_site_works_offline(site_url, browser, tmp_path_
         expected = {f"{n}.html" for n in notebook_pages()} | {"README.html"}
         assert expected <= set(surveys), f"pages not reachable from the landing page: {sorted(expected - set(surveys))}"
         for name, path in notebook_pages().items():
-            survey = surveys[f"{name}.html"]
-            assert survey["figures"] >= 1, f"{name}: no figure shown"
-            assert survey["maths"] >= 1 and survey["typeset"] == survey["maths"], (
-                f"{name}: {survey['typeset']} of {survey['maths']} formulas typeset")
+            survey, plots, formulas = surveys[f"{name}.html"], *figures_and_maths_in(ROOT / path)
+            assert survey["figures"] >= plots, f"{name}: {survey['figures']} figures shown, {plots} cells draw one"
+            assert survey["maths"] >= formulas, f"{name}: {survey['maths']} formulas on the page, {formulas} written"
+            if "obstacle_explorer(" in (ROOT / path).read_text():  # the explorer without a kernel: its still
+                assert survey["stills"] >= 1, f"{name}: no still of the explorer"
+                assert links.binder_url(path, voila=True) in survey["links"], f"{name}: no link to the live explorer"
             assert links.binder_url(path) in survey["links"], f"{name}: no Binder link"
             assert links.colab_url(path) in survey["links"], f"{name}: no Colab link"
         for name, survey in surveys.items():
+            assert survey["typeset"] == survey["maths"], f"{name}: {survey['typeset']} of {survey['maths']} typeset"
             assert not survey["broken_images"], f"{name}: images that do not load: {survey['broken_images']}"
             assert survey["math_errors"] == 0, f"{name}: {survey['math_errors']} MathJax errors"
             assert not survey["tracebacks"], f"{name} shows a traceback: {survey['tracebacks'][0]}"
