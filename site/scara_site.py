@@ -8,6 +8,9 @@
 * **Launch links.** Every notebook page gets "Binder" and "Colab" in the header's launch menu, built
   by :func:`scara_course.links.binder_url` and :func:`scara_course.links.colab_url` from the one
   setting, ``[project.urls] Repository``.
+* **Links to the repository's other files.** A page's link to a notebook or a Markdown file that is
+  not a page of the site (an assignment's source, say) opens that file on the repository's site
+  instead of vanishing into plain text.
 * **Nothing from outside.** A notebook output that links a stylesheet from the web (matplotlib's
   animation player asks a CDN for Font Awesome 4) loses that link: the theme's bundled Font Awesome
   draws the player's ``fa`` icons.
@@ -26,6 +29,8 @@ import re
 from pathlib import Path, PurePosixPath
 
 from docutils import nodes
+from sphinx import addnodes
+from sphinx.transforms.post_transforms import SphinxPostTransform
 
 from scara_course import links
 
@@ -179,10 +184,33 @@ def replace_widgets(app, doctree):
         node.replace_self(nodes.raw("", widget_still(state, view.get("model_id", ""), live_url), format="html"))
 
 
+class RepositoryFileLinks(SphinxPostTransform):
+    """Links to source files that are not pages become links to the file in the repository (see above)."""
+
+    default_priority = 8  # before MyST's resolver (9), which would drop them with a warning
+
+    def run(self, **kwargs):
+        srcdir = Path(self.env.srcdir)
+        for node in list(self.document.findall(addnodes.pending_xref)):
+            if node.get("reftype") != "myst" or node.get("refdomain") != "doc":
+                continue
+            target = node["reftarget"]
+            if target in self.env.all_docs:
+                continue
+            files = [srcdir / (target + suffix) for suffix in self.config.source_suffix]
+            found = next((f for f in files if f.is_file()), None)
+            if found is None:
+                continue
+            path = found.relative_to(srcdir).as_posix()
+            url = f"{links.repository_url()}/blob/{links.DEFAULT_BRANCH}/{path}"
+            node.replace_self(nodes.reference("", "", *node.children, refuri=url, internal=False))
+
+
 def setup(app):
     # a change to this file changes how pages are read: Sphinx then reads them again (the notebooks'
     # executed outputs stay in the execution cache)
     app.add_config_value("scara_site_source", hashlib.sha256(Path(__file__).read_bytes()).hexdigest(), "env")
+    app.add_post_transform(RepositoryFileLinks)
     app.connect("source-read", add_toctree)
     app.connect("html-collect-pages", landing_page)
     app.connect("html-page-context", add_launch_buttons, priority=502)

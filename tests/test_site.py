@@ -182,7 +182,9 @@ def test_install_cell_installs_from_the_repository_where_the_package_is_missing(
 def build_small_site(folder, notebooks):
     """``sphinx-build`` with the site's configuration on a folder holding a README and ``notebooks``."""
     (folder / "notebooks").mkdir(parents=True)
-    (folder / "README.md").write_text("# A small course\n\nThe README.\n")
+    (folder / "README.md").write_text("# A small course\n\nThe README; [an assignment](assignments/a.ipynb).\n")
+    (folder / "assignments").mkdir()
+    nbformat.write(nbformat.v4.new_notebook(), str(folder / "assignments" / "a.ipynb"))  # a file, not a page
     for name, cells in notebooks.items():
         nb = nbformat.v4.new_notebook(cells=cells, metadata={"kernelspec": {
             "name": "python3", "display_name": "Python 3", "language": "python"}})
@@ -203,6 +205,8 @@ def test_the_site_opens_at_start_here_and_lists_the_pages_that_exist(tmp_path):
     start = (out / "notebooks" / "00_start_here.html").read_text()
     assert re.search(r"cell_output.*?<pre><span></span>2\n</pre>", start, re.S)  # executed: 1 + 1 shows 2
     assert 'href="glossary.html"' in start  # the toctree found the other page (the "Reference" section)
+    # a link to a file of the repository that is not a page opens it in the repository
+    assert f'href="{links.repository_url()}/blob/main/assignments/a.ipynb"' in (out / "README.html").read_text()
 
 
 @pytest.mark.timeout(300)
