@@ -229,6 +229,8 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
                  "--disable-dev-shm-usage", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"]
 PAGE_TIMEOUT_MS = 60_000
+#: A page's HTML (embedded animations included) stays below this: a phone on a school's network loads it.
+PAGE_BUDGET_BYTES = 4_000_000
 #: Pages worth looking at (saved as screenshots when they exist).
 SHOTS = ("README", "notebooks/00_start_here", "notebooks/01_forward_kinematics", "notebooks/05_repulsive_field",
          "notebooks/09_explorer")
@@ -403,6 +405,8 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
             assert links.binder_url(path) in survey["links"], f"{name}: no Binder link"
             assert links.colab_url(path) in survey["links"], f"{name}: no Colab link"
         for name, survey in surveys.items():
+            size = (SITE / name).stat().st_size
+            assert size <= PAGE_BUDGET_BYTES, f"{name} weighs {size / 1e6:.1f} MB (animations?), over the budget"
             assert survey["typeset"] == survey["maths"], f"{name}: {survey['typeset']} of {survey['maths']} typeset"
             assert not survey["broken_images"], f"{name}: images that do not load: {survey['broken_images']}"
             assert survey["math_errors"] == 0, f"{name}: {survey['math_errors']} MathJax errors"
