@@ -5,7 +5,7 @@ Build it from the repository's root (the README's site line)::
     sphinx-build -b html -c site . _build/html
 
 The source folder is the repository itself, so the notebooks, the course pages in ``notebooks/``,
-the solutions and the instructor guide are read where their owners keep them; ``include_patterns``
+and the instructor guide are read where their owners keep them; ``include_patterns``
 says which files are pages. ``scara_site`` (next to this file) adds the table of contents, the
 landing page, the Binder and Colab links (built by :mod:`scara_course.links`) and a still of each
 widget. MathJax is served from the site (``sphinx-mathjax-offline``); the theme's fonts, icons and
@@ -33,14 +33,14 @@ copyright = "scara-course developers, MIT licence"
 
 extensions = ["myst_nb", "sphinx-mathjax-offline", "scara_site"]
 
-# the README is the root document (it holds the table of contents); index.html opens the landing page
+# the README is the root document (it holds the table of contents); index.html opens the landing page.
+# solutions/ is left out: the exercises' answers stay one deliberate step away (in the repository, where
+# a link to them leads), and executing them would double the build's time
 root_doc = "README"
 include_patterns = [
     "README.md",
     "notebooks/*.ipynb",
     "notebooks/*.md",
-    "solutions/*.ipynb",
-    "solutions/*.md",
     "assignments/README.md",
     "deploy/README.md",
 ]

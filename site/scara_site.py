@@ -1,8 +1,8 @@
 """The course site's own Sphinx extension: table of contents, landing page, launch links, widget stills.
 
 * **Table of contents.** The README is the root document; a hidden toctree is appended to it at read
-  time, listing the pages that exist (course notebooks, the course's reference pages, solutions, the
-  instructor guides), so a page that appears later is picked up without editing this file.
+  time, listing the pages that exist (course notebooks, the course's reference pages, the instructor
+  guides), so a page that appears later is picked up without editing this file.
 * **Landing page.** ``index.html`` at the site's root opens ``notebooks/00_start_here`` when that page
   exists, else the README.
 * **Launch links.** Every notebook page gets "Binder" and "Colab" in the header's launch menu, built
@@ -41,7 +41,6 @@ _VIEW_SCRIPT = re.compile(r'^<script type="' + re.escape(WIDGET_VIEW) + r'">(.*)
 SECTIONS = (
     ("The course", lambda doc: re.fullmatch(r"notebooks/\d\d_\w+", doc)),
     ("Reference", lambda doc: doc.startswith("notebooks/") and not re.fullmatch(r"notebooks/\d\d_\w+", doc)),
-    ("Solutions", lambda doc: doc.startswith("solutions/")),
     ("For instructors", lambda doc: doc in ("assignments/README", "deploy/README")),
 )
 START_HERE = "notebooks/00_start_here"

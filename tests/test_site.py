@@ -36,7 +36,8 @@ from scara_course import InputTypeError, InputValueError, links
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 SITE = ROOT / "_build" / "html"
-NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb")) + sorted((ROOT / "solutions").glob("*.ipynb"))
+COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))  # the site's notebook pages
+NOTEBOOKS = COURSE + sorted((ROOT / "solutions").glob("*.ipynb"))  # the first-cell rule's notebooks
 
 #: The first-cell rule: the first code cell of every course and solution notebook, exactly.
 FIRST_CELL = """%matplotlib inline
@@ -293,8 +294,8 @@ def browser(tmp_path_factory):
 
 
 def notebook_pages():
-    """Page name (``notebooks/01_forward_kinematics``) and repository path of every notebook."""
-    return {p.relative_to(ROOT).with_suffix("").as_posix(): p.relative_to(ROOT).as_posix() for p in NOTEBOOKS}
+    """Page name (``notebooks/01_forward_kinematics``) and repository path of every notebook page."""
+    return {p.relative_to(ROOT).with_suffix("").as_posix(): p.relative_to(ROOT).as_posix() for p in COURSE}
 
 
 def figures_and_maths_in(path):
