@@ -5,11 +5,12 @@
 * Every notebook's first code cell is the install cell of the first-cell rule, with that URL; run in a
   kernel it does nothing where the package is importable and asks ``%pip`` for exactly that URL where
   it is not (the ``%pip`` call is recorded, never run: nothing is downloaded).
-* The browser test builds the site with the README's own site line, serves ``_build/html`` on a
+* The browser tests build the site with the README's own site line, serves ``_build/html`` on a
   loopback port and visits every page in headless Debian Chromium, with every request that is not
   to that port blocked and recorded: internal links resolve (anchors too), notebook pages have their
   figures, typeset maths and launch links, no page shows a traceback, and nothing leaves the site.
-  Screenshots of a few pages go to a temporary folder whose path is printed.
+  Screenshots of a few pages go to a temporary folder whose path is printed. A second test opens the
+  built files without a server (``file://``, as from a USB stick).
 """
 
 from __future__ import annotations
@@ -421,3 +422,27 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
     finally:
         with contextlib.suppress(Exception):
             page.close()
+        browser.unroute("**/*", route)
+
+
+@pytest.mark.browser
+@pytest.mark.timeout(600)
+def test_the_site_works_from_its_files_as_on_a_usb_stick(browser, built_site, tmp_path_factory):
+    """``file://`` pages, no server: the landing page opens, the maths is typeset with MathJax's own fonts."""
+    page, outside = browser.new_page(), []
+    page.route("**/*", lambda route: route.continue_() if route.request.url.startswith("file://")
+               else (outside.append(route.request.url), route.abort()))
+    try:
+        landing = "notebooks/00_start_here" if (ROOT / "notebooks" / "00_start_here.ipynb").exists() else "README"
+        page.goto((built_site / "index.html").as_uri())
+        page.wait_for_url((built_site / f"{landing}.html").as_uri())
+        name, _ = next(iter(notebook_pages().items()))
+        page.goto((built_site / f"{name}.html").as_uri(), wait_until="load")
+        survey = page.evaluate(SURVEY_JS)
+        assert survey["maths"] >= 1 and survey["typeset"] == survey["maths"], survey["typeset"]
+        assert not survey["broken_images"], survey["broken_images"]
+        fonts = page.evaluate("Array.from(document.fonts).filter(f => f.status == 'loaded').map(f => f.family)")
+        assert any(f.startswith("MJX") for f in fonts), f"MathJax's fonts did not load from the files: {fonts}"
+        assert not outside, outside
+    finally:
+        page.close()
