@@ -5,8 +5,8 @@
 * Every notebook's first code cell is the install cell of the first-cell rule, with that URL; run in a
   kernel it does nothing where the package is importable and asks ``%pip`` for exactly that URL where
   it is not (the ``%pip`` call is recorded, never run: nothing is downloaded).
-* The browser tests build the site with the README's own site line, serves ``_build/html`` on a
-  loopback port and visits every page in headless Debian Chromium, with every request that is not
+* The browser tests build the site with the README's own site line, serve ``_build/html`` on a
+  loopback port and visit every page in headless Debian Chromium, with every request that is not
   to that port blocked and recorded: internal links resolve (anchors too), notebook pages have their
   figures, typeset maths and launch links, no page shows a traceback, and nothing leaves the site.
   Screenshots of a few pages go to a temporary folder whose path is printed. A second test opens the
