@@ -181,8 +181,14 @@ def test_install_cell_installs_from_the_repository_where_the_package_is_missing(
 # --------------------------------------------------------------------------------------------------
 
 
+def needs_the_site_extra():
+    for module in ("sphinx", "myst_nb", "sphinx_book_theme"):
+        pytest.importorskip(module, reason=f"{module} is not installed: pip install -e '.[site]' (or '.[test]')")
+
+
 def build_small_site(folder, notebooks):
     """``sphinx-build`` with the site's configuration on a folder holding a README and ``notebooks``."""
+    needs_the_site_extra()
     (folder / "notebooks").mkdir(parents=True)
     (folder / "README.md").write_text("# A small course\n\nThe README; [an assignment](assignments/a.ipynb).\n")
     (folder / "assignments").mkdir()
@@ -248,6 +254,7 @@ def site_command():
 @pytest.fixture(scope="module")
 def built_site():
     """``_build/html``, built by the README's command (notebooks executed; cached in ``_build``)."""
+    needs_the_site_extra()
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
     start = time.monotonic()
     result = subprocess.run(["bash", "-c", site_command()], cwd=ROOT, env=env, capture_output=True, text=True,
