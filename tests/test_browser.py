@@ -434,12 +434,16 @@ def notebook_variant(source, target, backend):
         For ipympl a last cell shows a small interactive figure as well.
     """
     notebook = json.loads(source.read_text())
-    for cell in notebook["cells"]:
-        if cell["cell_type"] == "code" and "%matplotlib" in "".join(cell["source"]):
-            cell["source"] = f"%matplotlib {BACKENDS[backend]}\nbackend = {BACKENDS[backend]!r}"
+    magic = f"%matplotlib {BACKENDS[backend]}"
+    chooser = [cell for cell in notebook["cells"]
+               if cell["cell_type"] == "code" and "use_interactive_backend" in "".join(cell["source"])]
+    if not chooser:
+        raise AssertionError(f"{source.name} has no use_interactive_backend cell to choose the backend in")
+    for cell in notebook["cells"]:  # the first cell's %matplotlib inline (the install cell keeps the rest)
+        if cell["cell_type"] == "code":
+            cell["source"] = "".join(cell["source"]).replace("%matplotlib inline", magic, 1)
             break
-    else:
-        raise AssertionError(f"{source.name} has no %matplotlib cell to choose the backend in")
+    chooser[0]["source"] = f"{magic}\nbackend = {BACKENDS[backend]!r}"
     if backend == "ipympl":
         notebook["cells"].append(
             {"cell_type": "code", "execution_count": None, "metadata": {}, "outputs": [], "source": IPYMPL_PROBE}
