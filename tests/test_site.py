@@ -38,21 +38,7 @@ ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 SITE = ROOT / "_build" / "html"
 COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))  # the site's notebook pages
-NOTEBOOKS = COURSE + sorted((ROOT / "solutions").glob("*.ipynb"))  # the first-cell rule's notebooks
-
-#: The first-cell rule: the first code cell of every course and solution notebook, exactly.
-FIRST_CELL = """%matplotlib inline
-# On Colab, or wherever the course's package is missing, this installs it; elsewhere it does nothing.
-import importlib.util
-
-if importlib.util.find_spec("scara_course") is None:
-    %pip install --quiet "scara-course @ git+{url}\""""
-FIRST_CELL_RULE = "the first-cell rule (the install cell first in every notebook, with links.repository_url())"
-
-
-def ids(paths):
-    return [p.relative_to(ROOT).as_posix() for p in paths]
-
+NOTEBOOKS = COURSE + sorted((ROOT / "solutions").glob("*.ipynb"))
 
 def first_code_cell(path):
     return next(c for c in nbformat.read(str(path), as_version=4).cells if c.cell_type == "code")
@@ -121,10 +107,7 @@ def test_readme_launch_links_are_the_ones_links_builds():
 # --------------------------------------------------------------------------------------------------
 
 
-@pytest.mark.xfail(strict=False, reason=f"{FIRST_CELL_RULE}: applied by the notebooks' owners")
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=ids(NOTEBOOKS))
-def test_first_code_cell_is_the_install_cell(path):
-    assert first_code_cell(path).source == FIRST_CELL.format(url=links.repository_url())
+# (that every notebook starts with this cell is tests/test_notebooks.py's; here: what the cell does)
 
 
 #: Run in the kernel before the install cell: ``%pip`` is recorded instead of run, and optionally
@@ -149,9 +132,7 @@ def run_install_cell(tmp_path, missing):
     """Execute (a copy of) the first notebook's install cell after ``RECORD_PIP``; the kernel's answers."""
     from nbclient import NotebookClient
 
-    source = first_code_cell(NOTEBOOKS[0]).source
-    if source != FIRST_CELL.format(url=links.repository_url()):  # not applied yet: the rule on a copy
-        source = FIRST_CELL.format(url=links.repository_url())
+    source = first_code_cell(NOTEBOOKS[0]).source  # the same in every notebook (tests/test_notebooks.py)
     nb = nbformat.v4.new_notebook(cells=[
         nbformat.v4.new_code_cell(RECORD_PIP.format(missing=missing)),
         nbformat.v4.new_code_cell(source),
