@@ -1,55 +1,77 @@
-"""Student versions of the course's assignments, made with nbgrader's preprocessors.
+"""Student versions of the course's assignments, and the grading's two extra nbgrader steps.
 
-The instructor's notebooks (``assignments/source/*.ipynb``) hold the solutions between
-``### BEGIN SOLUTION`` / ``### END SOLUTION`` and tests nobody should see between
-``### BEGIN HIDDEN TESTS`` / ``### END HIDDEN TESTS``, in cells carrying nbgrader's metadata
-(``solution``, ``grade``, ``grade_id``, ``points``, ``schema_version`` 3). They run cleanly
-as they are, solutions included (the test suite runs them under nbval).
+The instructor's notebooks live in nbgrader's layout, ``assignments/source/<id>/<id>.ipynb``,
+and hold the solutions between ``### BEGIN SOLUTION`` / ``### END SOLUTION`` and tests nobody
+should see between ``### BEGIN HIDDEN TESTS`` / ``### END HIDDEN TESTS``, in cells carrying
+nbgrader's metadata (``solution``, ``grade``, ``grade_id``, ``points``, ``schema_version`` 3).
+They run cleanly as they are, solutions included (the test suite runs them under nbval).
+``assignments/`` is an nbgrader course directory (``assignments/nbgrader_config.py``);
+``assignments/README.md`` is the instructor guide.
 
-:func:`make_assignments` writes what students get: every solution region replaced by
-nbgrader's stub (``# YOUR CODE HERE`` / ``raise NotImplementedError()``, or
-``YOUR ANSWER HERE`` in a written answer), every hidden-test region removed, outputs and
-execution counts cleared. The visible test cells, which call :mod:`scara_course.checks`,
-stay. From the command line: ``scara-course make-assignments SRC DEST``.
+:func:`make_assignments` writes what students get without a gradebook: the notebooks
+``nbgrader generate_assignment`` would release (the same preprocessors in the same order, minus
+the one that saves the cells to the gradebook): solutions replaced by nbgrader's stub, hidden
+tests removed, outputs cleared, cells locked, checksums computed, files with mode 0644. From the
+command line: ``scara-course make-assignments SRC DEST``.
 
-nbgrader is an optional dependency (the ``instructor`` extra); it is imported only here,
-when the function runs.
+:class:`LimitOutputSize` (autograde) and :class:`HideHiddenTestTracebacks` (feedback) are
+nbgrader preprocessors named in ``assignments/nbgrader_config.py``.
+
+nbgrader is an optional dependency (the ``instructor`` extra); it is imported only when a
+function here runs or one of the two preprocessors is first looked up.
 """
 
 from __future__ import annotations
 
+import copy
 import os
 import pathlib
 import tempfile
 
 from .errors import InputTypeError, InputValueError
 
+# LimitOutputSize and HideHiddenTestTracebacks are public too, but built on first lookup (below)
 __all__ = ["INSTRUCTOR_EXTRA", "make_assignments", "student_version"]
 
 INSTRUCTOR_EXTRA = "pip install 'scara-course[instructor]'"
+# the release steps that need a gradebook (they store the instructor's cells in it)
+_GRADEBOOK_STEPS = ("SaveCells",)
 
 
-def _preprocessors():
-    """nbgrader's metadata check and the three preprocessors, in the order they run."""
+def _nbgrader():
+    """nbgrader's package, or an ImportError naming the extra that installs it."""
     try:
-        from nbgrader.preprocessors import CheckCellMetadata, ClearHiddenTests, ClearOutput, ClearSolutions
+        import nbgrader.converters
+        import nbgrader.preprocessors
     except ImportError as exc:
         raise ImportError(f"making student versions needs nbgrader, which is not installed ({exc}); "
                           f"install the instructor extra: {INSTRUCTOR_EXTRA}") from exc
-    return [CheckCellMetadata(), ClearSolutions(), ClearHiddenTests(), ClearOutput()]
+    return nbgrader
 
 
-def student_version(notebook):
+def _preprocessors():
+    """``nbgrader generate_assignment``'s preprocessors, in its order, without the gradebook step."""
+    nbgrader = _nbgrader()
+    steps = nbgrader.converters.GenerateAssignment.class_traits()["preprocessors"].default()
+    return [step() for step in steps if step.__name__ not in _GRADEBOOK_STEPS]
+
+
+def student_version(notebook, path=None):
     """The student version of one instructor notebook (a new notebook; the input is unchanged).
 
     Parameters
     ----------
     notebook : nbformat.NotebookNode
         An instructor notebook with nbgrader's markers and cell metadata.
+    path : str or os.PathLike, optional
+        The notebook's folder (where nbgrader looks for an ``autotests.yml``); the current
+        folder when omitted.
 
     Returns
     -------
     nbformat.NotebookNode
+        What ``nbgrader generate_assignment`` releases: locked cells (``editable``/``deletable``
+        false), nbgrader checksums, no solutions, no hidden tests, no outputs.
 
     Raises
     ------
@@ -59,22 +81,21 @@ def student_version(notebook):
         The notebook's nbgrader metadata or markers are malformed (for example a solution
         region in a cell not marked as a solution cell); the message says which.
     """
-    import copy
-
     steps = _preprocessors()
     nb = copy.deepcopy(notebook)
-    resources: dict = {}
+    resources: dict = {"metadata": {"path": os.fspath(path) if path is not None else os.getcwd()}}
     for step in steps:
         try:
             nb, resources = step.preprocess(nb, resources)
         except Exception as exc:  # nbgrader raises RuntimeError / ValidationError with a useful message
             raise InputValueError(f"nbgrader's {type(step).__name__} rejected the notebook: {exc}") from None
-    for cell in nb.cells:
-        if cell.cell_type == "code":
-            cell.execution_count = None
-        cell.metadata.pop("execution", None)
-    nb.metadata.pop("widgets", None)  # widget state belongs to a run, not to the assignment
     return nb
+
+
+def _sources(source: pathlib.Path) -> list[pathlib.Path]:
+    """The notebooks under a source folder: nbgrader's ``<id>/<id>.ipynb`` and any at the top."""
+    found = [*source.glob("*.ipynb"), *source.glob("*/*.ipynb")]
+    return sorted(p for p in found if not any(part.startswith(".") for part in p.relative_to(source).parts))
 
 
 def make_assignments(src, dest) -> list[pathlib.Path]:
@@ -83,15 +104,17 @@ def make_assignments(src, dest) -> list[pathlib.Path]:
     Parameters
     ----------
     src : str or os.PathLike
-        The instructor folder (``assignments/source``) or one ``.ipynb`` file.
+        The course's source folder (``assignments/source``, holding ``<id>/<id>.ipynb``),
+        one assignment's folder, or one ``.ipynb`` file.
     dest : str or os.PathLike
-        The folder to write to; created if missing. It must not be ``src`` itself, so the
-        solutions cannot be overwritten by their own student versions.
+        The folder to write to, created if missing; each notebook keeps its path relative to
+        ``src`` (``dest/<id>/<id>.ipynb``, like nbgrader's ``release/<id>/``). It must not be
+        ``src`` itself, so the solutions cannot be overwritten by their own student versions.
 
     Returns
     -------
     list of pathlib.Path
-        The notebooks written, in name order.
+        The notebooks written (mode 0644), in path order.
 
     Raises
     ------
@@ -111,11 +134,10 @@ def make_assignments(src, dest) -> list[pathlib.Path]:
     target = pathlib.Path(dest)
     if not source.exists():
         raise InputValueError(f"src {str(source)!r} does not exist")
-    notebooks = [source] if source.is_file() else sorted(
-        p for p in source.glob("*.ipynb") if not p.name.startswith("."))
-    if not notebooks or notebooks[0].suffix != ".ipynb":
-        raise InputValueError(f"src {str(source)!r} holds no notebook (*.ipynb)")
     folder = source.parent if source.is_file() else source
+    notebooks = [source] if source.is_file() else _sources(source)
+    if not notebooks or notebooks[0].suffix != ".ipynb":
+        raise InputValueError(f"src {str(source)!r} holds no notebook (*.ipynb, or <id>/<id>.ipynb)")
     if target.exists() and not target.is_dir():
         raise InputValueError(f"dest {str(target)!r} is a file; expected a folder")
     if target.exists() and target.resolve() == folder.resolve():
@@ -128,20 +150,99 @@ def make_assignments(src, dest) -> list[pathlib.Path]:
         except Exception as exc:
             raise InputValueError(f"src notebook {str(path)!r} cannot be read: {exc}") from None
         try:
-            students.append((path.name, student_version(nb)))
+            students.append((path.relative_to(folder), student_version(nb, path.parent)))
         except InputValueError as exc:
             raise InputValueError(f"src notebook {str(path)!r}: {exc}") from None
-    target.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, nb in students:
-        out = target / name
-        fd, tmp = tempfile.mkstemp(dir=target, prefix=f".{name}.", suffix=".tmp")
+    for relative, nb in students:
+        out = target / relative
+        out.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=out.parent, prefix=f".{out.name}.", suffix=".tmp")
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as handle:
                 nbformat.write(nb, handle)
+            os.chmod(tmp, 0o644)  # what nbgrader gives a release: readable by the students' server
             os.replace(tmp, out)
         except BaseException:
             pathlib.Path(tmp).unlink(missing_ok=True)
             raise
         written.append(out)
     return written
+
+
+# -- nbgrader preprocessors named in assignments/nbgrader_config.py -------------------------
+# They subclass nbgrader's base class, so they are built on first lookup (module __getattr__):
+# importing this module must not need nbgrader.
+
+def _limit_output_size():
+    from nbformat.notebooknode import NotebookNode
+    from nbgrader.preprocessors.base import NbGraderPreprocessor
+    from traitlets import Integer
+
+    class LimitOutputSize(NbGraderPreprocessor):
+        """Autograde step: a test cell whose printed output is over ``max_bytes`` scores 0.
+
+        nbgrader's ``LimitOutput`` keeps the first lines of a cell's output, but one long line
+        can still be megabytes, which no grader (and no feedback page) can read. Such a cell's
+        text is cut to its first and last ``max_bytes / 2`` characters and an error output
+        saying why is added, which is what makes nbgrader score the cell 0.
+        """
+
+        max_bytes = Integer(100_000, help="most characters of printed output a test cell may keep").tag(config=True)
+
+        def preprocess_cell(self, cell, resources, index):
+            streams = [out for out in cell.get("outputs", []) if out.get("output_type") == "stream"]
+            size = sum(len(out.text) for out in streams)
+            if cell.cell_type != "code" or self.max_bytes < 0 or size <= self.max_bytes:
+                return cell, resources
+            half = self.max_bytes // 2
+            text = "".join(out.text for out in streams)
+            cut = NotebookNode(output_type="stream", name="stdout",
+                               text=f"{text[:half]}\n... {size - 2 * half:,} characters cut ...\n{text[-half:]}")
+            message = (f"this cell printed {size:,} characters, more than the {self.max_bytes:,} allowed; "
+                       "remove the print calls from your answer")
+            error = NotebookNode(output_type="error", ename="OutputLimitError", evalue=message,
+                                 traceback=[f"OutputLimitError: {message}"])
+            others = [out for out in cell.outputs if out.get("output_type") != "stream"]
+            cell.outputs = [cut, *others, error] if self._grade(cell) else [cut, *others]
+            return cell, resources
+
+        @staticmethod
+        def _grade(cell) -> bool:
+            return bool(cell.metadata.get("nbgrader", {}).get("grade"))
+
+    return LimitOutputSize
+
+
+def _hide_hidden_test_tracebacks():
+    from nbgrader.preprocessors.base import NbGraderPreprocessor
+
+    class HideHiddenTestTracebacks(NbGraderPreprocessor):
+        """Feedback step: the traceback of a test cell with hidden tests keeps only its last line.
+
+        IPython's traceback quotes the source around the failing line, which in a cell with
+        hidden tests is often a hidden test; nbgrader's ``ClearHiddenTests`` (next in the
+        feedback's steps) removes the tests themselves. The last line (``AssertionError: ...``)
+        and everything the checks printed stay: they say what is wrong.
+        """
+
+        def preprocess_cell(self, cell, resources, index):
+            if cell.cell_type == "code" and "BEGIN HIDDEN TESTS" in cell.source:
+                for out in cell.outputs:
+                    if out.get("output_type") == "error":
+                        out.traceback = [f"{out.ename}: {out.evalue}" if out.evalue else out.ename]
+            return cell, resources
+
+    return HideHiddenTestTracebacks
+
+
+_LAZY = {"LimitOutputSize": _limit_output_size, "HideHiddenTestTracebacks": _hide_hidden_test_tracebacks}
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        _nbgrader()
+        value = globals()[name] = _LAZY[name]()
+        value.__module__ = __name__
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

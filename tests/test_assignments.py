@@ -14,7 +14,7 @@ from scara_course.assignments import make_assignments, student_version
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "assignments" / "source"
-NOTEBOOKS = sorted(SOURCE.glob("*.ipynb"))
+NOTEBOOKS = sorted(SOURCE.glob("*/*.ipynb"))
 MARKERS = ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS")
 
 

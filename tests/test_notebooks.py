@@ -19,7 +19,7 @@ import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
-ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*.ipynb"))
+ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*/*.ipynb"))  # nbgrader: source/<id>/<id>.ipynb
 ALL = COURSE + ASSIGNMENTS
 EXPECTED = ["01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
             "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer"]

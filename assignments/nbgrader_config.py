@@ -1,0 +1,56 @@
+"""nbgrader's configuration for the scara-course assignments: run nbgrader from this folder.
+
+This folder is an nbgrader course directory: ``source/<assignment>/<assignment>.ipynb`` holds the
+instructor's notebooks (solutions and hidden tests in), and nbgrader writes ``release/``,
+``submitted/``, ``autograded/``, ``feedback/`` and ``gradebook.db`` next to them (all
+gitignored: they hold students' work). The instructor guide is ``README.md`` in this folder.
+"""
+
+# ruff: noqa: F821 (nbgrader defines get_config when it loads this file)
+c = get_config()
+
+c.CourseDirectory.course_id = "scara-course"
+c.CourseDirectory.source_directory = "source"
+c.CourseDirectory.release_directory = "release"
+c.CourseDirectory.submitted_directory = "submitted"
+c.CourseDirectory.autograded_directory = "autograded"
+c.CourseDirectory.feedback_directory = "feedback"
+c.CourseDirectory.db_url = "sqlite:///gradebook.db"
+# nbgrader's own folders never get into a release or a submission
+c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback", "my_scara.py"]
+
+# Every cell of a submission gets 30 s (the slowest solution cell takes about 3 s here); a cell
+# still running then is interrupted and fails with CellTimeoutError, and grading goes on with
+# the next cell. A kernel that does not answer at all is restarted.
+c.Execute.timeout = 30
+c.Execute.interrupt_on_timeout = True
+c.Execute.startup_timeout = 60
+
+# A deleted test cell is put back (with a note saying so) and graded; an edited one is restored
+# from the gradebook (nbgrader's OverwriteCells), which is what logs the checksum warning.
+c.OverwriteCells.add_missing_cells = True
+
+# Printing is capped twice: nbgrader keeps the first 1000 lines of a cell, and a test cell whose
+# output is still over 100 kB scores 0 with a message saying why (scara_course.assignments.LimitOutputSize).
+c.LimitOutput.max_lines = 1000
+c.LimitOutput.max_traceback = 100
+c.LimitOutputSize.max_bytes = 100_000
+c.Autograde.autograde_preprocessors = [
+    "nbgrader.preprocessors.Execute",
+    "nbgrader.preprocessors.IgnorePattern",
+    "nbconvert.preprocessors.ClearMetadataPreprocessor",
+    "nbgrader.preprocessors.LimitOutput",
+    "scara_course.assignments.LimitOutputSize",
+    "nbgrader.preprocessors.SaveAutoGrades",
+    "nbgrader.preprocessors.AssignLatePenalties",
+    "nbgrader.preprocessors.CheckCellMetadata",
+]
+
+# Feedback shows a student their answers, their scores and the visible tests' output, never the
+# hidden tests: their source is removed, and so are the traceback lines that would quote it.
+c.GenerateFeedback.preprocessors = [
+    "nbgrader.preprocessors.GetGrades",
+    "scara_course.assignments.HideHiddenTestTracebacks",
+    "nbgrader.preprocessors.ClearHiddenTests",
+    "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
+]
