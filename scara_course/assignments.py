@@ -23,7 +23,9 @@ function here runs or one of the two preprocessors is first looked up.
 
 from __future__ import annotations
 
+import contextlib
 import copy
+import functools
 import os
 import pathlib
 import tempfile
@@ -31,7 +33,7 @@ import tempfile
 from .errors import InputTypeError, InputValueError
 
 # LimitOutputSize and HideHiddenTestTracebacks are public too, but built on first lookup (below)
-__all__ = ["INSTRUCTOR_EXTRA", "make_assignments", "student_version"]
+__all__ = ["INSTRUCTOR_EXTRA", "count_calls", "make_assignments", "student_version"]
 
 INSTRUCTOR_EXTRA = "pip install 'scara-course[instructor]'"
 # the release steps that need a gradebook (they store the instructor's cells in it)
@@ -168,6 +170,58 @@ def make_assignments(src, dest) -> list[pathlib.Path]:
             raise
         written.append(out)
     return written
+
+
+class _Counter:
+    """How many times the function :func:`count_calls` wraps has run so far."""
+
+    def __init__(self):
+        self.count = 0
+
+
+@contextlib.contextmanager
+def count_calls(namespace: dict, name: str):
+    """Count the calls of ``namespace[name]`` while the block runs (an assignment's test cells).
+
+    The planner question asks for a loop that makes every step with the student's own
+    ``descent_step``: the test swaps it for a counting wrapper in the notebook's globals (the
+    loop looks the name up there at each call) and puts the original back afterwards, also
+    when the block raises.
+
+    Parameters
+    ----------
+    namespace : dict
+        Where the name is looked up; in a notebook, ``globals()``.
+    name : str
+        The function to count.
+
+    Yields
+    ------
+    object
+        Its ``count`` attribute is the number of calls so far.
+
+    Raises
+    ------
+    InputValueError
+        ``namespace`` has no callable ``name`` (the answer's function was renamed or deleted).
+    """
+    if not isinstance(namespace, dict):
+        raise InputTypeError(f"namespace must be a dict such as globals(), got {type(namespace).__name__}")
+    original = namespace.get(name)
+    if not callable(original):
+        raise InputValueError(f"name {name!r}: no function of that name is defined (was it renamed?)")
+    counter = _Counter()
+
+    @functools.wraps(original)
+    def counted(*args, **kwargs):
+        counter.count += 1
+        return original(*args, **kwargs)
+
+    namespace[name] = counted
+    try:
+        yield counter
+    finally:
+        namespace[name] = original
 
 
 # -- nbgrader preprocessors named in assignments/nbgrader_config.py -------------------------
