@@ -238,21 +238,22 @@ def _limit_output_size():
 
         nbgrader's ``LimitOutput`` keeps the first lines of a cell's output, but one long line
         can still be megabytes, which no grader (and no feedback page) can read. Such a cell's
-        text is cut to its first and last ``max_bytes / 2`` characters and an error output
+        text is cut to its first and last ``keep`` characters and, in a test cell, an error output
         saying why is added, which is what makes nbgrader score the cell 0.
         """
 
-        max_bytes = Integer(100_000, help="most characters of printed output a test cell may keep").tag(config=True)
+        max_bytes = Integer(100_000, help="most characters of printed output a cell may have").tag(config=True)
+        keep = Integer(1_000, help="characters kept from each end of a cut output").tag(config=True)
 
         def preprocess_cell(self, cell, resources, index):
             streams = [out for out in cell.get("outputs", []) if out.get("output_type") == "stream"]
             size = sum(len(out.text) for out in streams)
             if cell.cell_type != "code" or self.max_bytes < 0 or size <= self.max_bytes:
                 return cell, resources
-            half = self.max_bytes // 2
             text = "".join(out.text for out in streams)
             cut = NotebookNode(output_type="stream", name="stdout",
-                               text=f"{text[:half]}\n... {size - 2 * half:,} characters cut ...\n{text[-half:]}")
+                               text=f"{text[:self.keep]}\n... {size - 2 * self.keep:,} characters cut ...\n"
+                                    f"{text[-self.keep:]}")
             message = (f"this cell printed {size:,} characters, more than the {self.max_bytes:,} allowed; "
                        "remove the print calls from your answer")
             error = NotebookNode(output_type="error", ename="OutputLimitError", evalue=message,

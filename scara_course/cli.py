@@ -289,10 +289,11 @@ def build_parser() -> argparse.ArgumentParser:
     demo.set_defaults(run=_cmd_demo)
 
     make = sub.add_parser("make-assignments", help="generate student versions of the assignment notebooks",
-                          description="Strip the solutions from the assignment notebooks in SRC into DEST "
-                          "(scara_course.assignments.make_assignments).")
-    make.add_argument("src", metavar="SRC", help="folder of instructor notebooks")
-    make.add_argument("dest", metavar="DEST", help="folder for the student notebooks")
+                          description="Write into DEST the notebooks `nbgrader generate_assignment` releases "
+                          "from SRC (solutions and hidden tests removed, cells locked, checksums), without "
+                          "a gradebook (scara_course.assignments.make_assignments; see assignments/README.md).")
+    make.add_argument("src", metavar="SRC", help="the course's source folder (<id>/<id>.ipynb) or one notebook")
+    make.add_argument("dest", metavar="DEST", help="folder for the student notebooks (DEST/<id>/<id>.ipynb)")
     make.set_defaults(run=_cmd_make_assignments)
     return parser
 

@@ -10,7 +10,7 @@ import nbformat
 import pytest
 
 from scara_course import InputValueError
-from scara_course.assignments import make_assignments, student_version
+from scara_course.assignments import count_calls, make_assignments, student_version
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "assignments" / "source"
@@ -170,3 +170,88 @@ def test_without_nbgrader_the_error_names_the_extra(tmp_path, monkeypatch):
     with pytest.raises(ImportError, match=r"scara-course\[instructor\]"):
         make_assignments(SOURCE, tmp_path / "out")
     assert not (tmp_path / "out").exists()
+
+
+def test_written_in_nbgraders_layout_with_mode_0644(tmp_path):
+    written = make_assignments(SOURCE, tmp_path)
+    assert [p.relative_to(tmp_path).as_posix() for p in written] == [
+        p.relative_to(SOURCE).as_posix() for p in NOTEBOOKS]
+    assert all(p.parent.name == p.stem for p in written)  # release/<id>/<id>.ipynb
+    assert {p.stat().st_mode & 0o777 for p in written} == {0o644}
+    assert not list(tmp_path.rglob("*.tmp"))
+
+
+def test_release_cells_are_locked_and_carry_checksums(students):
+    from nbgrader.utils import compute_checksum
+
+    for nb in students.values():
+        for cell in nb.cells:
+            m = meta(cell)
+            if m.get("solution"):
+                assert "editable" not in cell.metadata and cell.metadata.get("deletable") is False
+            else:  # everything else is read-only in the student's notebook
+                assert cell.metadata.get("editable") is False and cell.metadata.get("deletable") is False
+                assert m["locked"]
+            if m.get("grade") or m.get("solution") or m.get("locked"):
+                assert m["checksum"] == compute_checksum(cell)  # the blank answer scores 0 automatically
+
+
+def test_count_calls_counts_and_always_restores():
+    def step(x):
+        return x + 1
+
+    namespace = {"step": step}
+
+    def loop(n):
+        for _ in range(n):
+            namespace["step"](0)
+
+    with count_calls(namespace, "step") as calls:
+        loop(5)
+    assert calls.count == 5 and namespace["step"] is step
+    with pytest.raises(ZeroDivisionError), count_calls(namespace, "step"):
+        loop(1 // 0)
+    assert namespace["step"] is step
+    with pytest.raises(InputValueError, match=r"'stepp'.*renamed"), count_calls(namespace, "stepp"):
+        pass
+
+
+def code_cell(source, outputs, grade=True):
+    cell = nbformat.v4.new_code_cell(source)
+    cell.metadata["nbgrader"] = {"grade": grade, "grade_id": "t", "points": 1, "solution": False,
+                                 "locked": True, "schema_version": 3}
+    cell.outputs = [nbformat.from_dict(o) for o in outputs]
+    return cell
+
+
+def test_limit_output_size_cuts_and_scores_zero_only_when_over():
+    from nbgrader.utils import determine_grade
+
+    from scara_course.assignments import LimitOutputSize
+
+    limit = LimitOutputSize(max_bytes=1000, keep=50)
+    small = code_cell("print('hi')", [{"output_type": "stream", "name": "stdout", "text": "x" * 1000}])
+    assert limit.preprocess_cell(small, {}, 0)[0].outputs[0].text == "x" * 1000
+    assert determine_grade(small) == (1, 1)
+    big = code_cell("print(...)", [{"output_type": "stream", "name": "stdout", "text": "y" * 600},
+                                   {"output_type": "stream", "name": "stdout", "text": "z" * 600}])
+    big = limit.preprocess_cell(big, {}, 0)[0]
+    assert big.outputs[0].text.startswith("y" * 50 + "\n... 1,100 characters cut ...\n")
+    assert len(big.outputs[0].text) < 200
+    assert big.outputs[-1].ename == "OutputLimitError" and "1,200 characters" in big.outputs[-1].evalue
+    assert determine_grade(big) == (0, 1)
+    answer = code_cell("def f(): ...", [{"output_type": "stream", "name": "stdout", "text": "w" * 2000}], grade=False)
+    assert [o.output_type for o in limit.preprocess_cell(answer, {}, 0)[0].outputs] == ["stream"]  # cut, not failed
+
+
+def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
+    from scara_course.assignments import HideHiddenTestTracebacks
+
+    error = {"output_type": "error", "ename": "AssertionError", "evalue": "wrong on the other arm",
+             "traceback": ["Cell In[3], line 4", "----> 4 assert secret_check(other_arm)", "AssertionError: ..."]}
+    hidden = code_cell("assert visible()\n### BEGIN HIDDEN TESTS\nassert secret_check(other_arm)\n"
+                       "### END HIDDEN TESTS", [error])
+    step = HideHiddenTestTracebacks()
+    assert step.preprocess_cell(hidden, {}, 0)[0].outputs[0].traceback == ["AssertionError: wrong on the other arm"]
+    visible = code_cell("assert visible()", [error])
+    assert len(step.preprocess_cell(visible, {}, 0)[0].outputs[0].traceback) == 3  # nothing to hide
