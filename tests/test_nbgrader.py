@@ -261,10 +261,10 @@ def test_feedback_shows_no_hidden_test(graded):
     course = graded[0]
     for assignment in IDS:
         source = nbformat.read(str(course / "source" / assignment / f"{assignment}.ipynb"), as_version=4)
-        hidden = [re.search(r"### BEGIN HIDDEN TESTS\n(.*?)### END HIDDEN TESTS", c.source, flags=re.S)
-                  for c in source.cells]
-        lines = {line.strip() for match in hidden if match for line in match.group(1).splitlines()}
-        lines = {line for line in lines if len(line) > 25}
+        block = re.compile(r"### BEGIN HIDDEN TESTS\n(.*?)### END HIDDEN TESTS", flags=re.S)
+        hidden = {line.strip() for c in source.cells for b in block.findall(c.source) for line in b.splitlines()}
+        elsewhere = {line.strip() for c in source.cells for line in block.sub("", c.source).splitlines()}
+        lines = {line for line in hidden - elsewhere if len(line) > 25}  # lines only the hidden tests have
         assert len(lines) >= 3, assignment
         for student in ("good", "blank", "cheat", "broken"):
             text = feedback(course, student, assignment)
