@@ -19,7 +19,7 @@ c.CourseDirectory.db_url = "sqlite:///gradebook.db"
 # nbgrader's own folders never get into a release or a submission
 c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedback", "my_scara.py"]
 
-# Every cell of a submission gets 30 s (the slowest solution cell takes about 3 s here); a cell
+# Every cell of a submission gets 30 s (the slowest solution cell took 7.5 s on a busy 2-core machine); a cell
 # still running then is interrupted and fails with CellTimeoutError, and grading goes on with
 # the next cell. A kernel that does not answer at all is restarted.
 c.Execute.timeout = 30
