@@ -21,7 +21,7 @@ c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedb
 
 # Every cell of a submission gets 30 s (the slowest solution cell took 7.5 s on a busy 2-core machine); a cell
 # still running then is interrupted and fails with CellTimeoutError, and grading goes on with
-# the next cell. A kernel that does not answer at all is restarted.
+# the next cell. A busy machine may need a minute to start a kernel.
 c.Execute.timeout = 30
 c.Execute.interrupt_on_timeout = True
 c.Execute.startup_timeout = 60
