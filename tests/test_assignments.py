@@ -255,3 +255,56 @@ def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
     assert step.preprocess_cell(hidden, {}, 0)[0].outputs[0].traceback == ["AssertionError: wrong on the other arm"]
     visible = code_cell("assert visible()", [error])
     assert len(step.preprocess_cell(visible, {}, 0)[0].outputs[0].traceback) == 3  # nothing to hide
+
+
+# answers that pass the visible tests but not the hidden ones: what the hidden tests are for
+OVERFITTED = {
+    ("01_fk_ik", "a1-q1"): "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n"
+                           "    t1, t2, d3 = q\n"
+                           "    return np.array([0.5 * np.cos(t1) + 0.5 * np.cos(t1 + t2),\n"
+                           "                     0.5 * np.sin(t1) + 0.5 * np.sin(t1 + t2), 0.3 - d3])",
+    ("01_fk_ik", "a1-q3"): "def jacobian3(q, a1=0.5, a2=0.5):\n"
+                           "    t1, t2, _ = q\n"
+                           "    s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t1 + t2), np.cos(t1 + t2)\n"
+                           "    return np.array([[-0.5 * s1 - 0.5 * s12, -0.5 * s12, 0],\n"
+                           "                     [0.5 * c1 + 0.5 * c12, 0.5 * c12, 0], [0, 0, -1.0]])",
+    ("02_fields", "a2-q3"): "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
+                            "    course = sc.Scara()\n"  # not the notebook's `arm`
+                            "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
+                            "    for k, i in enumerate((2, 3)):\n"
+                            "        force = attractive_force(here[i], there[i], zeta[k])\n"
+                            "        for b in obstacles:\n"
+                            "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
+                            "        total = total + course.jacobian(q, i).T @ force\n"
+                            "    return total",
+    ("03_planner", "a3-q2"): "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
+                             "    eps = 2 * alpha if eps is None else eps\n"
+                             "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
+                             "    field = fields.make_field(goal, obstacles)\n"
+                             "    path = [np.asarray(start, dtype=float)]\n"
+                             "    while np.linalg.norm(joint_difference(path[-1], goal)) >= eps:\n"  # no max_iters
+                             "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
+                             "    return np.array(path)",
+}
+
+
+@pytest.mark.parametrize("where", sorted(OVERFITTED), ids=["-".join(k) for k in sorted(OVERFITTED)])
+def test_hidden_tests_catch_what_the_visible_ones_let_through(where):
+    assignment, question = where
+    nb = nbformat.read(str(SOURCE / assignment / f"{assignment}.ipynb"), as_version=4)
+    namespace: dict = {}
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        gid = meta(cell)["grade_id"]
+        if gid == f"{question}-answer":
+            exec(compile(OVERFITTED[where], gid, "exec"), namespace)
+        elif gid == f"{question}-tests":
+            visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", cell.source, flags=re.S)
+            exec(compile(visible, gid, "exec"), namespace)  # the visible tests pass...
+            with pytest.raises(AssertionError):
+                exec(compile(cell.source, gid, "exec"), namespace)  # ...the hidden ones do not
+            return
+        else:
+            exec(compile(cell.source, gid, "exec"), namespace)
+    raise AssertionError(f"no test cell {question}-tests")
