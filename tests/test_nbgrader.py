@@ -23,6 +23,7 @@ import html
 import os
 import pathlib
 import re
+import resource
 import shutil
 import subprocess
 import sys
@@ -107,7 +108,7 @@ BROKEN_GRADED = ("a1-q3-tests", "a2-q3-tests", "a3-q3-tests")
 
 def nbgrader(course: pathlib.Path, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
     """Run ``nbgrader`` in the course directory (as the guide says), with this interpreter's kernel."""
-    env = dict(os.environ, PYTHONUNBUFFERED="1")
+    env = dict(os.environ, PYTHONUNBUFFERED="1", JUPYTER_PREFER_ENV_PATH="1")  # this venv's python3 kernel first
     done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course, env=env, capture_output=True,
                           text=True, timeout=timeout)
     assert done.returncode == 0, f"nbgrader {' '.join(args)} failed:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
@@ -140,6 +141,8 @@ def graded(tmp_path_factory):
     shutil.copy(COURSE / "nbgrader_config.py", course)
     shutil.copytree(COURSE / "source", course / "source", ignore=shutil.ignore_patterns("my_scara.py", ".*"))
     times = {}
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu_before = before.ru_utime + before.ru_stime
     start = time.perf_counter()
     nbgrader(course, "generate_assignment", "*")
     times["generate_assignment"] = time.perf_counter() - start
@@ -167,8 +170,10 @@ def graded(tmp_path_factory):
                 grades.setdefault(student, {})[assignment] = {
                     g.name: (g.auto_score, g.max_score, g.needs_manual_grade, g.cell.cell_type)
                     for g in notebook.grades}
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)  # nbgrader and its kernels: CPU, not the machine's load
     print("\nnbgrader workflow, 3 assignments x 4 students: "
-          + ", ".join(f"{step} {seconds:.1f} s" for step, seconds in times.items()))
+          + ", ".join(f"{step} {seconds:.1f} s" for step, seconds in times.items())
+          + f"; CPU of nbgrader and its kernels {children.ru_utime + children.ru_stime - cpu_before:.1f} s")
     return course, grades, times, autograde.stdout + autograde.stderr
 
 
