@@ -259,15 +259,15 @@ def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
 
 # answers that pass the visible tests but not the hidden ones: what the hidden tests are for
 OVERFITTED = {
-    ("01_fk_ik", "a1-q1"): "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n"
-                           "    t1, t2, d3 = q\n"
-                           "    return np.array([0.5 * np.cos(t1) + 0.5 * np.cos(t1 + t2),\n"
-                           "                     0.5 * np.sin(t1) + 0.5 * np.sin(t1 + t2), 0.3 - d3])",
-    ("01_fk_ik", "a1-q3"): "def jacobian3(q, a1=0.5, a2=0.5):\n"
-                           "    t1, t2, _ = q\n"
-                           "    s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t1 + t2), np.cos(t1 + t2)\n"
-                           "    return np.array([[-0.5 * s1 - 0.5 * s12, -0.5 * s12, 0],\n"
-                           "                     [0.5 * c1 + 0.5 * c12, 0.5 * c12, 0], [0, 0, -1.0]])",
+    # only the outer edge of the annulus is checked: the course arm (a1 = a2) has no inner hole
+    ("01_fk_ik", "a1-q2"): "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
+                           "    x, y, z = p\n"
+                           "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
+                           "        raise ValueError('outside the annulus')\n"
+                           "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
+                           "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
+                           "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
+                           "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])",
     ("02_fields", "a2-q3"): "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
                             "    course = sc.Scara()\n"  # not the notebook's `arm`
                             "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
