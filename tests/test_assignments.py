@@ -277,14 +277,17 @@ OVERFITTED = {
                             "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
                             "        total = total + course.jacobian(q, i).T @ force\n"
                             "    return total",
+    # a do-while loop: always one step, even with max_iters = 0 or at the goal already
     ("03_planner", "a3-q2"): "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
                              "    eps = 2 * alpha if eps is None else eps\n"
                              "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
                              "    field = fields.make_field(goal, obstacles)\n"
                              "    path = [np.asarray(start, dtype=float)]\n"
-                             "    while np.linalg.norm(joint_difference(path[-1], goal)) >= eps:\n"  # no max_iters
+                             "    while True:\n"
                              "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
-                             "    return np.array(path)",
+                             "        near = np.linalg.norm(joint_difference(path[-1], goal)) < eps\n"
+                             "        if len(path) > max_iters or near:\n"
+                             "            return np.array(path)",
 }
 
 

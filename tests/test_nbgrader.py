@@ -9,7 +9,7 @@ for all of them; ``nbgrader generate_feedback``; scores read from the gradebook.
 - *blank* hands the release back unchanged: 0;
 - *cheat* makes every code answer a one-line call of the library's own answer: 0 on every
   code question (the checks' guard refuses the library while an answer runs; the planning
-  loop must make its steps with the student's ``descent_step``);
+  loop must also make its steps with the student's ``descent_step``);
 - *broken* hands in one of each bad submission, each on its own question, the others answered
   correctly: a deleted test cell and an edited one (each hiding a wrong answer), a renamed answer
   function, an answer that never returns, one that prints megabytes, one that raises. Each
@@ -239,7 +239,7 @@ def test_cheat_feedback_names_the_refused_library_function(graded):
     for called in ("scara_course.fields.attractive_force", "scara_course.fields.repulsive_force",
                    "scara_course.fields.torque"):
         assert f"your answer calls {called}" in text
-    assert "descent_step ran 0 times" in feedback(graded[0], "cheat", "03_planner")
+    assert "your answer calls scara_course.planner.plan" in feedback(graded[0], "cheat", "03_planner")
 
 
 def test_broken_submissions_score_zero_and_the_rest_is_graded(graded):
