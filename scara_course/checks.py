@@ -25,6 +25,15 @@ An exercise is a stub followed by its check::
   a wrong shape, NaN, a string - each is reported as a failed input, with the reason.
 * The result is a :class:`CheckResult`: true only when every input passed, so an assignment's
   test cell can ``assert check_...(answer)``.
+* An answer that calls another exercise's unfinished stub is "calls a stub", not "not
+  attempted": the message names the stub.
+* While the answer runs, the library functions that *are* its answer refuse to run
+  (:mod:`scara_course._guard`): status "calls the library", and the message names the call.
+  Each check's docstring ends with what its question refuses and what it allows.
+* The inputs make every term of the answer matter (``tests/test_mutations.py`` proves it), and
+  a known mistake is named only when it explains the answer on every input, so that its hint,
+  followed literally, makes the answer pass. A passing function is saved for later notebooks
+  (:mod:`scara_course.student`).
 
 The answer functions' signatures are given in each check's docstring; the arm is the
 report's (``Scara()``: a1 = a2 = 0.5, d1 = 0.3) unless an ``arm`` is passed.
@@ -99,7 +108,8 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("forward_kinematics",
              (_K + "origins", _K + "end_effector", _K + "body_points", _G + "origins_array", _G + "body_points_array",
               _G + "body_points_scalar", _G + "origins_trig_scalar", _G + "body_trig_scalar",
-              _S + "origin", _S + "origins", _S + "cumulative_transforms", "scara_course.maps:frame_transforms"),
+              _S + "origin", _S + "origins", _S + "cumulative_transforms", _S + "link_transforms", _S + "wrist_top",
+              _S + "body_segments", _S + "link_point", "scara_course.maps:frame_transforms"),
              "write x3, y3, z3 from the DH table yourself (cos, sin of theta1 and theta1 + theta2)",
              ("scara_course.kinematics:wrap_angle",)),
     Question("inverse_kinematics", (_K + "ik",),
@@ -109,7 +119,7 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("jacobian",
              (_K + "jacobian", _K + "link_point_jacobian", *(f"{_G}jacobian_{i}_array" for i in range(4)),
               *(f"{_G}link_point_jacobian_{link}_array" for link in ("column", "link1", "link2", "quill")),
-              _S + "jacobian", _S + "geometric_jacobian", _S + "link_point_jacobian"),
+              _S + "jacobian", _S + "geometric_jacobian", _S + "link_point_jacobian", *_TORQUES),
              "differentiate x, y, z of the origin by theta1, theta2, d3 yourself (one column per joint)",
              (_K + "origins", _K + "end_effector")),
     Question("cycloidal", ("scara_course.trajectory:cycloidal",),
@@ -230,7 +240,7 @@ def _arrangement_hint(arr: np.ndarray, shape: tuple[int, ...], expected: np.ndar
     """How to rearrange entries that are all there: only a fix that gives the expected answer is named."""
     if len(shape) == 1:
         return f" (right number of entries: return a flat array of shape {shape}, e.g. np.ravel(...))"
-    fixes = [(".T (rows and columns exchanged)", lambda a: a.T),
+    fixes = [("its transpose, .T (rows and columns exchanged)", lambda a: a.T),
              (f"np.reshape(..., {shape})", lambda a: a.reshape(shape)),
              (f"np.reshape(..., {shape[::-1]}).T", lambda a: a.reshape(shape[::-1]).T)]
     if expected is not None and np.all(np.isfinite(arr)):
@@ -404,7 +414,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
                 raise _AnswerError(f"your function raised {type(exc).__name__}: {exc}") from None
             got = _as_answer(raw, shape(case) if callable(shape) else shape, case.expected)
         except _AnswerError as failure:
-            first = first or (case, None, str(failure))
+            why = case.extra.get("on_error")  # what about this input makes answers fail
+            first = first or (case, None, f"{failure}; {why}" if why else str(failure))
             continue
         ok = accept(case, got) if accept is not None else _close(got, case.expected)
         answered.append((case, got, ok))
@@ -419,7 +430,8 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
                  or _generic_hint(first[1], first[0].expected, names, directional))
     if first is None:
         result = _report(name, CORRECT, passed, total, [f"{name}: correct on all {total} inputs."])
-        if exercise and not _QUIET.get():
+        # a lambda is skipped without a note: the assignments' hidden tests wrap answers in lambdas
+        if exercise and not _QUIET.get() and getattr(getattr(func, "__code__", None), "co_name", "") != "<lambda>":
             try:
                 student.record(exercise, func)
             except OSError as exc:  # a read-only directory must not turn a right answer into a crash
@@ -553,7 +565,7 @@ def _arms(func, arm: Scara, default: bool) -> list[tuple[Scara, dict]]:
     return [(arm, {})] + ([(Scara(**given), given)] if given else [])
 
 
-def _ignores_arm(arm: Scara, expected_for_default: Callable):
+def _ignores_arm(expected_for_default: Callable):
     """Detector: on another arm's input the answer equals the report's arm's answer."""
     def test(case, got):
         if not case.kwargs:
@@ -625,7 +637,7 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
         ("that is O2, the elbow; the exercise asks for O3, the tool point",
          lambda c: c.extra["arm"].origins(c.extra["q"])[2]),
     ]
-    detectors = [(_ignores_arm_hint("a1, a2, d1"), _ignores_arm(arm, lambda c: arm.end_effector(c.extra["q"])))]
+    detectors = [(_ignores_arm_hint("a1, a2, d1"), _ignores_arm(lambda c: arm.end_effector(c.extra["q"])))]
     return _run("forward kinematics", func, cases, (3,), mistakes, detectors=detectors,
                 exercise=default and "forward_kinematics", question=_QUESTIONS["forward_kinematics"])
 
@@ -665,12 +677,17 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
         if this.a1 != this.a2:  # folded: the inner radius, a rounding overshoot inside it
             inner = abs(this.a1 - this.a2) * (1 - 1e-12)
             targets.append(np.array([inner * math.cos(-2.8), inner * math.sin(-2.8), this.d1]))
+        edges = len(targets) - 8
         if kwargs:
             targets = targets[:4] + targets[8:]
         for k, p in enumerate(targets):
             elbow = "down" if k % 2 == 0 else "up"
             label = f"p = {_fmt(p)}, elbow = {elbow!r}" + (f", {_fmt_kwargs(kwargs)}" if kwargs else "")
-            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra={"p": p, "arm": this}))
+            extra = {"p": p, "arm": this}
+            if k >= len(targets) - edges:
+                extra["on_error"] = ("at full stretch (or folded) rounding puts cos(theta2) a hair beyond +-1: "
+                                     "clip it to [-1, 1] before the square root")
+            cases.append(_Case(label, (p, elbow), this.ik(p, elbow), kwargs, extra=extra))
 
     def accept(case, got):
         elbow = case.args[1]
@@ -790,7 +807,7 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
         ("columns theta1 and theta2 are swapped: column j is dO/d(q_j), in the order theta1, theta2, d3",
          columns_swapped),
     ]
-    detectors = [(_ignores_arm_hint("a1, a2"), _ignores_arm(arm, lambda c: arm.jacobian(c.extra["q"], origin)))]
+    detectors = [(_ignores_arm_hint("a1, a2"), _ignores_arm(lambda c: arm.jacobian(c.extra["q"], origin)))]
     return _run(f"Jacobian of O{origin}", func, cases, (3, 3), mistakes, detectors=detectors, names=_MATRIX_NAMES,
                 exercise=default and {3: "jacobian", 2: "jacobian2"}.get(origin), question=_QUESTIONS["jacobian"])
 
@@ -1194,6 +1211,33 @@ def _loop_path(start, goal, obstacles, alpha: float, eps: float, max_iters: int)
     return np.array(path)
 
 
+@functools.lru_cache(maxsize=1)
+def _plan_path_cases() -> tuple:
+    """The planning loop's inputs and paths (computed once: a few hundred steps each).
+
+    Steps large enough that a check stays fast; max_iters a few times the steps needed, so
+    that a loop that never stops (angles compared without the wrap) ends soon.
+    """
+    from .scenarios import seed_free
+
+    free = seed_free()
+    inputs = [(free.start, free.goal, (), 1e-2, 2e-2, 1000,
+               "the path ends at the first configuration within eps of the goal, the start is its row 0"),
+              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 1e-2, 2e-2, 1000,
+               "on this path the quill reaches the floor and theta1 passes pi: clip after every step "
+               "(arm.clip) and compare the angles modulo 2 pi (joint_difference)"),
+              (free.start, free.goal, (), 1e-3, 2e-3, 50,
+               "after max_iters steps the loop stops: the path then has max_iters + 1 rows")]
+    cases = []
+    for start, goal, obstacles, alpha, eps, max_iters, why in inputs:
+        args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
+        kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
+        label = (f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
+                 f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}")
+        cases.append((label, args, _loop_path(*args, alpha, eps, max_iters), kwargs, why))
+    return tuple(cases)
+
+
 def check_plan_path(func) -> CheckResult:
     r"""Check ``func(start, goal, obstacles, alpha, eps, max_iters) -> path``: the planning loop, shape (K + 1, 3).
 
@@ -1212,19 +1256,8 @@ def check_plan_path(func) -> CheckResult:
     -------
     CheckResult
     """
-    from .scenarios import seed_free
-
-    free = seed_free()
-    inputs = [(free.start, free.goal, (), 5e-3, 1e-2, 20_000),
-              (LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, 4e-3, 8e-3, 20_000),
-              (free.start, free.goal, (), 1e-3, 2e-3, 50)]
-    cases = []
-    for start, goal, obstacles, alpha, eps, max_iters in inputs:
-        args = (np.array(start), np.array(goal), np.array(obstacles, dtype=float).reshape(-1, 3))
-        kwargs = {"alpha": alpha, "eps": eps, "max_iters": max_iters}
-        cases.append(_Case(f"start = {_fmt(args[0])}, goal = {_fmt(args[1])}, obstacles = {_fmt(args[2])}, "
-                           f"alpha = {alpha:g}, eps = {eps:g}, max_iters = {max_iters}", args,
-                           _loop_path(*args, alpha, eps, max_iters), kwargs))
+    cases = [_Case(label, args, expected.copy(), dict(kwargs), extra={"on_error": why})
+             for label, args, expected, kwargs, why in _plan_path_cases()]
 
     def shape(case):
         return case.expected.shape

@@ -542,6 +542,7 @@ def test_what_a_question_allows_is_allowed(capsys):
     assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
     for question in checks._QUESTIONS.values():
         refused = question.codes()
+        assert len(refused) == len(set(map(sc._guard._code, question.refuses))), question.exercise  # all resolve
         for dotted in question.allows:
             assert sc._guard._code(dotted) not in refused, (question.exercise, dotted)
     capsys.readouterr()
@@ -670,6 +671,13 @@ def ik_stroke_minus(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
     return np.array([q[0], q[1], p[2] - d1])
 
 
+def ik_unclipped(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
+    x, y, z = p
+    c2 = (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)
+    s2 = math.sqrt(1 - c2 * c2) * (1 if elbow == "down" else -1)
+    return np.array([math.atan2(y, x) - math.atan2(a2 * s2, a1 + a2 * c2), math.atan2(s2, c2), d1 - z])
+
+
 def ik_ignoring_arm(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):
     return ik(p, elbow)
 
@@ -770,6 +778,7 @@ HINTS = [
     (checks.check_inverse_kinematics, {}, ik_stroke_z, "the report leaves d3 out", ik),
     (checks.check_inverse_kinematics, {}, ik_stroke_minus, "d3 = d1 - z", ik),
     (checks.check_inverse_kinematics, {}, ik_ignoring_arm, "ignores its a1, a2, d1", ik),
+    (checks.check_inverse_kinematics, {}, ik_unclipped, "clip it to [-1, 1] before the square root", ik),
     (checks.check_jacobian, {}, j3_stroke_up, "row z, column d3 is -1", jacobian3),
     (checks.check_jacobian, {}, lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T, "(use .T)",
      lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T),
@@ -787,7 +796,7 @@ HINTS = [
     (checks.check_cycloidal, {}, cycloid_with(lambda t: t), "straight line in time", cycloid_with(right_shape)),
     (checks.check_cycloidal, {}, cycloid_with(right_shape, lambda n: np.linspace(0, 1, n + 1)[:-1]),
      "np.linspace(0, 1, n)", cycloid_with(right_shape, lambda n: np.linspace(0, 1, n))),
-    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return .T",
+    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return its transpose, .T",
      lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T),
     (checks.check_attractive_force, {}, lambda o, g, z: z * (np.asarray(o) - g), "#attractive-force-sign",
      lambda o, g, z: -z * (np.asarray(o) - g)),
@@ -902,7 +911,7 @@ def test_regression_a_torque_without_the_repulsion_on_o2_fails(capsys):
 def test_regression_a_transposed_cycloid_is_told_to_transpose_not_to_reshape(capsys):
     """It said "np.reshape it to (2, 3)" for a (3, n) answer; reshaping still fails, .T is the fix."""
     result = checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T)
-    assert not result and "return .T" in result.hint and "np.reshape" not in result.hint
+    assert not result and "return its transpose, .T" in result.hint and "np.reshape" not in result.hint
     assert checks.check_cycloidal(lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T)
     capsys.readouterr()
 
@@ -988,7 +997,13 @@ def test_the_planning_loop_check(capsys):
         return np.array(path)
 
     result = checks.check_plan_path(without_clip)
-    assert not result and result.passed == 2 and "shape" in result.hint
+    assert not result and result.passed == 2 and "clip after every step" in result.hint
+
+    def without_max_iters(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
+        return plan_path(start, goal, obstacles, alpha, eps, 20_000)
+
+    result = checks.check_plan_path(without_max_iters)
+    assert not result and result.passed == 2 and "max_iters + 1 rows" in result.hint
     capsys.readouterr()
 
 
@@ -1018,3 +1033,18 @@ def test_hints_point_to_the_course_page_not_to_a_missing_errata():
              for line in page.read_text().splitlines() if line.startswith("#")}
     explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))
     assert used <= slugs | explicit, f"anchors the page lacks: {sorted(used - slugs - explicit)}"
+
+
+def test_a_cached_symbolic_answer_is_refused_even_from_the_cache():
+    import sympy
+
+    from scara_course import symbolic as sym
+
+    sym.jacobian(3)  # in the cache already: calling it again runs no Python code
+
+    def answer(q):
+        expr = sym.substitute(sym.jacobian(3), 0.5, 0.5, 0.3)
+        return np.array(sympy.lambdify(tuple(sym.q), expr)(*q), dtype=float)
+
+    result = checks.check_jacobian(answer)
+    assert result.status == "calls the library" and "scara_course.symbolic.jacobian" in result.hint
