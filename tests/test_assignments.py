@@ -10,11 +10,11 @@ import nbformat
 import pytest
 
 from scara_course import InputValueError
-from scara_course.assignments import make_assignments, student_version
+from scara_course.assignments import count_calls, make_assignments, student_version
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "assignments" / "source"
-NOTEBOOKS = sorted(SOURCE.glob("*.ipynb"))
+NOTEBOOKS = sorted(SOURCE.glob("*/*.ipynb"))
 MARKERS = ("BEGIN SOLUTION", "END SOLUTION", "BEGIN HIDDEN TESTS", "END HIDDEN TESTS")
 
 
@@ -170,3 +170,144 @@ def test_without_nbgrader_the_error_names_the_extra(tmp_path, monkeypatch):
     with pytest.raises(ImportError, match=r"scara-course\[instructor\]"):
         make_assignments(SOURCE, tmp_path / "out")
     assert not (tmp_path / "out").exists()
+
+
+def test_written_in_nbgraders_layout_with_mode_0644(tmp_path):
+    written = make_assignments(SOURCE, tmp_path)
+    assert [p.relative_to(tmp_path).as_posix() for p in written] == [
+        p.relative_to(SOURCE).as_posix() for p in NOTEBOOKS]
+    assert all(p.parent.name == p.stem for p in written)  # release/<id>/<id>.ipynb
+    assert {p.stat().st_mode & 0o777 for p in written} == {0o644}
+    assert not list(tmp_path.rglob("*.tmp"))
+
+
+def test_release_cells_are_locked_and_carry_checksums(students):
+    from nbgrader.utils import compute_checksum
+
+    for nb in students.values():
+        for cell in nb.cells:
+            m = meta(cell)
+            if m.get("solution"):
+                assert "editable" not in cell.metadata and cell.metadata.get("deletable") is False
+            else:  # everything else is read-only in the student's notebook
+                assert cell.metadata.get("editable") is False and cell.metadata.get("deletable") is False
+                assert m["locked"]
+            if m.get("grade") or m.get("solution") or m.get("locked"):
+                assert m["checksum"] == compute_checksum(cell)  # the blank answer scores 0 automatically
+
+
+def test_count_calls_counts_and_always_restores():
+    def step(x):
+        return x + 1
+
+    namespace = {"step": step}
+
+    def loop(n):
+        for _ in range(n):
+            namespace["step"](0)
+
+    with count_calls(namespace, "step") as calls:
+        loop(5)
+    assert calls.count == 5 and namespace["step"] is step
+    with pytest.raises(ZeroDivisionError), count_calls(namespace, "step"):
+        loop(1 // 0)
+    assert namespace["step"] is step
+    with pytest.raises(InputValueError, match=r"'stepp'.*renamed"), count_calls(namespace, "stepp"):
+        pass
+
+
+def code_cell(source, outputs, grade=True):
+    cell = nbformat.v4.new_code_cell(source)
+    cell.metadata["nbgrader"] = {"grade": grade, "grade_id": "t", "points": 1, "solution": False,
+                                 "locked": True, "schema_version": 3}
+    cell.outputs = [nbformat.from_dict(o) for o in outputs]
+    return cell
+
+
+def test_limit_output_size_cuts_and_scores_zero_only_when_over():
+    from nbgrader.utils import determine_grade
+
+    from scara_course.assignments import LimitOutputSize
+
+    limit = LimitOutputSize(max_bytes=1000, keep=50)
+    small = code_cell("print('hi')", [{"output_type": "stream", "name": "stdout", "text": "x" * 1000}])
+    assert limit.preprocess_cell(small, {}, 0)[0].outputs[0].text == "x" * 1000
+    assert determine_grade(small) == (1, 1)
+    big = code_cell("print(...)", [{"output_type": "stream", "name": "stdout", "text": "y" * 600},
+                                   {"output_type": "stream", "name": "stdout", "text": "z" * 600}])
+    big = limit.preprocess_cell(big, {}, 0)[0]
+    assert big.outputs[0].text.startswith("y" * 50 + "\n... 1,100 characters cut ...\n")
+    assert len(big.outputs[0].text) < 200
+    assert big.outputs[-1].ename == "OutputLimitError" and "1,200 characters" in big.outputs[-1].evalue
+    assert determine_grade(big) == (0, 1)
+    answer = code_cell("def f(): ...", [{"output_type": "stream", "name": "stdout", "text": "w" * 2000}], grade=False)
+    assert [o.output_type for o in limit.preprocess_cell(answer, {}, 0)[0].outputs] == ["stream"]  # cut, not failed
+
+
+def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
+    from scara_course.assignments import HideHiddenTestTracebacks
+
+    error = {"output_type": "error", "ename": "AssertionError", "evalue": "wrong on the other arm",
+             "traceback": ["Cell In[3], line 4", "----> 4 assert secret_check(other_arm)", "AssertionError: ..."]}
+    hidden = code_cell("assert visible()\n### BEGIN HIDDEN TESTS\nassert secret_check(other_arm)\n"
+                       "### END HIDDEN TESTS", [error])
+    step = HideHiddenTestTracebacks()
+    assert step.preprocess_cell(hidden, {}, 0)[0].outputs[0].traceback == ["AssertionError: wrong on the other arm"]
+    visible = code_cell("assert visible()", [error])
+    assert len(step.preprocess_cell(visible, {}, 0)[0].outputs[0].traceback) == 3  # nothing to hide
+
+
+# answers that pass the visible tests but not the hidden ones: what the hidden tests are for
+OVERFITTED = {
+    # only the outer edge of the annulus is checked: the course arm (a1 = a2) has no inner hole
+    ("01_fk_ik", "a1-q2"): "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
+                           "    x, y, z = p\n"
+                           "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
+                           "        raise ValueError('outside the annulus')\n"
+                           "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
+                           "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
+                           "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
+                           "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])",
+    ("02_fields", "a2-q3"): "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
+                            "    course = sc.Scara()\n"  # not the notebook's `arm`
+                            "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
+                            "    for k, i in enumerate((2, 3)):\n"
+                            "        force = attractive_force(here[i], there[i], zeta[k])\n"
+                            "        for b in obstacles:\n"
+                            "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
+                            "        total = total + course.jacobian(q, i).T @ force\n"
+                            "    return total",
+    # a do-while loop: always one step, even with max_iters = 0 or at the goal already
+    ("03_planner", "a3-q2"): "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
+                             "    eps = 2 * alpha if eps is None else eps\n"
+                             "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
+                             "    field = fields.make_field(goal, obstacles)\n"
+                             "    path = [np.asarray(start, dtype=float)]\n"
+                             "    while True:\n"
+                             "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
+                             "        near = np.linalg.norm(joint_difference(path[-1], goal)) < eps\n"
+                             "        if len(path) > max_iters or near:\n"
+                             "            return np.array(path)",
+}
+
+
+@pytest.mark.parametrize("where", sorted(OVERFITTED), ids=["-".join(k) for k in sorted(OVERFITTED)])
+def test_hidden_tests_catch_what_the_visible_ones_let_through(where):
+    assignment, question = where
+    nb = nbformat.read(str(SOURCE / assignment / f"{assignment}.ipynb"), as_version=4)
+    namespace: dict = {}
+    for cell in nb.cells:
+        if cell.cell_type != "code":
+            continue
+        gid = meta(cell)["grade_id"]
+        if gid == f"{question}-answer":
+            exec(compile(OVERFITTED[where], gid, "exec"), namespace)
+        elif gid == f"{question}-tests":
+            visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", cell.source, flags=re.S)
+            exec(compile(visible, gid, "exec"), namespace)  # the visible tests pass...
+            with pytest.raises(AssertionError):
+                exec(compile(cell.source, gid, "exec"), namespace)  # ...the hidden ones do not
+            return
+        else:
+            exec(compile(cell.source, gid, "exec"), namespace)
+    raise AssertionError(f"no test cell {question}-tests")

@@ -21,7 +21,7 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
 SOLUTIONS = sorted((ROOT / "solutions").glob("*.ipynb"))
-ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*.ipynb"))
+ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*/*.ipynb"))  # nbgrader: source/<id>/<id>.ipynb
 ALL = COURSE + SOLUTIONS + ASSIGNMENTS
 START = "00_start_here"  # the map of the course: no exercises, no figures
 EXPECTED = [START, "01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
