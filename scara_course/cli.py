@@ -7,6 +7,7 @@ Commands (each has ``--help``)::
     scara-course plan --file SCENARIO.json ...
     scara-course demo [--out DIR]       the headless main job: plan, write the figures, print a summary
     scara-course make-assignments SRC DEST   student versions of the assignment notebooks
+    scara-course link HUB_URL [--to lab|voila] [--notebook PATH]   an nbgitpuller link for a class's hub
 
 Errors a user can make (a bad flag, a missing or malformed scenario file, a value the
 planner rejects) end with exit status 2 and one line on stderr naming the problem; never a
@@ -36,6 +37,7 @@ FIGURES = {
     "plan_links.png": "the same scenario with floating control points on the links",
     "cspace_map.png": "the potential over (theta1, theta2) at the goal's d3, and a workspace slice",
 }
+LINK_NOTEBOOKS = {"lab": "notebooks/00_start_here.ipynb", "voila": "notebooks/09_explorer.ipynb"}
 EXIT_USAGE = 2
 EXIT_INTERNAL = 1
 EXIT_BROKEN_PIPE = 141  # 128 + SIGPIPE, what a shell reports for a program killed by a closed pipe
@@ -251,6 +253,14 @@ def _cmd_make_assignments(args) -> int:
     return 0
 
 
+def _cmd_link(args) -> int:
+    from .links import nbgitpuller_url
+
+    notebook = args.notebook or LINK_NOTEBOOKS[args.to]
+    print(nbgitpuller_url(args.hub_url, notebook, to=args.to, branch=args.branch))
+    return 0
+
+
 # -- parser --------------------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``scara-course`` (its usage errors raise :class:`UsageError`)."""
@@ -294,6 +304,19 @@ def build_parser() -> argparse.ArgumentParser:
     make.add_argument("src", metavar="SRC", help="folder of instructor notebooks")
     make.add_argument("dest", metavar="DEST", help="folder for the student notebooks")
     make.set_defaults(run=_cmd_make_assignments)
+
+    link = sub.add_parser("link", help="print an nbgitpuller link: pull the course into a hub, open a notebook",
+                          description="Print a link for a class's JupyterHub: it pulls the course's repository "
+                          "into the student's home with nbgitpuller (keeping their edits on later clicks) and "
+                          "opens a notebook in JupyterLab or under Voila.")
+    link.add_argument("hub_url", metavar="HUB_URL", help="the hub's address, e.g. https://hub.example.edu")
+    link.add_argument("--to", choices=tuple(LINK_NOTEBOOKS), default="lab",
+                      help="open the notebook in JupyterLab (default) or as a Voila web app")
+    link.add_argument("--notebook", metavar="PATH", default=None,
+                      help="notebook path in the repository (default: " + ", ".join(
+                          f"{k}: {v}" for k, v in LINK_NOTEBOOKS.items()) + ")")
+    link.add_argument("--branch", default=None, help="branch to pull (default: the repository's default branch)")
+    link.set_defaults(run=_cmd_link)
     return parser
 
 
