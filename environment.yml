@@ -14,6 +14,7 @@ dependencies:
   - jupyterlab>=4
   - ipympl
   - voila
+  - nbgitpuller
   - pip
   - pip:
       - -e .

@@ -99,7 +99,8 @@ def wait_for(predicate, timeout: float, what: str, interval: float = 0.25):
         if value:
             return value
         time.sleep(interval)
-    raise ClassroomError(f"timed out after {timeout:.0f} s waiting for {what}" + (f" (last error: {last})" if last else ""))
+    raise ClassroomError(f"timed out after {timeout:.0f} s waiting for {what}"
+                         + (f" (last error: {last})" if last else ""))
 
 
 def run_git(*args, cwd=None) -> str:
@@ -223,7 +224,7 @@ c.JupyterHub.load_roles.append({{"name": "admin", "services": ["classroom-benchm
         env.pop("SCARA_HUB_USERS", None)
         env.pop("SCARA_HUB_IP", None)
         self.starts += 1
-        log = open(self.workdir / f"hub-{self.starts}.log", "wb")  # noqa: SIM115 (kept open for the child)
+        log = open(self.workdir / f"hub-{self.starts}.log", "wb")
         t0 = time.perf_counter()
         self.proc = subprocess.Popen([sys.executable, "-m", "jupyterhub", "-f", str(self.config)], cwd=self.state,
                                      env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
@@ -313,10 +314,10 @@ class Student:
         target = query.get("targetpath", query["repo"].rstrip("/").split("/")[-1])
         pull = self.pull({"repo": query["repo"], "branch": query.get("branch"), "targetpath": target},
                          session=self.session)
-        opened = self.session.get(f"{self.hub.url}/user/{self.name}/{query['urlpath']}", timeout=HTTP_TIMEOUT)
+        opened = self.session.get(f"{self.hub.url}/user/{self.name}/{query['urlpath']}", timeout=(HTTP_TIMEOUT, 240))
         if opened.status_code != 200:
             raise ClassroomError(f"{self.name}: {query['urlpath']} answered {opened.status_code}")
-        return {"pull_s": pull, "target": target, "urlpath": query["urlpath"]}
+        return {"pull_s": pull, "target": target, "urlpath": query["urlpath"], "page": opened.text}
 
     def pull(self, params: dict, session=None) -> float:
         """nbgitpuller's API: an event stream that ends in phase "finished" (or "error")."""
@@ -449,7 +450,7 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
     port = free_port()
     url = f"http://127.0.0.1:{port}"
     env = dict(os.environ, **{MARKER: run_id})
-    log = open(workdir / "voila.log", "wb")  # noqa: SIM115
+    log = open(workdir / "voila.log", "wb")
     # the documented command (deploy/README.md), with a short cull timeout so that the probe is quick
     proc = subprocess.Popen([sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
                              f"--Voila.config_file_paths={DEPLOY / 'jupyter'}",
@@ -471,11 +472,12 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
             for kernel in kernels:
                 try:
                     open_tab(url, kernel)
-                except Exception as exc:  # noqa: BLE001 (a failed session is counted, not fatal)
+                except Exception as exc:
                     failures.append(f"tab: {exc}")
             closed = time.perf_counter()
             try:
-                wait_for(lambda: not server.children() and all(voila_kernel_freed(url, k) for k in kernels),
+                wait_for(lambda kernels=kernels: not server.children()
+                         and all(voila_kernel_freed(url, k) for k in kernels),
                          VOILA_CULL_S + 60, f"Voila to free the kernels of {n} closed sessions")
                 freed_s = time.perf_counter() - closed
             except ClassroomError as exc:
@@ -541,12 +543,22 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         for key in ("kernel_start_s", "notebook_s", "explorer_update_s", "peak_rss_mib"):
             report[key] = [round(r[key], 2 if key != "peak_rss_mib" else 0) for r in ran]
 
+        # the explorer's link: Voila inside the student's own server on the hub
+        voila_link = subprocess.run([sys.executable, "-m", "scara_course.cli", "link", hub.url, "--to", "voila"],
+                                    capture_output=True, text=True, timeout=60, check=True, cwd=ROOT,
+                                    env=dict(os.environ, PYTHONPATH=str(ROOT))).stdout.strip()
+        t0 = time.perf_counter()
+        voila = class_[0].follow_link(voila_link)
+        report["hub_voila_s"] = round(time.perf_counter() - t0, 2)
+        if "There was an error when executing cell" in voila["page"] or "Traceback" in voila["page"]:
+            raise ClassroomError(f"the explorer under Voila on the hub failed to render ({voila['urlpath']})")
+
         # nothing lost: each student edits the notebook ...
         path = f"{course}/{NOTEBOOK}"
         for student in class_:
             notebook = student.contents(path)["content"]
-            notebook["cells"].append({"cell_type": "markdown", "metadata": {}, "source": edit_mark(student.name,
-                                                                                                   run_id)})
+            notebook["cells"].append({"id": uuid.uuid4().hex[:8], "cell_type": "markdown", "metadata": {},
+                                      "source": edit_mark(student.name, run_id)})
             student.save_notebook(path, notebook)
 
         def has_edit(student) -> bool:
@@ -554,9 +566,8 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
             return edit_mark(student.name, run_id) in text
 
         log("restarting every server")
-        for student in class_:
-            hub.stop_server(student.name)
         with ThreadPoolExecutor(students) as pool:
+            list(pool.map(lambda s: hub.stop_server(s.name), class_))
             list(pool.map(lambda s: hub.start_server(s.name), class_))
         after_server_restart = all(has_edit(s) for s in class_)
 
@@ -594,7 +605,7 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         if not report["pull_keeps_edits"]:
             report["error_messages"].append(f"the second pull: edits kept {kept}, the instructor's change arrived "
                                             f"{arrived}")
-    except Exception as exc:  # noqa: BLE001 (reported, then everything is torn down)
+    except Exception as exc:
         report["error_messages"].append(f"{type(exc).__name__}: {exc}")
     finally:
         log("hub: stopping")
@@ -603,7 +614,7 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         log(f"Voila: {', '.join(map(str, voila_sessions))} sessions")
         try:
             report["voila"] = probe_voila(workdir, run_id, voila_sessions)
-        except Exception as exc:  # noqa: BLE001
+        except Exception as exc:
             report["error_messages"].append(f"Voila: {type(exc).__name__}: {exc}")
         for probe in report["voila"]:
             if probe["failed"]:
@@ -629,6 +640,7 @@ def table(report: dict) -> str:
              f"  kernel start:               {span(report['kernel_start_s'], ' s')}",
              f"  {NOTEBOOK}:  {span(report['notebook_s'], ' s')}",
              f"  explorer update:            {span(report['explorer_update_s'], ' s')}",
+             f"  the explorer's link, Voila on the hub: {report.get('hub_voila_s', '–')} s",
              f"  peak RSS, server + kernel:  {span(report['peak_rss_mib'], ' MiB')}",
              f"  persisted: {report['persisted']}, pull keeps edits: {report['pull_keeps_edits']}, "
              f"news prompt off: {report['news_prompt_off']}"]
