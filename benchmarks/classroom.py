@@ -469,6 +469,7 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
             failures = [why for _, _, why in rendered if why]
             kernels = [k for _, k, _ in rendered if k]
             kernels_running = len(server.children())
+            kernel_rss = (tree_rss(server) - server.memory_info().rss) / max(kernels_running, 1) / 2**20
             for kernel in kernels:
                 try:
                     open_tab(url, kernel)
@@ -485,6 +486,7 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
                 freed_s = None
             results.append({"sessions": n, "time_to_render_s": [round(t, 2) for t, _, _ in rendered],
                             "failed": len(failures), "failures": failures, "kernels_while_open": kernels_running,
+                            "rss_per_kernel_mib": round(kernel_rss),
                             "kernels_after_close": len(server.children()),
                             "freed_s": None if freed_s is None else round(freed_s, 1)})
     finally:
@@ -505,15 +507,27 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
               "persisted": False, "pull_keeps_edits": False, "news_prompt_off": False, "voila": [],
               "leftover": [], "hub_start_s": []}
     t_all = time.perf_counter()
+    current = [None, t_all]
+
+    def phase(name):
+        """Log a step and time the previous one (report["phases_s"])."""
+        now = time.perf_counter()
+        if current[0]:
+            report["phases_s"][current[0]] = round(now - current[1], 1)
+        current[:] = [name, now]
+        if name:
+            log(name)
+
+    report["phases_s"] = {}
     bare = workdir / "course.git"
     run_git("clone", "--quiet", "--bare", str(ROOT), str(bare))
     hub = Hub(workdir, run_id, bare)
     try:
-        log("hub: starting")
+        phase("hub start, users, tokens")
         report["hub_start_s"].append(round(hub.start(), 2))
         hub.checked("POST", "/users", json={"usernames": names})
         class_ = [Student(hub, name) for name in names]
-        log(f"hub: {students} servers starting at once")
+        phase("servers start")
         with ThreadPoolExecutor(students) as pool:
             report["server_start_s"] = [round(t, 2) for t in pool.map(lambda s: hub.start_server(s.name), class_)]
 
@@ -522,7 +536,7 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
                               capture_output=True, text=True, timeout=60, check=True, cwd=ROOT,
                               env=dict(os.environ, PYTHONPATH=str(ROOT))).stdout.strip()
         report["link"] = link
-        log(f"students follow {link}")
+        phase("link: log in, pull, open")
 
         def follow(student):
             student.login()
@@ -537,19 +551,21 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         report["news_prompt_off"] = (properties["fetchNews"]["default"] == "false"
                                      and properties["checkForUpdates"]["default"] is False)
 
-        log(f"students run {NOTEBOOK} and an explorer update at once")
+        phase(f"{NOTEBOOK} and an explorer update")
         with ThreadPoolExecutor(students) as pool:
             ran = list(pool.map(lambda s: s.run_notebook(course), class_))
         for key in ("kernel_start_s", "notebook_s", "explorer_update_s", "peak_rss_mib"):
             report[key] = [round(r[key], 2 if key != "peak_rss_mib" else 0) for r in ran]
 
         # the explorer's link: Voila inside the student's own server on the hub
+        phase("the explorer's link: Voila on the hub")
         voila_link = subprocess.run([sys.executable, "-m", "scara_course.cli", "link", hub.url, "--to", "voila"],
                                     capture_output=True, text=True, timeout=60, check=True, cwd=ROOT,
                                     env=dict(os.environ, PYTHONPATH=str(ROOT))).stdout.strip()
         t0 = time.perf_counter()
         voila = class_[0].follow_link(voila_link)
         report["hub_voila_s"] = round(time.perf_counter() - t0, 2)
+        phase("edit, restart the servers")
         if "There was an error when executing cell" in voila["page"] or "Traceback" in voila["page"]:
             raise ClassroomError(f"the explorer under Voila on the hub failed to render ({voila['urlpath']})")
 
@@ -565,7 +581,6 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
             text = json.dumps(student.contents(path)["content"])
             return edit_mark(student.name, run_id) in text
 
-        log("restarting every server")
         with ThreadPoolExecutor(students) as pool:
             list(pool.map(lambda s: hub.stop_server(s.name), class_))
             list(pool.map(lambda s: hub.start_server(s.name), class_))
@@ -580,7 +595,7 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         run_git("commit", "--quiet", "-m", "An announcement", cwd=upstream)
         run_git("push", "--quiet", "origin", "HEAD", cwd=upstream)
 
-        log("restarting the hub")
+        phase("restart the hub and the servers")
         hub.stop()
         between = marked_processes(run_id)
         if between:
@@ -595,7 +610,7 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
             report["error_messages"].append(f"edits lost: after the server restart {after_server_restart}, "
                                             f"after the hub restart {after_hub_restart}")
 
-        log("pulling the course again")
+        phase("pull again")
         query = dict(urllib.parse.parse_qsl(urllib.parse.urlsplit(link).query))
         for student in class_:
             student.pull({"repo": query["repo"], "branch": query.get("branch"), "targetpath": course})
@@ -608,10 +623,10 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
     except Exception as exc:
         report["error_messages"].append(f"{type(exc).__name__}: {exc}")
     finally:
-        log("hub: stopping")
+        phase("hub stop")
         hub.stop()
     if voila_sessions and not report["error_messages"]:
-        log(f"Voila: {', '.join(map(str, voila_sessions))} sessions")
+        phase(f"Voila probes {', '.join(map(str, voila_sessions))}")
         try:
             report["voila"] = probe_voila(workdir, run_id, voila_sessions)
         except Exception as exc:
@@ -619,6 +634,7 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         for probe in report["voila"]:
             if probe["failed"]:
                 report["error_messages"].append(f"Voila with {probe['sessions']} sessions: {probe['failures']}")
+    phase(None)
     left = marked_processes(run_id)
     if left:
         report["leftover"] = describe(left)
@@ -648,7 +664,8 @@ def table(report: dict) -> str:
         times = probe["time_to_render_s"]
         lines.append(f"  Voila, {probe['sessions']} at once: render {span(times, ' s')} (median "
                      f"{statistics.median(times):g} s), failed {probe['failed']}, kernels while open "
-                     f"{probe['kernels_while_open']}, after close {probe['kernels_after_close']} "
+                     f"{probe['kernels_while_open']} ({probe['rss_per_kernel_mib']} MiB each), after close "
+                     f"{probe['kernels_after_close']} "
                      f"(freed in {probe['freed_s']} s)")
     lines += [f"  error: {m}" for m in report["error_messages"]]
     lines.append(f"  left running afterwards: {report['leftover'] or 'nothing'}")
