@@ -81,6 +81,11 @@ class ClassroomError(RuntimeError):
     """A step of the load test failed; the message says which and why."""
 
 
+def chromium() -> str | None:
+    """Debian's Chromium (never a downloaded browser)."""
+    return shutil.which("chromium") or ("/usr/bin/chromium" if os.access("/usr/bin/chromium", os.X_OK) else None)
+
+
 def free_port() -> int:
     with socket.socket() as sock:
         sock.bind(("127.0.0.1", 0))
@@ -319,6 +324,33 @@ class Student:
             raise ClassroomError(f"{self.name}: {query['urlpath']} answered {opened.status_code}")
         return {"pull_s": pull, "target": target, "urlpath": query["urlpath"], "page": opened.text}
 
+    def follow_link_in_browser(self, link: str) -> dict:
+        """The same, in headless Chromium: the login form, nbgitpuller's page and its script, JupyterLab."""
+        from playwright.sync_api import sync_playwright
+
+        t0 = time.perf_counter()
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=chromium(), headless=True,
+                                         args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"])
+            try:
+                page = browser.new_page()
+                page.set_default_timeout(180_000)
+                page.goto(link)
+                page.fill("input[name=username]", self.name)
+                page.fill("input[name=password]", self.hub.password)
+                page.click("[type=submit]")
+                urlpath = dict(urllib.parse.parse_qsl(urllib.parse.urlsplit(link).query))["urlpath"]
+                page.wait_for_url(re.compile(re.escape(f"/user/{self.name}/{urlpath}")))
+                title = pathlib.PurePosixPath(urlpath).name
+                page.locator(".jp-NotebookPanel-notebook").first.wait_for(state="visible")
+                page.locator(".lm-TabBar-tabLabel", has_text=title).first.wait_for(state="visible")
+                elapsed = time.perf_counter() - t0
+                page.wait_for_timeout(5000)  # JupyterLab asks about news a moment after it starts
+                news = page.get_by_text(re.compile("Jupyter news", re.I)).count()
+            finally:
+                browser.close()
+        return {"browser_s": elapsed, "news_prompts": news, "target": urlpath.split("/")[2]}
+
     def pull(self, params: dict, session=None) -> float:
         """nbgitpuller's API: an event stream that ends in phase "finished" (or "error")."""
         params = {k: v for k, v in params.items() if v is not None}
@@ -499,7 +531,7 @@ def edit_mark(name: str, run_id: str) -> str:
     return f"My own notes ({name}, run {run_id}): alpha against eps, tried 0.002."
 
 
-def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, log) -> dict:
+def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, log, browser: bool = False) -> dict:
     run_id = uuid.uuid4().hex
     names = [f"student-{i + 1}" for i in range(students)]
     report = {"students": students, "run_id": run_id, "errors": 0, "error_messages": [], "server_start_s": [],
@@ -543,9 +575,17 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
             return student.follow_link(link)
 
         with ThreadPoolExecutor(students) as pool:
-            opened = list(pool.map(follow, class_))
+            opened = list(pool.map(follow, class_[1:] if browser else class_))
+        if browser:  # the first student clicks the link in a real browser: nbgitpuller's own script pulls
+            phase("link in Chromium: log in, pull, JupyterLab opens the notebook")
+            clicked = class_[0].follow_link_in_browser(link)
+            report["browser_link_s"] = round(clicked["browser_s"], 2)
+            report["browser_news_prompts"] = clicked["news_prompts"]
+            if clicked["news_prompts"]:
+                raise ClassroomError("JupyterLab showed its news prompt in the browser")
+            class_[0].login()
         report["pull_s"] = [round(o["pull_s"], 2) for o in opened]
-        course = opened[0]["target"]
+        course = opened[0]["target"] if opened else clicked["target"]
         settings = class_[0].get("/lab/api/settings/@jupyterlab/apputils-extension:notification").json()
         properties = settings["schema"]["properties"]
         report["news_prompt_off"] = (properties["fetchNews"]["default"] == "false"
@@ -653,6 +693,8 @@ def table(report: dict) -> str:
              f"  hub start (first, after restart): {', '.join(f'{t:g} s' for t in report['hub_start_s'])}",
              f"  server start, all at once:  {span(report['server_start_s'], ' s')}",
              f"  nbgitpuller pull via the link: {span(report['pull_s'], ' s')}",
+             f"  the link in Chromium, to the notebook open in JupyterLab: {report.get('browser_link_s', '–')} s "
+             f"(news prompts: {report.get('browser_news_prompts', '–')})",
              f"  kernel start:               {span(report['kernel_start_s'], ' s')}",
              f"  {NOTEBOOK}:  {span(report['notebook_s'], ' s')}",
              f"  explorer update:            {span(report['explorer_update_s'], ' s')}",
@@ -687,11 +729,15 @@ def main(argv=None) -> int:
     parser.add_argument("--students", type=int, default=4, help=f"students at once, 1..{MAX_STUDENTS} (default 4)")
     parser.add_argument("--voila", type=parse_sessions, default=VOILA_SESSIONS, metavar="N,N,...",
                         help="Voila sessions per probe (default 1,4,8; '' for none)")
+    parser.add_argument("--browser", action="store_true",
+                        help="the first student follows the link in headless Chromium (Debian's chromium)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--keep", action="store_true", help="keep the working folder (logs, homes) and print it")
     args = parser.parse_args(argv)
     if not 1 <= args.students <= MAX_STUDENTS:
         parser.error(f"--students must be 1..{MAX_STUDENTS}, got {args.students}")
+    if args.browser and chromium() is None:
+        parser.error("--browser needs Debian's chromium (apt-get install chromium)")
     if shutil.which("configurable-http-proxy") is None:
         parser.error("configurable-http-proxy is not installed (npm install -g configurable-http-proxy)")
     workdir = pathlib.Path(tempfile.mkdtemp(prefix="scara-classroom-"))
@@ -702,7 +748,7 @@ def main(argv=None) -> int:
             print(f"[{time.strftime('%H:%M:%S')}] {message}", file=sys.stderr, flush=True)
 
     try:
-        report = run(args.students, args.voila, workdir, log)
+        report = run(args.students, args.voila, workdir, log, browser=args.browser)
     finally:
         if args.keep:
             print(f"working folder kept: {workdir}", file=sys.stderr)

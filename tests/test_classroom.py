@@ -160,16 +160,22 @@ def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
         if os.environ.get("CI"):
             pytest.fail("configurable-http-proxy is missing: .ci/run installs it from npm")
         pytest.skip("configurable-http-proxy is not installed (npm install -g configurable-http-proxy)")
+    # with Debian's Chromium (.ci/run installs it) the first student clicks the link in a real browser
+    browser = shutil.which("chromium") is not None or os.access("/usr/bin/chromium", os.X_OK)
     done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "classroom.py"), "--students", "2",
-                           "--voila", "2", "--json"], capture_output=True, text=True, timeout=580, cwd=ROOT,
+                           "--voila", "2", "--json", *(["--browser"] if browser else [])],
+                          capture_output=True, text=True, timeout=580, cwd=ROOT,
                           env=dict(os.environ, PYTHONPATH=str(ROOT)))
     assert done.stdout.strip(), done.stderr[-2000:]
     report = json.loads(done.stdout)
     assert report["errors"] == 0, report["error_messages"]
     assert report["persisted"] is True and report["pull_keeps_edits"] is True
     assert report["news_prompt_off"] is True
-    for key in ("server_start_s", "kernel_start_s", "notebook_s", "explorer_update_s", "peak_rss_mib", "pull_s"):
+    for key in ("server_start_s", "kernel_start_s", "notebook_s", "explorer_update_s", "peak_rss_mib"):
         assert len(report[key]) == 2 and all(v > 0 for v in report[key]), key
+    assert len(report["pull_s"]) == 2 - browser and all(v > 0 for v in report["pull_s"])
+    if browser:  # the link opened the notebook in JupyterLab, and no news prompt came up
+        assert report["browser_link_s"] > 0 and report["browser_news_prompts"] == 0
     # closing the Voila sessions freed their kernels
     [voila] = report["voila"]
     assert voila["sessions"] == 2 and voila["failed"] == 0
