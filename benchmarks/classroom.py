@@ -531,8 +531,9 @@ def edit_mark(name: str, run_id: str) -> str:
     return f"My own notes ({name}, run {run_id}): alpha against eps, tried 0.002."
 
 
-def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, log, browser: bool = False) -> dict:
-    run_id = uuid.uuid4().hex
+def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, log, browser: bool = False,
+        run_id: str | None = None) -> dict:
+    run_id = run_id or uuid.uuid4().hex
     names = [f"student-{i + 1}" for i in range(students)]
     report = {"students": students, "run_id": run_id, "errors": 0, "error_messages": [], "server_start_s": [],
               "kernel_start_s": [], "notebook_s": [], "explorer_update_s": [], "peak_rss_mib": [], "pull_s": [],
@@ -733,6 +734,8 @@ def main(argv=None) -> int:
                         help="the first student follows the link in headless Chromium (Debian's chromium)")
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--keep", action="store_true", help="keep the working folder (logs, homes) and print it")
+    parser.add_argument("--run-id", default=None, help="the marker value every process of the run carries "
+                        f"in {MARKER} (default: random), so that a caller can find them")
     args = parser.parse_args(argv)
     if not 1 <= args.students <= MAX_STUDENTS:
         parser.error(f"--students must be 1..{MAX_STUDENTS}, got {args.students}")
@@ -747,8 +750,10 @@ def main(argv=None) -> int:
         if not quiet:
             print(f"[{time.strftime('%H:%M:%S')}] {message}", file=sys.stderr, flush=True)
 
+    # SIGTERM (a timeout, a CI runner) ends the run through its finally blocks: nothing is left running
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     try:
-        report = run(args.students, args.voila, workdir, log, browser=args.browser)
+        report = run(args.students, args.voila, workdir, log, browser=args.browser, run_id=args.run_id)
     finally:
         if args.keep:
             print(f"working folder kept: {workdir}", file=sys.stderr)

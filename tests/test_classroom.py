@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import pathlib
@@ -9,6 +10,7 @@ import shutil
 import subprocess
 import sys
 import urllib.parse
+import uuid
 
 import psutil
 import pytest
@@ -162,10 +164,19 @@ def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
         pytest.skip("configurable-http-proxy is not installed (npm install -g configurable-http-proxy)")
     # with Debian's Chromium (.ci/run installs it) the first student clicks the link in a real browser
     browser = shutil.which("chromium") is not None or os.access("/usr/bin/chromium", os.X_OK)
-    done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "classroom.py"), "--students", "2",
-                           "--voila", "2", "--json", *(["--browser"] if browser else [])],
-                          capture_output=True, text=True, timeout=580, cwd=ROOT,
-                          env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    run_id = uuid.uuid4().hex
+    try:
+        done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "classroom.py"), "--students", "2",
+                               "--voila", "2", "--json", "--run-id", run_id, *(["--browser"] if browser else [])],
+                              capture_output=True, text=True, timeout=560, cwd=ROOT,
+                              env=dict(os.environ, PYTHONPATH=str(ROOT)))
+    finally:
+        left = processes_of_run(run_id)
+        for proc in left:  # after a timeout: tear down what the script could not
+            with contextlib.suppress(psutil.Error):
+                proc.kill()
+    # independently of the script's own check: no process of the run is left
+    assert left == [], [p.pid for p in left]
     assert done.stdout.strip(), done.stderr[-2000:]
     report = json.loads(done.stdout)
     assert report["errors"] == 0, report["error_messages"]
@@ -180,13 +191,14 @@ def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
     [voila] = report["voila"]
     assert voila["sessions"] == 2 and voila["failed"] == 0
     assert voila["kernels_while_open"] == 2 and voila["kernels_after_close"] == 0
+    assert report["run_id"] == run_id and report["leftover"] == []
     assert done.returncode == 0
-    # independently of the script's own check: no process of the run is left
-    left = []
+
+
+def processes_of_run(run_id: str) -> list[psutil.Process]:
+    found = []
     for proc in psutil.process_iter(["pid"]):
-        try:
-            if proc.environ().get("SCARA_CLASSROOM_RUN") == report["run_id"]:
-                left.append(proc.pid)
-        except (psutil.Error, OSError):
-            pass
-    assert left == []
+        with contextlib.suppress(psutil.Error, OSError):
+            if proc.environ().get("SCARA_CLASSROOM_RUN") == run_id:
+                found.append(proc)
+    return found
