@@ -202,3 +202,15 @@ def processes_of_run(run_id: str) -> list[psutil.Process]:
             if proc.environ().get("SCARA_CLASSROOM_RUN") == run_id:
                 found.append(proc)
     return found
+
+
+def test_postbuild_copies_the_course_config_and_warms_both_caches(tmp_path):
+    pytest.importorskip("numba")
+    done = subprocess.run(["bash", str(ROOT / "postBuild")], cwd=ROOT, capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, NB_PYTHON_PREFIX=str(tmp_path), PYTHONPATH=str(ROOT)))
+    assert done.returncode == 0, done.stderr[-2000:]
+    source = DEPLOY / "jupyter"
+    for path in (p for p in source.rglob("*") if p.is_file()):
+        assert (tmp_path / "etc" / "jupyter" / path.relative_to(source)).read_bytes() == path.read_bytes()
+    assert "numba cache warmed for this machine's CPU" in done.stdout
+    assert "numba cache warmed for generic" in done.stdout
