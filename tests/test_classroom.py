@@ -46,8 +46,7 @@ def test_link_query_decodes_to_the_repository_and_the_notebook(to, prefix):
 
 
 def test_link_encodes_every_reserved_character_of_its_values():
-    link = nbgitpuller_url("https://hub.example.edu", "notebooks/a+b&c=d e.ipynb".replace(" ", "_"),
-                           branch="fix/a")
+    link = nbgitpuller_url("https://hub.example.edu", "notebooks/a+b&c=d_e.ipynb", branch="fix/a")
     raw = urllib.parse.urlsplit(link).query
     # one '&' per parameter and no raw '/', ':', '+' or '=' inside a value
     pairs = raw.split("&")
