@@ -438,8 +438,11 @@ def voila_kernel_freed(url: str, kernel_id: str) -> bool:
     return requests.get(f"{url}/api/kernels/{kernel_id}", timeout=HTTP_TIMEOUT).status_code == 404
 
 
-def open_tab(url: str, kernel_id: str) -> None:
-    """What a browser tab does with the page: connect to the kernel's websocket, ask for its info, close."""
+def open_tab(url: str, kernel_id: str):
+    """What a browser tab does once the page is in: connect to the kernel's websocket and ask for its info.
+
+    Returns the open websocket; closing it is closing the tab.
+    """
     import websocket
 
     ws = websocket.create_connection(f"ws{url[4:]}/api/kernels/{kernel_id}/channels?session_id={uuid.uuid4().hex}",
@@ -454,10 +457,23 @@ def open_tab(url: str, kernel_id: str) -> None:
         while time.monotonic() < deadline:
             message = json.loads(ws.recv())
             if message.get("parent_header", {}).get("msg_id") == msg_id and message.get("channel") == "shell":
-                return
+                return ws
         raise ClassroomError(f"kernel {kernel_id} did not answer kernel_info_request")
-    finally:
+    except BaseException:
         ws.close()
+        raise
+
+
+def session(url: str) -> tuple[float, str | None, str | None, object]:
+    """One Voila session as a browser runs it: the page, then at once its tab's websocket (left open)."""
+    elapsed, kernel, failure = render(url)
+    ws = None
+    if kernel and not failure:
+        try:
+            ws = open_tab(url, kernel)
+        except Exception as exc:
+            failure = f"tab: {exc}"
+    return elapsed, kernel, failure, ws
 
 
 def render(url: str) -> tuple[float, str | None, str | None]:
@@ -497,16 +513,17 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
         server = psutil.Process(proc.pid)
         for n in sessions:
             with ThreadPoolExecutor(n) as pool:
-                rendered = list(pool.map(lambda _: render(url), range(n)))
-            failures = [why for _, _, why in rendered if why]
-            kernels = [k for _, k, _ in rendered if k]
+                rendered = list(pool.map(lambda _: session(url), range(n)))
+            failures = [why for _, _, why, _ in rendered if why]
+            kernels = [k for _, k, _, _ in rendered if k]
+            # every tab still open: each kernel is connected, so culling must leave it alone
             kernels_running = len(server.children())
             kernel_rss = (tree_rss(server) - server.memory_info().rss) / max(kernels_running, 1) / 2**20
-            for kernel in kernels:
-                try:
-                    open_tab(url, kernel)
-                except Exception as exc:
-                    failures.append(f"tab: {exc}")
+            if kernels_running != len(kernels):
+                failures.append(f"{len(kernels)} tabs open but {kernels_running} kernels running")
+            for _, _, _, ws in rendered:  # the students close their tabs
+                if ws is not None:
+                    ws.close()
             closed = time.perf_counter()
             try:
                 wait_for(lambda kernels=kernels: not server.children()
@@ -516,7 +533,7 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
             except ClassroomError as exc:
                 failures.append(str(exc))
                 freed_s = None
-            results.append({"sessions": n, "time_to_render_s": [round(t, 2) for t, _, _ in rendered],
+            results.append({"sessions": n, "time_to_render_s": [round(t, 2) for t, _, _, _ in rendered],
                             "failed": len(failures), "failures": failures, "kernels_while_open": kernels_running,
                             "rss_per_kernel_mib": round(kernel_rss),
                             "kernels_after_close": len(server.children()),
