@@ -14,6 +14,7 @@ dependencies:
   - jupyterlab>=4
   - ipympl
   - voila
+  - nbgitpuller
   - pip
   - pip:
       - ompl>=2.0  # notebook 11's sampling-based planner (the plan extra)
