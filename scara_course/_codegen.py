@@ -28,7 +28,7 @@ from sympy.printing.pycode import PythonCodePrinter
 from . import symbolic as sym
 
 TARGET = pathlib.Path(__file__).with_name("_generated.py")
-MOVING_LINKS = ("link1", "link2", "quill")  # the column never moves: its Jacobian is zero
+MOVING_LINKS = sym.LINKS[1:]  # the column never moves: its Jacobian is zero
 
 HEADER = '''"""Numeric kinematics generated from :mod:`scara_course.symbolic`. Do not edit.
 
@@ -93,11 +93,14 @@ def render() -> str:
     """The full text of ``_generated.py``, derived afresh."""
     q_args = (sym.theta1, sym.theta2, sym.d3)
     params = sym.parameters
-    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\n"]
+    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\nSEGMENTS = {tuple(sym.LINKS)!r}\n"]
 
     origins = sp.Matrix.vstack(*(o.T for o in sym.origins()))
     parts.append(_array_function("origins_array", q_args + params, origins, (4, 3),
                                  "O0..O3, shape batch + (4, 3)."))
+    frames = sp.Matrix.vstack(*sym.cumulative_transforms())
+    parts.append(_array_function("frames_array", q_args + params, frames, (16, 4),
+                                 "T_0^0..T_0^3 stacked, shape batch + (16, 4) (rows 4i..4i+3 are T_0^i)."))
     for i in range(4):
         parts.append(_array_function(f"jacobian_{i}_array", q_args + params, sym.jacobian(i), (3, 3),
                                      f"dO{i}/dq, shape batch + (3, 3)."))

@@ -33,6 +33,9 @@ from __future__ import annotations
 
 import math
 from math import sqrt
+from typing import NamedTuple
+
+import numpy as np
 
 from ._generated import (
     body_points_scalar,
@@ -91,15 +94,28 @@ def _segment_push(ax, ay, az, bx, by, bz, px, py, pz):
     return s, sqrt(ox * ox + oy * oy + oz * oz), ox, oy, oz
 
 
-def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
-            gx2, gy2, gz2, gx3, gy3, gz3, zeta2, zeta3, switch, eta2, eta3, eta_body, links,
-            obs_x, obs_y, obs_z, obs_rho0, n_obs, active, refresh, margin,
-            alpha, eps, k, max_steps, window, min_progress, path):
+def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacles, n_obs, active):
     """Descend from (t1, t2, d3), already stored at path row k, until a stop condition.
 
     Returns (k, status): the row of the last stored configuration and one of
     CONVERGED, STUCK (no net progress over ``window`` steps), MAX_STEPS, NO_TORQUE.
+    The grouped arguments are those :func:`kernel_inputs` builds (see :class:`KernelInputs`);
+    they are unpacked once here, so the loop itself runs on plain local scalars.
     """
+    a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3 = arm
+    zeta2, zeta3, switch, eta2, eta3, eta_body, links = gains
+    alpha, eps, max_steps, window, min_progress = stepping
+    g1 = target[0]
+    g2 = target[1]
+    g3 = target[2]
+    gx2 = target[3]
+    gy2 = target[4]
+    gz2 = target[5]
+    gx3 = target[6]
+    gy3 = target[7]
+    gz3 = target[8]
+    margin = target[9]
+    obs_x, obs_y, obs_z, obs_rho0 = obstacles
     n_active = 0
     conic = switch < INF
     # F = -gain (O - O_goal); in the parabolic well the gain does not depend on the distance
@@ -292,17 +308,17 @@ def descend(t1, t2, d3, g1, g2, g3, a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3,
         path[j + 2] = d3
 
 
-def descend_many(which, ks, codes, paths, g1, g2, g3, gx2, gy2, gz2, gx3, gy3, gz3,
-                 obs_start, obs_x, obs_y, obs_z, obs_rho0, refresh, margin, active,
-                 a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3, zeta2, zeta3, switch, eta2, eta3, eta_body, links,
-                 alpha, eps, max_steps, window, min_progress):
+def descend_many(which, ks, codes, paths, arm, gains, stepping, targets, refreshes, obstacles, obs_start, active):
     """Run :func:`descend` for the problems ``which`` of a batch (a loop over problems).
 
-    Problem p resumes from row ``ks[p]`` of ``paths[p]`` and descends towards goal p among
-    its own obstacles ``obs_*[obs_start[p]:obs_start[p + 1]]``; ``ks[p]`` and ``codes[p]``
-    receive what :func:`descend` returns. Everything else (arm, gains, step) is shared.
-    Compiled by numba, this is the batched kernel of :func:`scara_course.planner.plan_many`.
+    Problem p resumes from row ``ks[p]`` of ``paths[p]`` and descends towards its own target
+    ``targets[p]`` among its own obstacles, rows ``obs_start[p]:obs_start[p + 1]`` of the
+    four columns in ``obstacles``; ``ks[p]`` and ``codes[p]`` receive what :func:`descend`
+    returns. ``arm``, ``gains`` and ``stepping`` are shared. Compiled by numba, this is the
+    batched kernel of :func:`scara_course.plan_many`. The arguments after ``paths`` are a
+    :class:`KernelInputs`, built by :func:`kernel_inputs`.
     """
+    obs_x, obs_y, obs_z, obs_rho0 = obstacles
     for n in range(len(which)):
         p = which[n]
         lo = obs_start[p]
@@ -310,10 +326,92 @@ def descend_many(which, ks, codes, paths, g1, g2, g3, gx2, gy2, gz2, gx3, gy3, g
         path = paths[p]
         k = ks[p]
         i = 3 * k
-        k, code = descend(path[i], path[i + 1], path[i + 2], g1[p], g2[p], g3[p], a1, a2, d1,
-                          lo1, hi1, lo2, hi2, lo3, hi3, gx2[p], gy2[p], gz2[p], gx3[p], gy3[p], gz3[p],
-                          zeta2, zeta3, switch, eta2, eta3, eta_body, links,
-                          obs_x[lo:hi], obs_y[lo:hi], obs_z[lo:hi], obs_rho0[lo:hi], hi - lo, active,
-                          refresh[p], margin[p], alpha, eps, k, max_steps, window, min_progress, path)
+        k, code = descend(path[i], path[i + 1], path[i + 2], k, path, arm, gains, stepping, targets[p],
+                          refreshes[p], (obs_x[lo:hi], obs_y[lo:hi], obs_z[lo:hi], obs_rho0[lo:hi]), hi - lo,
+                          active)
         ks[p] = k
         codes[p] = code
+
+
+class KernelInputs(NamedTuple):
+    """The arguments of :func:`descend_many` after ``paths``, grouped; built by :func:`kernel_inputs`.
+
+    Attributes
+    ----------
+    arm : tuple of 9 float
+        a1, a2, d1 and the joint limits lo1, hi1, lo2, hi2, lo3, hi3.
+    gains : tuple
+        zeta2, zeta3, switch distance (inf for none), eta2, eta3, eta_body (floats) and
+        links (bool).
+    stepping : tuple
+        alpha, eps (floats), max_steps, window (ints), min_progress (float).
+    targets : array, shape (P, 10)
+        Per problem: the goal (3), O2 and O3 at the goal (6) and the neighbour-list margin.
+    refreshes : int array, shape (P,)
+        Per problem: steps between neighbour-list refreshes.
+    obstacles : tuple of 4 float arrays
+        x, y, z and rho0 of every problem's obstacles, packed end to end.
+    obs_start : int array, shape (P + 1,)
+        Where each problem's obstacles begin in ``obstacles``.
+    active : int array
+        Scratch buffer for the neighbour list (as long as the longest obstacle list).
+    """
+
+    arm: tuple
+    gains: tuple
+    stepping: tuple
+    targets: object
+    refreshes: object
+    obstacles: tuple
+    obs_start: object
+    active: object
+
+
+def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
+    """The grouped constant arguments of :func:`descend_many` for a batch of fields.
+
+    The one place that spells the kernel's argument order: the planner's call and the
+    compiled kernel's warm-up (:func:`scara_course._fast.kernel`) both go through it.
+
+    Parameters
+    ----------
+    fields : list of Field
+        One per problem, sharing the arm and the gains.
+    settings : DescentSettings
+    compiled : bool
+        numpy arrays of fixed dtypes for the numba kernel, else Python lists (faster to
+        index in the interpreter).
+    """
+    first = fields[0]
+    arm = first.arm
+    lims = arm.limits
+    arm_tuple = (float(arm.a1), float(arm.a2), float(arm.d1), *(float(v) for v in lims.ravel()))
+    switch = INF if first.switch_distance is None else float(first.switch_distance)
+    gains = (float(first.zeta[0]), float(first.zeta[1]), switch, float(first.eta[0]), float(first.eta[1]),
+             float(first.eta_body), first.control_points == "links")
+    alpha = settings.alpha
+    stepping = (alpha, settings.tolerance, int(settings.max_iters), int(settings.stuck_window), settings.min_progress)
+    targets, refreshes = [], []
+    for field_ in fields:
+        rho_min = float(field_.rho0.min()) if len(field_.obstacles) else 1.0
+        # bounded, so that a tiny alpha cannot overflow the compiled loop's integers
+        refresh = max(1, int(min(0.5 * rho_min / (alpha * arm.speed_bound), settings.max_iters)))
+        margin = refresh * alpha * arm.speed_bound
+        (gx2, gy2, gz2), (gx3, gy3, gz3) = field_.goal_origins.tolist()
+        g1, g2, g3 = field_.goal.tolist()
+        targets.append([g1, g2, g3, gx2, gy2, gz2, gx3, gy3, gz3, margin])
+        refreshes.append(refresh)
+    counts = [len(f.obstacles) for f in fields]
+    starts = [0]
+    for count in counts:
+        starts.append(starts[-1] + count)
+    packed = [f.obstacles for f in fields if len(f.obstacles)]
+    packed = [row for block in packed for row in block.tolist()]
+    radii = [r for f in fields for r in f.rho0.tolist()]
+    columns = ([row[0] for row in packed], [row[1] for row in packed], [row[2] for row in packed], radii)
+    active = [0] * max(max(counts), 1)
+    if compiled:
+        return KernelInputs(arm_tuple, gains, stepping, np.array(targets, dtype=np.float64).reshape(-1, 10),
+                            np.array(refreshes, dtype=np.int64), tuple(np.array(c, dtype=np.float64) for c in columns),
+                            np.array(starts, dtype=np.int64), np.array(active, dtype=np.int64))
+    return KernelInputs(arm_tuple, gains, stepping, targets, refreshes, columns, starts, active)

@@ -102,14 +102,21 @@ def _compiled():
 
 
 def _warm_up(many) -> None:
-    """Compile (or load from the cache) with the argument types the planner passes."""
+    """Compile (or load from the cache) with the argument types the planner passes.
+
+    The arguments come from the planner's own constructor, :func:`._descent.kernel_inputs`,
+    on a one-obstacle field with floating control points (so every branch of the loop is
+    typed as the planner will call it).
+    """
+    from .fields import make_field
+    from .settings import DescentSettings
+
+    field_ = make_field((0.0, 0.5, 0.1), ((0.6, 0.6, 0.1),), control_points="links")
+    settings = DescentSettings(max_iters=2)
     ints = np.zeros(1, dtype=np.int64)
-    floats = np.zeros(1)
-    none = np.zeros(0)
-    many(ints.copy(), ints.copy(), ints.copy(), np.zeros((1, 6)), floats, floats, floats, floats, floats, floats,
-         floats, floats, floats, np.zeros(2, dtype=np.int64), none, none, none, none, ints + 1, floats,
-         ints.copy(), 0.5, 0.5, 0.3, -np.inf, np.inf, -np.inf, np.inf, 0.0, 0.3, 3.0, 2.5, np.inf, 0.5, 0.5, 0.5,
-         False, 1e-4, 2e-4, 0, 200, 2e-3)
+    paths = np.zeros((1, 3 * (settings.max_iters + 1)))
+    paths[0, :3] = (0.0, 0.4, 0.1)
+    many(ints.copy(), ints.copy(), ints.copy(), paths, *_descent.kernel_inputs([field_], settings, True))
 
 
 def kernel():

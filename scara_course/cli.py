@@ -24,6 +24,8 @@ import sys
 import warnings
 from collections.abc import Sequence
 
+from .errors import INPUT_ERRORS, ScenarioError
+
 __all__ = ["FIGURES", "build_parser", "main", "write_figures"]
 
 PROG = "scara-course"
@@ -156,8 +158,6 @@ def _load_scenario(args):
     from .scenarios import Scenario, seed_free, seed_obstacles
 
     if args.file is not None:
-        from .errors import ScenarioError
-
         try:
             return Scenario.from_json(pathlib.Path(args.file))
         except ScenarioError as exc:
@@ -366,8 +366,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             # argparse's messages carry the prefix already; the commands' own do not
             print(message if message.startswith(PROG) else f"{command}: error: {message}", file=sys.stderr)
             return EXIT_USAGE
-        except (ValueError, TypeError, OSError) as exc:
-            # scara_course's own errors are ValueError/TypeError subclasses whose message names the argument
+        except (*INPUT_ERRORS, OSError) as exc:
+            # scara_course's own input errors name the argument; a bare ValueError from numpy is a bug
             print(f"{command}: error: {_one_line(exc)}", file=sys.stderr)
             return EXIT_USAGE
         except KeyboardInterrupt:

@@ -43,6 +43,10 @@ class ScenarioError(InputValueError):
     """A scenario (a JSON file or a mapping) is malformed; the message names the field."""
 
 
+# what a caller catches to tell a user's mistake from a bug: the package's own input errors only
+INPUT_ERRORS = (InputValueError, InputTypeError)
+
+
 class DegreesWarning(UserWarning):
     """An angle larger than 2*pi in magnitude: probably degrees where radians were expected."""
 

@@ -37,10 +37,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _generated as gen
-from ._checks import check_choice, check_configuration, check_gains, check_obstacles, check_rho0, check_scalar
+from ._validation import validate_configuration, validate_obstacles, validate_rho0
 from .errors import InputTypeError
-from .geometry import closest_on_segment
+from .geometry import SEGMENTS, closest_on_segment
 from .kinematics import Scara
+from .settings import CONTROL_POINTS, Gains
 
 __all__ = [
     "CONTROL_POINTS",
@@ -49,6 +50,7 @@ __all__ = [
     "attractive_force",
     "attractive_gain",
     "attractive_potential",
+    "field_from_gains",
     "make_field",
     "potential",
     "repulsive_force",
@@ -58,8 +60,6 @@ __all__ = [
 ]
 
 RHO_FLOOR = 1e-12
-CONTROL_POINTS = ("origins", "links")
-SEGMENTS = ("column", "link1", "link2", "quill")
 _POTENTIAL_CHUNK = 8192  # configurations per pass of Field.potential
 
 
@@ -238,6 +238,13 @@ class Field:
     switch_distance: float | None
     control_points: str
 
+    @property
+    def gains(self) -> Gains:
+        """The gains of this field as a :class:`~scara_course.settings.Gains` (rho0 per obstacle)."""
+        return Gains(zeta=self.zeta, eta=self.eta, rho0=tuple(self.rho0.tolist()) if len(self.rho0) else Gains.rho0,
+                     switch_distance=self.switch_distance, control_points=self.control_points,
+                     eta_body=self.eta_body)
+
     def potential(self, q: np.ndarray) -> np.ndarray:
         """Total potential at configurations q, shape (...,).
 
@@ -332,8 +339,11 @@ class Field:
         return tau
 
 
-def make_field(goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-               switch_distance=None, control_points="origins", eta_body=0.5) -> Field:
+_G = Gains  # every default below is read from Gains (settings' one home)
+
+
+def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
+               switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body) -> Field:
     """Validate the arguments shared by :func:`potential`, :func:`torque` and the planner.
 
     Parameters
@@ -357,25 +367,37 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5),
     eta_body : float
         Repulsive gain of the floating control points.
     """
+    gains = Gains(zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance, control_points=control_points,
+                  eta_body=eta_body)
+    return field_from_gains(goal, obstacles, arm, gains)
+
+
+def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
+    """The :class:`Field` of a goal and obstacles under validated :class:`~scara_course.settings.Gains`.
+
+    Parameters
+    ----------
+    goal : array_like, shape (3,)
+    obstacles : array_like, shape (M, 3)
+    arm : Scara or None
+    gains : Gains
+    """
     if arm is None:
         arm = Scara()
     elif not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
-    goal = check_configuration(goal, "goal", allow_batch=False)
-    obstacles = check_obstacles(obstacles)
-    rho0 = check_rho0(rho0, len(obstacles))
-    zeta = check_gains(zeta, "zeta", 2)
-    eta = check_gains(eta, "eta", 2)
-    eta_body = check_scalar(eta_body, "eta_body", low=0.0)
-    if switch_distance is not None:
-        switch_distance = check_scalar(switch_distance, "switch_distance", low=0.0, low_inclusive=False)
-    check_choice(control_points, "control_points", CONTROL_POINTS)
+    if not isinstance(gains, Gains):
+        raise InputTypeError(f"gains must be a scara_course.settings.Gains, got {type(gains).__name__}")
+    goal = validate_configuration(goal, "goal", allow_batch=False)
+    obstacles = validate_obstacles(obstacles)
+    rho0 = validate_rho0(gains.rho0, len(obstacles))
     goal_origins = gen.origins_array(*goal, *arm.params)[2:]
-    return Field(arm, goal, goal_origins, obstacles, rho0, zeta, eta, eta_body, switch_distance, control_points)
+    return Field(arm, goal, goal_origins, obstacles, rho0, gains.zeta, gains.eta, gains.eta_body,
+                 gains.switch_distance, gains.control_points)
 
 
-def potential(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-              switch_distance=None, control_points="origins", eta_body=0.5):
+def potential(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
+              switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body):
     """Total potential U(q): attractive wells on O2, O3 plus repulsion from the obstacles.
 
     Parameters
@@ -391,11 +413,11 @@ def potential(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5
     """
     field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
                        control_points=control_points, eta_body=eta_body)
-    return field.potential(check_configuration(q, "q"))
+    return field.potential(validate_configuration(q, "q"))
 
 
-def torque(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-           switch_distance=None, control_points="origins", eta_body=0.5):
+def torque(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
+           switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body):
     r"""Joint torque :math:`\tau = \sum_i J_i^T (F_{att,i} + \sum_b F_{rep,i,b})` = :math:`-\nabla_q U`.
 
     Parameters
@@ -411,4 +433,4 @@ def torque(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), 
     """
     field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
                        control_points=control_points, eta_body=eta_body)
-    return field.torque(check_configuration(q, "q"))
+    return field.torque(validate_configuration(q, "q"))

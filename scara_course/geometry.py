@@ -8,7 +8,12 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["body_distances", "closest_on_segment"]
+from ._generated import SEGMENTS
+
+__all__ = ["SEGMENTS", "SEGMENT_LABELS", "body_distances", "closest_on_segment"]
+
+# the body's four segments, in the order of Scara.body_points: names (from the derivation) and labels
+SEGMENT_LABELS = tuple(name.replace("link", "link ") for name in SEGMENTS)
 
 
 def closest_on_segment(p, a, b):

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _generated as gen
-from ._checks import _as_real_array, check_choice, check_configuration, check_scalar, check_vectors
+from ._validation import _as_real_array, validate_choice, validate_configuration, validate_scalar, validate_vectors
 from .errors import InputValueError, JointLimitError, UnreachableError
 
 __all__ = ["REVOLUTE", "Scara", "joint_difference", "wrap_angle"]
@@ -67,7 +67,7 @@ def _limits_pair(value, name: str, default: tuple[float, float]) -> tuple[float,
         # an infinite bound means "free"; anything else must be a finite real number
         if isinstance(v, (float, np.floating)) and math.isinf(v):
             return float(v)
-        return check_scalar(v, f"{name}[{k}]")
+        return validate_scalar(v, f"{name}[{k}]")
 
     low, high = bound(value[0], 0), bound(value[1], 1)
     if not low < high:
@@ -101,7 +101,7 @@ class Scara:
 
     def __post_init__(self):
         for name in ("a1", "a2", "d1"):
-            object.__setattr__(self, name, check_scalar(getattr(self, name), name, low=0.0, low_inclusive=False))
+            object.__setattr__(self, name, validate_scalar(getattr(self, name), name, low=0.0, low_inclusive=False))
         free = (-math.inf, math.inf)
         t1 = _limits_pair(self.theta1_limits, "theta1_limits", free)
         t2 = _limits_pair(self.theta2_limits, "theta2_limits", free)
@@ -127,8 +127,18 @@ class Scara:
         """Inner and outer radius of the reachable annulus in the xy plane."""
         return (abs(self.a1 - self.a2), self.a1 + self.a2)
 
+    @property
+    def speed_bound(self) -> float:
+        r"""How far any point of the arm can move per unit of joint-space distance.
+
+        Joint 1 moves a point at most :math:`(a_1 + a_2)|\Delta	heta_1|`, joint 2 at most
+        :math:`a_2|\Delta	heta_2|` and the quill :math:`|\Delta d_3|`; by Cauchy-Schwarz the sum
+        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta qVert`.
+        """
+        return math.sqrt((self.a1 + self.a2) ** 2 + self.a2**2 + 1.0)
+
     def _call(self, func, q, name="q", *extra):
-        return self._eval(func, check_configuration(q, name), *extra)
+        return self._eval(func, validate_configuration(q, name), *extra)
 
     def _eval(self, func, q, *extra):
         """Evaluate a generated function on an already checked q of any batch shape (..., 3)."""
@@ -201,8 +211,8 @@ class Scara:
         -------
         ndarray, shape (3, 3) or (N, 3, 3)
         """
-        check_choice(link, "link", tuple(_LINK_JACOBIANS))
-        arr = check_configuration(q, "q")
+        validate_choice(link, "link", tuple(_LINK_JACOBIANS))
+        arr = validate_configuration(q, "q")
         s_arr = _as_real_array(s, "s", "a number or shape (N,)")
         if s_arr.shape not in ((), arr.shape[:-1]):
             raise InputValueError(f"s has shape {s_arr.shape}; expected () or {arr.shape[:-1]}, one per configuration")
@@ -239,8 +249,8 @@ class Scara:
         JointLimitError
             The height needs a quill stroke outside ``d3_limits`` (or an angle outside its limits).
         """
-        check_choice(elbow, "elbow", ("down", "up"))
-        pts = check_vectors(p, "p")
+        validate_choice(elbow, "elbow", ("down", "up"))
+        pts = validate_vectors(p, "p")
         x, y, z = pts[..., 0], pts[..., 1], pts[..., 2]
         r2 = x * x + y * y
         cos2 = (r2 - self.a1**2 - self.a2**2) / (2.0 * self.a1 * self.a2)
@@ -265,7 +275,7 @@ class Scara:
         d3 = np.where((d3 < low) & (d3 >= low - LIMIT_TOLERANCE), low, d3)
         d3 = np.where((d3 > high) & (d3 <= high + LIMIT_TOLERANCE), high, d3)
         q = np.stack([theta1, theta2, d3], axis=-1)
-        self.check_limits(q, "ik(p)", wrap=True)
+        self.validate_limits(q, "ik(p)", wrap=True)
         return q
 
     # -- joint limits ----------------------------------------------------------------------
@@ -278,13 +288,13 @@ class Scara:
         wrap : bool
             Compare the angles after wrapping to [-pi, pi).
         """
-        arr = check_vectors(q, "q")
+        arr = validate_vectors(q, "q")
         if wrap:
             arr = np.where(REVOLUTE, wrap_angle(arr), arr)
         tol = LIMIT_TOLERANCE
         return np.all((arr >= self._lims[:, 0] - tol) & (arr <= self._lims[:, 1] + tol), axis=-1)
 
-    def check_limits(self, q, name: str = "q", *, wrap: bool = False) -> None:
+    def validate_limits(self, q, name: str = "q", *, wrap: bool = False) -> None:
         """Raise :class:`JointLimitError` naming ``name`` if q is beyond the joint limits.
 
         Parameters
@@ -295,7 +305,7 @@ class Scara:
         wrap : bool
             Compare the angles after wrapping to [-pi, pi).
         """
-        arr = check_vectors(q, name)
+        arr = validate_vectors(q, name)
         ok = np.atleast_1d(self.within_limits(arr, wrap=wrap))
         if np.all(ok):
             return
@@ -309,6 +319,8 @@ class Scara:
                     f"{name} has {label} = {bad[j]:.10g}, outside its limits [{low:g}, {high:g}]"
                     + (" (the quill's stroke, in metres)" if label == "d3" else " (radians)"))
 
+    check_limits = validate_limits  # the name before validators were called validate_*; kept for callers
+
     def clip(self, q) -> np.ndarray:
         """Project q onto the joint-limit box (what the planner does after each step).
 
@@ -316,7 +328,7 @@ class Scara:
         ----------
         q : array_like, shape (3,) or (N, 3)
         """
-        return np.clip(check_vectors(q, "q"), self._lims[:, 0], self._lims[:, 1])
+        return np.clip(validate_vectors(q, "q"), self._lims[:, 0], self._lims[:, 1])
 
     # -- serialisation ---------------------------------------------------------------------
     def to_dict(self) -> dict:

@@ -21,11 +21,11 @@ import dataclasses
 import math
 import weakref
 from dataclasses import dataclass
-from functools import cache
 
 import numpy as np
 
-from ._checks import check_configuration, check_int, check_scalar
+from . import _generated as gen
+from ._validation import validate_configuration, validate_int, validate_scalar
 from .errors import InputTypeError, InputValueError
 from .fields import Field, make_field, repulsive_potential
 from .geometry import closest_on_segment
@@ -82,8 +82,8 @@ def _range(value, name: str) -> tuple[float, float]:
         low, high = value
     except (TypeError, ValueError):
         raise InputValueError(f"{name} must be a pair (low, high), got {value!r}") from None
-    low = check_scalar(low, f"{name}[0]")
-    high = check_scalar(high, f"{name}[1]")
+    low = validate_scalar(low, f"{name}[0]")
+    high = validate_scalar(high, f"{name}[1]")
     if not low < high:
         raise InputValueError(f"{name} must satisfy low < high, got ({low:g}, {high:g})")
     return low, high
@@ -167,15 +167,15 @@ def cspace_grid(source, *, d3=None, n: int = 200, theta1=FULL_TURN, theta2=FULL_
         ``potential`` has shape (n, n), rows theta2, columns theta1.
     """
     field = field_of(source)
-    n = check_int(n, "n", low=3)
+    n = validate_int(n, "n", low=3)
     span1, span2 = _range(theta1, "theta1"), _range(theta2, "theta2")
-    d3 = float(field.goal[2]) if d3 is None else check_scalar(d3, "d3")
+    d3 = float(field.goal[2]) if d3 is None else validate_scalar(d3, "d3")
     periodic = tuple(math.isclose(s[1] - s[0], 2 * math.pi) for s in (span1, span2))
     t1 = _axis(span1, n, periodic[0])
     t2 = _axis(span2, n, periodic[1])
     T1, T2 = np.meshgrid(t1, t2)  # (n, n), rows theta2
     q = np.column_stack([T1.ravel(), T2.ravel(), np.full(T1.size, d3)])
-    check_configuration(q, "grid")
+    validate_configuration(q, "grid")
     values = np.concatenate([field.potential(q[lo:lo + _CHUNK]) for lo in range(0, len(q), _CHUNK)])
     return CSpaceGrid(t1, t2, d3, values.reshape(T1.shape), periodic, field)
 
@@ -336,13 +336,13 @@ def workspace_grid(source, *, z=None, n: int = 200, extent=None, eta=None) -> Wo
     WorkspaceGrid
     """
     field = field_of(source)
-    n = check_int(n, "n", low=3)
-    z = default_slice_height(field) if z is None else check_scalar(z, "z")
+    n = validate_int(n, "n", low=3)
+    z = default_slice_height(field) if z is None else validate_scalar(z, "z")
     if extent is None:
         half = 1.1 * field.arm.reach[1]
     else:
-        half = check_scalar(extent, "extent", low=0.0, low_inclusive=False)
-    eta = field.eta[1] if eta is None else check_scalar(eta, "eta", low=0.0)
+        half = validate_scalar(extent, "extent", low=0.0, low_inclusive=False)
+    eta = field.eta[1] if eta is None else validate_scalar(eta, "eta", low=0.0)
     x = np.linspace(-half, half, n)
     X, Y = np.meshgrid(x, x)
     points = np.stack([X, Y, np.full_like(X, z)], axis=-1)
@@ -351,22 +351,11 @@ def workspace_grid(source, *, z=None, n: int = 200, extent=None, eta=None) -> Wo
     return WorkspaceGrid(x, x.copy(), z, values, eta)
 
 
-@cache
-def _frames_function():
-    """T_0^0..T_0^3 as one numeric function, lambdified once from the symbolic derivation."""
-    import sympy as sp
-
-    from . import symbolic
-
-    args = (symbolic.theta1, symbolic.theta2, symbolic.d3, *symbolic.parameters)
-    return sp.lambdify(args, list(symbolic.cumulative_transforms()), "numpy")
-
-
 def frame_transforms(arm: Scara, q) -> np.ndarray:
     """The DH frames of one configuration: homogeneous transforms :math:`T_0^0 \\ldots T_0^3`.
 
-    The first call lambdifies :func:`scara_course.symbolic.cumulative_transforms` (about a
-    second: SymPy simplifies them); later calls reuse it.
+    Printed from :func:`scara_course.symbolic.cumulative_transforms` into the generated
+    kinematics, like every other formula (no SymPy at run time).
 
     Parameters
     ----------
@@ -381,8 +370,8 @@ def frame_transforms(arm: Scara, q) -> np.ndarray:
     """
     if not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
-    q = check_configuration(q, "q", allow_batch=False)
-    return np.array(_frames_function()(*q, *arm.params), dtype=float)
+    q = validate_configuration(q, "q", allow_batch=False)
+    return arm._eval(gen.frames_array, q).reshape(4, 4, 4)
 
 
 @dataclass(frozen=True)

@@ -36,7 +36,7 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
 from . import maps
-from ._checks import check_choice, check_configuration, check_int
+from ._validation import validate_choice, validate_configuration, validate_int
 from .errors import InputTypeError, InputValueError
 from .kinematics import Scara, joint_difference
 from .trajectory import cycloidal
@@ -77,7 +77,7 @@ def _plan_type():
     return Plan
 
 
-def _check_plan(plan, name: str = "plan"):
+def _validate_plan(plan, name: str = "plan"):
     if not isinstance(plan, _plan_type()):
         raise InputTypeError(f"{name} must be a scara_course.Plan (from plan() or Scenario.plan()), "
                              f"got {type(plan).__name__}")
@@ -183,7 +183,7 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
     """
     if not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
-    pts = arm.body_points(check_configuration(q, "q", allow_batch=False))  # (5, 3)
+    pts = arm.body_points(validate_configuration(q, "q", allow_batch=False))  # (5, 3)
     if color is None:
         color = FRAME_ARM_COLOR if frames else START_COLOR
     style = dict(alpha=alpha, linestyle=linestyle, solid_capstyle="round")
@@ -254,10 +254,10 @@ def draw_trajectory(ax, arm, path, *, snapshots=8, cmap="viridis", traces=True, 
         ``"arms"`` (list of :func:`draw_arm` dicts), ``"O2"``, ``"O3"`` (trace lines, if drawn),
         ``"rows"`` (the path rows drawn).
     """
-    path = check_configuration(path, "path")
+    path = validate_configuration(path, "path")
     if path.ndim != 2 or len(path) < 2:
         raise InputValueError(f"path has shape {path.shape}; expected (K, 3) with K >= 2")
-    snapshots = check_int(snapshots, "snapshots", low=2)
+    snapshots = validate_int(snapshots, "snapshots", low=2)
     rows = np.unique(np.linspace(0, len(path) - 1, snapshots).round().astype(int))
     colormap = plt.get_cmap(cmap)
     out = {"arms": [], "rows": rows}
@@ -299,7 +299,7 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     """
     from .scenarios import REPORT_GOAL, REPORT_START
 
-    check_choice(method, "method", ("fk", "ik"))
+    validate_choice(method, "method", ("fk", "ik"))
     arm = Scara() if arm is None else arm
     q = cycloidal(REPORT_START if q0 is None else q0, REPORT_GOAL if q1 is None else q1, n)
     error_ax = None
@@ -381,7 +381,7 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
     """
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
     rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (len(obstacles),))
-    resolution = check_int(resolution, "resolution", low=4)
+    resolution = validate_int(resolution, "resolution", low=4)
     out = {"points": None, "spheres": [], "labels": []}
     if not len(obstacles):
         return out
@@ -437,8 +437,8 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     -------
     Figure
     """
-    _check_plan(plan)
-    snapshots = check_int(snapshots, "snapshots", low=0)
+    _validate_plan(plan)
+    snapshots = validate_int(snapshots, "snapshots", low=0)
     fig, ax = _axes(ax, projection="3d", figsize=(9.0, 6.5))
     ax.set_autoscale_on(False)  # _fit_3d sets the limits; rescaling after every 3D line is slow
     arm, path = plan.arm, plan.path
@@ -541,7 +541,7 @@ def plot_joints(plan, *, axes=None) -> Figure:
     -------
     Figure
     """
-    _check_plan(plan)
+    _validate_plan(plan)
     if axes is None:
         fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7.0, 5.0), layout="constrained")
     else:
@@ -605,7 +605,7 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     -------
     Figure
     """
-    _check_plan(plan)
+    _validate_plan(plan)
     fig, ax = _axes(ax, figsize=(7.0, 4.8))
     obstacles = plan.obstacles
     ax.set_xlabel("step")
@@ -884,8 +884,8 @@ def animation_rows(n_rows: int, max_frames: int) -> np.ndarray:
     -------
     ndarray of int, shape (min(n_rows, max_frames),)
     """
-    n_rows = check_int(n_rows, "n_rows", low=1)
-    max_frames = check_int(max_frames, "max_frames", low=2)
+    n_rows = validate_int(n_rows, "n_rows", low=1)
+    max_frames = validate_int(max_frames, "max_frames", low=2)
     return np.unique(np.linspace(0, n_rows - 1, min(n_rows, max_frames)).round().astype(int))
 
 
@@ -917,7 +917,7 @@ def animate(plan, *, max_frames=120, interval=60, fig=None, figsize=(6.0, 4.8), 
     FuncAnimation
         With an extra attribute ``rows``, the path row of each frame.
     """
-    _check_plan(plan)
+    _validate_plan(plan)
     rows = animation_rows(len(plan.path), max_frames)
     if fig is None:
         # no layout engine: it would measure the 3D axes again on every frame
@@ -983,6 +983,6 @@ def save_gif(anim_or_plan, path, *, fps=15, max_frames=120, dpi=None) -> pathlib
     if isinstance(anim_or_plan, Animation):
         anim = anim_or_plan
     else:
-        anim = animate(_check_plan(anim_or_plan, "anim_or_plan"), max_frames=max_frames)
-    anim.save(str(target), writer=PillowWriter(fps=check_int(fps, "fps", low=1)), dpi=dpi)
+        anim = animate(_validate_plan(anim_or_plan, "anim_or_plan"), max_frames=max_frames)
+    anim.save(str(target), writer=PillowWriter(fps=validate_int(fps, "fps", low=1)), dpi=dpi)
     return target

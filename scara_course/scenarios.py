@@ -22,11 +22,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._checks import check_configuration
+from ._validation import validate_configuration
 from .errors import InputTypeError, InputValueError, ScenarioError
-from .fields import make_field
+from .fields import field_from_gains
 from .kinematics import Scara
-from .planner import Plan, check_settings, plan
+from .planner import Plan, plan
+from .settings import GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
 
 __all__ = ["REQUIRED_KEYS", "Scenario", "seed_free", "seed_obstacles"]
 
@@ -58,61 +59,60 @@ class Scenario:
     arm: Scara = field(default_factory=Scara)
     name: str = "custom"
     description: str = ""
-    zeta: tuple = (3.0, 2.5)
-    eta: tuple = (0.5, 0.5)
-    rho0: float | tuple = 0.2
-    alpha: float = 1e-4
-    eps: float | None = None
-    max_iters: int = 200_000
-    control_points: str = "origins"
-    escape: bool = False
-    seed: int = 0
-    switch_distance: float | None = None
-    eta_body: float = 0.5
-    max_escapes: int = 10
-    walk_steps: int = 100
-    walk_size: float = 0.02
-    stuck_window: int = 200
-    stuck_progress: float = 0.1
-    contact: float = 1e-3
+    # the defaults are read from the settings' one home, scara_course.settings
+    zeta: tuple = Gains.zeta
+    eta: tuple = Gains.eta
+    rho0: float | tuple = Gains.rho0
+    alpha: float = DescentSettings.alpha
+    eps: float | None = DescentSettings.eps
+    max_iters: int = DescentSettings.max_iters
+    control_points: str = Gains.control_points
+    escape: bool = DescentSettings.escape
+    seed: int = DescentSettings.seed
+    switch_distance: float | None = Gains.switch_distance
+    eta_body: float = Gains.eta_body
+    max_escapes: int = DescentSettings.max_escapes
+    walk_steps: int = DescentSettings.walk_steps
+    walk_size: float = DescentSettings.walk_size
+    stuck_window: int = DescentSettings.stuck_window
+    stuck_progress: float = DescentSettings.stuck_progress
+    contact: float = DescentSettings.contact
 
     def __post_init__(self):
         set_ = object.__setattr__
         if self.arm is None:
             set_(self, "arm", Scara())
-        set_(self, "start", check_configuration(self.start, "start", allow_batch=False))
+        set_(self, "start", validate_configuration(self.start, "start", allow_batch=False))
         for key in ("name", "description"):
             if not isinstance(getattr(self, key), str):
                 raise InputTypeError(f"{key} must be a string, got {getattr(self, key)!r}")
-        field_ = make_field(self.goal, self.obstacles, arm=self.arm, zeta=self.zeta, eta=self.eta, rho0=self.rho0,
-                            switch_distance=self.switch_distance, control_points=self.control_points,
-                            eta_body=self.eta_body)
+        gains = Gains(**{key: getattr(self, key) for key in GAIN_KEYS})
+        settings = DescentSettings(**{key: getattr(self, key) for key in SCENARIO_KEYS if key not in GAIN_KEYS})
+        field_ = field_from_gains(self.goal, self.obstacles, self.arm, gains)
         # a file whose start or goal the arm cannot reach is refused when read, not when planned
-        self.arm.check_limits(self.start, "start")
-        self.arm.check_limits(field_.goal, "goal")
-        settings = check_settings(self.alpha, self.eps, self.max_iters, self.escape, self.seed, self.max_escapes,
-                                  self.walk_steps, self.walk_size, self.stuck_window, self.stuck_progress,
-                                  self.contact, "auto")
-        # store plain Python values: what to_json writes and from_json reads back, exactly
+        self.arm.validate_limits(self.start, "start")
+        self.arm.validate_limits(field_.goal, "goal")
+        # store the validated, plain Python values: what to_json writes and from_json reads back, exactly
         set_(self, "goal", field_.goal)
         set_(self, "obstacles", field_.obstacles)
-        set_(self, "zeta", field_.zeta)
-        set_(self, "eta", field_.eta)
-        set_(self, "eta_body", field_.eta_body)
-        set_(self, "switch_distance", field_.switch_distance)
-        set_(self, "rho0", float(self.rho0) if np.ndim(self.rho0) == 0 else tuple(field_.rho0.tolist()))
-        for key in ("alpha", "max_iters", "escape", "seed", "max_escapes", "walk_steps", "walk_size",
-                    "stuck_window", "stuck_progress", "contact"):
-            set_(self, key, settings[key])
-        if self.eps is not None:
-            set_(self, "eps", settings["eps"])
+        for source in (gains, settings):
+            for key, value in source.keywords().items():
+                if key != "backend":
+                    set_(self, key, value)
+
+    @property
+    def gains(self) -> Gains:
+        """This scenario's gains, a :class:`~scara_course.settings.Gains`."""
+        return Gains(**{key: getattr(self, key) for key in GAIN_KEYS})
+
+    @property
+    def descent(self) -> DescentSettings:
+        """This scenario's descent settings, a :class:`~scara_course.settings.DescentSettings`."""
+        return DescentSettings(**{key: getattr(self, key) for key in SCENARIO_KEYS if key not in GAIN_KEYS})
 
     def plan_keywords(self) -> dict:
-        """The keywords this scenario passes to :func:`plan`."""
-        keys = ("zeta", "eta", "rho0", "alpha", "eps", "max_iters", "control_points", "escape", "seed",
-                "switch_distance", "eta_body", "max_escapes", "walk_steps", "walk_size", "stuck_window",
-                "stuck_progress", "contact")
-        return {k: getattr(self, k) for k in keys}
+        """The keywords this scenario passes to :func:`plan`: every setting but ``backend``."""
+        return {key: getattr(self, key) for key in SCENARIO_KEYS}
 
     def plan(self, **overrides) -> Plan:
         """Run :func:`scara_course.planner.plan` on this scenario; keywords override its settings.

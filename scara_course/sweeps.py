@@ -41,7 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._checks import check_int, check_scalar
+from ._validation import validate_int, validate_scalar
 from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from .geometry import body_distances
 from .planner import STATUSES, Plan, plan_many
@@ -186,7 +186,7 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
     if not isinstance(scenario, Scenario):
         raise InputTypeError(f"scenario must be a scara_course.Scenario, got {type(scenario).__name__}")
     base = scenario.obstacles
-    index = check_int(index, "index", low=0)
+    index = validate_int(index, "index", low=0)
     if index > len(base):
         raise InputValueError(f"index must be at most {len(base)} (the scenario has {len(base)} obstacles; "
                               f"index {len(base)} adds one), got {index}")
@@ -195,7 +195,7 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
     xs, ys = _grid_axis(xs, "xs"), _grid_axis(ys, "ys")
     if z is None:
         z = float(base[index, 2]) if index < len(base) else 0.0
-    z = check_scalar(z, "z")
+    z = validate_scalar(z, "z")
     added = index == len(base)
     if added:
         if np.ndim(scenario.rho0):
@@ -218,7 +218,7 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
 
     # cells whose start or goal touches the moved obstacle cannot be planned (plan() would raise
     # CollisionError): the same test as plan()'s, for all cells at once
-    contact = check_scalar(keywords.get("contact", 1e-3), "contact", low=0.0)
+    contact = validate_scalar(keywords.get("contact", 1e-3), "contact", low=0.0)
     near = np.full(len(cells), np.inf)
     for q in (scenario.start, scenario.goal):
         near = np.minimum(near, body_distances(scenario.arm.body_points(q), cells).min(axis=0))

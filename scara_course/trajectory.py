@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._checks import check_configuration, check_int
+from ._validation import validate_configuration, validate_int
 
 __all__ = ["cycloidal"]
 
@@ -31,8 +31,8 @@ def cycloidal(q0, q1, n: int) -> np.ndarray:
     -------
     ndarray, shape (n, 3)
     """
-    start = check_configuration(q0, "q0", allow_batch=False)
-    end = check_configuration(q1, "q1", allow_batch=False)
-    n = check_int(n, "n", low=2, high=10_000_000)
+    start = validate_configuration(q0, "q0", allow_batch=False)
+    end = validate_configuration(q1, "q1", allow_batch=False)
+    n = validate_int(n, "n", low=2, high=10_000_000)
     tau = np.linspace(0.0, 1.0, n)[:, None]
     return start + (end - start) * (tau - np.sin(2.0 * np.pi * tau) / (2.0 * np.pi))

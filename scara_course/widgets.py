@@ -46,8 +46,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from ._checks import check_obstacles
-from .errors import InputTypeError
+from ._validation import validate_obstacles
+from .errors import INPUT_ERRORS, InputTypeError
 from .planner import plan as run_plan
 from .scenarios import Scenario, seed_obstacles
 
@@ -151,6 +151,10 @@ class ObstacleExplorer(widgets.VBox):
         self.add_button.on_click(lambda _button: self._guarded(self.add_obstacle))
         self.remove_button.on_click(lambda _button: self._guarded(self.remove_obstacle))
 
+        # the settings the next plan uses: the scenario's own, every one of them, until a control
+        # changes one (controls edit these objects; nothing lists the planner's keywords again)
+        self.gains = scenario.gains
+        self.descent = scenario.descent
         rho0 = float(np.min(scenario.rho0)) if np.ndim(scenario.rho0) else float(scenario.rho0)
         self.zeta2 = self._slider(widgets.FloatSlider, "zeta2", "ζ2 (attract O2)", scenario.zeta[0],
                                   min=0.0, max=10.0, step=0.1)
@@ -170,8 +174,8 @@ class ObstacleExplorer(widgets.VBox):
                                            icon="random", tooltip="seeded random walks out of local minima",
                                            layout=widgets.Layout(width="auto"))
         self.escape.add_class("scara-escape")
-        for control in (self.control_points, self.escape):
-            control.observe(self._on_change, names="value")
+        for key, control in (("control_points", self.control_points), ("escape", self.escape)):
+            control.observe(self._setting_changed(key), names="value")
 
         with self.hold_updates(update=False):
             for point in scenario.obstacles:
@@ -199,7 +203,7 @@ class ObstacleExplorer(widgets.VBox):
         slider = kind(value=value, description=description, continuous_update=False, style=_SLIDER_STYLE,
                       layout=widgets.Layout(width="340px"), **options)
         slider.add_class(f"scara-{key}")
-        slider.observe(self._on_change, names="value")
+        slider.observe(self._setting_changed(key), names="value")
         return slider
 
     def _add_row(self, point) -> None:
@@ -240,8 +244,9 @@ class ObstacleExplorer(widgets.VBox):
             angle = -0.5 * math.pi + 0.9 * len(self.obstacle_sliders)
             radius = 0.75 * self._reach
             point = (radius * math.cos(angle), radius * math.sin(angle), 0.5 * self.scenario.arm.d1)
-        point = check_obstacles(point, "point")[0]
+        point = validate_obstacles(point, "point")[0]
         self._add_row(point)
+        self._obstacles_changed(len(self.obstacle_sliders))
         self._sync_buttons()
         self.update()
 
@@ -253,6 +258,7 @@ class ObstacleExplorer(widgets.VBox):
             slider.unobserve(self._on_change, names="value")
             slider.close()
         self.obstacle_box.children = self.obstacle_box.children[:-1]
+        self._obstacles_changed(len(self.obstacle_sliders))
         self._sync_buttons()
         self.update()
 
@@ -263,12 +269,13 @@ class ObstacleExplorer(widgets.VBox):
         ----------
         points : array_like, shape (M, 3)
         """
-        points = check_obstacles(points, "points")
+        points = validate_obstacles(points, "points")
         with self.hold_updates():
             while self.obstacle_sliders:
                 self.remove_obstacle()
             for p in points:
                 self._add_row(p)
+            self._obstacles_changed(len(self.obstacle_sliders))
             self._sync_buttons()
 
     @contextlib.contextmanager
@@ -289,15 +296,46 @@ class ObstacleExplorer(widgets.VBox):
                 self.update()
 
     def planner_keywords(self) -> dict:
-        """The keywords the next update passes to :func:`scara_course.planner.plan`."""
-        scenario = self.scenario
-        alpha = float(self.alpha.value)
-        eps = None if scenario.eps is None else scenario.eps * alpha / scenario.alpha
-        eta = float(self.eta.value)
-        return dict(arm=scenario.arm, zeta=(float(self.zeta2.value), float(self.zeta3.value)), eta=(eta, eta),
-                    eta_body=eta, rho0=float(self.rho0.value), alpha=alpha, eps=eps, max_iters=scenario.max_iters,
-                    control_points=self.control_points.value, escape=bool(self.escape.value), seed=scenario.seed,
-                    switch_distance=scenario.switch_distance)
+        """The keywords the next update passes to :func:`scara_course.planner.plan`.
+
+        Every setting of the scenario (:data:`scara_course.settings.SCENARIO_KEYS`), as the
+        controls have changed them since.
+        """
+        return {"arm": self.scenario.arm, **self.gains.keywords(), **self.descent.keywords()}
+
+    def _apply_setting(self, key: str, value) -> None:
+        """Fold one control's new value into the settings, then replan."""
+        gains, descent = self.gains, self.descent
+        if key == "zeta2":
+            gains = gains.replace(zeta=(float(value), gains.zeta[1]))
+        elif key == "zeta3":
+            gains = gains.replace(zeta=(gains.zeta[0], float(value)))
+        elif key == "eta":  # one slider for O2, O3 and the links alike
+            gains = gains.replace(eta=(float(value), float(value)), eta_body=float(value))
+        elif key == "rho0":
+            gains = gains.replace(rho0=float(value))
+        elif key == "control_points":
+            gains = gains.replace(control_points=value)
+        elif key == "alpha":  # eps, when the scenario sets one, keeps its ratio to alpha
+            eps = None if descent.eps is None else descent.eps * float(value) / descent.alpha
+            descent = descent.replace(alpha=float(value), eps=eps)
+        elif key == "escape":
+            descent = descent.replace(escape=bool(value))
+        self.gains, self.descent = gains, descent
+        self.update()
+
+    def _setting_changed(self, key: str):
+        def callback(change) -> None:
+            self._guarded(lambda: self._apply_setting(key, change["new"]))
+
+        return callback
+
+    def _obstacles_changed(self, count: int) -> None:
+        """Keep a per-obstacle rho0 as long as the obstacle list (a new obstacle gets the slider's)."""
+        rho0 = self.gains.rho0
+        if isinstance(rho0, tuple) and len(rho0) != count:
+            extra = (float(self.rho0.value),) * max(0, count - len(rho0))
+            self.gains = self.gains.replace(rho0=(rho0 + extra)[:count])
 
     def update(self) -> None:
         """Replan from the current controls and redraw; any error goes to the status line."""
@@ -308,7 +346,7 @@ class ObstacleExplorer(widgets.VBox):
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
                 result = run_plan(self.scenario.start, self.scenario.goal, self.obstacles, **self.planner_keywords())
-        except (ValueError, TypeError) as exc:  # every scara_course input error is one of these
+        except INPUT_ERRORS as exc:  # the package's own input errors; anything else is a bug
             self._reject(exc)
             return
         except Exception as exc:  # a bug: show it rather than lose it in the kernel log
@@ -332,7 +370,7 @@ class ObstacleExplorer(widgets.VBox):
         try:
             action()
         except Exception as exc:
-            self._reject(exc, internal=not isinstance(exc, (ValueError, TypeError)))
+            self._reject(exc, internal=not isinstance(exc, INPUT_ERRORS))
 
     def _set_status(self, kind: str, text: str) -> None:
         for cls in _STATUS_CLASSES.values():

@@ -414,7 +414,7 @@ def test_tiny_alpha_does_not_overflow_the_compiled_loop():
     (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", [0.1, 0.2]), InputValueError, "s has shape (2,)"),
     (lambda: ARM.clip(None), InputTypeError, "q is None"),
     (lambda: ARM.within_limits("abc"), InputTypeError, "q is a string"),
-    (lambda: ARM.check_limits(np.zeros((3, 1))), InputValueError, "has shape (3, 1)"),
+    (lambda: ARM.validate_limits(np.zeros((3, 1))), InputValueError, "has shape (3, 1)"),
 ])
 def test_small_entry_points_check_their_input(call, error, words):
     with pytest.raises(error) as info:

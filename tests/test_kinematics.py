@@ -294,7 +294,7 @@ def test_configurable_limits():
     np.testing.assert_array_equal(arm.clip(q), [[0.5, 1.0, 0.1], [1.5, 1.0, 0.1], [0.5, 0.0, 0.1], [0.5, 1.0, 0.25]])
     for bad, label in zip(q[1:], ("theta1", "theta2", "d3"), strict=True):
         with pytest.raises(JointLimitError, match=f"start has {label}"):
-            arm.check_limits(bad, "start")
+            arm.validate_limits(bad, "start")
     # ik answers are checked against the limits too: the "up" branch needs theta2 < 0
     p = arm.end_effector([0.2, 1.0, 0.1])
     arm.ik(p, "down")

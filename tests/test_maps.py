@@ -12,16 +12,11 @@ from scara_course import fields, maps
 from scara_course.errors import InputTypeError, InputValueError
 
 
-@pytest.fixture(scope="module")
-def obstacles_plan():
-    return sc.seed_obstacles().plan()
-
-
-def test_field_of_accepts_plan_scenario_and_field(obstacles_plan):
+def test_field_of_accepts_plan_scenario_and_field(obstacle_plan):
     scenario = sc.seed_obstacles()
     q = np.array([[0.3, 0.4, 0.1], [1.0, -2.0, 0.25]])
     expected = fields.potential(q, scenario.goal, scenario.obstacles)
-    for source in (scenario, obstacles_plan, obstacles_plan.field):
+    for source in (scenario, obstacle_plan, obstacle_plan.field):
         np.testing.assert_allclose(maps.field_of(source).potential(q), expected)
     with pytest.raises(InputTypeError, match="source"):
         maps.field_of("seed-obstacles")
@@ -164,16 +159,16 @@ def test_frame_transforms_agree_with_the_generated_kinematics():
         maps.frame_transforms("arm", [0, 0, 0])
 
 
-def test_closest_approach_is_the_body_clearance(obstacles_plan):
-    approaches = maps.closest_approach(obstacles_plan)
+def test_closest_approach_is_the_body_clearance(obstacle_plan):
+    approaches = maps.closest_approach(obstacle_plan)
     assert [a.obstacle for a in approaches] == [0, 1, 2]
-    np.testing.assert_allclose([a.distance for a in approaches], obstacles_plan.clearance["body"])
+    np.testing.assert_allclose([a.distance for a in approaches], obstacle_plan.clearance["body"])
     for a in approaches:
-        body = obstacles_plan.arm.body_points(obstacles_plan.path[a.row])
+        body = obstacle_plan.arm.body_points(obstacle_plan.path[a.row])
         start, end = body[a.segment], body[a.segment + 1]
         # the point lies on that segment, at the stated distance from the obstacle
         cross = np.linalg.norm(np.cross(a.point - start, end - start))
         assert cross == pytest.approx(0.0, abs=1e-12)
-        assert np.linalg.norm(a.point - obstacles_plan.obstacles[a.obstacle]) == pytest.approx(a.distance)
+        assert np.linalg.norm(a.point - obstacle_plan.obstacles[a.obstacle]) == pytest.approx(a.distance)
     assert approaches[1].segment == 3  # the report's plan: the quill grazes b2
     assert maps.closest_approach(sc.seed_free().plan(alpha=1e-3)) == []

@@ -29,9 +29,9 @@ def _no_figure_leak(no_figure_leak):
 
 
 @pytest.fixture(scope="module")
-def plans():
+def plans(obstacle_plan):
     scenario = sc.seed_obstacles()
-    return {"obstacles": scenario.plan(), "free": sc.seed_free().plan(alpha=1e-3),
+    return {"obstacles": obstacle_plan, "free": sc.seed_free().plan(alpha=1e-3),
             "quick": scenario.plan(alpha=1e-3), "short": scenario.plan(max_iters=500)}
 
 

@@ -1,4 +1,4 @@
-"""Input validators shared by every public function (``check_*``, as in pytransform3d).
+"""Input validators shared by every public function (``validate_*``; ``check_*`` is the students' exercise checks).
 
 Each validator turns user input into a float64 array of a known shape or raises an
 :mod:`scara_course.errors` exception whose message names the argument and says what was
@@ -66,7 +66,7 @@ def _as_real_array(value, name: str, expected: str) -> np.ndarray:
     return raw.astype(np.float64)
 
 
-def check_vectors(value, name: str, *, allow_batch: bool = True) -> np.ndarray:
+def validate_vectors(value, name: str, *, allow_batch: bool = True) -> np.ndarray:
     """Check one 3-vector, shape (3,), or a batch, shape (N, 3); return float64.
 
     Raises
@@ -86,13 +86,13 @@ def check_vectors(value, name: str, *, allow_batch: bool = True) -> np.ndarray:
     return arr
 
 
-def check_configuration(q, name: str = "q", *, allow_batch: bool = True) -> np.ndarray:
+def validate_configuration(q, name: str = "q", *, allow_batch: bool = True) -> np.ndarray:
     """Check a configuration (theta1, theta2, d3), shape (3,) or (N, 3).
 
     Angles are in radians; a magnitude above 2*pi is almost always degrees typed by mistake,
     so it draws a :class:`DegreesWarning` (it is still accepted: angles wrap).
     """
-    arr = check_vectors(q, name, allow_batch=allow_batch)
+    arr = validate_vectors(q, name, allow_batch=allow_batch)
     angles = arr[..., :2]
     if np.any(np.abs(angles) > TWO_PI + 1e-9):
         worst = float(angles.flat[np.argmax(np.abs(angles))])
@@ -105,7 +105,7 @@ def check_configuration(q, name: str = "q", *, allow_batch: bool = True) -> np.n
     return arr
 
 
-def check_obstacles(obstacles, name: str = "obstacles") -> np.ndarray:
+def validate_obstacles(obstacles, name: str = "obstacles") -> np.ndarray:
     """Check point obstacles: empty, one point (3,) or many (M, 3); return shape (M, 3)."""
     if obstacles is None:
         raise InputTypeError(f"{name} is None; expected shape (M, 3) (use () for no obstacles)")
@@ -124,7 +124,7 @@ def check_obstacles(obstacles, name: str = "obstacles") -> np.ndarray:
     return arr
 
 
-def check_scalar(value, name: str, *, low: float | None = None, low_inclusive: bool = True,
+def validate_scalar(value, name: str, *, low: float | None = None, low_inclusive: bool = True,
                  high: float | None = None) -> float:
     """Check one finite real number, optionally bounded below (inclusive or strict) and above."""
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
@@ -143,7 +143,7 @@ def check_scalar(value, name: str, *, low: float | None = None, low_inclusive: b
     return x
 
 
-def check_int(value, name: str, *, low: int, high: int | None = None) -> int:
+def validate_int(value, name: str, *, low: int, high: int | None = None) -> int:
     """Check an integer low <= value (<= high, if given); bools refused."""
     if isinstance(value, bool) or not isinstance(value, (numbers.Integral, np.integer)):
         raise InputTypeError(f"{name} must be an integer, got {type(value).__name__} {value!r}")
@@ -154,7 +154,7 @@ def check_int(value, name: str, *, low: int, high: int | None = None) -> int:
     return int(value)
 
 
-def check_gains(value, name: str, n: int) -> tuple[float, ...]:
+def validate_gains(value, name: str, n: int) -> tuple[float, ...]:
     """Check n non-negative gains; a single number is used for all n."""
     if isinstance(value, (numbers.Real, np.floating, np.integer)) and not isinstance(value, bool):
         value = (value,) * n
@@ -166,13 +166,13 @@ def check_gains(value, name: str, n: int) -> tuple[float, ...]:
         raise InputTypeError(f"{name} must be {n} non-negative numbers, got {value!r}") from None
     if len(items) != n:
         raise InputValueError(f"{name} must have {n} entries, got {len(items)}")
-    return tuple(check_scalar(v, f"{name}[{i}]", low=0.0) for i, v in enumerate(items))
+    return tuple(validate_scalar(v, f"{name}[{i}]", low=0.0) for i, v in enumerate(items))
 
 
-def check_rho0(rho0, n_obstacles: int, name: str = "rho0") -> np.ndarray:
+def validate_rho0(rho0, n_obstacles: int, name: str = "rho0") -> np.ndarray:
     """Check the radius of influence: one positive value, or one per obstacle; return (M,)."""
     if np.ndim(rho0) == 0:
-        value = check_scalar(rho0, name, low=0.0, low_inclusive=False)
+        value = validate_scalar(rho0, name, low=0.0, low_inclusive=False)
         return np.full(n_obstacles, value)
     arr = _as_real_array(rho0, name, f"one number or {n_obstacles} numbers")
     if arr.shape != (n_obstacles,):
@@ -183,7 +183,7 @@ def check_rho0(rho0, n_obstacles: int, name: str = "rho0") -> np.ndarray:
     return arr
 
 
-def check_choice(value, name: str, choices: tuple[str, ...]) -> str:
+def validate_choice(value, name: str, choices: tuple[str, ...]) -> str:
     """Check that value is one of the allowed strings."""
     if value not in choices:
         raise InputValueError(f"{name} must be one of {', '.join(map(repr, choices))}; got {value!r}")

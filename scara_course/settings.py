@@ -1,0 +1,203 @@
+"""The planner's settings, each default and each validation written once.
+
+Two frozen dataclasses, in the manner of matplotlib's validated ``rcParams``:
+
+* :class:`Gains`: what shapes the potential field (``zeta``, ``eta``, ``rho0``,
+  ``switch_distance``, ``control_points``, ``eta_body``);
+* :class:`DescentSettings`: how the descent walks it (``alpha``, ``eps``, ``max_iters``, the
+  stuck test, the escape walks, ``contact``, ``backend``).
+
+Every entry point takes its defaults and its checks from here: :func:`scara_course.plan`,
+:func:`scara_course.plan_many`, :class:`scara_course.Scenario`, :func:`scara_course.fields.potential`
+and :func:`~scara_course.fields.torque`, the explorer and the maps. Building one validates
+it, so an instance is always good to plan with::
+
+    >>> Gains(zeta=(4.0, 2.5)).zeta
+    (4.0, 2.5)
+    >>> DescentSettings(alpha=1e-3).tolerance
+    0.002
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import numbers
+from dataclasses import dataclass
+
+import numpy as np
+
+from ._validation import (
+    _as_real_array,
+    validate_choice,
+    validate_gains,
+    validate_int,
+    validate_rho0,
+    validate_scalar,
+)
+from .errors import InputTypeError, InputValueError
+
+__all__ = ["BACKENDS", "CONTROL_POINTS", "DESCENT_KEYS", "GAIN_KEYS", "MAX_ITERS", "DescentSettings", "Gains"]
+
+CONTROL_POINTS = ("origins", "links")
+BACKENDS = ("auto", "python", "numba")
+MAX_ITERS = 10_000_000  # the path buffer is allocated up front: 10 million steps is 240 MB
+
+
+def _is_number(value) -> bool:
+    if isinstance(value, np.ndarray):
+        return value.ndim == 0
+    return value is None or isinstance(value, (numbers.Number, np.generic, str, bytes))
+
+
+@dataclass(frozen=True)
+class Gains:
+    """The field's gains, validated.
+
+    Parameters
+    ----------
+    zeta : (float, float)
+        Attractive gains of O2 and O3 (the report: 3.0, 2.5); one number is used for both.
+    eta : (float, float)
+        Repulsive gains of O2 and O3 (the report: 0.5, 0.5); one number is used for both.
+    rho0 : float or tuple of float
+        Radius of influence, one for all obstacles or one per obstacle (checked against the
+        number of obstacles by :func:`scara_course.fields.make_field`).
+    switch_distance : float or None
+        Switch to Spong's conic well beyond this distance from the goal; None for parabolic.
+    control_points : {"origins", "links"}
+        ``"links"`` adds floating repulsive control points on the body segments.
+    eta_body : float
+        Repulsive gain of the floating control points.
+    """
+
+    zeta: tuple = (3.0, 2.5)
+    eta: tuple = (0.5, 0.5)
+    rho0: float | tuple = 0.2
+    switch_distance: float | None = None
+    control_points: str = "origins"
+    eta_body: float = 0.5
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        set_(self, "zeta", validate_gains(self.zeta, "zeta", 2))
+        set_(self, "eta", validate_gains(self.eta, "eta", 2))
+        if _is_number(self.rho0):
+            set_(self, "rho0", validate_scalar(self.rho0, "rho0", low=0.0, low_inclusive=False))
+        else:
+            radii = _as_real_array(self.rho0, "rho0", "one number or one number per obstacle")
+            set_(self, "rho0", tuple(validate_rho0(radii, len(radii) if radii.ndim == 1 else -1).tolist()))
+        if self.switch_distance is not None:
+            set_(self, "switch_distance",
+                 validate_scalar(self.switch_distance, "switch_distance", low=0.0, low_inclusive=False))
+        validate_choice(self.control_points, "control_points", CONTROL_POINTS)
+        set_(self, "eta_body", validate_scalar(self.eta_body, "eta_body", low=0.0))
+
+    def keywords(self) -> dict:
+        """The gains as keyword arguments of :func:`scara_course.plan`."""
+        return {key: getattr(self, key) for key in GAIN_KEYS}
+
+    def replace(self, **changes) -> Gains:
+        """A copy with some gains changed (validated again).
+
+        Parameters
+        ----------
+        **changes
+            Fields of this class and their new values.
+        """
+        return dataclasses.replace(self, **changes)
+
+
+@dataclass(frozen=True)
+class DescentSettings:
+    r"""How the descent walks the field, validated.
+
+    Parameters
+    ----------
+    alpha : float
+        Step length in joint space (> 0).
+    eps : float or None
+        Stop when :math:`\lVert q - q_f\rVert < \varepsilon`; None means ``2 * alpha``
+        (:attr:`tolerance` is the value used); must be >= alpha.
+    max_iters : int
+        Most steps taken, 1 to :data:`MAX_ITERS`.
+    escape : bool
+        Escape local minima by seeded random walks.
+    seed : int
+        Seed of the random walks.
+    max_escapes, walk_steps, walk_size : int, int, float
+        Bound on the number of walks, their length in steps and the size of a step.
+    stuck_window, stuck_progress : int, float
+        Stuck test: net progress over ``stuck_window`` steps below ``stuck_progress`` of the
+        distance walked.
+    contact : float
+        Distance at which a point obstacle counts as touching the body.
+    backend : {"auto", "python", "numba"}
+        Which descent loop runs; both give identical paths.
+    """
+
+    alpha: float = 1e-4
+    eps: float | None = None
+    max_iters: int = 200_000
+    escape: bool = False
+    seed: int = 0
+    max_escapes: int = 10
+    walk_steps: int = 100
+    walk_size: float = 0.02
+    stuck_window: int = 200
+    stuck_progress: float = 0.1
+    contact: float = 1e-3
+    backend: str = "auto"
+
+    def __post_init__(self):
+        set_ = object.__setattr__
+        alpha = validate_scalar(self.alpha, "alpha", low=0.0, low_inclusive=False)
+        set_(self, "alpha", alpha)
+        if self.eps is not None:
+            eps = validate_scalar(self.eps, "eps", low=0.0, low_inclusive=False)
+            if eps < alpha:
+                raise InputValueError(
+                    f"eps = {eps:g} is smaller than alpha = {alpha:g}: with normalised steps of length alpha "
+                    f"the loop could step over the goal forever; use eps >= alpha (default 2 * alpha)")
+            set_(self, "eps", eps)
+        set_(self, "max_iters", validate_int(self.max_iters, "max_iters", low=1, high=MAX_ITERS))
+        if not isinstance(self.escape, (bool, np.bool_)):
+            raise InputTypeError(f"escape must be True or False, got {self.escape!r}")
+        set_(self, "escape", bool(self.escape))
+        set_(self, "seed", validate_int(self.seed, "seed", low=0))
+        set_(self, "max_escapes", validate_int(self.max_escapes, "max_escapes", low=0))
+        set_(self, "walk_steps", validate_int(self.walk_steps, "walk_steps", low=1))
+        set_(self, "walk_size", validate_scalar(self.walk_size, "walk_size", low=0.0, low_inclusive=False))
+        set_(self, "stuck_window", validate_int(self.stuck_window, "stuck_window", low=2))
+        set_(self, "stuck_progress", validate_scalar(self.stuck_progress, "stuck_progress", low=0.0, high=1.0))
+        set_(self, "contact", validate_scalar(self.contact, "contact", low=0.0))
+        validate_choice(self.backend, "backend", BACKENDS)
+
+    @property
+    def tolerance(self) -> float:
+        """The eps the descent stops at: ``eps``, or ``2 * alpha`` when eps is None."""
+        return 2.0 * self.alpha if self.eps is None else self.eps
+
+    @property
+    def min_progress(self) -> float:
+        """The stuck test's threshold: net progress below this over ``stuck_window`` steps is stuck."""
+        return self.stuck_progress * self.stuck_window * self.alpha
+
+    def keywords(self) -> dict:
+        """The settings as keyword arguments of :func:`scara_course.plan`."""
+        return {key: getattr(self, key) for key in DESCENT_KEYS}
+
+    def replace(self, **changes) -> DescentSettings:
+        """A copy with some settings changed (validated again).
+
+        Parameters
+        ----------
+        **changes
+            Fields of this class and their new values.
+        """
+        return dataclasses.replace(self, **changes)
+
+
+GAIN_KEYS = tuple(f.name for f in dataclasses.fields(Gains))
+DESCENT_KEYS = tuple(f.name for f in dataclasses.fields(DescentSettings))
+# what a scenario or the explorer carries: everything but the backend, which is the machine's business
+SCENARIO_KEYS = GAIN_KEYS + tuple(key for key in DESCENT_KEYS if key != "backend")
