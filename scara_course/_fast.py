@@ -26,6 +26,8 @@ import types
 import numpy as np
 
 from . import _descent
+from .fields import make_field
+from .settings import DescentSettings
 
 __all__ = ["available", "cache_enabled", "kernel", "unavailable_reason"]
 
@@ -108,9 +110,6 @@ def _warm_up(many) -> None:
     on a one-obstacle field with floating control points (so every branch of the loop is
     typed as the planner will call it).
     """
-    from .fields import make_field
-    from .settings import DescentSettings
-
     field_ = make_field((0.0, 0.5, 0.1), ((0.6, 0.6, 0.1),), control_points="links")
     settings = DescentSettings(max_iters=2)
     ints = np.zeros(1, dtype=np.int64)

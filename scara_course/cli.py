@@ -24,7 +24,9 @@ import sys
 import warnings
 from collections.abc import Sequence
 
+from . import __version__
 from .errors import INPUT_ERRORS, ScenarioError
+from .scenarios import Scenario, seed_free, seed_obstacles
 
 __all__ = ["FIGURES", "build_parser", "main", "write_figures"]
 
@@ -80,8 +82,6 @@ def _output_dir(value: str) -> pathlib.Path:
 
 def _plan_report_scenarios(progress) -> dict:
     """The three plans behind the figures: seed-free, seed-obstacles, seed-obstacles with links."""
-    from .scenarios import seed_free, seed_obstacles
-
     plans = {}
     for key, make, kwargs in (("free", seed_free, {}), ("obstacles", seed_obstacles, {}),
                               ("links", seed_obstacles, {"control_points": "links"})):
@@ -155,8 +155,6 @@ def _cmd_figures(args) -> int:
 
 
 def _load_scenario(args):
-    from .scenarios import Scenario, seed_free, seed_obstacles
-
     if args.file is not None:
         try:
             return Scenario.from_json(pathlib.Path(args.file))
@@ -255,8 +253,6 @@ def _cmd_make_assignments(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``scara-course`` (its usage errors raise :class:`UsageError`)."""
     parser = _Parser(prog=PROG, description="Path planning for a SCARA arm with artificial potential fields.")
-    from . import __version__
-
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 

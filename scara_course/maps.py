@@ -27,7 +27,7 @@ import numpy as np
 from . import _generated as gen
 from ._validation import validate_configuration, validate_int, validate_scalar
 from .errors import InputTypeError, InputValueError
-from .fields import Field, make_field, repulsive_potential
+from .fields import Field, repulsive_potential
 from .geometry import closest_on_segment
 from .kinematics import Scara, wrap_angle
 
@@ -61,19 +61,12 @@ def field_of(source) -> Field:
     -------
     Field
     """
-    # imported here: planner and scenarios sit above fields; maps must not import them at top level
-    from .planner import Plan
-    from .scenarios import Scenario
-
     if isinstance(source, Field):
         return source
-    if isinstance(source, Plan):
-        return source.field
-    if isinstance(source, Scenario):
-        kw = source.plan_keywords()
-        return make_field(source.goal, source.obstacles, arm=source.arm, zeta=kw["zeta"], eta=kw["eta"],
-                          rho0=kw["rho0"], switch_distance=kw["switch_distance"],
-                          control_points=kw["control_points"], eta_body=kw["eta_body"])
+    # a Plan's field, or a Scenario's (maps sits below both, so it asks rather than imports them)
+    field_ = getattr(source, "field", None)
+    if isinstance(field_, Field):
+        return field_
     raise InputTypeError(f"source must be a Plan, a Scenario or a Field, got {type(source).__name__}")
 
 

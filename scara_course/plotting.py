@@ -39,6 +39,8 @@ from . import maps
 from ._validation import validate_choice, validate_configuration, validate_int
 from .errors import InputTypeError, InputValueError
 from .kinematics import Scara, joint_difference
+from .planner import Plan
+from .scenarios import REPORT_GOAL, REPORT_START, Scenario
 from .trajectory import cycloidal
 
 __all__ = [
@@ -72,8 +74,6 @@ _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more poin
 
 # -- helpers ---------------------------------------------------------------------------------
 def _plan_type():
-    from .planner import Plan
-
     return Plan
 
 
@@ -297,8 +297,6 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     -------
     Figure
     """
-    from .scenarios import REPORT_GOAL, REPORT_START
-
     validate_choice(method, "method", ("fk", "ik"))
     arm = Scara() if arm is None else arm
     q = cycloidal(REPORT_START if q0 is None else q0, REPORT_GOAL if q1 is None else q1, n)
@@ -726,8 +724,6 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
         out["path"] = ax.plot(line[:, 0], line[:, 1], color="white", linewidth=2.0, label="path (projected)")[0]
         start = source.start
     else:
-        from .scenarios import Scenario
-
         start = source.start if isinstance(source, Scenario) else None
     goal = maps.split_wrapped(field.goal[None, :2], span)[0]
     out["goal"] = ax.plot(*goal, marker="*", markersize=14, color="gold", markeredgecolor="k", linestyle="none",
@@ -858,8 +854,6 @@ def potential_map(plan_or_scenario, *, d3=None, n=200, z=None, figsize=(13.0, 5.
     -------
     Figure
     """
-    from .scenarios import Scenario
-
     if not isinstance(plan_or_scenario, (_plan_type(), Scenario)):
         raise InputTypeError(f"plan_or_scenario must be a Plan or a Scenario, got {type(plan_or_scenario).__name__}")
     fig, (left, right) = plt.subplots(1, 2, figsize=figsize, layout="constrained")

@@ -18,13 +18,13 @@ import math
 import os
 import pathlib
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from ._validation import validate_configuration
 from .errors import InputTypeError, InputValueError, ScenarioError
-from .fields import field_from_gains
+from .fields import Field, field_from_gains
 from .kinematics import Scara
 from .planner import Plan, plan
 from .settings import GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
@@ -55,8 +55,8 @@ class Scenario:
 
     start: np.ndarray
     goal: np.ndarray
-    obstacles: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))
-    arm: Scara = field(default_factory=Scara)
+    obstacles: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((0, 3)))
+    arm: Scara = dataclasses.field(default_factory=Scara)
     name: str = "custom"
     description: str = ""
     # the defaults are read from the settings' one home, scara_course.settings
@@ -109,6 +109,11 @@ class Scenario:
     def descent(self) -> DescentSettings:
         """This scenario's descent settings, a :class:`~scara_course.settings.DescentSettings`."""
         return DescentSettings(**{key: getattr(self, key) for key in SCENARIO_KEYS if key not in GAIN_KEYS})
+
+    @property
+    def field(self) -> Field:
+        """The validated :class:`~scara_course.fields.Field` of this scenario's goal, obstacles and gains."""
+        return field_from_gains(self.goal, self.obstacles, self.arm, self.gains)
 
     def plan_keywords(self) -> dict:
         """The keywords this scenario passes to :func:`plan`: every setting but ``backend``."""

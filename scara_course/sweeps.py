@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ._generated import body_points_array
 from ._validation import validate_int, validate_scalar
 from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from .geometry import body_distances
@@ -303,6 +304,4 @@ def min_body_clearance(plan_: Plan) -> float:
 
 
 def _body_points(*args):
-    from ._generated import body_points_array
-
     return body_points_array(*args)

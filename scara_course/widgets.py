@@ -46,6 +46,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from . import plotting
 from ._validation import validate_obstacles
 from .errors import INPUT_ERRORS, InputTypeError
 from .planner import plan as run_plan
@@ -404,8 +405,6 @@ class ObstacleExplorer(widgets.VBox):
         self._set_status("ok" if result.converged else "warn", text)
 
     def _draw(self, result) -> None:
-        from . import plotting
-
         fig = self.figure
         if len(fig.axes) != 2:
             # made once and cleared on each update: building a 3D axes anew costs more than clearing it
