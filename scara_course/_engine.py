@@ -135,12 +135,32 @@ class Plan:
         """Minimum distance along the path from each obstacle to O2, to O3 and to the body.
 
         A mapping with keys ``"O2"``, ``"O3"``, ``"body"``, each of shape (M,). The body is
-        four segments: base column, link 1, link 2 and the quill.
+        four segments: base column, link 1, link 2 and the quill. Found without measuring
+        every row (see :meth:`nearest_rows`), with the same values as the full measure.
         """
-        cached = self._cache.get("distances")
-        if cached is not None and len(self.obstacles):
-            return {key: cached[key].min(axis=0) for key in ("O2", "O3", "body")}
-        return _path_distances(self.arm, self.path, self.obstacles, reduce=True)
+        return {key: distance for key, (_, distance) in self.nearest_rows().items()}
+
+    def nearest_rows(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+        r"""For O2, O3 and the body: the first path row where each obstacle is nearest, and that distance.
+
+        Between consecutive rows no point of the arm moves further than
+        :math:`L = s \max_k \lVert q_{k+1} - q_k\rVert` (:attr:`Scara.speed_bound` is s), so
+        every distance is L-Lipschitz in the row number. A first pass measures every 64th
+        row; between samples with distances :math:`d_i, d_{i+1}` a gap of g rows can dip no
+        lower than :math:`(d_i + d_{i+1} - g L)/2`, and only the stretches where that bound
+        is below the best sample are measured row by row. The result is that of measuring
+        every row (tested).
+
+        Returns
+        -------
+        dict
+            ``"O2"``, ``"O3"``, ``"body"``: (rows, distances), each of shape (M,).
+        """
+        cached = self._cache.get("nearest")
+        if cached is None:
+            cached = _nearest_rows(self.arm, self.path, self.obstacles)
+            self._cache["nearest"] = cached
+        return cached
 
     @property
     def min_body_clearance(self) -> float:
@@ -172,6 +192,43 @@ class Plan:
             "elapsed": self.elapsed,
             "settings": dict(self.settings),
         }
+
+
+_COARSE = 64  # rows between the samples of nearest_rows' first pass
+
+
+def _nearest_rows(arm, path, obstacles) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """Plan.nearest_rows of a path: coarse samples, then the stretches that could hold a nearer row."""
+    m = len(obstacles)
+    if not m:
+        return {key: (np.zeros(0, dtype=int), np.zeros(0)) for key in ("O2", "O3", "body")}
+
+    def measure(rows):  # (n, 3M): O2 | O3 | body
+        d = _path_distances(arm, path[rows], obstacles)
+        return np.concatenate([d["O2"], d["O3"], d["body"]], axis=1)
+
+    last = len(path) - 1
+    samples = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
+    coarse = measure(samples)
+    rows, values = [samples], [coarse]
+    if len(samples) > 1:
+        step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max())
+        best = coarse.min(axis=0)
+        floor = (coarse[:-1] + coarse[1:] - np.diff(samples)[:, None] * (step * arm.speed_bound)) / 2.0
+        slack = 1e-9 * (1.0 + best)  # rounding in the distances themselves
+        stretches = np.flatnonzero((floor < best + slack).any(axis=1))
+        if stretches.size:
+            fine = np.concatenate([np.arange(samples[i] + 1, samples[i + 1]) for i in stretches])
+            if fine.size:
+                rows.append(fine)
+                values.append(measure(fine))
+    rows, values = np.concatenate(rows), np.concatenate(values)
+    order = np.argsort(rows, kind="stable")
+    rows, values = rows[order], values[order]
+    first = values.argmin(axis=0)  # the first row of the smallest distance, as a full argmin finds
+    nearest_rows, distances = rows[first], values[first, np.arange(values.shape[1])]
+    return {key: (nearest_rows[k * m:(k + 1) * m], distances[k * m:(k + 1) * m])
+            for k, key in enumerate(("O2", "O3", "body"))}
 
 
 def _path_distances(arm, path, obstacles, *, reduce=False, chunk=4096):

@@ -28,7 +28,7 @@ from . import _generated as gen
 from ._validation import validate_configuration, validate_int, validate_scalar
 from .errors import InputTypeError, InputValueError
 from .fields import Field, repulsive_potential
-from .geometry import closest_on_segment
+from .geometry import body_distances, closest_on_segment
 from .kinematics import Scara, wrap_angle
 
 __all__ = [
@@ -411,14 +411,13 @@ def closest_approach(plan) -> list[Approach]:
     if cached is not None and cached() is plan:
         # a plan is immutable, and the explorer's two panels both ask for the same one
         return list(_last_approach["result"])
-    dist = plan.distances()
-    rows = dist["body"].argmin(axis=0)  # (M,)
+    rows, distances = plan.nearest_rows()["body"]
     out = []
     for b, row in enumerate(rows):
-        segment = int(dist["segment"][row, b])
         body = plan.arm.body_points(plan.path[row])
+        segment = int(body_distances(body, obstacles[b:b + 1])[:, 0].argmin())
         _, point = closest_on_segment(obstacles[b], body[segment], body[segment + 1])
-        out.append(Approach(b, int(row), segment, point, float(dist["body"][row, b])))
+        out.append(Approach(b, int(row), segment, point, float(distances[b])))
     _last_approach.update(plan=weakref.ref(plan), result=tuple(out))
     return out
 

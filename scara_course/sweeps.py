@@ -53,7 +53,6 @@ __all__ = ["COLLISION", "ObstacleSweep", "min_body_clearance", "obstacle_sweep"]
 COLLISION = "collision"  # the status of a cell whose start or goal touches the moved obstacle
 SWEEP_STATUSES = (*STATUSES, COLLISION)
 _BATCH = 64  # problems per plan_many call: bounds the memory held by their paths
-_COARSE = 64  # rows between the samples of min_body_clearance's first pass
 
 
 @dataclass(frozen=True, eq=False)
@@ -258,15 +257,7 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
 
 
 def min_body_clearance(plan_: Plan) -> float:
-    """:attr:`Plan.min_body_clearance`, the same number, measured on a fraction of the path's rows.
-
-    Between consecutive rows no point of the body moves further than
-    :math:`L = s\\,\\max_k \\lVert q_{k+1} - q_k\\rVert`, where
-    :math:`s = \\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}` bounds the Jacobian of any body point, so the
-    clearance is L-Lipschitz in the row number. A first pass measures every 64th row; a
-    stretch between two samples with clearances :math:`d_i, d_{i+1}` can dip no lower than
-    :math:`(d_i + d_{i+1} - 64 L)/2`, and only the stretches where that bound is below the best
-    sample are measured row by row.
+    """:attr:`Plan.min_body_clearance` (kept for callers; :meth:`Plan.nearest_rows` measures it).
 
     Parameters
     ----------
@@ -277,30 +268,7 @@ def min_body_clearance(plan_: Plan) -> float:
     float
         inf without obstacles.
     """
-    obstacles = plan_.obstacles
-    if not len(obstacles):
-        return math.inf
-    path, arm = plan_.path, plan_.arm
-
-    def clearance(rows: np.ndarray) -> np.ndarray:
-        body = arm._eval(_body_points, path[rows])
-        return body_distances(body, obstacles).min(axis=(-2, -1))
-
-    last = len(path) - 1
-    samples = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
-    coarse = clearance(samples)
-    best = float(coarse.min())
-    if len(samples) > 1:
-        step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max())
-        speed = math.sqrt((arm.a1 + arm.a2) ** 2 + arm.a2 ** 2 + 1.0)
-        gap = np.diff(samples)
-        floor = (coarse[:-1] + coarse[1:] - gap * step * speed) / 2.0
-        slack = 1e-9 * (1.0 + best)  # rounding in the distances themselves
-        for i in np.flatnonzero(floor < best + slack):
-            rows = np.arange(samples[i] + 1, samples[i + 1])
-            if rows.size:
-                best = min(best, float(clearance(rows).min()))
-    return best
+    return plan_.min_body_clearance  # Plan.nearest_rows measures it this way: one home
 
 
 def _body_points(*args):
