@@ -208,21 +208,24 @@ def _nearest_rows(arm, path, obstacles) -> dict[str, tuple[np.ndarray, np.ndarra
         return np.concatenate([d["O2"], d["O3"], d["body"]], axis=1)
 
     last = len(path) - 1
-    samples = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
-    coarse = measure(samples)
-    rows, values = [samples], [coarse]
-    if len(samples) > 1:
-        step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max())
-        best = coarse.min(axis=0)
-        floor = (coarse[:-1] + coarse[1:] - np.diff(samples)[:, None] * (step * arm.speed_bound)) / 2.0
-        slack = 1e-9 * (1.0 + best)  # rounding in the distances themselves
-        stretches = np.flatnonzero((floor < best + slack).any(axis=1))
-        if stretches.size:
-            fine = np.concatenate([np.arange(samples[i] + 1, samples[i + 1]) for i in stretches])
-            if fine.size:
-                rows.append(fine)
-                values.append(measure(fine))
-    rows, values = np.concatenate(rows), np.concatenate(values)
+    step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max()) if last else 0.0
+    lipschitz = step * arm.speed_bound  # how much any distance can change from one row to the next
+    rows = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
+    values = measure(rows)
+    # refine: every 8th row, then every row, of the stretches that could still hold a nearer row
+    # (a stretch ruled out stays ruled out: the best distance only falls)
+    for stride in (8, 1):
+        order = np.argsort(rows)
+        rows, values = rows[order], values[order]
+        best = values.min(axis=0)
+        gap = np.diff(rows)
+        floor = (values[:-1] + values[1:] - gap[:, None] * lipschitz) / 2.0
+        open_ = np.flatnonzero((floor < best + 1e-9 * (1.0 + best)).any(axis=1) & (gap > 1))  # 1e-9: rounding
+        fine = [np.arange(rows[i] + stride, rows[i + 1], stride) for i in open_]
+        fine = np.concatenate(fine) if fine else np.zeros(0, dtype=int)
+        if fine.size:
+            rows = np.concatenate([rows, fine])
+            values = np.concatenate([values, measure(fine)])
     order = np.argsort(rows, kind="stable")
     rows, values = rows[order], values[order]
     first = values.argmin(axis=0)  # the first row of the smallest distance, as a full argmin finds

@@ -399,7 +399,7 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
 
 # -- plans -------------------------------------------------------------------------------
 def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=True, legend=True, elev=24.0,
-              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis") -> Figure:
+              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis", _handles=None) -> Figure:
     """A plan in 3D: start, ghosted goal, snapshots, traces of O2 and O3, obstacles, closest approaches.
 
     The arm is also drawn, highlighted, at the step where the body comes closest to the
@@ -430,6 +430,8 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
         Points around each sphere of influence (fewer draw faster).
     cmap : str or Colormap
         Colours of the snapshots, from the start (0) to the goal (1).
+    _handles : dict, optional
+        Filled with the artists by role, for :func:`update_plan_in_place` (the explorer's).
 
     Returns
     -------
@@ -444,34 +446,42 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     colormap = plt.get_cmap(cmap)
     last = max(len(path) - 1, 1)
     snapshot_rows = np.linspace(0, len(path) - 1, snapshots + 2)[1:-1].round().astype(int)
+    handles = {"snapshots": [], "approaches": []} if _handles is None else _handles
+    handles.update(snapshots=[], approaches=[], converged=plan.converged, obstacles=plan.obstacles.copy(),
+                   rho0=plan.field.rho0.copy(), cmap=colormap, count=snapshots)
     for row in snapshot_rows:
-        draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6, linewidth=1.6, labels=False)
+        handles["snapshots"].append(draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6,
+                                             linewidth=1.6, labels=False))
         content.append(arm.body_points(path[row]))
     draw_arm(ax, arm, plan.goal, color=GHOST_COLOR, alpha=0.35, linewidth=4.0, labels=False,
              label="goal (ghost)")
     if not plan.converged:
-        draw_arm(ax, arm, plan.final, color=FINAL_COLOR, labels=False, label=f"final ({plan.status})")
+        handles["final"] = draw_arm(ax, arm, plan.final, color=FINAL_COLOR, labels=False,
+                                    label=f"final ({plan.status})")
     draw_arm(ax, arm, plan.start, color=None if frames else START_COLOR, frames=frames, label="start")
     origins = arm.origins(path[_rows(len(path))])
-    ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.3, linestyle="--", label="trace of $O_2$")
-    ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")
+    handles["traces"] = (
+        ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.3, linestyle="--", label="trace of $O_2$")[0],
+        ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")[0])
     content.append(origins[:, 3])
     obstacles, rho0 = plan.obstacles, plan.field.rho0
     if closest and len(obstacles):
         approaches = maps.closest_approach(plan)
         worst = min(approaches, key=lambda a: a.distance)
-        draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6, labels=False,
-                 label=f"closest approach (step {worst.row:,})")
+        handles["worst"] = draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6,
+                                    labels=False, label=f"closest approach (step {worst.row:,})")
         for approach in approaches:
             b, p = approach.obstacle, approach.point
             c = _obstacle_color(b)
-            ax.plot(*np.stack([obstacles[b], p]).T, color=c, linewidth=1.5, linestyle=":")
+            leader = ax.plot(*np.stack([obstacles[b], p]).T, color=c, linewidth=1.5, linestyle=":")[0]
             # small, so the obstacle's own marker stays visible around it
-            ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
-                    linestyle="none", label="closest approach of the body" if b == 0 else None)
+            marker = ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
+                             linestyle="none", label="closest approach of the body" if b == 0 else None)[0]
+            handles["approaches"].append((leader, marker))
             if distance_labels:
                 content.append(_label_candidates(obstacles[b], rho0[b]))
-    draw_obstacles(ax, obstacles, rho0, resolution=sphere_resolution)
+    handles["obstacle_artists"] = draw_obstacles(ax, obstacles, rho0, resolution=sphere_resolution)
+    handles["resolution"] = sphere_resolution
     if len(obstacles):
         content.append(obstacles - rho0[:, None])
         content.append(obstacles + rho0[:, None])
@@ -503,6 +513,76 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
                                   label=f"{len(snapshot_rows)} snapshots (dark to light: start to goal)"))
         ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.85)
     return fig
+
+
+def _move_arm(handles: dict, arm, q, color=None) -> None:
+    """Move an arm drawn by :func:`draw_arm` to configuration q (and recolour it), in place."""
+    pts = arm.body_points(q)
+    for key, rows in (("column", [0, 1]), ("link1", [1, 2]), ("link2", [2, 3]), ("quill", [3, 4]),
+                      ("joints", [1, 2, 3])):
+        handles[key].set_data_3d(*pts[rows].T)
+    if color is not None:
+        for key in ("link1", "link2", "quill"):
+            handles[key].set_color(color)
+        handles["joints"].set_markeredgecolor(color)
+
+
+def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
+    """Redraw a plan on an axes :func:`plot_plan` drew (with ``_handles``) by moving its artists.
+
+    What stays (the start and goal arms, obstacles that did not move) is left alone; an
+    obstacle's sphere is rebuilt only where the obstacle moved. Returns False, changing
+    nothing, when the picture's structure differs (another number of obstacles, another
+    radius of influence, a plan that converges where the last did not, or the reverse):
+    then draw afresh with :func:`plot_plan`.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    handles : dict
+        What :func:`plot_plan` put in its ``_handles``.
+    plan : Plan
+    title : str
+    """
+    obstacles, rho0 = plan.obstacles, plan.field.rho0
+    if (plan.converged != handles["converged"] or obstacles.shape != handles["obstacles"].shape
+            or not np.array_equal(rho0, handles["rho0"]) or not len(obstacles)):
+        return False
+    arm, path = plan.arm, plan.path
+    last = max(len(path) - 1, 1)
+    rows = np.linspace(0, len(path) - 1, handles["count"] + 2)[1:-1].round().astype(int)
+    for arm_handles, row in zip(handles["snapshots"], rows, strict=True):
+        _move_arm(arm_handles, arm, path[row], color=handles["cmap"](0.1 + 0.8 * row / last))
+    if "final" in handles:
+        _move_arm(handles["final"], arm, plan.final)
+        handles["final"]["link1"].set_label(f"final ({plan.status})")
+    origins = arm.origins(path[_rows(len(path))])
+    handles["traces"][0].set_data_3d(*origins[:, 2].T)
+    handles["traces"][1].set_data_3d(*origins[:, 3].T)
+    approaches = maps.closest_approach(plan)
+    worst = min(approaches, key=lambda a: a.distance)
+    _move_arm(handles["worst"], arm, path[worst.row])
+    handles["worst"]["link1"].set_label(f"closest approach (step {worst.row:,})")
+    for (leader, marker), approach in zip(handles["approaches"], approaches, strict=True):
+        leader.set_data_3d(*np.stack([obstacles[approach.obstacle], approach.point]).T)
+        marker.set_data_3d(*approach.point[:, None])
+    content = [arm.body_points(plan.start), arm.body_points(plan.goal), arm.body_points(plan.final),
+               *(arm.body_points(path[row]) for row in rows), origins[:, 3], obstacles - rho0[:, None],
+               obstacles + rho0[:, None]]
+    _fit_3d(ax, np.concatenate([np.reshape(c, (-1, 3)) for c in content]))
+    drawn = handles["obstacle_artists"]
+    moved = np.flatnonzero((obstacles != handles["obstacles"]).any(axis=1))
+    for b in moved:
+        p, c = obstacles[b], _obstacle_color(int(b))
+        drawn["spheres"][b].remove()
+        drawn["spheres"][b] = ax.plot_surface(*_sphere(p, rho0[b], handles["resolution"]), color=c, alpha=0.12,
+                                              linewidth=0, shade=False)
+        drawn["labels"][b].set_position_3d((p[0] + 0.03, p[1], p[2] + 0.05))
+    if moved.size:
+        drawn["points"].set_data_3d(*obstacles.T)
+        handles["obstacles"] = obstacles.copy()
+    ax.set_title(title, fontsize=ax.title.get_fontsize())
+    return True
 
 
 def _label_candidates(obstacle, radius) -> np.ndarray:
@@ -582,7 +662,7 @@ def _spread(wanted, low, high, gap):
     return placed
 
 
-def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
+def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
     r"""Distance of O2 (dashed), O3 (dotted) and the body (solid) to each obstacle against step.
 
     The horizontal line is :math:`\rho_0`: below it a control point feels the obstacle. The
@@ -598,6 +678,8 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     ylim_factor : float
         Top of the y axis in units of the largest :math:`\rho_0` (raised if a closest approach
         lies higher).
+    _handles : dict, optional
+        Filled with the artists by role, for :func:`update_clearance_in_place` (the explorer's).
 
     Returns
     -------
@@ -619,32 +701,30 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     nearest = np.array([a.distance for a in approaches])
     top = max(ylim_factor * float(rho0.max()), 1.25 * float(nearest.max()))
     last = max(len(plan.path) - 1, 1)
+    handles = {} if _handles is None else _handles
+    handles.update(curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor)
     for b in range(len(obstacles)):
         c = _obstacle_color(b)
-        ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)
-        ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")
-        ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")
+        handles["curves"].append((ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)[0],
+                                  ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")[0],
+                                  ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")[0]))
     for k, r in enumerate(rho0):
         ax.axhline(r, color="k", linestyle="-.", linewidth=1, label=r"$\rho_0$" if k == 0 else None)
     # the minima on top of the curves, their labels a fixed gap apart (axes fractions)
-    wanted = nearest / top + 0.16
-    heights = _spread(wanted, 0.12, 0.80, 0.11)
-    for a, height in zip(approaches, heights, strict=True):
+    for a, (ha, height) in zip(approaches, _minimum_labels(approaches, nearest, top, last), strict=True):
         b, c = a.obstacle, _obstacle_color(a.obstacle)
-        ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10, linestyle="none",
-                zorder=6)
-        across = a.row / last
-        ha = "left" if across < 0.25 else "right" if across > 0.75 else "center"
-        ax.annotate(f"$b_{{{b + 1}}}$: {_mm(a.distance)} ({SEGMENT_LABELS[a.segment]})",
-                    (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha, va="bottom",
-                    color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
-                    arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
-                    bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9))
+        handles["minima"].append(ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10,
+                                         linestyle="none", zorder=6)[0])
+        handles["labels"].append(ax.annotate(
+            _minimum_text(a), (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha,
+            va="bottom", color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
+            arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
+            bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9)))
     clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
-    if clipped:
-        ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right", va="top",
-                fontsize=7, color="0.3", style="italic",
-                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.85))
+    handles["clipped"] = ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right",
+                                 va="top", fontsize=7, color="0.3", style="italic", visible=clipped,
+                                 bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none",
+                                           alpha=0.85))
     # no entry per obstacle: the minima's labels name each obstacle in its colour
     handles = [Line2D([], [], color="0.3", linewidth=1.8, label="body"),
                 Line2D([], [], color="0.3", linewidth=1.0, linestyle="--", label="$O_2$"),
@@ -659,8 +739,68 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     ax.set_xlim(-0.02 * last, 1.02 * last)
     ax.xaxis.set_major_locator(MaxNLocator(5, integer=True))
     ax.grid(True, alpha=0.3)
-    ax.set_title(f"Clearance along the path: min body clearance {_mm(plan.min_body_clearance)}", fontsize=10)
+    ax.set_title(_clearance_title(plan), fontsize=10)
     return fig
+
+
+def _clearance_title(plan) -> str:
+    return f"Clearance along the path: min body clearance {_mm(plan.min_body_clearance)}"
+
+
+def _minimum_text(approach) -> str:
+    return f"$b_{{{approach.obstacle + 1}}}$: {_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
+
+
+def _minimum_labels(approaches, nearest, top, last) -> list[tuple[str, float]]:
+    """Alignment and height (axes fraction) of each minimum's label: a fixed gap apart."""
+    heights = _spread(nearest / top + 0.16, 0.12, 0.80, 0.11)
+    out = []
+    for a, height in zip(approaches, heights, strict=True):
+        across = a.row / last
+        out.append(("left" if across < 0.25 else "right" if across > 0.75 else "center", height))
+    return out
+
+
+def update_clearance_in_place(ax, handles: dict, plan) -> bool:
+    """Redraw :func:`plot_clearance` (drawn with ``_handles``) for another plan by moving its artists.
+
+    Returns False, changing nothing, when the structure differs (another number of
+    obstacles or other radii of influence): then draw afresh.
+
+    Parameters
+    ----------
+    ax : Axes
+    handles : dict
+        What :func:`plot_clearance` put in its ``_handles``.
+    plan : Plan
+    """
+    obstacles = plan.obstacles
+    rho0 = np.unique(plan.field.rho0)
+    if len(obstacles) != handles["count"] or not len(obstacles) or not np.array_equal(rho0, handles["rho0"]):
+        return False
+    rows = _rows(len(plan.path))
+    dist = plan.distances(rows)
+    approaches = maps.closest_approach(plan)
+    nearest = np.array([a.distance for a in approaches])
+    top = max(handles["ylim_factor"] * float(rho0.max()), 1.25 * float(nearest.max()))
+    last = max(len(plan.path) - 1, 1)
+    for b, lines in enumerate(handles["curves"]):
+        for line, key in zip(lines, ("body", "O2", "O3"), strict=True):
+            line.set_data(rows, dist[key][:, b])
+    for a, marker, label, (ha, height) in zip(approaches, handles["minima"], handles["labels"],
+                                              _minimum_labels(approaches, nearest, top, last), strict=True):
+        marker.set_data([a.row], [a.distance])
+        label.set_text(_minimum_text(a))
+        label.xy = (a.row, a.distance)
+        label.set_position((a.row, height * top))
+        label.set_horizontalalignment(ha)
+    clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
+    handles["clipped"].set_visible(clipped)
+    handles["clipped"].set_text(f"curves clipped at {top:.2g} m")
+    ax.set_ylim(0.0, top)
+    ax.set_xlim(-0.02 * last, 1.02 * last)
+    ax.set_title(_clearance_title(plan), fontsize=ax.title.get_fontsize())
+    return True
 
 
 # -- potential maps ----------------------------------------------------------------------

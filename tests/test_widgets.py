@@ -196,3 +196,22 @@ def test_warnings_are_shown_in_the_status():
 def test_explorer_refuses_a_non_scenario():
     with pytest.raises(TypeError, match="scenario"):
         obstacle_explorer({"start": [0, 0, 0]})
+
+
+def test_a_picture_drawn_in_place_shows_what_a_full_redraw_shows():
+    import io
+
+    import PIL.Image
+
+    app = obstacle_explorer()
+    slider = app.obstacle_sliders[0][0]
+    for step in (0.01, 0.02, -0.01):  # drags: the artists are moved, only what changed is drawn
+        slider.value = slider.value + step
+    assert app.renders == 4
+    moved = np.asarray(PIL.Image.open(io.BytesIO(app.image.value))).astype(float)
+    app._handles, app._background_key, app._signatures = None, None, set()  # forget everything: draw afresh
+    app._draw(app.plan)
+    fresh = np.asarray(PIL.Image.open(io.BytesIO(app.image.value))).astype(float)
+    assert moved.shape == fresh.shape
+    # the same content; only where a line crosses a still one can the order of the two differ
+    assert (np.abs(moved - fresh).max(axis=-1) > 25).mean() < 0.01
