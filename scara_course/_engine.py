@@ -209,17 +209,19 @@ def _nearest_rows(arm, path, obstacles) -> dict[str, tuple[np.ndarray, np.ndarra
 
     last = len(path) - 1
     step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max()) if last else 0.0
-    lipschitz = step * arm.speed_bound  # how much any distance can change from one row to the next
+    # how much each distance can change from one row to the next: O2 moves with theta1 alone, at most
+    # a1 per radian; O3 and the body at most Scara.speed_bound per unit of joint-space distance
+    lipschitz = step * np.repeat([arm.a1, arm.speed_bound, arm.speed_bound], m)
     rows = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
     values = measure(rows)
-    # refine: every 8th row, then every row, of the stretches that could still hold a nearer row
+    # refine: every 16th, 4th, then every row of the stretches that could still hold a nearer row
     # (a stretch ruled out stays ruled out: the best distance only falls)
-    for stride in (8, 1):
+    for stride in (16, 4, 1):
         order = np.argsort(rows)
         rows, values = rows[order], values[order]
         best = values.min(axis=0)
         gap = np.diff(rows)
-        floor = (values[:-1] + values[1:] - gap[:, None] * lipschitz) / 2.0
+        floor = (values[:-1] + values[1:] - gap[:, None] * lipschitz[None, :]) / 2.0
         open_ = np.flatnonzero((floor < best + 1e-9 * (1.0 + best)).any(axis=1) & (gap > 1))  # 1e-9: rounding
         fine = [np.arange(rows[i] + stride, rows[i + 1], stride) for i in open_]
         fine = np.concatenate(fine) if fine else np.zeros(0, dtype=int)

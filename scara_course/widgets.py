@@ -415,13 +415,16 @@ class ObstacleExplorer(widgets.VBox):
     def _draw(self, result) -> None:
         fig = self.figure
         worst = " · magenta: arm at the closest approach · X: nearest body point" if len(result.obstacles) else ""
-        title = (f"{result.status}, {result.iterations:,} steps (control points: {result.settings['control_points']})"
-                 f"\nblue: start · grey: goal · green: trace of O3{worst}")
+        # the title's first line changes with each plan, its second (the key to the colours) hardly
+        # ever: two texts, so that the second stays in the background
+        title = f"{result.status}, {result.iterations:,} steps (control points: {result.settings['control_points']})\n"
+        key = f"blue: start · grey: goal · green: trace of O3{worst}"
         if len(fig.axes) == 2 and self._handles is not None:
             left, right = fig.axes
             # the same picture with the artists moved: far cheaper than building them again
             if (plotting.update_plan_in_place(left, self._handles[0], result, title)
                     and plotting.update_clearance_in_place(right, self._handles[1], result)):
+                self._key_text.set_text(key)
                 self._limits_3d = _snap_3d_limits(left, self._limits_3d)
                 self._limits_2d = _snap_2d_limits(right, self._limits_2d)
                 self._render()
@@ -443,6 +446,9 @@ class ObstacleExplorer(widgets.VBox):
         plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False, distance_labels=False,
                            sphere_resolution=12, title=title, _handles=self._handles[0])
         left.title.set_fontsize(9)
+        # the key sits where the title's second line would: the title ends in an empty line
+        self._key_text = left.text2D(0.5, 1.0, key, transform=left.title.get_transform(), ha="center",
+                                     va="baseline", fontsize=9)
         # the scene is flat (equal scales): zoom in to use the panel
         left.set_position(left.get_subplotspec().get_position(fig).expanded(1.0, 1.22).translated(0.0, -0.05))
         self._limits_3d = _snap_3d_limits(left, self._limits_3d)

@@ -120,7 +120,7 @@ def test_fifty_updates_reuse_one_figure(quick):
     assert quick.figure.axes == axes  # and the same two axes, cleared, not rebuilt
     left, right = axes
     # nothing piles up: one update's worth of artists, the same count as the first time
-    assert len(left.texts) == 3 + len(quick.plan.obstacles)  # O0 = O1, O2, O3 and b1..b3
+    assert len(left.texts) == 4 + len(quick.plan.obstacles)  # O0 = O1, O2, O3, b1..b3 and the colour key
     assert len([t for t in right.texts if " mm" in t.get_text()]) == len(quick.plan.obstacles)
 
 
