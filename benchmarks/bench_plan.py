@@ -49,12 +49,17 @@ import numpy as np
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from limit_loop import limit_plan, limit_plan_numba  # noqa: E402  (benchmarks/, next to this file)
 
 from scara_course import CollisionError, _fast, seed_free, seed_obstacles  # noqa: E402
+from scara_course._engine import validate_collision  # noqa: E402
 from scara_course.fields import make_field  # noqa: E402
-from scara_course.planner import check_collision, plan_many  # noqa: E402
+from scara_course.planner import plan_many  # noqa: E402
 
 CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
+LIMIT_NUMBA = None
 clock = time.process_time
 
 
@@ -355,6 +360,10 @@ def single_plans(table: Table, repeats: int, numba: bool) -> dict:
             if have_rtb:
                 contenders["rtb"] = lambda a=args: rtb_plan(*a)
         contenders["python"] = lambda s=scenario, k=kwargs: s.plan(backend="python", **k)
+        if not links:  # the hand-written loop: the speed limit of the same descent
+            contenders["limit"] = lambda a=args: limit_plan(*a, 0.2)
+            if numba and LIMIT_NUMBA is not None:
+                contenders["limit_numba"] = lambda a=args: LIMIT_NUMBA(*a, 0.2)
         if title.startswith("seed_obstacles ("):  # and a first call in a fresh interpreter, in the same rounds
             contenders["fresh"] = fresh_first_call
         if numba:
@@ -378,11 +387,19 @@ def single_plans(table: Table, repeats: int, numba: bool) -> dict:
         ratio = medians["numpy"] / medians["python"]
         table.add("plan(), pure Python, warm", f"{ms(medians['python'])} ({per_step(medians['python'], steps)})",
                   f"{ratio:.0f}x faster than numpy", ">= 25x" if main else "", ratio >= 25 if main else None)
+        if "limit" in medians:
+            limit_steps = len(results["limit"]) // 3 - 1
+            ratio = medians["python"] / medians["limit"]
+            table.add(f"hand-written scalar loop, pure Python (the limit), {limit_steps:,} steps",
+                      ms(medians["limit"]), f"plan() takes {ratio:.2f}x", "<= 1.3x", ratio <= 1.3)
         if numba:
             speedup = medians["python"] / medians["numba"]
             table.add("plan(), numba, warm", f"{ms(medians['numba'])} ({per_step(medians['numba'], steps)})",
                       f"{speedup:.0f}x faster than pure Python", ">= 20x" if main else "",
                       speedup >= 20 if main else None)
+            if "limit_numba" in medians:
+                table.add("hand-written scalar loop, numba (the compiled limit; information)",
+                          ms(medians["limit_numba"]), f"plan() takes {medians['numba'] / medians['limit_numba']:.2f}x")
         out[title] = (medians, steps, results.get("fresh"))
     # the link-aware planner per step against the origins-only one
     (origins, n_origins, _), (links, n_links, _) = out[cases[0][0]], out[cases[2][0]]
@@ -426,8 +443,8 @@ def batches(table: Table, problems: int, repeats: int, numba: bool):
         obstacles[1, :2] = radius * math.cos(angle), radius * math.sin(angle)
         moved = make_field(scenario.goal, obstacles)
         try:  # plan() refuses a start or goal on an obstacle
-            check_collision(moved, scenario.start, "start", 1e-3)
-            check_collision(moved, scenario.goal, "goal", 1e-3)
+            validate_collision(moved, scenario.start, "start", 1e-3)
+            validate_collision(moved, scenario.goal, "goal", 1e-3)
         except CollisionError:
             continue
         sets.append(obstacles)
@@ -506,21 +523,24 @@ def explorer(table: Table, repeats: int, numba: bool):
     slider = app.obstacle_sliders[0][0]
     values = [slider.value + d for d in (0.01, -0.01, 0.02, -0.02, 0.0)] * max(1, repeats)
 
-    def run(label):
+    def run(label, target):
         spent, planning = [], []
         for v in values:
             seconds, _ = timed(lambda v=v: setattr(slider, "value", v))
             spent.append(seconds)
             planning.append(app.plan.elapsed)
-        table.add(f"replan and redraw, {label} (planning alone: {ms(statistics.median(planning))} wall)",
-                  ms(statistics.median(spent)))
+        median = statistics.median(spent)
+        spread = f"{ms(min(spent))} to {ms(max(spent))}"
+        table.add(f"replan and redraw, {label} (planning alone: {ms(statistics.median(planning))} wall; "
+                  f"{len(spent)} updates, {spread})", ms(median), "", "<= 60 ms" if target else "",
+                  median <= 0.060 if target else None)
 
     if numba:
-        run("numba")
+        run("numba", True)
     available = _fast.available
     _fast.available = lambda: False  # what a machine without the fast extra sees
     try:
-        run("pure Python")
+        run("pure Python", False)
     finally:
         _fast.available = available
 
@@ -537,9 +557,13 @@ def main() -> int:
     if args.quick:
         args.repeats, args.problems = 1, 200
     clock = CLOCKS[args.clock]
+    global LIMIT_NUMBA
     numba = _fast.available()
     if numba:
         _fast.kernel()  # compile (or load) before anything is timed
+        LIMIT_NUMBA = limit_plan_numba()
+        if LIMIT_NUMBA is not None:
+            LIMIT_NUMBA((0.0, 0.1, 0.0), (0.1, 0.2, 0.0), [(0.5, 0.5, 0.1)], 0.2, max_iters=2)  # compile
 
     table = Table()
     began = time.perf_counter()

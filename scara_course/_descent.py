@@ -50,7 +50,7 @@ from .fields import attractive_gain, repulsive_magnitude
 
 CONVERGED = 0
 STUCK = 1
-MAX_STEPS = 2
+MAX_ITERATIONS = 2
 NO_TORQUE = 3
 
 PI = math.pi
@@ -98,13 +98,13 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
     """Descend from (t1, t2, d3), already stored at path row k, until a stop condition.
 
     Returns (k, status): the row of the last stored configuration and one of
-    CONVERGED, STUCK (no net progress over ``window`` steps), MAX_STEPS, NO_TORQUE.
+    CONVERGED, STUCK (no net progress over ``window`` steps), MAX_ITERATIONS, NO_TORQUE.
     The grouped arguments are those :func:`kernel_inputs` builds (see :class:`KernelInputs`);
     they are unpacked once here, so the loop itself runs on plain local scalars.
     """
     a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3 = arm
     zeta2, zeta3, switch, eta2, eta3, eta_body, links = gains
-    alpha, eps, max_steps, window, min_progress = stepping
+    alpha, eps, max_iters, window, min_progress = stepping
     g1 = target[0]
     g2 = target[1]
     g3 = target[2]
@@ -145,8 +145,8 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
                 if dist < eps:
                     return k, CONVERGED
                 goal_at = k + max(1, int((dist - eps) / per_step))
-            if k >= max_steps:
-                return k, MAX_STEPS
+            if k >= max_iters:
+                return k, MAX_ITERATIONS
             if k >= progress_at:
                 i = 3 * (k - window)
                 e1 = t1 - path[i]
@@ -185,7 +185,7 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
                         active[n_active] = m
                         n_active += 1
                 refresh_at = k + refresh
-            due = min(goal_at, max_steps, progress_at, refresh_at)
+            due = min(goal_at, max_iters, progress_at, refresh_at)
 
         if links:
             xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, c1, s1, c12, s12 = body_trig_scalar(
@@ -344,7 +344,7 @@ class KernelInputs(NamedTuple):
         zeta2, zeta3, switch distance (inf for none), eta2, eta3, eta_body (floats) and
         links (bool).
     stepping : tuple
-        alpha, eps (floats), max_steps, window (ints), min_progress (float).
+        alpha, eps (floats), max_iters, window (ints), min_progress (float).
     targets : array, shape (P, 10)
         Per problem: the goal (3), O2 and O3 at the goal (6) and the neighbour-list margin.
     refreshes : int array, shape (P,)

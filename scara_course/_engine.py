@@ -348,8 +348,8 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
     began = time.perf_counter()
     name, many = _kernel(settings.backend)
     compiled = name == "numba"
-    max_steps = settings.max_iters
-    width = 3 * (max_steps + 1)
+    max_iters = settings.max_iters
+    width = 3 * (max_iters + 1)
     group = GROUP if compiled else 1  # Python: one list buffer, reused
     rows: list = [None] * len(fields)
     outcome: list = [None] * len(fields)
@@ -378,12 +378,12 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
             for p in which:
                 k = int(ks[p])
                 if not (int(codes[p]) in _STUCK and settings.escape and escapes[p] < settings.max_escapes
-                        and k < max_steps):
+                        and k < max_iters):
                     continue
                 if rngs[p] is None:  # each problem walks with its own generator, seeded as plan() seeds it
                     rngs[p] = np.random.default_rng(settings.seed)
                 here = np.array([paths[p][3 * k], paths[p][3 * k + 1], paths[p][3 * k + 2]])
-                walk = _random_walk(fields[members[p]], here, settings, rngs[p], max_steps - k)
+                walk = _random_walk(fields[members[p]], here, settings, rngs[p], max_iters - k)
                 escapes[p] += 1
                 escape_rows[p].append(k)
                 for q in walk:
@@ -408,7 +408,7 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
         code, escapes_made, made_at = outcome[i]
         if code == _descent.CONVERGED:
             status = "converged"
-        elif code == _descent.MAX_STEPS:
+        elif code == _descent.MAX_ITERATIONS:
             status = "max_iterations"
         else:
             status = "goal_in_influence" if influences[i] else "local_minimum"

@@ -309,7 +309,7 @@ class WorkspaceGrid:
     eta: float
 
 
-def workspace_grid(source, *, z=None, n: int = 200, extent=None, eta=None) -> WorkspaceGrid:
+def workspace_grid(source, *, z=None, n: int = 200, half_width=None, eta=None) -> WorkspaceGrid:
     r"""Repulsive potential :math:`\sum_b \tfrac12\eta(1/\rho_b - 1/\rho_0)^2` of a point on the plane z.
 
     Parameters
@@ -319,8 +319,10 @@ def workspace_grid(source, *, z=None, n: int = 200, extent=None, eta=None) -> Wo
         Height of the plane; default :func:`default_slice_height`.
     n : int
         Grid points per axis (>= 3).
-    extent : float, optional
-        Half-width of the square grid; default 1.1 (a1 + a2), the reach plus a margin.
+    half_width : float, optional
+        Half-width of the square grid; default 1.1 (a1 + a2), the reach plus a margin. (Across
+        the package ``extent`` means matplotlib's (x min, x max, y min, y max), as in
+        :attr:`scara_course.sweeps.ObstacleSweep.extent`.)
     eta : float, optional
         Repulsive gain; default that of O3 (``field.eta[1]``).
 
@@ -331,10 +333,10 @@ def workspace_grid(source, *, z=None, n: int = 200, extent=None, eta=None) -> Wo
     field = field_of(source)
     n = validate_int(n, "n", low=3)
     z = default_slice_height(field) if z is None else validate_scalar(z, "z")
-    if extent is None:
+    if half_width is None:
         half = 1.1 * field.arm.reach[1]
     else:
-        half = validate_scalar(extent, "extent", low=0.0, low_inclusive=False)
+        half = validate_scalar(half_width, "half_width", low=0.0, low_inclusive=False)
     eta = field.eta[1] if eta is None else validate_scalar(eta, "eta", low=0.0)
     x = np.linspace(-half, half, n)
     X, Y = np.meshgrid(x, x)

@@ -60,14 +60,17 @@ def test_the_sweep_sees_success_and_failure(sweep):
     assert sweep.status[1, 2] == "local_minimum"
 
 
-def test_min_body_clearance_equals_the_full_path_measure():
-    plans = [REPORT.plan(), REPORT.plan(control_points="links"),
+def test_min_body_clearance_equals_the_full_path_measure(obstacle_plan, links_plan):
+    from scara_course.geometry import body_distances
+
+    plans = [obstacle_plan, links_plan,
              REPORT.replace(obstacles=[[0.898, 0.397, 0.248], [0.553, 0.226, 0.2], [-0.58, 0.4, 0.0]])
              .plan(escape=True, max_escapes=2, max_iters=40_000),
              REPORT.plan(max_iters=10)]
     assert plans[2].escapes == 2  # random walks: steps far longer than alpha
     for result in plans:
-        assert min_body_clearance(result) == result.min_body_clearance
+        every_row = body_distances(result.arm.body_points(result.path), result.obstacles).min()
+        assert min_body_clearance(result) == every_row
     assert min_body_clearance(seed_free().plan(max_iters=100)) == math.inf
 
 

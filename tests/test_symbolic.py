@@ -129,21 +129,11 @@ def test_jacobians_equal_the_report():
     assert sym.jacobian(1) == sp.zeros(3, 3)
 
 
-@pytest.mark.parametrize("i", range(4))
-def test_jacobian_equals_the_geometric_construction(i):
-    assert_same(sym.geometric_jacobian(i), sym.jacobian(i))
-    # built here from the frames as well: the axis of joint j is z_j, through O_j (modified DH)
-    frames = sym.cumulative_transforms()
-    columns = []
-    for j, kind in enumerate(sym.JOINT_TYPES, start=1):
-        z_j, o_j = frames[j][:3, 2], frames[j][:3, 3]
-        if j > i:
-            columns.append(sp.zeros(3, 1))
-        elif kind == "R":
-            columns.append(z_j.cross(sym.origin(i) - o_j))
-        else:
-            columns.append(z_j)
-    assert_same(sp.Matrix.hstack(*columns), sym.jacobian(i))
+@pytest.mark.parametrize(("i", "expected"), [(0, sp.zeros(3, 3)), (1, sp.zeros(3, 3)), (2, REPORT_J2),
+                                               (3, REPORT_J3)])
+def test_the_geometric_construction_gives_the_report_jacobians(i, expected):
+    # z_j x (O_i - O_j) column by column, against the report's matrices typed in above
+    assert_same(sym.geometric_jacobian(i), expected)
 
 
 def test_joint_axes():
