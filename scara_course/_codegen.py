@@ -133,7 +133,32 @@ def render() -> str:
             f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
             f"J(s)^T F for a force F at fraction s along {link}."))
     parts += _shared_trig_functions(q_args, params, segments, f2, f3, f)
+    parts += _goal_aware_functions()
     return "\n\n".join(parts)
+
+
+def _goal_aware_functions() -> list[str]:
+    """Ge and Cui's goal-aware repulsion: its energy and force, for arrays and for the descent loop."""
+    args = (*sym.offset, *sym.goal_offset, sym.eta, sym.rho0, sym.goal_power)
+    energy, force = sym.goal_aware_potential(), list(sym.goal_aware_force())
+    doc = "of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position"
+    return [
+        _scalar_function("goal_aware_force_scalar", args, force, f"Goal-aware repulsive force (fx, fy, fz) {doc}."),
+        _elementwise_function("goal_aware_force_array", args, force,
+                              f"goal_aware_force_scalar on arrays: (fx, fy, fz) {doc}."),
+        _elementwise_function("goal_aware_energy_array", args, [energy],
+                              f"Goal-aware repulsive energy {doc}, as a 1-tuple."),
+    ]
+
+
+def _elementwise_function(name: str, args: tuple, exprs: list, doc: str) -> str:
+    """Like _scalar_function, printed with numpy so that the arguments may be arrays."""
+    printer = _ArrayPrinter()
+    replacements, reduced = _cse(exprs)
+    lines = [f"def {name}({', '.join(map(str, args))}):", f'    """{doc}"""']
+    lines += [f"    {symbol} = {printer.doprint(val)}" for symbol, val in replacements]
+    lines.append(f"    return ({', '.join(printer.doprint(e) for e in reduced)},)")
+    return "\n".join(lines) + "\n"
 
 
 # -- scalar code sharing the trigonometry between points and torques (issue 6: speed) --------

@@ -40,6 +40,7 @@ import numpy as np
 from ._generated import (
     body_points_scalar,
     body_trig_scalar,
+    goal_aware_force_scalar,
     link_torque_link1_trig_scalar,
     link_torque_link2_trig_scalar,
     link_torque_quill_trig_scalar,
@@ -72,6 +73,7 @@ HELPERS = (
     "attractive_gain",
     "repulsive_magnitude",
     "_segment_push",
+    "goal_aware_force_scalar",
 )
 
 
@@ -103,7 +105,7 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
     they are unpacked once here, so the loop itself runs on plain local scalars.
     """
     a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3 = arm
-    zeta2, zeta3, switch, eta2, eta3, eta_body, links = gains
+    zeta2, zeta3, switch, eta2, eta3, eta_body, links, goal_aware, goal_power = gains
     alpha, eps, max_iters, window, min_progress = stepping
     g1 = target[0]
     g2 = target[1]
@@ -226,19 +228,39 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
             dz = z2 - bz
             rho = sqrt(dx * dx + dy * dy + dz * dz)
             if 0.0 < rho <= r0:
-                c = repulsive_magnitude(rho, eta2, r0) / rho
-                f2x += c * dx
-                f2y += c * dy
-                f2z += c * dz
+                if goal_aware:
+                    ex = x2 - gx2
+                    ey = y2 - gy2
+                    ez = z2 - gz2
+                    if ex * ex + ey * ey + ez * ez > 0.0:  # at the goal itself the force vanishes
+                        u1, u2, u3 = goal_aware_force_scalar(dx, dy, dz, ex, ey, ez, eta2, r0, goal_power)
+                        f2x += u1
+                        f2y += u2
+                        f2z += u3
+                else:
+                    c = repulsive_magnitude(rho, eta2, r0) / rho
+                    f2x += c * dx
+                    f2y += c * dy
+                    f2z += c * dz
             dx = x3 - bx
             dy = y3 - by
             dz = z3 - bz
             rho = sqrt(dx * dx + dy * dy + dz * dz)
             if 0.0 < rho <= r0:
-                c = repulsive_magnitude(rho, eta3, r0) / rho
-                f3x += c * dx
-                f3y += c * dy
-                f3z += c * dz
+                if goal_aware:
+                    ex = x3 - gx3
+                    ey = y3 - gy3
+                    ez = z3 - gz3
+                    if ex * ex + ey * ey + ez * ez > 0.0:
+                        u1, u2, u3 = goal_aware_force_scalar(dx, dy, dz, ex, ey, ez, eta3, r0, goal_power)
+                        f3x += u1
+                        f3y += u2
+                        f3z += u3
+                else:
+                    c = repulsive_magnitude(rho, eta3, r0) / rho
+                    f3x += c * dx
+                    f3y += c * dy
+                    f3z += c * dz
             if links:
                 # floating control points: the nearest point of each moving segment
                 s, rho, dx, dy, dz = _segment_push(xc, yc, zc, x2, y2, z2, bx, by, bz)
@@ -341,8 +363,8 @@ class KernelInputs(NamedTuple):
     arm : tuple of 9 float
         a1, a2, d1 and the joint limits lo1, hi1, lo2, hi2, lo3, hi3.
     gains : tuple
-        zeta2, zeta3, switch distance (inf for none), eta2, eta3, eta_body (floats) and
-        links (bool).
+        zeta2, zeta3, switch distance (inf for none), eta2, eta3, eta_body (floats), links,
+        goal_aware (bools) and goal_power (float).
     stepping : tuple
         alpha, eps (floats), max_iters, window (ints), min_progress (float).
     targets : array, shape (P, 10)
@@ -388,7 +410,8 @@ def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
     arm_tuple = (float(arm.a1), float(arm.a2), float(arm.d1), *(float(v) for v in lims.ravel()))
     switch = INF if first.switch_distance is None else float(first.switch_distance)
     gains = (float(first.zeta[0]), float(first.zeta[1]), switch, float(first.eta[0]), float(first.eta[1]),
-             float(first.eta_body), first.control_points == "links")
+             float(first.eta_body), first.control_points == "links", first.repulsion == "goal-aware",
+             float(first.goal_power))
     alpha = settings.alpha
     stepping = (alpha, settings.tolerance, int(settings.max_iters), int(settings.stuck_window), settings.min_progress)
     targets, refreshes = [], []

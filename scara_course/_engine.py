@@ -277,7 +277,10 @@ def goal_influence(field_: Field) -> tuple[str, ...]:
     if not len(obstacles):
         return ()
     found = []
-    for label, point in (("O2", field_.goal_origins[0]), ("O3", field_.goal_origins[1])):
+    # goal-aware repulsion vanishes at the goal (with its gradient): O2 and O3 there leave it a minimum
+    origins = () if field_.repulsion == "goal-aware" else (("O2", field_.goal_origins[0]),
+                                                           ("O3", field_.goal_origins[1]))
+    for label, point in origins:
         dist = np.linalg.norm(point - obstacles, axis=-1)
         for b in np.flatnonzero(dist <= rho0):
             found.append(f"{label} is {dist[b]:.3f} m from b{b + 1} (rho0 = {rho0[b]:g} m)")

@@ -253,3 +253,32 @@ def link_torque_link2_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
 def link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
     """link_torque_quill_scalar given (c1, s1, c12, s12) instead of (theta1, theta2, d3)."""
     return (-fx*(a1*s1 + a2*s12) + fy*(a1*c1 + a2*c12), a2*(-fx*s12 + fy*c12), -fz*s,)
+
+
+def goal_aware_force_scalar(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
+    """Goal-aware repulsive force (fx, fy, fz) of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position."""
+    x0 = dx**2 + dy**2 + dz**2
+    x1 = x0**(-3/2)
+    x2 = 1/math.sqrt(x0) - 1/rho0
+    x3 = ex**2 + ey**2 + ez**2
+    x4 = (1/2)*goal_power
+    x5 = x2*x4/x3
+    x6 = eta*x2*x3**x4
+    return (x6*(dx*x1 - ex*x5), x6*(dy*x1 - ey*x5), x6*(dz*x1 - ez*x5),)
+
+
+def goal_aware_force_array(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
+    """goal_aware_force_scalar on arrays: (fx, fy, fz) of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position."""
+    x0 = dx**2 + dy**2 + dz**2
+    x1 = x0**(-3/2)
+    x2 = 1/np.sqrt(x0) - 1/rho0
+    x3 = ex**2 + ey**2 + ez**2
+    x4 = (1/2)*goal_power
+    x5 = x2*x4/x3
+    x6 = eta*x2*x3**x4
+    return (x6*(dx*x1 - ex*x5), x6*(dy*x1 - ey*x5), x6*(dz*x1 - ez*x5),)
+
+
+def goal_aware_energy_array(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
+    """Goal-aware repulsive energy of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position, as a 1-tuple."""
+    return ((1/2)*eta*(1/np.sqrt(dx**2 + dy**2 + dz**2) - 1/rho0)**2*(ex**2 + ey**2 + ez**2)**((1/2)*goal_power),)

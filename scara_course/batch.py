@@ -72,7 +72,7 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
               escape=_D.escape, seed=_D.seed, switch_distance=_G.switch_distance, eta_body=_G.eta_body,
               max_escapes=_D.max_escapes, walk_steps=_D.walk_steps, walk_size=_D.walk_size,
               stuck_window=_D.stuck_window, stuck_progress=_D.stuck_progress, contact=_D.contact,
-              backend=_D.backend, progress=False) -> list[Plan]:
+              backend=_D.backend, progress=False, repulsion=_G.repulsion, goal_power=_G.goal_power) -> list[Plan]:
     """Plan a batch of problems at once: one :class:`Plan` per problem, identical to :func:`plan`'s.
 
     Parameters
@@ -85,7 +85,7 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
         obstacle_sets is batched (they must agree).
     rho0 : float, or sequence of P entries
         Radius of influence: one for all, or per problem a number or one value per obstacle.
-    arm, zeta, eta, alpha, eps, max_iters, control_points, switch_distance, eta_body
+    arm, zeta, eta, alpha, eps, max_iters, control_points, switch_distance, eta_body, repulsion, goal_power
         As in :func:`scara_course.planner.plan`, shared by all problems.
     escape, seed, max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact, backend
         As in :func:`scara_course.planner.plan`, shared by all problems (each problem's
@@ -120,7 +120,7 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
                                stuck_window=stuck_window, stuck_progress=stuck_progress, contact=contact,
                                backend=backend)
     shared = dict(zeta=zeta, eta=eta, switch_distance=switch_distance, control_points=control_points,
-                  eta_body=eta_body)
+                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
     Gains(**shared)  # the shared gains are checked once, before any problem
     sizes = [len(a) for a in (np.asarray(starts, dtype=object), np.asarray(goals, dtype=object))
              if np.ndim(a) == 2]

@@ -201,6 +201,22 @@ def repulsive_force(points, obstacles, eta, rho0):
     return np.einsum("...m,...mi->...i", scale, diff)
 
 
+def _goal_aware_force(points, goal_point, obstacles, eta, rho0, goal_power):
+    """Sum over obstacles of the generated goal-aware force on points, shape (..., 3); zero at the goal."""
+    points = np.asarray(points, dtype=float)
+    diff = points[..., None, :] - obstacles  # (..., M, 3)
+    rho = np.linalg.norm(diff, axis=-1)
+    e = np.broadcast_to((points - goal_point)[..., None, :], diff.shape)
+    e2 = (e * e).sum(axis=-1)
+    acts = (rho > 0) & (rho <= rho0) & (e2 > 0)  # at the goal itself the force vanishes (goal_power > 1)
+    out = np.zeros(diff.shape)
+    if acts.any():
+        d, g = diff[acts], e[acts]
+        r0 = np.broadcast_to(rho0, acts.shape)[acts]
+        out[acts] = np.stack(gen.goal_aware_force_array(*d.T, *g.T, eta, r0, goal_power), axis=-1)
+    return out.sum(axis=-2)
+
+
 # -- the whole field of a planning problem -------------------------------------------------
 @dataclass(frozen=True)
 class Field:
@@ -225,6 +241,8 @@ class Field:
     switch_distance : float or None
         d of the combined parabolic/conic well; None for parabolic.
     control_points : {"origins", "links"}
+    repulsion : {"classic", "goal-aware"}
+    goal_power : float
     """
 
     arm: Scara
@@ -237,13 +255,15 @@ class Field:
     eta_body: float
     switch_distance: float | None
     control_points: str
+    repulsion: str = "classic"
+    goal_power: float = 2.0
 
     @property
     def gains(self) -> Gains:
         """The gains of this field as a :class:`~scara_course.settings.Gains` (rho0 per obstacle)."""
         return Gains(zeta=self.zeta, eta=self.eta, rho0=tuple(self.rho0.tolist()) if len(self.rho0) else Gains.rho0,
                      switch_distance=self.switch_distance, control_points=self.control_points,
-                     eta_body=self.eta_body)
+                     eta_body=self.eta_body, repulsion=self.repulsion, goal_power=self.goal_power)
 
     def potential(self, q: np.ndarray) -> np.ndarray:
         """Total potential at configurations q, shape (...,).
@@ -289,9 +309,17 @@ class Field:
             o = body[:, row, :]
             total += attractive_potential(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
             x, y, z = o.T
+            ex, ey, ez = (o - self.goal_origins[k]).T
             for (bx, by, bz), rho0 in zip(self.obstacles, self.rho0, strict=True):
                 dx, dy, dz = x - bx, y - by, z - bz
-                repel(np.sqrt(dx * dx + dy * dy + dz * dz), self.eta[k], rho0)
+                rho = np.sqrt(dx * dx + dy * dy + dz * dz)
+                if self.repulsion == "goal-aware":
+                    inside = np.flatnonzero((rho <= rho0) & (rho > 0))
+                    total[inside] += gen.goal_aware_energy_array(dx[inside], dy[inside], dz[inside], ex[inside],
+                                                                 ey[inside], ez[inside], self.eta[k], rho0,
+                                                                 self.goal_power)[0]
+                else:
+                    repel(rho, self.eta[k], rho0)
         if links:
             ends = body.reshape(-1, 15).T  # x, y, z of the five body points, each shape (n,)
             for j in range(len(SEGMENTS)):
@@ -323,7 +351,11 @@ class Field:
         for k, i in enumerate((2, 3)):
             o = origins[..., i, :]
             force = attractive_force(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
-            force = force + repulsive_force(o, self.obstacles, self.eta[k], self.rho0)
+            if self.repulsion == "goal-aware":
+                force = force + _goal_aware_force(o, self.goal_origins[k], self.obstacles, self.eta[k], self.rho0,
+                                                  self.goal_power)
+            else:
+                force = force + repulsive_force(o, self.obstacles, self.eta[k], self.rho0)
             tau = tau + np.einsum("...ij,...i->...j", self.arm.jacobian(q, i), force)
         if self.control_points == "links" and len(self.obstacles):
             body = self.arm.body_points(q)
@@ -343,7 +375,8 @@ _G = Gains  # every default below is read from Gains (settings' one home)
 
 
 def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-               switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body) -> Field:
+               switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
+               repulsion=_G.repulsion, goal_power=_G.goal_power) -> Field:
     """Validate the arguments shared by :func:`potential`, :func:`torque` and the planner.
 
     Parameters
@@ -366,9 +399,13 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_
         ``"links"`` adds floating repulsive control points on the body segments.
     eta_body : float
         Repulsive gain of the floating control points.
+    repulsion : {"classic", "goal-aware"}
+        Goal-aware repulsion (Ge and Cui) on O2 and O3: see :class:`~scara_course.settings.Gains`.
+    goal_power : float
+        Its power of the distance to the goal (> 1).
     """
     gains = Gains(zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance, control_points=control_points,
-                  eta_body=eta_body)
+                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
     return field_from_gains(goal, obstacles, arm, gains)
 
 
@@ -393,18 +430,19 @@ def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
     rho0 = validate_rho0(gains.rho0, len(obstacles))
     goal_origins = gen.origins_array(*goal, *arm.params)[2:]
     return Field(arm, goal, goal_origins, obstacles, rho0, gains.zeta, gains.eta, gains.eta_body,
-                 gains.switch_distance, gains.control_points)
+                 gains.switch_distance, gains.control_points, gains.repulsion, gains.goal_power)
 
 
 def potential(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-              switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body):
+              switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
+              repulsion=_G.repulsion, goal_power=_G.goal_power):
     """Total potential U(q): attractive wells on O2, O3 plus repulsion from the obstacles.
 
     Parameters
     ----------
     q : array_like, shape (3,) or (N, 3)
         Configuration(s) at which to evaluate.
-    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body
+    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body, repulsion, goal_power
         As in :func:`make_field`.
 
     Returns
@@ -412,19 +450,20 @@ def potential(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0
     float ndarray, shape () or (N,)
     """
     field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
-                       control_points=control_points, eta_body=eta_body)
+                       control_points=control_points, eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
     return field.potential(validate_configuration(q, "q"))
 
 
 def torque(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-           switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body):
+           switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
+           repulsion=_G.repulsion, goal_power=_G.goal_power):
     r"""Joint torque :math:`\tau = \sum_i J_i^T (F_{att,i} + \sum_b F_{rep,i,b})` = :math:`-\nabla_q U`.
 
     Parameters
     ----------
     q : array_like, shape (3,) or (N, 3)
         Configuration(s) at which to evaluate.
-    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body
+    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body, repulsion, goal_power
         As in :func:`make_field`.
 
     Returns
@@ -432,5 +471,5 @@ def torque(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G
     ndarray, shape (3,) or (N, 3)
     """
     field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
-                       control_points=control_points, eta_body=eta_body)
+                       control_points=control_points, eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
     return field.torque(validate_configuration(q, "q"))

@@ -63,7 +63,8 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=
          eps=_D.eps, max_iters=_D.max_iters, control_points=_G.control_points, escape=_D.escape, seed=_D.seed,
          switch_distance=_G.switch_distance, eta_body=_G.eta_body, max_escapes=_D.max_escapes,
          walk_steps=_D.walk_steps, walk_size=_D.walk_size, stuck_window=_D.stuck_window,
-         stuck_progress=_D.stuck_progress, contact=_D.contact, backend=_D.backend) -> Plan:
+         stuck_progress=_D.stuck_progress, contact=_D.contact, backend=_D.backend, repulsion=_G.repulsion,
+         goal_power=_G.goal_power) -> Plan:
     r"""Plan a path from start to goal by normalised gradient descent on the potential.
 
     Parameters
@@ -104,6 +105,12 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=
         Distance at which a point obstacle counts as touching the body.
     backend : {"auto", "python", "numba"}
         ``"auto"`` uses the compiled loop when numba is installed; both give identical paths.
+    repulsion : {"classic", "goal-aware"}
+        ``"goal-aware"``: O2's and O3's repulsive potentials times their distance to the goal
+        position to the power ``goal_power`` (Ge and Cui 2000): the goal stays the minimum even
+        inside an obstacle's influence. The floating control points stay classic.
+    goal_power : float
+        The power of the goal-aware factor (> 1).
 
     Returns
     -------
@@ -119,7 +126,7 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=
         start or goal with the body on an obstacle.
     """
     gains = Gains(zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance, control_points=control_points,
-                  eta_body=eta_body)
+                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
     settings = DescentSettings(alpha=alpha, eps=eps, max_iters=max_iters, escape=escape, seed=seed,
                                max_escapes=max_escapes, walk_steps=walk_steps, walk_size=walk_size,
                                stuck_window=stuck_window, stuck_progress=stuck_progress, contact=contact,

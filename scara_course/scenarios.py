@@ -51,6 +51,8 @@ class Scenario:
         As in :func:`scara_course.planner.plan`.
     max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact
         As in :func:`scara_course.planner.plan` (escape and stuck-test settings).
+    repulsion, goal_power
+        As in :func:`scara_course.planner.plan` (goal-aware repulsion).
     """
 
     start: np.ndarray
@@ -77,6 +79,8 @@ class Scenario:
     stuck_window: int = DescentSettings.stuck_window
     stuck_progress: float = DescentSettings.stuck_progress
     contact: float = DescentSettings.contact
+    repulsion: str = Gains.repulsion
+    goal_power: float = Gains.goal_power
 
     def __post_init__(self):
         set_ = object.__setattr__

@@ -39,6 +39,7 @@ from .errors import InputTypeError, InputValueError
 __all__ = ["BACKENDS", "CONTROL_POINTS", "DESCENT_KEYS", "GAIN_KEYS", "MAX_ITERS", "DescentSettings", "Gains"]
 
 CONTROL_POINTS = ("origins", "links")
+REPULSIONS = ("classic", "goal-aware")
 BACKENDS = ("auto", "python", "numba")
 MAX_ITERS = 10_000_000  # the path buffer is allocated up front: 10 million steps is 240 MB
 
@@ -68,6 +69,12 @@ class Gains:
         ``"links"`` adds floating repulsive control points on the body segments.
     eta_body : float
         Repulsive gain of the floating control points.
+    repulsion : {"classic", "goal-aware"}
+        ``"goal-aware"`` multiplies O2's and O3's repulsive potentials by the distance to their
+        goal positions to the power ``goal_power`` (Ge and Cui 2000), so that a goal inside an
+        obstacle's influence stays the minimum (the floating control points stay classic).
+    goal_power : float
+        The power n of the goal-aware factor (> 1, so that the force vanishes at the goal).
     """
 
     zeta: tuple = (3.0, 2.5)
@@ -76,6 +83,8 @@ class Gains:
     switch_distance: float | None = None
     control_points: str = "origins"
     eta_body: float = 0.5
+    repulsion: str = "classic"
+    goal_power: float = 2.0
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -91,6 +100,8 @@ class Gains:
                  validate_scalar(self.switch_distance, "switch_distance", low=0.0, low_inclusive=False))
         validate_choice(self.control_points, "control_points", CONTROL_POINTS)
         set_(self, "eta_body", validate_scalar(self.eta_body, "eta_body", low=0.0))
+        validate_choice(self.repulsion, "repulsion", REPULSIONS)
+        set_(self, "goal_power", validate_scalar(self.goal_power, "goal_power", low=1.0, low_inclusive=False))
 
     def keywords(self) -> dict:
         """The gains as keyword arguments of :func:`scara_course.plan`."""

@@ -31,6 +31,8 @@ __all__ = [
     "d3",
     "dh_transform",
     "geometric_jacobian",
+    "goal_aware_force",
+    "goal_aware_potential",
     "jacobian",
     "latex_matrix",
     "link_point",
@@ -223,6 +225,38 @@ def link_point_jacobian(link: str) -> sp.Matrix:
     sympy.Matrix, shape (3, 3)
     """
     return sp.simplify(link_point(link).jacobian(q))
+
+
+# -- goal-aware repulsion (Ge & Cui 2000) ---------------------------------------------------
+# offsets of a control point from an obstacle (d) and from its own goal position (e)
+offset = sp.Matrix(sp.symbols("dx dy dz", real=True))
+goal_offset = sp.Matrix(sp.symbols("ex ey ez", real=True))
+eta, rho0, goal_power = sp.symbols("eta rho0 goal_power", positive=True)
+
+
+def goal_aware_potential() -> sp.Expr:
+    r"""Ge and Cui's repulsive potential: the classic one times a power of the distance to the goal.
+
+    .. math:: U = \tfrac12\eta\left(\frac1\rho - \frac1{\rho_0}\right)^2 \lVert O - O_f\rVert^n,
+              \quad \rho = \lVert d\rVert \le \rho_0,
+
+    with d = O - b (symbols ``dx, dy, dz``), O - O_f (``ex, ey, ez``) and n = ``goal_power``.
+    It vanishes at the goal, so the goal stays the global minimum of the field even inside an
+    obstacle's influence.
+    """
+    rho = sp.sqrt(offset.dot(offset))
+    distance = sp.sqrt(goal_offset.dot(goal_offset))
+    return sp.Rational(1, 2) * eta * (1 / rho - 1 / rho0) ** 2 * distance**goal_power
+
+
+def goal_aware_force() -> sp.Matrix:
+    r"""The force :math:`-\nabla_O U` of :func:`goal_aware_potential`, shape (3, 1).
+
+    O enters through both offsets (d and e each move with O), so the gradient is the sum of the
+    derivatives along both.
+    """
+    energy = goal_aware_potential()
+    return sp.Matrix([-(sp.diff(energy, offset[i]) + sp.diff(energy, goal_offset[i])) for i in range(3)])
 
 
 def substitute(expr, a1_value=None, a2_value=None, d1_value=None):

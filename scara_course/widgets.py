@@ -26,6 +26,7 @@ CSS classes (``add_class``), stable for browser tests:
 ``scara-add``, ``scara-remove``  buttons adding an obstacle / removing the last one
 ``scara-links``                toggle buttons of the control-point mode (``origins`` / ``links``)
 ``scara-escape``               toggle button of the random-walk escape
+``scara-repulsion``            toggle buttons of the repulsion (``classic`` / ``goal-aware``, Ge and Cui)
 =============================  ==============================================================
 
 The status line carries one of the classes ``scara-ok`` (converged), ``scara-warn``
@@ -183,7 +184,14 @@ class ObstacleExplorer(widgets.VBox):
                                            icon="random", tooltip="seeded random walks out of local minima",
                                            layout=widgets.Layout(width="auto"))
         self.escape.add_class("scara-escape")
-        for key, control in (("control_points", self.control_points), ("escape", self.escape)):
+        self.repulsion = widgets.ToggleButtons(options=[("classic", "classic"), ("goal-aware", "goal-aware")],
+                                               value=scenario.repulsion, description="repulsion",
+                                               tooltip="goal-aware: the repulsion times the distance to the goal "
+                                               "(Ge and Cui), so a goal near an obstacle stays reachable",
+                                               style=_SLIDER_STYLE)
+        self.repulsion.add_class("scara-repulsion")
+        for key, control in (("control_points", self.control_points), ("escape", self.escape),
+                             ("repulsion", self.repulsion)):
             control.observe(self._setting_changed(key), names="value")
 
         with self.hold_updates(update=False):
@@ -191,7 +199,7 @@ class ObstacleExplorer(widgets.VBox):
                 self._add_row(point)
         self._sync_buttons()
         gains = widgets.VBox([widgets.HTML("<b>Gains and step</b>"), self.zeta2, self.zeta3, self.eta, self.rho0,
-                              self.alpha, self.control_points, self.escape])
+                              self.alpha, self.control_points, self.escape, self.repulsion])
         obstacles = widgets.VBox([widgets.HTML("<b>Obstacles</b> (x, y, z in metres)"), self.obstacle_box,
                                   widgets.HBox([self.add_button, self.remove_button])])
         # wrap the two columns under each other where the output area is narrow (JupyterLab)
@@ -325,6 +333,8 @@ class ObstacleExplorer(widgets.VBox):
             gains = gains.replace(rho0=float(value))
         elif key == "control_points":
             gains = gains.replace(control_points=value)
+        elif key == "repulsion":
+            gains = gains.replace(repulsion=value)
         elif key == "alpha":  # eps, when the scenario sets one, keeps its ratio to alpha
             eps = None if descent.eps is None else descent.eps * float(value) / descent.alpha
             descent = descent.replace(alpha=float(value), eps=eps)
