@@ -140,7 +140,7 @@ class Plan:
         """
         return {key: distance for key, (_, distance) in self.nearest_rows().items()}
 
-    def nearest_rows(self) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    def nearest_rows(self, keys=("O2", "O3", "body")) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         r"""For O2, O3 and the body: the first path row where each obstacle is nearest, and that distance.
 
         Between consecutive rows no point of the arm moves further than
@@ -151,21 +151,26 @@ class Plan:
         is below the best sample are measured row by row. The result is that of measuring
         every row (tested).
 
+        Parameters
+        ----------
+        keys : tuple of {"O2", "O3", "body"}
+            Which to find (each is found once per plan and kept).
+
         Returns
         -------
         dict
-            ``"O2"``, ``"O3"``, ``"body"``: (rows, distances), each of shape (M,).
+            For each key: (rows, distances), each of shape (M,).
         """
-        cached = self._cache.get("nearest")
-        if cached is None:
-            cached = _nearest_rows(self.arm, self.path, self.obstacles)
-            self._cache["nearest"] = cached
-        return cached
+        cached = self._cache.setdefault("nearest", {})
+        missing = tuple(key for key in keys if key not in cached)
+        if missing:
+            cached.update(_nearest_rows(self.arm, self.path, self.obstacles, missing))
+        return {key: cached[key] for key in keys}
 
     @property
     def min_body_clearance(self) -> float:
         """Smallest distance between the body and any obstacle along the path (inf if none)."""
-        body = self.clearance["body"]
+        body = self.nearest_rows(("body",))["body"][1]
         return float(body.min()) if body.size else math.inf
 
     def summary(self) -> str:
@@ -197,21 +202,21 @@ class Plan:
 _COARSE = 64  # rows between the samples of nearest_rows' first pass
 
 
-def _nearest_rows(arm, path, obstacles) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+def _nearest_rows(arm, path, obstacles, keys) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """Plan.nearest_rows of a path: coarse samples, then the stretches that could hold a nearer row."""
     m = len(obstacles)
     if not m:
-        return {key: (np.zeros(0, dtype=int), np.zeros(0)) for key in ("O2", "O3", "body")}
+        return {key: (np.zeros(0, dtype=int), np.zeros(0)) for key in keys}
 
-    def measure(rows):  # (n, 3M): O2 | O3 | body
+    def measure(rows):  # (n, len(keys) M): the keys' distances side by side
         d = _path_distances(arm, path[rows], obstacles)
-        return np.concatenate([d["O2"], d["O3"], d["body"]], axis=1)
+        return np.concatenate([d[key] for key in keys], axis=1)
 
     last = len(path) - 1
     step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max()) if last else 0.0
     # how much each distance can change from one row to the next: O2 moves with theta1 alone, at most
     # a1 per radian; O3 and the body at most Scara.speed_bound per unit of joint-space distance
-    lipschitz = step * np.repeat([arm.a1, arm.speed_bound, arm.speed_bound], m)
+    lipschitz = step * np.repeat([arm.a1 if key == "O2" else arm.speed_bound for key in keys], m)
     rows = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
     values = measure(rows)
     # refine: every 16th, 4th, then every row of the stretches that could still hold a nearer row
@@ -232,8 +237,7 @@ def _nearest_rows(arm, path, obstacles) -> dict[str, tuple[np.ndarray, np.ndarra
     rows, values = rows[order], values[order]
     first = values.argmin(axis=0)  # the first row of the smallest distance, as a full argmin finds
     nearest_rows, distances = rows[first], values[first, np.arange(values.shape[1])]
-    return {key: (nearest_rows[k * m:(k + 1) * m], distances[k * m:(k + 1) * m])
-            for k, key in enumerate(("O2", "O3", "body"))}
+    return {key: (nearest_rows[k * m:(k + 1) * m], distances[k * m:(k + 1) * m]) for k, key in enumerate(keys)}
 
 
 def _path_distances(arm, path, obstacles, *, reduce=False, chunk=4096):

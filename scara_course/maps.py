@@ -413,7 +413,7 @@ def closest_approach(plan) -> list[Approach]:
     if cached is not None and cached() is plan:
         # a plan is immutable, and the explorer's two panels both ask for the same one
         return list(_last_approach["result"])
-    rows, distances = plan.nearest_rows()["body"]
+    rows, distances = plan.nearest_rows(("body",))["body"]
     out = []
     for b, row in enumerate(rows):
         body = plan.arm.body_points(plan.path[row])
