@@ -32,6 +32,7 @@ What keeps it fast without changing a single bit of the path:
 from __future__ import annotations
 
 import math
+import types
 from math import sqrt
 from typing import NamedTuple
 
@@ -60,6 +61,10 @@ INF = math.inf
 # a step moves a configuration by alpha up to rounding; this bound on it is generous
 STEP_SLACK = 1.001
 STEP_FLOOR = 1e-9
+# which repulsion the loop applies to O2 and O3: False is the classic one. A global, not an
+# argument: variant(True) (and _fast, for numba) runs the same code with it set, and numba folds
+# it as a constant, so the classic loop carries no goal-aware branch at all
+GOAL_AWARE = False
 
 # the helpers descend calls: _fast compiles each of these, then descend itself
 HELPERS = (
@@ -105,7 +110,7 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
     they are unpacked once here, so the loop itself runs on plain local scalars.
     """
     a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3 = arm
-    zeta2, zeta3, switch, eta2, eta3, eta_body, links, goal_aware, goal_power = gains
+    zeta2, zeta3, switch, eta2, eta3, eta_body, links, goal_power = gains
     alpha, eps, max_iters, window, min_progress = stepping
     g1 = target[0]
     g2 = target[1]
@@ -228,7 +233,7 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
             dz = z2 - bz
             rho = sqrt(dx * dx + dy * dy + dz * dz)
             if 0.0 < rho <= r0:
-                if goal_aware:
+                if GOAL_AWARE:
                     ex = x2 - gx2
                     ey = y2 - gy2
                     ez = z2 - gz2
@@ -247,7 +252,7 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
             dz = z3 - bz
             rho = sqrt(dx * dx + dy * dy + dz * dz)
             if 0.0 < rho <= r0:
-                if goal_aware:
+                if GOAL_AWARE:
                     ex = x3 - gx3
                     ey = y3 - gy3
                     ez = z3 - gz3
@@ -363,8 +368,8 @@ class KernelInputs(NamedTuple):
     arm : tuple of 9 float
         a1, a2, d1 and the joint limits lo1, hi1, lo2, hi2, lo3, hi3.
     gains : tuple
-        zeta2, zeta3, switch distance (inf for none), eta2, eta3, eta_body (floats), links,
-        goal_aware (bools) and goal_power (float).
+        zeta2, zeta3, switch distance (inf for none), eta2, eta3, eta_body (floats), links
+        (bool) and goal_power (float; read by the goal-aware variant, see :func:`variant`).
     stepping : tuple
         alpha, eps (floats), max_iters, window (ints), min_progress (float).
     targets : array, shape (P, 10)
@@ -410,8 +415,7 @@ def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
     arm_tuple = (float(arm.a1), float(arm.a2), float(arm.d1), *(float(v) for v in lims.ravel()))
     switch = INF if first.switch_distance is None else float(first.switch_distance)
     gains = (float(first.zeta[0]), float(first.zeta[1]), switch, float(first.eta[0]), float(first.eta[1]),
-             float(first.eta_body), first.control_points == "links", first.repulsion == "goal-aware",
-             float(first.goal_power))
+             float(first.eta_body), first.control_points == "links", float(first.goal_power))
     alpha = settings.alpha
     stepping = (alpha, settings.tolerance, int(settings.max_iters), int(settings.stuck_window), settings.min_progress)
     targets, refreshes = [], []
@@ -438,3 +442,23 @@ def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
                             np.array(refreshes, dtype=np.int64), tuple(np.array(c, dtype=np.float64) for c in columns),
                             np.array(starts, dtype=np.int64), np.array(active, dtype=np.int64))
     return KernelInputs(arm_tuple, gains, stepping, targets, refreshes, columns, starts, active)
+
+
+def variant(goal_aware: bool):
+    """:func:`descend_many` with :data:`GOAL_AWARE` set as asked (the same code, other globals).
+
+    Parameters
+    ----------
+    goal_aware : bool
+    """
+    if not goal_aware:
+        return descend_many
+    cached = _VARIANTS.get(goal_aware)
+    if cached is None:
+        namespace = dict(globals(), GOAL_AWARE=True)
+        namespace["descend"] = types.FunctionType(descend.__code__, namespace, "descend")
+        cached = _VARIANTS[goal_aware] = types.FunctionType(descend_many.__code__, namespace, "descend_many")
+    return cached
+
+
+_VARIANTS: dict = {}

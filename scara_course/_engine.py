@@ -296,14 +296,14 @@ def goal_influence(field_: Field) -> tuple[str, ...]:
     return tuple(found)
 
 
-def _kernel(backend: str):
+def _kernel(backend: str, goal_aware: bool = False):
     """(name, descend_many) of a backend: the compiled kernel for "numba" (and "auto" when it can)."""
     if backend in ("auto", "numba"):
         from . import _fast
 
         if _fast.available():
             try:
-                return "numba", _fast.kernel()
+                return "numba", _fast.kernel(goal_aware)
             except Exception:
                 if backend == "numba":
                     raise
@@ -313,7 +313,7 @@ def _kernel(backend: str):
         if backend == "numba":
             raise InputValueError(f"backend='numba' needs numba, which is not available here "
                                   f"({_fast.unavailable_reason()}): pip install 'scara-course[fast]'")
-    return "python", _descent.descend_many
+    return "python", _descent.variant(goal_aware)
 
 
 def _random_walk(field_: Field, q: np.ndarray, settings: DescentSettings, rng: np.random.Generator,
@@ -353,7 +353,7 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
         Called with the number of problems finished after each group.
     """
     began = time.perf_counter()
-    name, many = _kernel(settings.backend)
+    name, many = _kernel(settings.backend, bool(fields) and fields[0].repulsion == "goal-aware")
     compiled = name == "numba"
     max_iters = settings.max_iters
     width = 3 * (max_iters + 1)

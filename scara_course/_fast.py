@@ -88,29 +88,31 @@ def _jit(numba, func, cache: bool):
 
 
 @functools.cache
-def _compiled():
+def _compiled(goal_aware: bool = False):
     numba = _import_numba()
     if numba is None:
         raise ImportError(unavailable_reason())
-    namespace = dict(vars(_descent))
+    namespace = dict(vars(_descent), GOAL_AWARE=goal_aware)  # a constant to numba: the other branch is gone
     for name in _descent.HELPERS:
         # compiled inline into the callers (and so into their cache): no cache of their own
         namespace[name] = numba.njit(getattr(_descent, name))
     # descend is compiled into descend_many, the one entry point, and cached with it
     namespace["descend"] = numba.njit(_rebuild(_descent.descend, namespace, ""))
-    many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, _source_hash()), True)
-    _warm_up(many)
+    salt = _source_hash() + ("_goal_aware" if goal_aware else "")
+    many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, salt), True)
+    _warm_up(many, goal_aware)
     return many, cached
 
 
-def _warm_up(many) -> None:
+def _warm_up(many, goal_aware: bool) -> None:
     """Compile (or load from the cache) with the argument types the planner passes.
 
     The arguments come from the planner's own constructor, :func:`._descent.kernel_inputs`,
     on a one-obstacle field with floating control points (so every branch of the loop is
     typed as the planner will call it).
     """
-    field_ = make_field((0.0, 0.5, 0.1), ((0.6, 0.6, 0.1),), control_points="links")
+    field_ = make_field((0.0, 0.5, 0.1), ((0.6, 0.6, 0.1),), control_points="links",
+                        repulsion="goal-aware" if goal_aware else "classic")
     settings = DescentSettings(max_iters=2)
     ints = np.zeros(1, dtype=np.int64)
     paths = np.zeros((1, 3 * (settings.max_iters + 1)))
@@ -118,8 +120,13 @@ def _warm_up(many) -> None:
     many(ints.copy(), ints.copy(), ints.copy(), paths, *_descent.kernel_inputs([field_], settings, True))
 
 
-def kernel():
+def kernel(goal_aware: bool = False):
     """The compiled :func:`._descent.descend_many` (compiled or loaded from the cache on first call).
+
+    Parameters
+    ----------
+    goal_aware : bool
+        The variant with goal-aware repulsion (:func:`._descent.variant`), compiled apart.
 
     Raises
     ------
@@ -130,7 +137,7 @@ def kernel():
         from then on, with the reason in :func:`unavailable_reason`.
     """
     try:
-        return _compiled()[0]
+        return _compiled(bool(goal_aware))[0]
     except ImportError:
         raise
     except Exception as exc:

@@ -323,7 +323,7 @@ def test_auto_falls_back_to_python_when_numba_cannot_compile():
         import warnings
         from scara_course import _fast, seed_obstacles
 
-        def broken():
+        def broken(*variant):
             raise RuntimeError("no LLVM today")
 
         _fast._compiled = broken
