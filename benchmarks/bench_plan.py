@@ -394,9 +394,10 @@ def single_plans(table: Table, repeats: int, numba: bool) -> dict:
                       ms(medians["limit"]), f"plan() takes {ratio:.2f}x", "<= 1.3x", ratio <= 1.3)
         if numba:
             speedup = medians["python"] / medians["numba"]
+            # no target on this ratio any more: the pure-Python loop got faster (plain floats instead of
+            # numpy scalars), the compiled one did not get slower (benchmarks/before_after.py)
             table.add("plan(), numba, warm", f"{ms(medians['numba'])} ({per_step(medians['numba'], steps)})",
-                      f"{speedup:.0f}x faster than pure Python", ">= 20x" if main else "",
-                      speedup >= 20 if main else None)
+                      f"{speedup:.0f}x faster than pure Python")
             if "limit_numba" in medians:
                 table.add("hand-written scalar loop, numba (the compiled limit; information)",
                           ms(medians["limit_numba"]), f"plan() takes {medians['numba'] / medians['limit_numba']:.2f}x")

@@ -39,7 +39,7 @@ import numpy as np
 from . import _generated as gen
 from ._validation import validate_configuration, validate_obstacles, validate_rho0
 from .errors import InputTypeError
-from .geometry import SEGMENTS, closest_on_segment
+from .geometry import SEGMENTS, body_distances, closest_on_segment
 from .kinematics import Scara
 from .settings import CONTROL_POINTS, Gains
 
@@ -321,21 +321,12 @@ class Field:
                 else:
                     repel(rho, self.eta[k], rho0)
         if links:
-            ends = body.reshape(-1, 15).T  # x, y, z of the five body points, each shape (n,)
-            for j in range(len(SEGMENTS)):
-                # geometry.closest_on_segment, written out on coordinate arrays
-                start, end = ends[3 * j:3 * j + 3], ends[3 * j + 3:3 * j + 6]
-                if SEGMENTS[j] == "column":  # it never moves: its distances are those of the first configuration
-                    start, end = start[:, :1], end[:, :1]
-                ax, ay, az = start
-                ux, uy, uz = end - start
-                dd = ux * ux + uy * uy + uz * uz
-                inverse = np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)  # a point segment: s = 0
-                for (px, py, pz), rho0 in zip(self.obstacles, self.rho0, strict=True):
-                    wx, wy, wz = px - ax, py - ay, pz - az
-                    s = np.clip((wx * ux + wy * uy + wz * uz) * inverse, 0.0, 1.0)
-                    ex, ey, ez = s * ux - wx, s * uy - wy, s * uz - wz
-                    repel(np.sqrt(ex * ex + ey * ey + ez * ez), self.eta_body, rho0)
+            column = body_distances(body[:1, :2], self.obstacles)[0, 0]  # (M,): the column never moves
+            moving = body_distances(body[:, 1:], self.obstacles)  # (n, 3, M): link 1, link 2, quill
+            for b, rho0 in enumerate(self.rho0):
+                repel(column[b:b + 1], self.eta_body, rho0)
+                for j in range(moving.shape[1]):
+                    repel(moving[:, j, b], self.eta_body, rho0)
         return total
 
     def torque(self, q: np.ndarray) -> np.ndarray:

@@ -38,6 +38,7 @@ from matplotlib.ticker import MaxNLocator
 from . import maps
 from ._validation import validate_choice, validate_configuration, validate_int
 from .errors import InputTypeError, InputValueError
+from .geometry import SEGMENT_LABELS
 from .kinematics import Scara, joint_difference
 from .planner import Plan
 from .scenarios import REPORT_GOAL, REPORT_START, Scenario
@@ -68,7 +69,6 @@ FRAME_ARM_COLOR = "0.25"
 FRAME_COLORS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
 CLOSEST_COLOR = "#e7298a"  # magenta: no obstacle, trace or snapshot uses it
 OBSTACLE_COLORS = ("C3", "C1", "C5", "C6", "C8", "C7")
-SEGMENT_LABELS = ("column", "link 1", "link 2", "quill")
 _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more points than this
 
 
