@@ -143,13 +143,13 @@ class Plan:
     def nearest_rows(self, keys=("O2", "O3", "body")) -> dict[str, tuple[np.ndarray, np.ndarray]]:
         r"""For O2, O3 and the body: the first path row where each obstacle is nearest, and that distance.
 
-        Between consecutive rows no point of the arm moves further than
-        :math:`L = s \max_k \lVert q_{k+1} - q_k\rVert` (:attr:`Scara.speed_bound` is s), so
-        every distance is L-Lipschitz in the row number. A first pass measures every 64th
-        row; between samples with distances :math:`d_i, d_{i+1}` a gap of g rows can dip no
-        lower than :math:`(d_i + d_{i+1} - g L)/2`, and only the stretches where that bound
-        is below the best sample are measured row by row. The result is that of measuring
-        every row (tested).
+        From row r to row r + 1 no point of the arm moves further than
+        :math:`(a_1 + a_2)|\\Delta\\theta_1| + a_2|\\Delta\\theta_2| + |\\Delta d_3|` (O2 no further than
+        :math:`a_1|\\Delta\\theta_1|`), so between two measured rows with distances :math:`d_i, d_j`
+        a distance can dip no lower than :math:`(d_i + d_j - D)/2`, D the sum of those bounds
+        over the steps between. A first pass measures every 64th row, then every 16th, 4th and
+        every row, each only in the stretches whose bound is below the best distance found.
+        The result is that of measuring every row (tested).
 
         Parameters
         ----------
@@ -213,10 +213,13 @@ def _nearest_rows(arm, path, obstacles, keys) -> dict[str, tuple[np.ndarray, np.
         return np.concatenate([d[key] for key in keys], axis=1)
 
     last = len(path) - 1
-    step = float(np.sqrt((np.diff(path, axis=0) ** 2).sum(axis=1)).max()) if last else 0.0
-    # how much each distance can change from one row to the next: O2 moves with theta1 alone, at most
-    # a1 per radian; O3 and the body at most Scara.speed_bound per unit of joint-space distance
-    lipschitz = step * np.repeat([arm.a1 if key == "O2" else arm.speed_bound for key in keys], m)
+    # how far any point can move between rows r and r': the sum over the steps between of
+    # (a1 + a2)|d theta1| + a2 |d theta2| + |d d3| (the radii of the joints' motions; O2 moves with
+    # theta1 alone, a1 |d theta1|), a running sum, so a stretch's bound is a difference of two
+    steps = np.abs(np.diff(path, axis=0))
+    reach = np.concatenate([[0.0], np.cumsum((arm.a1 + arm.a2) * steps[:, 0] + arm.a2 * steps[:, 1] + steps[:, 2])])
+    reach_o2 = np.concatenate([[0.0], np.cumsum(arm.a1 * steps[:, 0])])
+    columns = np.repeat([key == "O2" for key in keys], m)
     rows = np.unique(np.append(np.arange(0, last + 1, _COARSE), last))
     values = measure(rows)
     # refine: every 16th, 4th, then every row of the stretches that could still hold a nearer row
@@ -226,7 +229,9 @@ def _nearest_rows(arm, path, obstacles, keys) -> dict[str, tuple[np.ndarray, np.
         rows, values = rows[order], values[order]
         best = values.min(axis=0)
         gap = np.diff(rows)
-        floor = (values[:-1] + values[1:] - gap[:, None] * lipschitz[None, :]) / 2.0
+        moved = np.where(columns, (reach_o2[rows[1:]] - reach_o2[rows[:-1]])[:, None],
+                         (reach[rows[1:]] - reach[rows[:-1]])[:, None]) * (1.0 + 1e-9)  # 1e-9: the sums' rounding
+        floor = (values[:-1] + values[1:] - moved) / 2.0
         open_ = np.flatnonzero((floor < best + 1e-9 * (1.0 + best)).any(axis=1) & (gap > 1))  # 1e-9: rounding
         fine = [np.arange(rows[i] + stride, rows[i + 1], stride) for i in open_]
         fine = np.concatenate(fine) if fine else np.zeros(0, dtype=int)

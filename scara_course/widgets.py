@@ -41,6 +41,7 @@ import io
 import math
 import traceback
 import warnings
+import zlib
 
 import ipywidgets as widgets
 import numpy as np
@@ -499,9 +500,10 @@ class ObstacleExplorer(widgets.VBox):
                 ax.draw_artist(artist)
         self._signatures = set(signatures.values())
         buffer = io.BytesIO()
-        # fast zlib level: the PNG goes to the browser at once, a few kB more cost less than the time
-        rgb = np.asarray(canvas.buffer_rgba())[..., :3]  # the figure is opaque: no alpha channel to encode
-        PIL.Image.fromarray(rgb).save(buffer, format="png", compress_level=1)
+        # fast zlib (level 1, run-length strategy): the PNG goes to the browser at once, a few kB
+        # more cost less than the time; the figure is opaque, so no alpha channel is encoded
+        rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+        PIL.Image.fromarray(rgb).save(buffer, format="png", compress_level=1, compress_type=zlib.Z_RLE)
         self.image.value = buffer.getvalue()
 
 
