@@ -144,8 +144,8 @@ class Plan:
         r"""For O2, O3 and the body: the first path row where each obstacle is nearest, and that distance.
 
         From row r to row r + 1 no point of the arm moves further than
-        :math:`(a_1 + a_2)|\\Delta\\theta_1| + a_2|\\Delta\\theta_2| + |\\Delta d_3|` (O2 no further than
-        :math:`a_1|\\Delta\\theta_1|`), so between two measured rows with distances :math:`d_i, d_j`
+        :math:`(a_1 + a_2)|\Delta\theta_1| + a_2|\Delta\theta_2| + |\Delta d_3|` (O2 no further than
+        :math:`a_1|\Delta\theta_1|`), so between two measured rows with distances :math:`d_i, d_j`
         a distance can dip no lower than :math:`(d_i + d_j - D)/2`, D the sum of those bounds
         over the steps between. A first pass measures every 64th row, then every 16th, 4th and
         every row, each only in the stretches whose bound is below the best distance found.
