@@ -69,6 +69,7 @@ FRAME_ARM_COLOR = "0.25"
 FRAME_COLORS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
 CLOSEST_COLOR = "#e7298a"  # magenta: no obstacle, trace or snapshot uses it
 OBSTACLE_COLORS = ("C3", "C1", "C5", "C6", "C8", "C7")
+_SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more points than this
 
 
@@ -581,7 +582,7 @@ def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
     if moved.size:
         drawn["points"].set_data_3d(*obstacles.T)
         handles["obstacles"] = obstacles.copy()
-    ax.set_title(title, fontsize=ax.title.get_fontsize())
+    ax.title.set_text(title)  # in place: its font and padding stay
     return True
 
 
@@ -748,7 +749,10 @@ def _clearance_title(plan) -> str:
 
 
 def _minimum_text(approach) -> str:
-    return f"$b_{{{approach.obstacle + 1}}}$: {_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
+    # plain text with a Unicode subscript, not mathtext: a label whose number changes would be
+    # parsed afresh at every redraw, which is most of an explorer update's text time
+    subscript = str(approach.obstacle + 1).translate(_SUBSCRIPTS)
+    return f"b{subscript}: {_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
 
 
 def _minimum_labels(approaches, nearest, top, last) -> list[tuple[str, float]]:

@@ -62,6 +62,7 @@ __all__ = ["ObstacleExplorer", "obstacle_explorer"]
 _STATUS_CLASSES = {"ok": "scara-ok", "warn": "scara-warn", "error": "scara-error"}
 _STATUS_COLORS = {"ok": "#1a7f37", "warn": "#b35900", "error": "#c62828"}
 _SLIDER_STYLE = {"description_width": "initial"}
+_KEY_PAD = 18.0  # points between the 3D panel's title and the panel: room for the colour key
 
 
 def _duration(seconds: float) -> str:
@@ -141,6 +142,7 @@ class ObstacleExplorer(widgets.VBox):
         self._signatures: set = set()
         self._limits_3d = self._limits_2d = None
         self._handles = None  # the artists of the last picture, by role (see plotting.update_plan_in_place)
+        self._clearance_number = self._clearance_prefix = None
         arm = scenario.arm
         self._reach = arm.a1 + arm.a2
         self._z_max = round(1.25 * arm.d1, 3)
@@ -428,7 +430,7 @@ class ObstacleExplorer(widgets.VBox):
         worst = " · magenta: arm at the closest approach · X: nearest body point" if len(result.obstacles) else ""
         # the title's first line changes with each plan, its second (the key to the colours) hardly
         # ever: two texts, so that the second stays in the background
-        title = f"{result.status}, {result.iterations:,} steps (control points: {result.settings['control_points']})\n"
+        title = f"{result.status}, {result.iterations:,} steps (control points: {result.settings['control_points']})"
         key = f"blue: start · grey: goal · green: trace of O3{worst}"
         if len(fig.axes) == 2 and self._handles is not None:
             left, right = fig.axes
@@ -438,6 +440,7 @@ class ObstacleExplorer(widgets.VBox):
                 self._key_text.set_text(key)
                 self._limits_3d = _snap_3d_limits(left, self._limits_3d)
                 self._limits_2d = _snap_2d_limits(right, self._limits_2d)
+                self._split_clearance_title(right)
                 self._render()
                 self.renders += 1
                 return
@@ -456,17 +459,44 @@ class ObstacleExplorer(widgets.VBox):
         # translucent polygons are most of the drawing time
         plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False, distance_labels=False,
                            sphere_resolution=12, title=title, _handles=self._handles[0])
-        left.title.set_fontsize(9)
-        # the key sits where the title's second line would: the title ends in an empty line
-        self._key_text = left.text2D(0.5, 1.0, key, transform=left.title.get_transform(), ha="center",
-                                     va="baseline", fontsize=9)
+        # the key on a line of its own just above the panel, the title above it
+        left.set_title(title, fontsize=9, pad=_KEY_PAD)
+        self._key_text = left.text2D(0.5, 1.0, key, transform=left.transAxes, ha="center", va="bottom", fontsize=9)
         # the scene is flat (equal scales): zoom in to use the panel
         left.set_position(left.get_subplotspec().get_position(fig).expanded(1.0, 1.22).translated(0.0, -0.05))
         self._limits_3d = _snap_3d_limits(left, self._limits_3d)
         plotting.plot_clearance(result, ax=right, _handles=self._handles[1])
         self._limits_2d = _snap_2d_limits(right, self._limits_2d)
+        self._clearance_number = None
+        self._split_clearance_title(right)
         self._render()
         self.renders += 1
+
+    def _split_clearance_title(self, ax) -> None:
+        """The clearance title as a fixed text and the number after it: only the number is redrawn.
+
+        Text is drawn glyph by glyph; a title whose words stay the same need not be.
+        """
+        text = ax.title.get_text()
+        words = text.rsplit(" ", 2)
+        prefix, number = words[0] + " ", " ".join(words[1:])
+        if self._clearance_number is None or self._clearance_prefix != prefix:
+            renderer = self.figure.canvas.get_renderer()
+            ax.title.set_text(prefix)
+            prefix_width = ax.title.get_window_extent(renderer).width
+            ax.title.set_text(number)
+            number_width = ax.title.get_window_extent(renderer).width
+            if self._clearance_number is not None:
+                self._clearance_number.remove()
+            # where the prefix ends and the number begins, for the whole title to sit centred
+            self._clearance_split = 0.5 + 0.5 * (prefix_width - number_width) / ax.bbox.width
+            self._clearance_number = ax.text(self._clearance_split, 1.0, "", transform=ax.title.get_transform(),
+                                             ha="left", va="baseline", fontsize=ax.title.get_fontsize())
+            self._clearance_prefix = prefix
+        ax.title.set_text(prefix)
+        ax.title.set_horizontalalignment("right")
+        ax.title.set_x(self._clearance_split)
+        self._clearance_number.set_text(number)
 
     def _render(self) -> None:
         """Draw the figure into the PNG, drawing only what changed since the last picture.

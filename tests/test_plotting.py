@@ -253,7 +253,7 @@ def test_plot_clearance_shows_millimetres_with_labels_apart(plans):
     fig.canvas.draw()
     renderer = fig.canvas.get_renderer()
     labels = [t for t in ax.texts if " mm" in t.get_text()]
-    assert sorted(t.get_text().split(":")[0] for t in labels) == ["$b_{1}$", "$b_{2}$", "$b_{3}$"]
+    assert sorted(t.get_text().split(":")[0] for t in labels) == ["b₁", "b₂", "b₃"]
     assert any("3.8 mm (quill)" in t.get_text() for t in labels)
     boxes = [t.get_bbox_patch().get_window_extent(renderer) for t in labels]
     inside = ax.get_window_extent(renderer)

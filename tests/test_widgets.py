@@ -87,10 +87,10 @@ def test_setting_a_slider_replans(quick):
 
 def test_the_3d_panel_leaves_distances_to_the_clearance_panel(quick):
     left, right = quick.figure.axes
-    assert not [t for t in left.texts if " mm" in t.get_text()]
+    assert not [t for t in left.texts if " mm (" in t.get_text()]
     assert any(line.get_label().startswith("closest approach (step") for line in left.get_lines())
-    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm" in t.get_text()) == [
-        "$b_{1}$", "$b_{2}$", "$b_{3}$"]
+    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm (" in t.get_text()) == [
+        "b₁", "b₂", "b₃"]
     assert right.get_ylim()[1] <= 3 * quick.rho0.value
     # the 3D panel is the wider one
     assert left.get_position(original=True).width > 1.5 * right.get_position(original=True).width
@@ -121,7 +121,7 @@ def test_fifty_updates_reuse_one_figure(quick):
     left, right = axes
     # nothing piles up: one update's worth of artists, the same count as the first time
     assert len(left.texts) == 4 + len(quick.plan.obstacles)  # O0 = O1, O2, O3, b1..b3 and the colour key
-    assert len([t for t in right.texts if " mm" in t.get_text()]) == len(quick.plan.obstacles)
+    assert len([t for t in right.texts if " mm (" in t.get_text()]) == len(quick.plan.obstacles)
 
 
 def test_rejected_values_show_a_message_and_never_raise(quick):
