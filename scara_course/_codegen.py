@@ -28,7 +28,7 @@ from sympy.printing.pycode import PythonCodePrinter
 from . import symbolic as sym
 
 TARGET = pathlib.Path(__file__).with_name("_generated.py")
-MOVING_LINKS = ("link1", "link2", "quill")  # the column never moves: its Jacobian is zero
+MOVING_LINKS = sym.LINKS[1:]  # the column never moves: its Jacobian is zero
 
 HEADER = '''"""Numeric kinematics generated from :mod:`scara_course.symbolic`. Do not edit.
 
@@ -93,11 +93,14 @@ def render() -> str:
     """The full text of ``_generated.py``, derived afresh."""
     q_args = (sym.theta1, sym.theta2, sym.d3)
     params = sym.parameters
-    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\n"]
+    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\nSEGMENTS = {tuple(sym.LINKS)!r}\n"]
 
     origins = sp.Matrix.vstack(*(o.T for o in sym.origins()))
     parts.append(_array_function("origins_array", q_args + params, origins, (4, 3),
                                  "O0..O3, shape batch + (4, 3)."))
+    frames = sp.Matrix.vstack(*sym.cumulative_transforms())
+    parts.append(_array_function("frames_array", q_args + params, frames, (16, 4),
+                                 "T_0^0..T_0^3 stacked, shape batch + (16, 4) (rows 4i..4i+3 are T_0^i)."))
     for i in range(4):
         parts.append(_array_function(f"jacobian_{i}_array", q_args + params, sym.jacobian(i), (3, 3),
                                      f"dO{i}/dq, shape batch + (3, 3)."))
@@ -130,7 +133,32 @@ def render() -> str:
             f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
             f"J(s)^T F for a force F at fraction s along {link}."))
     parts += _shared_trig_functions(q_args, params, segments, f2, f3, f)
+    parts += _goal_aware_functions()
     return "\n\n".join(parts)
+
+
+def _goal_aware_functions() -> list[str]:
+    """Ge and Cui's goal-aware repulsion: its energy and force, for arrays and for the descent loop."""
+    args = (*sym.offset, *sym.goal_offset, sym.eta, sym.rho0, sym.goal_power)
+    energy, force = sym.goal_aware_potential(), list(sym.goal_aware_force())
+    doc = "of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position"
+    return [
+        _scalar_function("goal_aware_force_scalar", args, force, f"Goal-aware repulsive force (fx, fy, fz) {doc}."),
+        _elementwise_function("goal_aware_force_array", args, force,
+                              f"goal_aware_force_scalar on arrays: (fx, fy, fz) {doc}."),
+        _elementwise_function("goal_aware_energy_array", args, [energy],
+                              f"Goal-aware repulsive energy {doc}, as a 1-tuple."),
+    ]
+
+
+def _elementwise_function(name: str, args: tuple, exprs: list, doc: str) -> str:
+    """Like _scalar_function, printed with numpy so that the arguments may be arrays."""
+    printer = _ArrayPrinter()
+    replacements, reduced = _cse(exprs)
+    lines = [f"def {name}({', '.join(map(str, args))}):", f'    """{doc}"""']
+    lines += [f"    {symbol} = {printer.doprint(val)}" for symbol, val in replacements]
+    lines.append(f"    return ({', '.join(printer.doprint(e) for e in reduced)},)")
+    return "\n".join(lines) + "\n"
 
 
 # -- scalar code sharing the trigonometry between points and torques (issue 6: speed) --------

@@ -26,6 +26,8 @@ import types
 import numpy as np
 
 from . import _descent
+from .fields import make_field
+from .settings import DescentSettings
 
 __all__ = ["available", "cache_enabled", "kernel", "unavailable_reason"]
 
@@ -86,34 +88,45 @@ def _jit(numba, func, cache: bool):
 
 
 @functools.cache
-def _compiled():
+def _compiled(goal_aware: bool = False):
     numba = _import_numba()
     if numba is None:
         raise ImportError(unavailable_reason())
-    namespace = dict(vars(_descent))
+    namespace = dict(vars(_descent), GOAL_AWARE=goal_aware)  # a constant to numba: the other branch is gone
     for name in _descent.HELPERS:
         # compiled inline into the callers (and so into their cache): no cache of their own
         namespace[name] = numba.njit(getattr(_descent, name))
     # descend is compiled into descend_many, the one entry point, and cached with it
     namespace["descend"] = numba.njit(_rebuild(_descent.descend, namespace, ""))
-    many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, _source_hash()), True)
-    _warm_up(many)
+    salt = _source_hash() + ("_goal_aware" if goal_aware else "")
+    many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, salt), True)
+    _warm_up(many, goal_aware)
     return many, cached
 
 
-def _warm_up(many) -> None:
-    """Compile (or load from the cache) with the argument types the planner passes."""
+def _warm_up(many, goal_aware: bool) -> None:
+    """Compile (or load from the cache) with the argument types the planner passes.
+
+    The arguments come from the planner's own constructor, :func:`._descent.kernel_inputs`,
+    on a one-obstacle field with floating control points (so every branch of the loop is
+    typed as the planner will call it).
+    """
+    field_ = make_field((0.0, 0.5, 0.1), ((0.6, 0.6, 0.1),), control_points="links",
+                        repulsion="goal-aware" if goal_aware else "classic")
+    settings = DescentSettings(max_iters=2)
     ints = np.zeros(1, dtype=np.int64)
-    floats = np.zeros(1)
-    none = np.zeros(0)
-    many(ints.copy(), ints.copy(), ints.copy(), np.zeros((1, 6)), floats, floats, floats, floats, floats, floats,
-         floats, floats, floats, np.zeros(2, dtype=np.int64), none, none, none, none, ints + 1, floats,
-         ints.copy(), 0.5, 0.5, 0.3, -np.inf, np.inf, -np.inf, np.inf, 0.0, 0.3, 3.0, 2.5, np.inf, 0.5, 0.5, 0.5,
-         False, 1e-4, 2e-4, 0, 200, 2e-3)
+    paths = np.zeros((1, 3 * (settings.max_iters + 1)))
+    paths[0, :3] = (0.0, 0.4, 0.1)
+    many(ints.copy(), ints.copy(), ints.copy(), paths, *_descent.kernel_inputs([field_], settings, True))
 
 
-def kernel():
+def kernel(goal_aware: bool = False):
     """The compiled :func:`._descent.descend_many` (compiled or loaded from the cache on first call).
+
+    Parameters
+    ----------
+    goal_aware : bool
+        The variant with goal-aware repulsion (:func:`._descent.variant`), compiled apart.
 
     Raises
     ------
@@ -124,7 +137,7 @@ def kernel():
         from then on, with the reason in :func:`unavailable_reason`.
     """
     try:
-        return _compiled()[0]
+        return _compiled(bool(goal_aware))[0]
     except ImportError:
         raise
     except Exception as exc:

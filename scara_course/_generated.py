@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 JOINT_TYPES = ('R', 'R', 'P')
+SEGMENTS = ('column', 'link1', 'link2', 'quill')
 
 
 def origins_array(theta1, theta2, d3, a1, a2, d1):
@@ -22,6 +23,47 @@ def origins_array(theta1, theta2, d3, a1, a2, d1):
     out[..., 3, 0] = a2*np.cos(x2) + x0
     out[..., 3, 1] = a2*np.sin(x2) + x1
     out[..., 3, 2] = d1 - d3
+    return out
+
+
+def frames_array(theta1, theta2, d3, a1, a2, d1):
+    """T_0^0..T_0^3 stacked, shape batch + (16, 4) (rows 4i..4i+3 are T_0^i)."""
+    out = np.zeros(np.broadcast(theta1, theta2, d3, 0.0).shape + (16, 4))
+    x0 = np.cos(theta1)
+    x1 = np.sin(theta1)
+    x2 = theta1 + theta2
+    x3 = np.cos(x2)
+    x4 = np.sin(x2)
+    x5 = a1*x0
+    x6 = a1*x1
+    out[..., 0, 0] = 1
+    out[..., 1, 1] = 1
+    out[..., 2, 2] = 1
+    out[..., 3, 3] = 1
+    out[..., 4, 0] = x0
+    out[..., 4, 1] = -x1
+    out[..., 5, 0] = x1
+    out[..., 5, 1] = x0
+    out[..., 6, 2] = 1
+    out[..., 7, 3] = 1
+    out[..., 8, 0] = x3
+    out[..., 8, 1] = -x4
+    out[..., 8, 3] = x5
+    out[..., 9, 0] = x4
+    out[..., 9, 1] = x3
+    out[..., 9, 3] = x6
+    out[..., 10, 2] = 1
+    out[..., 10, 3] = d1
+    out[..., 11, 3] = 1
+    out[..., 12, 0] = x3
+    out[..., 12, 1] = x4
+    out[..., 12, 3] = a2*x3 + x5
+    out[..., 13, 0] = x4
+    out[..., 13, 1] = -x3
+    out[..., 13, 3] = a2*x4 + x6
+    out[..., 14, 2] = -1
+    out[..., 14, 3] = d1 - d3
+    out[..., 15, 3] = 1
     return out
 
 
@@ -211,3 +253,32 @@ def link_torque_link2_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
 def link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
     """link_torque_quill_scalar given (c1, s1, c12, s12) instead of (theta1, theta2, d3)."""
     return (-fx*(a1*s1 + a2*s12) + fy*(a1*c1 + a2*c12), a2*(-fx*s12 + fy*c12), -fz*s,)
+
+
+def goal_aware_force_scalar(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
+    """Goal-aware repulsive force (fx, fy, fz) of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position."""
+    x0 = dx**2 + dy**2 + dz**2
+    x1 = x0**(-3/2)
+    x2 = 1/math.sqrt(x0) - 1/rho0
+    x3 = ex**2 + ey**2 + ez**2
+    x4 = (1/2)*goal_power
+    x5 = x2*x4/x3
+    x6 = eta*x2*x3**x4
+    return (x6*(dx*x1 - ex*x5), x6*(dy*x1 - ey*x5), x6*(dz*x1 - ez*x5),)
+
+
+def goal_aware_force_array(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
+    """goal_aware_force_scalar on arrays: (fx, fy, fz) of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position."""
+    x0 = dx**2 + dy**2 + dz**2
+    x1 = x0**(-3/2)
+    x2 = 1/np.sqrt(x0) - 1/rho0
+    x3 = ex**2 + ey**2 + ez**2
+    x4 = (1/2)*goal_power
+    x5 = x2*x4/x3
+    x6 = eta*x2*x3**x4
+    return (x6*(dx*x1 - ex*x5), x6*(dy*x1 - ey*x5), x6*(dz*x1 - ez*x5),)
+
+
+def goal_aware_energy_array(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
+    """Goal-aware repulsive energy of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position, as a 1-tuple."""
+    return ((1/2)*eta*(1/np.sqrt(dx**2 + dy**2 + dz**2) - 1/rho0)**2*(ex**2 + ey**2 + ez**2)**((1/2)*goal_power),)

@@ -26,6 +26,10 @@ import sys
 import warnings
 from collections.abc import Sequence
 
+from . import __version__
+from .errors import INPUT_ERRORS, ScenarioError
+from .scenarios import Scenario, seed_free, seed_obstacles
+
 __all__ = ["FIGURES", "build_parser", "main", "write_figures"]
 
 PROG = "scara-course"
@@ -81,8 +85,6 @@ def _output_dir(value: str) -> pathlib.Path:
 
 def _plan_report_scenarios(progress) -> dict:
     """The three plans behind the figures: seed-free, seed-obstacles, seed-obstacles with links."""
-    from .scenarios import seed_free, seed_obstacles
-
     plans = {}
     for key, make, kwargs in (("free", seed_free, {}), ("obstacles", seed_obstacles, {}),
                               ("links", seed_obstacles, {"control_points": "links"})):
@@ -156,11 +158,7 @@ def _cmd_figures(args) -> int:
 
 
 def _load_scenario(args):
-    from .scenarios import Scenario, seed_free, seed_obstacles
-
     if args.file is not None:
-        from .errors import ScenarioError
-
         try:
             return Scenario.from_json(pathlib.Path(args.file))
         except ScenarioError as exc:
@@ -278,8 +276,6 @@ def _cmd_link(args) -> int:
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``scara-course`` (its usage errors raise :class:`UsageError`)."""
     parser = _Parser(prog=PROG, description="Path planning for a SCARA arm with artificial potential fields.")
-    from . import __version__
-
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
@@ -413,8 +409,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             # argparse's messages carry the prefix already; the commands' own do not
             print(message if message.startswith(PROG) else f"{command}: error: {message}", file=sys.stderr)
             return EXIT_USAGE
-        except (ValueError, TypeError, OSError) as exc:
-            # scara_course's own errors are ValueError/TypeError subclasses whose message names the argument
+        except (*INPUT_ERRORS, OSError) as exc:
+            # scara_course's own input errors name the argument; a bare ValueError from numpy is a bug
             print(f"{command}: error: {_one_line(exc)}", file=sys.stderr)
             return EXIT_USAGE
         except KeyboardInterrupt:

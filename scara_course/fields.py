@@ -37,10 +37,11 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import _generated as gen
-from ._checks import check_choice, check_configuration, check_gains, check_obstacles, check_rho0, check_scalar
+from ._validation import validate_configuration, validate_obstacles, validate_rho0
 from .errors import InputTypeError
-from .geometry import closest_on_segment
+from .geometry import SEGMENTS, body_distances, closest_on_segment
 from .kinematics import Scara
+from .settings import CONTROL_POINTS, Gains
 
 __all__ = [
     "CONTROL_POINTS",
@@ -49,6 +50,7 @@ __all__ = [
     "attractive_force",
     "attractive_gain",
     "attractive_potential",
+    "field_from_gains",
     "make_field",
     "potential",
     "repulsive_force",
@@ -58,8 +60,6 @@ __all__ = [
 ]
 
 RHO_FLOOR = 1e-12
-CONTROL_POINTS = ("origins", "links")
-SEGMENTS = ("column", "link1", "link2", "quill")
 _POTENTIAL_CHUNK = 8192  # configurations per pass of Field.potential
 
 
@@ -201,6 +201,22 @@ def repulsive_force(points, obstacles, eta, rho0):
     return np.einsum("...m,...mi->...i", scale, diff)
 
 
+def _goal_aware_force(points, goal_point, obstacles, eta, rho0, goal_power):
+    """Sum over obstacles of the generated goal-aware force on points, shape (..., 3); zero at the goal."""
+    points = np.asarray(points, dtype=float)
+    diff = points[..., None, :] - obstacles  # (..., M, 3)
+    rho = np.linalg.norm(diff, axis=-1)
+    e = np.broadcast_to((points - goal_point)[..., None, :], diff.shape)
+    e2 = (e * e).sum(axis=-1)
+    acts = (rho > 0) & (rho <= rho0) & (e2 > 0)  # at the goal itself the force vanishes (goal_power > 1)
+    out = np.zeros(diff.shape)
+    if acts.any():
+        d, g = diff[acts], e[acts]
+        r0 = np.broadcast_to(rho0, acts.shape)[acts]
+        out[acts] = np.stack(gen.goal_aware_force_array(*d.T, *g.T, eta, r0, goal_power), axis=-1)
+    return out.sum(axis=-2)
+
+
 # -- the whole field of a planning problem -------------------------------------------------
 @dataclass(frozen=True)
 class Field:
@@ -225,6 +241,8 @@ class Field:
     switch_distance : float or None
         d of the combined parabolic/conic well; None for parabolic.
     control_points : {"origins", "links"}
+    repulsion : {"classic", "goal-aware"}
+    goal_power : float
     """
 
     arm: Scara
@@ -237,6 +255,15 @@ class Field:
     eta_body: float
     switch_distance: float | None
     control_points: str
+    repulsion: str = "classic"
+    goal_power: float = 2.0
+
+    @property
+    def gains(self) -> Gains:
+        """The gains of this field as a :class:`~scara_course.settings.Gains` (rho0 per obstacle)."""
+        return Gains(zeta=self.zeta, eta=self.eta, rho0=tuple(self.rho0.tolist()) if len(self.rho0) else Gains.rho0,
+                     switch_distance=self.switch_distance, control_points=self.control_points,
+                     eta_body=self.eta_body, repulsion=self.repulsion, goal_power=self.goal_power)
 
     def potential(self, q: np.ndarray) -> np.ndarray:
         """Total potential at configurations q, shape (...,).
@@ -282,25 +309,24 @@ class Field:
             o = body[:, row, :]
             total += attractive_potential(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
             x, y, z = o.T
+            ex, ey, ez = (o - self.goal_origins[k]).T
             for (bx, by, bz), rho0 in zip(self.obstacles, self.rho0, strict=True):
                 dx, dy, dz = x - bx, y - by, z - bz
-                repel(np.sqrt(dx * dx + dy * dy + dz * dz), self.eta[k], rho0)
+                rho = np.sqrt(dx * dx + dy * dy + dz * dz)
+                if self.repulsion == "goal-aware":
+                    inside = np.flatnonzero((rho <= rho0) & (rho > 0))
+                    total[inside] += gen.goal_aware_energy_array(dx[inside], dy[inside], dz[inside], ex[inside],
+                                                                 ey[inside], ez[inside], self.eta[k], rho0,
+                                                                 self.goal_power)[0]
+                else:
+                    repel(rho, self.eta[k], rho0)
         if links:
-            ends = body.reshape(-1, 15).T  # x, y, z of the five body points, each shape (n,)
-            for j in range(len(SEGMENTS)):
-                # geometry.closest_on_segment, written out on coordinate arrays
-                start, end = ends[3 * j:3 * j + 3], ends[3 * j + 3:3 * j + 6]
-                if SEGMENTS[j] == "column":  # it never moves: its distances are those of the first configuration
-                    start, end = start[:, :1], end[:, :1]
-                ax, ay, az = start
-                ux, uy, uz = end - start
-                dd = ux * ux + uy * uy + uz * uz
-                inverse = np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)  # a point segment: s = 0
-                for (px, py, pz), rho0 in zip(self.obstacles, self.rho0, strict=True):
-                    wx, wy, wz = px - ax, py - ay, pz - az
-                    s = np.clip((wx * ux + wy * uy + wz * uz) * inverse, 0.0, 1.0)
-                    ex, ey, ez = s * ux - wx, s * uy - wy, s * uz - wz
-                    repel(np.sqrt(ex * ex + ey * ey + ez * ez), self.eta_body, rho0)
+            column = body_distances(body[:1, :2], self.obstacles)[0, 0]  # (M,): the column never moves
+            moving = body_distances(body[:, 1:], self.obstacles)  # (n, 3, M): link 1, link 2, quill
+            for b, rho0 in enumerate(self.rho0):
+                repel(column[b:b + 1], self.eta_body, rho0)
+                for j in range(moving.shape[1]):
+                    repel(moving[:, j, b], self.eta_body, rho0)
         return total
 
     def torque(self, q: np.ndarray) -> np.ndarray:
@@ -316,7 +342,11 @@ class Field:
         for k, i in enumerate((2, 3)):
             o = origins[..., i, :]
             force = attractive_force(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
-            force = force + repulsive_force(o, self.obstacles, self.eta[k], self.rho0)
+            if self.repulsion == "goal-aware":
+                force = force + _goal_aware_force(o, self.goal_origins[k], self.obstacles, self.eta[k], self.rho0,
+                                                  self.goal_power)
+            else:
+                force = force + repulsive_force(o, self.obstacles, self.eta[k], self.rho0)
             tau = tau + np.einsum("...ij,...i->...j", self.arm.jacobian(q, i), force)
         if self.control_points == "links" and len(self.obstacles):
             body = self.arm.body_points(q)
@@ -332,8 +362,12 @@ class Field:
         return tau
 
 
-def make_field(goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-               switch_distance=None, control_points="origins", eta_body=0.5) -> Field:
+_G = Gains  # every default below is read from Gains (settings' one home)
+
+
+def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
+               switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
+               repulsion=_G.repulsion, goal_power=_G.goal_power) -> Field:
     """Validate the arguments shared by :func:`potential`, :func:`torque` and the planner.
 
     Parameters
@@ -356,33 +390,50 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5),
         ``"links"`` adds floating repulsive control points on the body segments.
     eta_body : float
         Repulsive gain of the floating control points.
+    repulsion : {"classic", "goal-aware"}
+        Goal-aware repulsion (Ge and Cui) on O2 and O3: see :class:`~scara_course.settings.Gains`.
+    goal_power : float
+        Its power of the distance to the goal (> 1).
+    """
+    gains = Gains(zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance, control_points=control_points,
+                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
+    return field_from_gains(goal, obstacles, arm, gains)
+
+
+def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
+    """The :class:`Field` of a goal and obstacles under validated :class:`~scara_course.settings.Gains`.
+
+    Parameters
+    ----------
+    goal : array_like, shape (3,)
+    obstacles : array_like, shape (M, 3)
+    arm : Scara or None
+    gains : Gains
     """
     if arm is None:
         arm = Scara()
     elif not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
-    goal = check_configuration(goal, "goal", allow_batch=False)
-    obstacles = check_obstacles(obstacles)
-    rho0 = check_rho0(rho0, len(obstacles))
-    zeta = check_gains(zeta, "zeta", 2)
-    eta = check_gains(eta, "eta", 2)
-    eta_body = check_scalar(eta_body, "eta_body", low=0.0)
-    if switch_distance is not None:
-        switch_distance = check_scalar(switch_distance, "switch_distance", low=0.0, low_inclusive=False)
-    check_choice(control_points, "control_points", CONTROL_POINTS)
+    if not isinstance(gains, Gains):
+        raise InputTypeError(f"gains must be a scara_course.settings.Gains, got {type(gains).__name__}")
+    goal = validate_configuration(goal, "goal", allow_batch=False)
+    obstacles = validate_obstacles(obstacles)
+    rho0 = validate_rho0(gains.rho0, len(obstacles))
     goal_origins = gen.origins_array(*goal, *arm.params)[2:]
-    return Field(arm, goal, goal_origins, obstacles, rho0, zeta, eta, eta_body, switch_distance, control_points)
+    return Field(arm, goal, goal_origins, obstacles, rho0, gains.zeta, gains.eta, gains.eta_body,
+                 gains.switch_distance, gains.control_points, gains.repulsion, gains.goal_power)
 
 
-def potential(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-              switch_distance=None, control_points="origins", eta_body=0.5):
+def potential(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
+              switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
+              repulsion=_G.repulsion, goal_power=_G.goal_power):
     """Total potential U(q): attractive wells on O2, O3 plus repulsion from the obstacles.
 
     Parameters
     ----------
     q : array_like, shape (3,) or (N, 3)
         Configuration(s) at which to evaluate.
-    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body
+    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body, repulsion, goal_power
         As in :func:`make_field`.
 
     Returns
@@ -390,19 +441,20 @@ def potential(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5
     float ndarray, shape () or (N,)
     """
     field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
-                       control_points=control_points, eta_body=eta_body)
-    return field.potential(check_configuration(q, "q"))
+                       control_points=control_points, eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
+    return field.potential(validate_configuration(q, "q"))
 
 
-def torque(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-           switch_distance=None, control_points="origins", eta_body=0.5):
+def torque(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
+           switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
+           repulsion=_G.repulsion, goal_power=_G.goal_power):
     r"""Joint torque :math:`\tau = \sum_i J_i^T (F_{att,i} + \sum_b F_{rep,i,b})` = :math:`-\nabla_q U`.
 
     Parameters
     ----------
     q : array_like, shape (3,) or (N, 3)
         Configuration(s) at which to evaluate.
-    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body
+    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body, repulsion, goal_power
         As in :func:`make_field`.
 
     Returns
@@ -410,5 +462,5 @@ def torque(q, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), 
     ndarray, shape (3,) or (N, 3)
     """
     field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
-                       control_points=control_points, eta_body=eta_body)
-    return field.torque(check_configuration(q, "q"))
+                       control_points=control_points, eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
+    return field.torque(validate_configuration(q, "q"))

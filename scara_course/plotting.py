@@ -36,9 +36,12 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
 from . import maps
-from ._checks import check_choice, check_configuration, check_int
+from ._validation import validate_choice, validate_configuration, validate_int
 from .errors import InputTypeError, InputValueError
+from .geometry import SEGMENT_LABELS
 from .kinematics import Scara, joint_difference
+from .planner import Plan
+from .scenarios import REPORT_GOAL, REPORT_START, Scenario
 from .trajectory import cycloidal
 
 __all__ = [
@@ -66,18 +69,16 @@ FRAME_ARM_COLOR = "0.25"
 FRAME_COLORS = ("tab:red", "tab:green", "tab:blue")  # x, y, z
 CLOSEST_COLOR = "#e7298a"  # magenta: no obstacle, trace or snapshot uses it
 OBSTACLE_COLORS = ("C3", "C1", "C5", "C6", "C8", "C7")
-SEGMENT_LABELS = ("column", "link 1", "link 2", "quill")
+_SUBSCRIPTS = str.maketrans("0123456789", "₀₁₂₃₄₅₆₇₈₉")
 _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more points than this
 
 
 # -- helpers ---------------------------------------------------------------------------------
 def _plan_type():
-    from .planner import Plan
-
     return Plan
 
 
-def _check_plan(plan, name: str = "plan"):
+def _validate_plan(plan, name: str = "plan"):
     if not isinstance(plan, _plan_type()):
         raise InputTypeError(f"{name} must be a scara_course.Plan (from plan() or Scenario.plan()), "
                              f"got {type(plan).__name__}")
@@ -183,7 +184,7 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
     """
     if not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
-    pts = arm.body_points(check_configuration(q, "q", allow_batch=False))  # (5, 3)
+    pts = arm.body_points(validate_configuration(q, "q", allow_batch=False))  # (5, 3)
     if color is None:
         color = FRAME_ARM_COLOR if frames else START_COLOR
     style = dict(alpha=alpha, linestyle=linestyle, solid_capstyle="round")
@@ -254,10 +255,10 @@ def draw_trajectory(ax, arm, path, *, snapshots=8, cmap="viridis", traces=True, 
         ``"arms"`` (list of :func:`draw_arm` dicts), ``"O2"``, ``"O3"`` (trace lines, if drawn),
         ``"rows"`` (the path rows drawn).
     """
-    path = check_configuration(path, "path")
+    path = validate_configuration(path, "path")
     if path.ndim != 2 or len(path) < 2:
         raise InputValueError(f"path has shape {path.shape}; expected (K, 3) with K >= 2")
-    snapshots = check_int(snapshots, "snapshots", low=2)
+    snapshots = validate_int(snapshots, "snapshots", low=2)
     rows = np.unique(np.linspace(0, len(path) - 1, snapshots).round().astype(int))
     colormap = plt.get_cmap(cmap)
     out = {"arms": [], "rows": rows}
@@ -297,9 +298,7 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     -------
     Figure
     """
-    from .scenarios import REPORT_GOAL, REPORT_START
-
-    check_choice(method, "method", ("fk", "ik"))
+    validate_choice(method, "method", ("fk", "ik"))
     arm = Scara() if arm is None else arm
     q = cycloidal(REPORT_START if q0 is None else q0, REPORT_GOAL if q1 is None else q1, n)
     error_ax = None
@@ -381,7 +380,7 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
     """
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
     rho0 = np.broadcast_to(np.asarray(rho0, dtype=float), (len(obstacles),))
-    resolution = check_int(resolution, "resolution", low=4)
+    resolution = validate_int(resolution, "resolution", low=4)
     out = {"points": None, "spheres": [], "labels": []}
     if not len(obstacles):
         return out
@@ -401,7 +400,7 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
 
 # -- plans -------------------------------------------------------------------------------
 def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=True, legend=True, elev=24.0,
-              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis") -> Figure:
+              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis", _handles=None) -> Figure:
     """A plan in 3D: start, ghosted goal, snapshots, traces of O2 and O3, obstacles, closest approaches.
 
     The arm is also drawn, highlighted, at the step where the body comes closest to the
@@ -432,13 +431,15 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
         Points around each sphere of influence (fewer draw faster).
     cmap : str or Colormap
         Colours of the snapshots, from the start (0) to the goal (1).
+    _handles : dict, optional
+        Filled with the artists by role, for :func:`update_plan_in_place` (the explorer's).
 
     Returns
     -------
     Figure
     """
-    _check_plan(plan)
-    snapshots = check_int(snapshots, "snapshots", low=0)
+    _validate_plan(plan)
+    snapshots = validate_int(snapshots, "snapshots", low=0)
     fig, ax = _axes(ax, projection="3d", figsize=(9.0, 6.5))
     ax.set_autoscale_on(False)  # _fit_3d sets the limits; rescaling after every 3D line is slow
     arm, path = plan.arm, plan.path
@@ -446,34 +447,42 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     colormap = plt.get_cmap(cmap)
     last = max(len(path) - 1, 1)
     snapshot_rows = np.linspace(0, len(path) - 1, snapshots + 2)[1:-1].round().astype(int)
+    handles = {"snapshots": [], "approaches": []} if _handles is None else _handles
+    handles.update(snapshots=[], approaches=[], converged=plan.converged, obstacles=plan.obstacles.copy(),
+                   rho0=plan.field.rho0.copy(), cmap=colormap, count=snapshots)
     for row in snapshot_rows:
-        draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6, linewidth=1.6, labels=False)
+        handles["snapshots"].append(draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6,
+                                             linewidth=1.6, labels=False))
         content.append(arm.body_points(path[row]))
     draw_arm(ax, arm, plan.goal, color=GHOST_COLOR, alpha=0.35, linewidth=4.0, labels=False,
              label="goal (ghost)")
     if not plan.converged:
-        draw_arm(ax, arm, plan.final, color=FINAL_COLOR, labels=False, label=f"final ({plan.status})")
+        handles["final"] = draw_arm(ax, arm, plan.final, color=FINAL_COLOR, labels=False,
+                                    label=f"final ({plan.status})")
     draw_arm(ax, arm, plan.start, color=None if frames else START_COLOR, frames=frames, label="start")
     origins = arm.origins(path[_rows(len(path))])
-    ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.3, linestyle="--", label="trace of $O_2$")
-    ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")
+    handles["traces"] = (
+        ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.3, linestyle="--", label="trace of $O_2$")[0],
+        ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")[0])
     content.append(origins[:, 3])
     obstacles, rho0 = plan.obstacles, plan.field.rho0
     if closest and len(obstacles):
         approaches = maps.closest_approach(plan)
         worst = min(approaches, key=lambda a: a.distance)
-        draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6, labels=False,
-                 label=f"closest approach (step {worst.row:,})")
+        handles["worst"] = draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6,
+                                    labels=False, label=f"closest approach (step {worst.row:,})")
         for approach in approaches:
             b, p = approach.obstacle, approach.point
             c = _obstacle_color(b)
-            ax.plot(*np.stack([obstacles[b], p]).T, color=c, linewidth=1.5, linestyle=":")
+            leader = ax.plot(*np.stack([obstacles[b], p]).T, color=c, linewidth=1.5, linestyle=":")[0]
             # small, so the obstacle's own marker stays visible around it
-            ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
-                    linestyle="none", label="closest approach of the body" if b == 0 else None)
+            marker = ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
+                             linestyle="none", label="closest approach of the body" if b == 0 else None)[0]
+            handles["approaches"].append((leader, marker))
             if distance_labels:
                 content.append(_label_candidates(obstacles[b], rho0[b]))
-    draw_obstacles(ax, obstacles, rho0, resolution=sphere_resolution)
+    handles["obstacle_artists"] = draw_obstacles(ax, obstacles, rho0, resolution=sphere_resolution)
+    handles["resolution"] = sphere_resolution
     if len(obstacles):
         content.append(obstacles - rho0[:, None])
         content.append(obstacles + rho0[:, None])
@@ -505,6 +514,76 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
                                   label=f"{len(snapshot_rows)} snapshots (dark to light: start to goal)"))
         ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.85)
     return fig
+
+
+def _move_arm(handles: dict, arm, q, color=None) -> None:
+    """Move an arm drawn by :func:`draw_arm` to configuration q (and recolour it), in place."""
+    pts = arm.body_points(q)
+    for key, rows in (("column", [0, 1]), ("link1", [1, 2]), ("link2", [2, 3]), ("quill", [3, 4]),
+                      ("joints", [1, 2, 3])):
+        handles[key].set_data_3d(*pts[rows].T)
+    if color is not None:
+        for key in ("link1", "link2", "quill"):
+            handles[key].set_color(color)
+        handles["joints"].set_markeredgecolor(color)
+
+
+def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
+    """Redraw a plan on an axes :func:`plot_plan` drew (with ``_handles``) by moving its artists.
+
+    What stays (the start and goal arms, obstacles that did not move) is left alone; an
+    obstacle's sphere is rebuilt only where the obstacle moved. Returns False, changing
+    nothing, when the picture's structure differs (another number of obstacles, another
+    radius of influence, a plan that converges where the last did not, or the reverse):
+    then draw afresh with :func:`plot_plan`.
+
+    Parameters
+    ----------
+    ax : Axes3D
+    handles : dict
+        What :func:`plot_plan` put in its ``_handles``.
+    plan : Plan
+    title : str
+    """
+    obstacles, rho0 = plan.obstacles, plan.field.rho0
+    if (plan.converged != handles["converged"] or obstacles.shape != handles["obstacles"].shape
+            or not np.array_equal(rho0, handles["rho0"]) or not len(obstacles)):
+        return False
+    arm, path = plan.arm, plan.path
+    last = max(len(path) - 1, 1)
+    rows = np.linspace(0, len(path) - 1, handles["count"] + 2)[1:-1].round().astype(int)
+    for arm_handles, row in zip(handles["snapshots"], rows, strict=True):
+        _move_arm(arm_handles, arm, path[row], color=handles["cmap"](0.1 + 0.8 * row / last))
+    if "final" in handles:
+        _move_arm(handles["final"], arm, plan.final)
+        handles["final"]["link1"].set_label(f"final ({plan.status})")
+    origins = arm.origins(path[_rows(len(path))])
+    handles["traces"][0].set_data_3d(*origins[:, 2].T)
+    handles["traces"][1].set_data_3d(*origins[:, 3].T)
+    approaches = maps.closest_approach(plan)
+    worst = min(approaches, key=lambda a: a.distance)
+    _move_arm(handles["worst"], arm, path[worst.row])
+    handles["worst"]["link1"].set_label(f"closest approach (step {worst.row:,})")
+    for (leader, marker), approach in zip(handles["approaches"], approaches, strict=True):
+        leader.set_data_3d(*np.stack([obstacles[approach.obstacle], approach.point]).T)
+        marker.set_data_3d(*approach.point[:, None])
+    content = [arm.body_points(plan.start), arm.body_points(plan.goal), arm.body_points(plan.final),
+               *(arm.body_points(path[row]) for row in rows), origins[:, 3], obstacles - rho0[:, None],
+               obstacles + rho0[:, None]]
+    _fit_3d(ax, np.concatenate([np.reshape(c, (-1, 3)) for c in content]))
+    drawn = handles["obstacle_artists"]
+    moved = np.flatnonzero((obstacles != handles["obstacles"]).any(axis=1))
+    for b in moved:
+        p, c = obstacles[b], _obstacle_color(int(b))
+        drawn["spheres"][b].remove()
+        drawn["spheres"][b] = ax.plot_surface(*_sphere(p, rho0[b], handles["resolution"]), color=c, alpha=0.12,
+                                              linewidth=0, shade=False)
+        drawn["labels"][b].set_position_3d((p[0] + 0.03, p[1], p[2] + 0.05))
+    if moved.size:
+        drawn["points"].set_data_3d(*obstacles.T)
+        handles["obstacles"] = obstacles.copy()
+    ax.title.set_text(title)  # in place: its font and padding stay
+    return True
 
 
 def _label_candidates(obstacle, radius) -> np.ndarray:
@@ -541,7 +620,7 @@ def plot_joints(plan, *, axes=None) -> Figure:
     -------
     Figure
     """
-    _check_plan(plan)
+    _validate_plan(plan)
     if axes is None:
         fig, axes = plt.subplots(2, 1, sharex=True, figsize=(7.0, 5.0), layout="constrained")
     else:
@@ -584,7 +663,7 @@ def _spread(wanted, low, high, gap):
     return placed
 
 
-def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
+def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
     r"""Distance of O2 (dashed), O3 (dotted) and the body (solid) to each obstacle against step.
 
     The horizontal line is :math:`\rho_0`: below it a control point feels the obstacle. The
@@ -600,12 +679,14 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     ylim_factor : float
         Top of the y axis in units of the largest :math:`\rho_0` (raised if a closest approach
         lies higher).
+    _handles : dict, optional
+        Filled with the artists by role, for :func:`update_clearance_in_place` (the explorer's).
 
     Returns
     -------
     Figure
     """
-    _check_plan(plan)
+    _validate_plan(plan)
     fig, ax = _axes(ax, figsize=(7.0, 4.8))
     obstacles = plan.obstacles
     ax.set_xlabel("step")
@@ -621,32 +702,30 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     nearest = np.array([a.distance for a in approaches])
     top = max(ylim_factor * float(rho0.max()), 1.25 * float(nearest.max()))
     last = max(len(plan.path) - 1, 1)
+    handles = {} if _handles is None else _handles
+    handles.update(curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor)
     for b in range(len(obstacles)):
         c = _obstacle_color(b)
-        ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)
-        ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")
-        ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")
+        handles["curves"].append((ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)[0],
+                                  ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")[0],
+                                  ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")[0]))
     for k, r in enumerate(rho0):
         ax.axhline(r, color="k", linestyle="-.", linewidth=1, label=r"$\rho_0$" if k == 0 else None)
     # the minima on top of the curves, their labels a fixed gap apart (axes fractions)
-    wanted = nearest / top + 0.16
-    heights = _spread(wanted, 0.12, 0.80, 0.11)
-    for a, height in zip(approaches, heights, strict=True):
+    for a, (ha, height) in zip(approaches, _minimum_labels(approaches, nearest, top, last), strict=True):
         b, c = a.obstacle, _obstacle_color(a.obstacle)
-        ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10, linestyle="none",
-                zorder=6)
-        across = a.row / last
-        ha = "left" if across < 0.25 else "right" if across > 0.75 else "center"
-        ax.annotate(f"$b_{{{b + 1}}}$: {_mm(a.distance)} ({SEGMENT_LABELS[a.segment]})",
-                    (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha, va="bottom",
-                    color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
-                    arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
-                    bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9))
+        handles["minima"].append(ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10,
+                                         linestyle="none", zorder=6)[0])
+        handles["labels"].append(ax.annotate(
+            _minimum_text(a), (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha,
+            va="bottom", color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
+            arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
+            bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9)))
     clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
-    if clipped:
-        ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right", va="top",
-                fontsize=7, color="0.3", style="italic",
-                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.85))
+    handles["clipped"] = ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right",
+                                 va="top", fontsize=7, color="0.3", style="italic", visible=clipped,
+                                 bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none",
+                                           alpha=0.85))
     # no entry per obstacle: the minima's labels name each obstacle in its colour
     handles = [Line2D([], [], color="0.3", linewidth=1.8, label="body"),
                 Line2D([], [], color="0.3", linewidth=1.0, linestyle="--", label="$O_2$"),
@@ -661,8 +740,71 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5) -> Figure:
     ax.set_xlim(-0.02 * last, 1.02 * last)
     ax.xaxis.set_major_locator(MaxNLocator(5, integer=True))
     ax.grid(True, alpha=0.3)
-    ax.set_title(f"Clearance along the path: min body clearance {_mm(plan.min_body_clearance)}", fontsize=10)
+    ax.set_title(_clearance_title(plan), fontsize=10)
     return fig
+
+
+def _clearance_title(plan) -> str:
+    return f"Clearance along the path: min body clearance {_mm(plan.min_body_clearance)}"
+
+
+def _minimum_text(approach) -> str:
+    # plain text with a Unicode subscript, not mathtext: a label whose number changes would be
+    # parsed afresh at every redraw, which is most of an explorer update's text time
+    subscript = str(approach.obstacle + 1).translate(_SUBSCRIPTS)
+    return f"b{subscript}: {_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
+
+
+def _minimum_labels(approaches, nearest, top, last) -> list[tuple[str, float]]:
+    """Alignment and height (axes fraction) of each minimum's label: a fixed gap apart."""
+    heights = _spread(nearest / top + 0.16, 0.12, 0.80, 0.11)
+    out = []
+    for a, height in zip(approaches, heights, strict=True):
+        across = a.row / last
+        out.append(("left" if across < 0.25 else "right" if across > 0.75 else "center", height))
+    return out
+
+
+def update_clearance_in_place(ax, handles: dict, plan) -> bool:
+    """Redraw :func:`plot_clearance` (drawn with ``_handles``) for another plan by moving its artists.
+
+    Returns False, changing nothing, when the structure differs (another number of
+    obstacles or other radii of influence): then draw afresh.
+
+    Parameters
+    ----------
+    ax : Axes
+    handles : dict
+        What :func:`plot_clearance` put in its ``_handles``.
+    plan : Plan
+    """
+    obstacles = plan.obstacles
+    rho0 = np.unique(plan.field.rho0)
+    if len(obstacles) != handles["count"] or not len(obstacles) or not np.array_equal(rho0, handles["rho0"]):
+        return False
+    rows = _rows(len(plan.path))
+    dist = plan.distances(rows)
+    approaches = maps.closest_approach(plan)
+    nearest = np.array([a.distance for a in approaches])
+    top = max(handles["ylim_factor"] * float(rho0.max()), 1.25 * float(nearest.max()))
+    last = max(len(plan.path) - 1, 1)
+    for b, lines in enumerate(handles["curves"]):
+        for line, key in zip(lines, ("body", "O2", "O3"), strict=True):
+            line.set_data(rows, dist[key][:, b])
+    for a, marker, label, (ha, height) in zip(approaches, handles["minima"], handles["labels"],
+                                              _minimum_labels(approaches, nearest, top, last), strict=True):
+        marker.set_data([a.row], [a.distance])
+        label.set_text(_minimum_text(a))
+        label.xy = (a.row, a.distance)
+        label.set_position((a.row, height * top))
+        label.set_horizontalalignment(ha)
+    clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
+    handles["clipped"].set_visible(clipped)
+    handles["clipped"].set_text(f"curves clipped at {top:.2g} m")
+    ax.set_ylim(0.0, top)
+    ax.set_xlim(-0.02 * last, 1.02 * last)
+    ax.set_title(_clearance_title(plan), fontsize=ax.title.get_fontsize())
+    return True
 
 
 # -- potential maps ----------------------------------------------------------------------
@@ -726,8 +868,6 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
         out["path"] = ax.plot(line[:, 0], line[:, 1], color="white", linewidth=2.0, label="path (projected)")[0]
         start = source.start
     else:
-        from .scenarios import Scenario
-
         start = source.start if isinstance(source, Scenario) else None
     goal = maps.split_wrapped(field.goal[None, :2], span)[0]
     out["goal"] = ax.plot(*goal, marker="*", markersize=14, color="gold", markeredgecolor="k", linestyle="none",
@@ -858,8 +998,6 @@ def potential_map(plan_or_scenario, *, d3=None, n=200, z=None, figsize=(13.0, 5.
     -------
     Figure
     """
-    from .scenarios import Scenario
-
     if not isinstance(plan_or_scenario, (_plan_type(), Scenario)):
         raise InputTypeError(f"plan_or_scenario must be a Plan or a Scenario, got {type(plan_or_scenario).__name__}")
     fig, (left, right) = plt.subplots(1, 2, figsize=figsize, layout="constrained")
@@ -884,8 +1022,8 @@ def animation_rows(n_rows: int, max_frames: int) -> np.ndarray:
     -------
     ndarray of int, shape (min(n_rows, max_frames),)
     """
-    n_rows = check_int(n_rows, "n_rows", low=1)
-    max_frames = check_int(max_frames, "max_frames", low=2)
+    n_rows = validate_int(n_rows, "n_rows", low=1)
+    max_frames = validate_int(max_frames, "max_frames", low=2)
     return np.unique(np.linspace(0, n_rows - 1, min(n_rows, max_frames)).round().astype(int))
 
 
@@ -917,7 +1055,7 @@ def animate(plan, *, max_frames=120, interval=60, fig=None, figsize=(6.0, 4.8), 
     FuncAnimation
         With an extra attribute ``rows``, the path row of each frame.
     """
-    _check_plan(plan)
+    _validate_plan(plan)
     rows = animation_rows(len(plan.path), max_frames)
     if fig is None:
         # no layout engine: it would measure the 3D axes again on every frame
@@ -983,6 +1121,6 @@ def save_gif(anim_or_plan, path, *, fps=15, max_frames=120, dpi=None) -> pathlib
     if isinstance(anim_or_plan, Animation):
         anim = anim_or_plan
     else:
-        anim = animate(_check_plan(anim_or_plan, "anim_or_plan"), max_frames=max_frames)
-    anim.save(str(target), writer=PillowWriter(fps=check_int(fps, "fps", low=1)), dpi=dpi)
+        anim = animate(_validate_plan(anim_or_plan, "anim_or_plan"), max_frames=max_frames)
+    anim.save(str(target), writer=PillowWriter(fps=validate_int(fps, "fps", low=1)), dpi=dpi)
     return target

@@ -26,6 +26,7 @@ CSS classes (``add_class``), stable for browser tests:
 ``scara-add``, ``scara-remove``  buttons adding an obstacle / removing the last one
 ``scara-links``                toggle buttons of the control-point mode (``origins`` / ``links``)
 ``scara-escape``               toggle button of the random-walk escape
+``scara-repulsion``            toggle buttons of the repulsion (``classic`` / ``goal-aware``, Ge and Cui)
 =============================  ==============================================================
 
 The status line carries one of the classes ``scara-ok`` (converged), ``scara-warn``
@@ -40,14 +41,19 @@ import io
 import math
 import traceback
 import warnings
+import zlib
 
 import ipywidgets as widgets
 import numpy as np
+import PIL.Image
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.legend import Legend
+from matplotlib.text import Text
 
-from ._checks import check_obstacles
-from .errors import InputTypeError
+from . import plotting
+from ._validation import validate_obstacles
+from .errors import INPUT_ERRORS, InputTypeError
 from .planner import plan as run_plan
 from .scenarios import Scenario, seed_obstacles
 
@@ -56,6 +62,7 @@ __all__ = ["ObstacleExplorer", "obstacle_explorer"]
 _STATUS_CLASSES = {"ok": "scara-ok", "warn": "scara-warn", "error": "scara-error"}
 _STATUS_COLORS = {"ok": "#1a7f37", "warn": "#b35900", "error": "#c62828"}
 _SLIDER_STYLE = {"description_width": "initial"}
+_KEY_PAD = 18.0  # points between the 3D panel's title and the panel: room for the colour key
 
 
 def _duration(seconds: float) -> str:
@@ -130,6 +137,12 @@ class ObstacleExplorer(widgets.VBox):
         self.updates = 0
         self.renders = 0
         self._held = 0
+        self._background = None
+        self._background_key = None
+        self._signatures: set = set()
+        self._limits_3d = self._limits_2d = None
+        self._handles = None  # the artists of the last picture, by role (see plotting.update_plan_in_place)
+        self._clearance_number = self._clearance_prefix = None
         arm = scenario.arm
         self._reach = arm.a1 + arm.a2
         self._z_max = round(1.25 * arm.d1, 3)
@@ -151,6 +164,10 @@ class ObstacleExplorer(widgets.VBox):
         self.add_button.on_click(lambda _button: self._guarded(self.add_obstacle))
         self.remove_button.on_click(lambda _button: self._guarded(self.remove_obstacle))
 
+        # the settings the next plan uses: the scenario's own, every one of them, until a control
+        # changes one (controls edit these objects; nothing lists the planner's keywords again)
+        self.gains = scenario.gains
+        self.descent = scenario.descent
         rho0 = float(np.min(scenario.rho0)) if np.ndim(scenario.rho0) else float(scenario.rho0)
         self.zeta2 = self._slider(widgets.FloatSlider, "zeta2", "ζ2 (attract O2)", scenario.zeta[0],
                                   min=0.0, max=10.0, step=0.1)
@@ -170,15 +187,22 @@ class ObstacleExplorer(widgets.VBox):
                                            icon="random", tooltip="seeded random walks out of local minima",
                                            layout=widgets.Layout(width="auto"))
         self.escape.add_class("scara-escape")
-        for control in (self.control_points, self.escape):
-            control.observe(self._on_change, names="value")
+        self.repulsion = widgets.ToggleButtons(options=[("classic", "classic"), ("goal-aware", "goal-aware")],
+                                               value=scenario.repulsion, description="repulsion",
+                                               tooltip="goal-aware: the repulsion times the distance to the goal "
+                                               "(Ge and Cui), so a goal near an obstacle stays reachable",
+                                               style=_SLIDER_STYLE)
+        self.repulsion.add_class("scara-repulsion")
+        for key, control in (("control_points", self.control_points), ("escape", self.escape),
+                             ("repulsion", self.repulsion)):
+            control.observe(self._setting_changed(key), names="value")
 
         with self.hold_updates(update=False):
             for point in scenario.obstacles:
                 self._add_row(point)
         self._sync_buttons()
         gains = widgets.VBox([widgets.HTML("<b>Gains and step</b>"), self.zeta2, self.zeta3, self.eta, self.rho0,
-                              self.alpha, self.control_points, self.escape])
+                              self.alpha, self.control_points, self.escape, self.repulsion])
         obstacles = widgets.VBox([widgets.HTML("<b>Obstacles</b> (x, y, z in metres)"), self.obstacle_box,
                                   widgets.HBox([self.add_button, self.remove_button])])
         # wrap the two columns under each other where the output area is narrow (JupyterLab)
@@ -199,7 +223,7 @@ class ObstacleExplorer(widgets.VBox):
         slider = kind(value=value, description=description, continuous_update=False, style=_SLIDER_STYLE,
                       layout=widgets.Layout(width="340px"), **options)
         slider.add_class(f"scara-{key}")
-        slider.observe(self._on_change, names="value")
+        slider.observe(self._setting_changed(key), names="value")
         return slider
 
     def _add_row(self, point) -> None:
@@ -240,8 +264,9 @@ class ObstacleExplorer(widgets.VBox):
             angle = -0.5 * math.pi + 0.9 * len(self.obstacle_sliders)
             radius = 0.75 * self._reach
             point = (radius * math.cos(angle), radius * math.sin(angle), 0.5 * self.scenario.arm.d1)
-        point = check_obstacles(point, "point")[0]
+        point = validate_obstacles(point, "point")[0]
         self._add_row(point)
+        self._obstacles_changed(len(self.obstacle_sliders))
         self._sync_buttons()
         self.update()
 
@@ -253,6 +278,7 @@ class ObstacleExplorer(widgets.VBox):
             slider.unobserve(self._on_change, names="value")
             slider.close()
         self.obstacle_box.children = self.obstacle_box.children[:-1]
+        self._obstacles_changed(len(self.obstacle_sliders))
         self._sync_buttons()
         self.update()
 
@@ -263,12 +289,13 @@ class ObstacleExplorer(widgets.VBox):
         ----------
         points : array_like, shape (M, 3)
         """
-        points = check_obstacles(points, "points")
+        points = validate_obstacles(points, "points")
         with self.hold_updates():
             while self.obstacle_sliders:
                 self.remove_obstacle()
             for p in points:
                 self._add_row(p)
+            self._obstacles_changed(len(self.obstacle_sliders))
             self._sync_buttons()
 
     @contextlib.contextmanager
@@ -289,15 +316,48 @@ class ObstacleExplorer(widgets.VBox):
                 self.update()
 
     def planner_keywords(self) -> dict:
-        """The keywords the next update passes to :func:`scara_course.planner.plan`."""
-        scenario = self.scenario
-        alpha = float(self.alpha.value)
-        eps = None if scenario.eps is None else scenario.eps * alpha / scenario.alpha
-        eta = float(self.eta.value)
-        return dict(arm=scenario.arm, zeta=(float(self.zeta2.value), float(self.zeta3.value)), eta=(eta, eta),
-                    eta_body=eta, rho0=float(self.rho0.value), alpha=alpha, eps=eps, max_iters=scenario.max_iters,
-                    control_points=self.control_points.value, escape=bool(self.escape.value), seed=scenario.seed,
-                    switch_distance=scenario.switch_distance)
+        """The keywords the next update passes to :func:`scara_course.planner.plan`.
+
+        Every setting of the scenario (:data:`scara_course.settings.SCENARIO_KEYS`), as the
+        controls have changed them since.
+        """
+        return {"arm": self.scenario.arm, **self.gains.keywords(), **self.descent.keywords()}
+
+    def _apply_setting(self, key: str, value) -> None:
+        """Fold one control's new value into the settings, then replan."""
+        gains, descent = self.gains, self.descent
+        if key == "zeta2":
+            gains = gains.replace(zeta=(float(value), gains.zeta[1]))
+        elif key == "zeta3":
+            gains = gains.replace(zeta=(gains.zeta[0], float(value)))
+        elif key == "eta":  # one slider for O2, O3 and the links alike
+            gains = gains.replace(eta=(float(value), float(value)), eta_body=float(value))
+        elif key == "rho0":
+            gains = gains.replace(rho0=float(value))
+        elif key == "control_points":
+            gains = gains.replace(control_points=value)
+        elif key == "repulsion":
+            gains = gains.replace(repulsion=value)
+        elif key == "alpha":  # eps, when the scenario sets one, keeps its ratio to alpha
+            eps = None if descent.eps is None else descent.eps * float(value) / descent.alpha
+            descent = descent.replace(alpha=float(value), eps=eps)
+        elif key == "escape":
+            descent = descent.replace(escape=bool(value))
+        self.gains, self.descent = gains, descent
+        self.update()
+
+    def _setting_changed(self, key: str):
+        def callback(change) -> None:
+            self._guarded(lambda: self._apply_setting(key, change["new"]))
+
+        return callback
+
+    def _obstacles_changed(self, count: int) -> None:
+        """Keep a per-obstacle rho0 as long as the obstacle list (a new obstacle gets the slider's)."""
+        rho0 = self.gains.rho0
+        if isinstance(rho0, tuple) and len(rho0) != count:
+            extra = (float(self.rho0.value),) * max(0, count - len(rho0))
+            self.gains = self.gains.replace(rho0=(rho0 + extra)[:count])
 
     def update(self) -> None:
         """Replan from the current controls and redraw; any error goes to the status line."""
@@ -308,7 +368,7 @@ class ObstacleExplorer(widgets.VBox):
             with warnings.catch_warnings(record=True) as caught:
                 warnings.simplefilter("always")
                 result = run_plan(self.scenario.start, self.scenario.goal, self.obstacles, **self.planner_keywords())
-        except (ValueError, TypeError) as exc:  # every scara_course input error is one of these
+        except INPUT_ERRORS as exc:  # the package's own input errors; anything else is a bug
             self._reject(exc)
             return
         except Exception as exc:  # a bug: show it rather than lose it in the kernel log
@@ -332,7 +392,7 @@ class ObstacleExplorer(widgets.VBox):
         try:
             action()
         except Exception as exc:
-            self._reject(exc, internal=not isinstance(exc, (ValueError, TypeError)))
+            self._reject(exc, internal=not isinstance(exc, INPUT_ERRORS))
 
     def _set_status(self, kind: str, text: str) -> None:
         for cls in _STATUS_CLASSES.values():
@@ -366,9 +426,24 @@ class ObstacleExplorer(widgets.VBox):
         self._set_status("ok" if result.converged else "warn", text)
 
     def _draw(self, result) -> None:
-        from . import plotting
-
         fig = self.figure
+        worst = " · magenta: arm at the closest approach · X: nearest body point" if len(result.obstacles) else ""
+        # the title's first line changes with each plan, its second (the key to the colours) hardly
+        # ever: two texts, so that the second stays in the background
+        title = f"{result.status}, {result.iterations:,} steps (control points: {result.settings['control_points']})"
+        key = f"blue: start · grey: goal · green: trace of O3{worst}"
+        if len(fig.axes) == 2 and self._handles is not None:
+            left, right = fig.axes
+            # the same picture with the artists moved: far cheaper than building them again
+            if (plotting.update_plan_in_place(left, self._handles[0], result, title)
+                    and plotting.update_clearance_in_place(right, self._handles[1], result)):
+                self._key_text.set_text(key)
+                self._limits_3d = _snap_3d_limits(left, self._limits_3d)
+                self._limits_2d = _snap_2d_limits(right, self._limits_2d)
+                self._split_clearance_title(right)
+                self._render()
+                self.renders += 1
+                return
         if len(fig.axes) != 2:
             # made once and cleared on each update: building a 3D axes anew costs more than clearing it
             fig.clear()
@@ -379,24 +454,184 @@ class ObstacleExplorer(widgets.VBox):
         left, right = fig.axes
         for ax in (left, right):
             _remove_artists(ax)
-        worst = " · magenta: arm at the closest approach · X: nearest body point" if len(result.obstacles) else ""
+        self._handles = ({}, {})
         # coarse spheres and no distance labels in 3D (the clearance panel has them): text and
         # translucent polygons are most of the drawing time
         plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False, distance_labels=False,
-                           sphere_resolution=12,
-                           title=f"{result.status}, {result.iterations:,} steps "
-                           f"(control points: {result.settings['control_points']})\n"
-                           f"blue: start · grey: goal · green: trace of O3{worst}")
-        left.title.set_fontsize(9)
+                           sphere_resolution=12, title=title, _handles=self._handles[0])
+        # the key on a line of its own just above the panel, the title above it
+        left.set_title(title, fontsize=9, pad=_KEY_PAD)
+        self._key_text = left.text2D(0.5, 1.0, key, transform=left.transAxes, ha="center", va="bottom", fontsize=9)
         # the scene is flat (equal scales): zoom in to use the panel
         left.set_position(left.get_subplotspec().get_position(fig).expanded(1.0, 1.22).translated(0.0, -0.05))
-        left.set_box_aspect([np.ptp(lim) for lim in (left.get_xlim(), left.get_ylim(), left.get_zlim())], zoom=1.4)
-        plotting.plot_clearance(result, ax=right)
-        buffer = io.BytesIO()
-        # fast zlib level: the PNG goes to the browser at once, a few kB more cost less than the time
-        fig.savefig(buffer, format="png", pil_kwargs={"compress_level": 1})
-        self.image.value = buffer.getvalue()
+        self._limits_3d = _snap_3d_limits(left, self._limits_3d)
+        plotting.plot_clearance(result, ax=right, _handles=self._handles[1])
+        self._limits_2d = _snap_2d_limits(right, self._limits_2d)
+        self._clearance_number = None
+        self._split_clearance_title(right)
+        self._render()
         self.renders += 1
+
+    def _split_clearance_title(self, ax) -> None:
+        """The clearance title as a fixed text and the number after it: only the number is redrawn.
+
+        Text is drawn glyph by glyph; a title whose words stay the same need not be.
+        """
+        text = ax.title.get_text()
+        words = text.rsplit(" ", 2)
+        prefix, number = words[0] + " ", " ".join(words[1:])
+        if self._clearance_number is None or self._clearance_prefix != prefix:
+            renderer = self.figure.canvas.get_renderer()
+            ax.title.set_text(prefix)
+            prefix_width = ax.title.get_window_extent(renderer).width
+            ax.title.set_text(number)
+            number_width = ax.title.get_window_extent(renderer).width
+            if self._clearance_number is not None:
+                self._clearance_number.remove()
+            # where the prefix ends and the number begins, for the whole title to sit centred
+            self._clearance_split = 0.5 + 0.5 * (prefix_width - number_width) / ax.bbox.width
+            self._clearance_number = ax.text(self._clearance_split, 1.0, "", transform=ax.title.get_transform(),
+                                             ha="left", va="baseline", fontsize=ax.title.get_fontsize())
+            self._clearance_prefix = prefix
+        ax.title.set_text(prefix)
+        ax.title.set_horizontalalignment("right")
+        ax.title.set_x(self._clearance_split)
+        self._clearance_number.set_text(number)
+
+    def _render(self) -> None:
+        """Draw the figure into the PNG, drawing only what changed since the last picture.
+
+        An artist identical to one of the last picture (same kind, data and style: the start
+        and goal arms, the spheres of obstacles that did not move, the legend) is part of the
+        background, which is drawn only when it or the axes' limits change and is otherwise
+        restored from a saved copy; the rest is drawn onto it, in the order a full draw uses.
+        """
+        fig = self.figure
+        canvas = fig.canvas
+        layers = [(ax, _dynamic_artists(ax)) for ax in fig.axes]
+        signatures = {}
+        for _, artists in layers:
+            for artist in artists:
+                signatures[id(artist)] = _signature(artist)
+        previous = self._signatures
+        still = {id(a) for _, artists in layers for a in artists if signatures[id(a)] in previous}
+        for _, artists in layers:
+            for artist in artists:
+                artist.set_animated(id(artist) not in still)  # animated: left out of a full draw
+        key = (_background_key(fig), frozenset(signatures[i] for i in still))
+        if key != self._background_key:
+            canvas.draw()
+            self._background = canvas.copy_from_bbox(fig.bbox)
+            self._background_key = key
+        else:
+            canvas.restore_region(self._background)
+        for ax, artists in layers:
+            for artist in _in_drawing_order(ax, [a for a in artists if id(a) not in still]):
+                ax.draw_artist(artist)
+        self._signatures = set(signatures.values())
+        buffer = io.BytesIO()
+        # fast zlib (level 1, run-length strategy): the PNG goes to the browser at once, a few kB
+        # more cost less than the time; the figure is opaque, so no alpha channel is encoded
+        rgb = np.asarray(canvas.buffer_rgba())[..., :3]
+        PIL.Image.fromarray(rgb).save(buffer, format="png", compress_level=1, compress_type=zlib.Z_RLE)
+        self.image.value = buffer.getvalue()
+
+
+def _signature(artist) -> tuple:
+    """What an artist looks like (kind, data, style), hashable: equal signatures draw equal pixels."""
+    kind = type(artist).__name__
+    if isinstance(artist, Text):
+        extra = (artist.xy, artist.xyann) if hasattr(artist, "xyann") else ()
+        return (kind, artist.get_text(), artist.get_position(), getattr(artist, "_position3d", None) is not None
+                and tuple(np.ravel(artist._position3d)), artist.get_color(), artist.get_fontsize(),
+                artist.get_fontweight(), artist.get_zorder(), extra)
+    if isinstance(artist, Legend):
+        return (kind, tuple(t.get_text() for t in artist.get_texts()))
+    style = (artist.get_alpha(), artist.get_zorder())
+    if hasattr(artist, "get_data_3d"):
+        data = np.asarray(artist.get_data_3d(), dtype=float)
+        return (kind, data.tobytes(), style, str(artist.get_color()), artist.get_linewidth(), artist.get_linestyle(),
+                artist.get_marker(),
+                artist.get_markersize(), str(artist.get_markerfacecolor()), str(artist.get_markeredgecolor()))
+    if hasattr(artist, "get_xydata"):
+        return (kind, artist.get_xydata().tobytes(), style, str(artist.get_color()), artist.get_linewidth(),
+                artist.get_linestyle(), artist.get_marker(), artist.get_markersize())
+    verts = getattr(artist, "_vec", None)  # a 3D collection's points
+    if verts is None and hasattr(artist, "get_paths"):
+        verts = np.concatenate([p.vertices.ravel() for p in artist.get_paths()] or [np.zeros(0)])
+    colors = [np.asarray(get(), dtype=float).tobytes() for get in (getattr(artist, "get_facecolor", None),
+                                                                   getattr(artist, "get_edgecolor", None)) if get]
+    return (kind, np.asarray(verts, dtype=float).tobytes(), style, tuple(colors))
+
+
+def _sticky(current: tuple[float, float], needed: tuple[float, float], pad: float, slack: float):
+    """Limits that change only when they must: the current ones while they hold what is needed
+    with less than ``slack`` to spare on either side, else the needed ones widened by ``pad``."""
+    low, high = current
+    if low <= needed[0] and needed[1] <= high and needed[0] - low <= slack and high - needed[1] <= slack:
+        return current
+    return needed[0] - pad, needed[1] + pad
+
+
+def _snap_3d_limits(ax, previous) -> tuple:
+    """Keep the scene's previous limits while the plan fits them snugly, so that dragging an
+    obstacle a little keeps the axes (and the background drawn for them) as they were."""
+    needed = (ax.get_xlim(), ax.get_ylim(), ax.get_zlim())
+    if previous is None:
+        previous = needed
+    limits = tuple(_sticky(old, new, 0.05, 0.15) for old, new in zip(previous, needed, strict=True))
+    ax.set_xlim(*limits[0])
+    ax.set_ylim(*limits[1])
+    ax.set_zlim(*limits[2])
+    ax.set_box_aspect([high - low for low, high in limits], zoom=1.4)
+    return limits
+
+
+def _snap_2d_limits(ax, previous) -> tuple:
+    """The clearance panel's limits, kept while they fit snugly (same reason)."""
+    needed = (ax.get_xlim(), ax.get_ylim())
+    if previous is None:
+        previous = needed
+    width = needed[0][1] - needed[0][0]
+    x = _sticky(previous[0], needed[0], 0.05 * width, 0.15 * width)
+    y = (0.0, needed[1][1]) if previous[1][1] != needed[1][1] else previous[1]
+    ax.set_xlim(*x)
+    ax.set_ylim(*y)
+    return x, y
+
+
+def _dynamic_artists(ax) -> list:
+    """What a plan puts on an axes: lines, collections, texts, patches, the legend and the title."""
+    artists = [*ax.lines, *ax.collections, *ax.texts, *ax.patches, *ax.images, ax.title]
+    if ax.get_legend() is not None:
+        artists.append(ax.get_legend())
+    return artists
+
+
+def _in_drawing_order(ax, artists) -> list:
+    """The order a full draw uses: a 3D axes first sorts its collections by depth, then every
+    axes draws its children by zorder, in the order they were added."""
+    if hasattr(ax, "do_3d_projection") or ax.name == "3d":
+        offset = max(axis.get_zorder() for axis in ax._axis_map.values()) + 1
+        depth_sorted = sorted((a for a in artists if hasattr(a, "do_3d_projection") and a.get_visible()),
+                              key=lambda a: a.do_3d_projection(), reverse=True)
+        for i, artist in enumerate(depth_sorted):
+            artist.zorder = offset + i
+    wanted = {id(a) for a in artists}
+    order = [a for a in ax.get_children() if id(a) in wanted]
+    order += [a for a in artists if a not in order]  # the title and legend, if get_children left them out
+    return sorted(order, key=lambda a: a.get_zorder())
+
+
+def _background_key(fig) -> tuple:
+    """What the background depends on: the figure's size and each axes' place, view and limits."""
+    key = [tuple(fig.get_size_inches()), fig.dpi]
+    for ax in fig.axes:
+        key.append(tuple(ax.get_position().bounds))
+        key.append((ax.get_xlim(), ax.get_ylim()))
+        if ax.name == "3d":
+            key.append((ax.get_zlim(), ax.elev, ax.azim, tuple(ax._box_aspect)))
+    return tuple(key)
 
 
 def _remove_artists(ax) -> None:

@@ -87,10 +87,10 @@ def test_setting_a_slider_replans(quick):
 
 def test_the_3d_panel_leaves_distances_to_the_clearance_panel(quick):
     left, right = quick.figure.axes
-    assert not [t for t in left.texts if " mm" in t.get_text()]
+    assert not [t for t in left.texts if " mm (" in t.get_text()]
     assert any(line.get_label().startswith("closest approach (step") for line in left.get_lines())
-    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm" in t.get_text()) == [
-        "$b_{1}$", "$b_{2}$", "$b_{3}$"]
+    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm (" in t.get_text()) == [
+        "b₁", "b₂", "b₃"]
     assert right.get_ylim()[1] <= 3 * quick.rho0.value
     # the 3D panel is the wider one
     assert left.get_position(original=True).width > 1.5 * right.get_position(original=True).width
@@ -120,8 +120,8 @@ def test_fifty_updates_reuse_one_figure(quick):
     assert quick.figure.axes == axes  # and the same two axes, cleared, not rebuilt
     left, right = axes
     # nothing piles up: one update's worth of artists, the same count as the first time
-    assert len(left.texts) == 3 + len(quick.plan.obstacles)  # O0 = O1, O2, O3 and b1..b3
-    assert len([t for t in right.texts if " mm" in t.get_text()]) == len(quick.plan.obstacles)
+    assert len(left.texts) == 4 + len(quick.plan.obstacles)  # O0 = O1, O2, O3, b1..b3 and the colour key
+    assert len([t for t in right.texts if " mm (" in t.get_text()]) == len(quick.plan.obstacles)
 
 
 def test_rejected_values_show_a_message_and_never_raise(quick):
@@ -196,3 +196,22 @@ def test_warnings_are_shown_in_the_status():
 def test_explorer_refuses_a_non_scenario():
     with pytest.raises(TypeError, match="scenario"):
         obstacle_explorer({"start": [0, 0, 0]})
+
+
+def test_a_picture_drawn_in_place_shows_what_a_full_redraw_shows():
+    import io
+
+    import PIL.Image
+
+    app = obstacle_explorer()
+    slider = app.obstacle_sliders[0][0]
+    for step in (0.01, 0.02, -0.01):  # drags: the artists are moved, only what changed is drawn
+        slider.value = slider.value + step
+    assert app.renders == 4
+    moved = np.asarray(PIL.Image.open(io.BytesIO(app.image.value))).astype(float)
+    app._handles, app._background_key, app._signatures = None, None, set()  # forget everything: draw afresh
+    app._draw(app.plan)
+    fresh = np.asarray(PIL.Image.open(io.BytesIO(app.image.value))).astype(float)
+    assert moved.shape == fresh.shape
+    # the same content; only where a line crosses a still one can the order of the two differ
+    assert (np.abs(moved - fresh).max(axis=-1) > 25).mean() < 0.01
