@@ -13,7 +13,8 @@ Repulsive field of a point obstacle :math:`b` with radius of influence :math:`\r
           F_{rep} = \eta\left(\frac1\rho - \frac1{\rho_0}\right)\frac1{\rho^2}\nabla\rho
           \quad (\rho \le \rho_0;\ 0 \text{ beyond}).
 
-(The report squares the bracket in the force too; that is not the gradient: see ERRATA.)
+(The report squares the bracket in the force too; that is not the gradient: see
+notebooks/report_and_errata.md, "Repulsive force square".)
 
 Workspace forces become joint torques through the Jacobians, :math:`\tau = \sum_i J_i^T F_i`,
 so that :math:`\tau = -\nabla_q U`.

@@ -1,6 +1,6 @@
 r"""Gradient-descent planning in configuration space, with local-minimum escape.
 
-The report's algorithm, with the ERRATA applied:
+The report's algorithm, with its errata applied (notebooks/report_and_errata.md):
 
 .. math:: q_{k+1} = q_k + \alpha\,\frac{\tau(q_k)}{\lVert\tau(q_k)\rVert}
           \quad\text{until}\quad \lVert q_k - q_f\rVert < \varepsilon,

@@ -80,7 +80,7 @@ def test_repulsive_force_is_minus_the_gradient(obstacle_set, per_obstacle):
 
 
 def test_repulsive_force_is_not_squared():
-    """ERRATA: eta (1/rho - 1/rho0) / rho^2 along grad rho; the report squares the bracket."""
+    """eta (1/rho - 1/rho0) / rho^2 along grad rho; the report squares the bracket (notebooks/report_and_errata.md)."""
     b, eta, rho0 = np.array([0.1, 0.2, 0.3]), 0.5, 0.2
     unit = np.array([2.0, -1.0, 2.0]) / 3.0
     rho = 0.08

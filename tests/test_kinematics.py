@@ -107,7 +107,7 @@ def test_ik_in_every_quadrant(elbow, x, y):
     p = np.array([x, y, 0.12])
     q = arm.ik(p, elbow)
     np.testing.assert_allclose(arm.end_effector(q), p, rtol=0, atol=1e-12)
-    np.testing.assert_allclose(q[2], arm.d1 - p[2], rtol=0, atol=1e-15)  # d3 = d1 - Z (ERRATA)
+    np.testing.assert_allclose(q[2], arm.d1 - p[2], rtol=0, atol=1e-15)  # d3 = d1 - Z (notebooks/report_and_errata.md)
 
 
 def test_elbows_are_mirror_images():

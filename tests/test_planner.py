@@ -75,7 +75,7 @@ def test_report_with_obstacles_converges_in_34793_steps_clear_of_o2_and_o3(obsta
 
 
 def test_origins_only_lets_the_quill_pass_4_mm_from_b2(obstacle_plan):
-    """ERRATA §5: only the origins are kept out of the influence, not the body."""
+    """Only the origins are kept out of the influence, not the body (notebooks/report_and_errata.md)."""
     body = obstacle_plan.clearance["body"]
     assert body[1] < 0.006
     assert body[0] < 0.02  # and 15 mm from b1

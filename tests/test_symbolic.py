@@ -1,4 +1,4 @@
-"""The symbolic derivation: the report's matrices (ERRATA applied), Jacobians, code generation.
+"""The symbolic derivation: the report's matrices (errata applied), Jacobians, code generation.
 
 Identities only: every matrix is compared with an independently typed or independently built
 one, and the numeric side (``_generated`` through :class:`Scara`) with the SymPy expressions.
@@ -33,7 +33,8 @@ REPORT_T02 = sp.Matrix([
     [0, 0, 1, d1],
     [0, 0, 0, 1],
 ])
-# ERRATA: the report prints "a1 sin(theta1) + a2 + sin(theta1 + theta2)" in row 2, column 4
+# notebooks/report_and_errata.md, "T03 typo": the report prints "a1 sin(theta1) + a2 + sin(theta1 + theta2)"
+# in row 2, column 4
 REPORT_T03 = sp.Matrix([
     [c12, s12, 0, a1 * c1 + a2 * c12],
     [s12, -c12, 0, a1 * s1 + a2 * s12],
