@@ -53,12 +53,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _guard, fields, student
-from ._checks import _in_package, check_obstacles
+from . import _answers, _guard, fields
 from ._guard import Question
+from ._validation import _in_package, validate_obstacles
 from .errors import InputValueError, LibraryAnswerError
 from .geometry import closest_on_segment
 from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
+from .planner import goal_influence, plan
+from .scenarios import seed_free, seed_obstacles
 from .trajectory import cycloidal
 
 __all__ = [
@@ -445,7 +447,7 @@ def _run(name: str, func, cases: list[_Case], shape: tuple[int, ...] | Callable,
         # a lambda is skipped without a note: the assignments' hidden tests wrap answers in lambdas
         if exercise and not _QUIET.get() and getattr(getattr(func, "__code__", None), "co_name", "") != "<lambda>":
             try:
-                student.record(exercise, func)
+                _answers.record(exercise, func)
             except OSError as exc:  # a read-only directory must not turn a right answer into a crash
                 print(f"my_scara.py: {exercise} not saved ({exc.strerror or exc})")
         return result
@@ -1096,7 +1098,7 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
     default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     zeta, eta, rho0 = (3.0, 2.5), (0.5, 0.5), 0.2
-    obs = None if obstacles is None else check_obstacles(obstacles)
+    obs = None if obstacles is None else validate_obstacles(obstacles)
     cases = []
     for q, goal, these in _torque_inputs(arm, obs, rho0):
         field_ = fields.make_field(goal, () if these is None else these, arm=arm, zeta=zeta, eta=eta, rho0=rho0)
@@ -1230,7 +1232,6 @@ def _plan_path_cases() -> tuple:
     Steps large enough that a check stays fast; max_iters a few times the steps needed, so
     that a loop that never stops (angles compared without the wrap) ends soon.
     """
-    from .scenarios import seed_free
 
     free = seed_free()
     inputs = [(free.start, free.goal, (), 1e-2, 2e-2, 1000,
@@ -1342,7 +1343,6 @@ class _Answer:
 
 def _explorer_plan(obstacles=None, **overrides):
     """A plan with the explorer's keywords (notebook 09): eta drives O2, O3 and the links alike."""
-    from .scenarios import seed_obstacles
 
     scenario = seed_obstacles()
     if obstacles is not None:
@@ -1372,7 +1372,6 @@ def _explorer_links_eta(clearance: float = 0.15) -> float:
 
 def _goal_influence_radius() -> float:
     """Smallest distance between a goal origin (O2 or O3 at q_f) and an obstacle, report's scene."""
-    from .scenarios import seed_obstacles
 
     scenario = seed_obstacles()
     goal_origins = scenario.arm.origins(scenario.goal)[2:]
@@ -1380,7 +1379,6 @@ def _goal_influence_radius() -> float:
 
 
 def _b2_low() -> np.ndarray:
-    from .scenarios import seed_obstacles
 
     obstacles = seed_obstacles().obstacles.copy()
     obstacles[1, 2] = 0.05
@@ -1388,7 +1386,6 @@ def _b2_low() -> np.ndarray:
 
 
 def _scenario_plan(kind: str, **overrides):
-    from .scenarios import seed_free, seed_obstacles
 
     return (seed_free() if kind == "free" else seed_obstacles()).plan(**overrides)
 
@@ -1433,7 +1430,6 @@ LOOP_OBSTACLES = ((-0.65315, -0.46313, 0.14),)
 @functools.lru_cache(maxsize=8)
 def _exercise_loop(clip: bool = True, wrap: bool = True, library: bool = False) -> int:
     """Steps of the exercise's loop (or, ``library``, of plan()) on LOOP_*: alpha = 1e-3, at most 5,000."""
-    from .planner import plan
 
     if library:
         return plan(LOOP_START, LOOP_GOAL, LOOP_OBSTACLES, alpha=1e-3, max_iters=5000, backend="python").iterations
@@ -1453,7 +1449,6 @@ def _exercise_loop(clip: bool = True, wrap: bool = True, library: bool = False) 
 
 def _trap_free_height() -> float:
     """Lowest lamp height (to 1e-4) at which the trap's plan converges without escape."""
-    from .planner import plan
 
     trapped, free = 0.1, 0.2  # checked: stuck at 0.1, no influence on O2 at all at rho0 = 0.2
     while free - trapped > 1e-4:
@@ -1756,7 +1751,6 @@ __all__ += ["check_goal_in_influence", "check_rho0_limit"]
 
 def _gnron_cases() -> list[tuple[str, np.ndarray, np.ndarray, float]]:
     """Goals and obstacles where O2 alone, O3 alone, neither, and a height difference decide."""
-    from .scenarios import seed_obstacles
 
     report = seed_obstacles()
     moved = report.obstacles.copy()
@@ -1792,11 +1786,9 @@ def check_goal_in_influence(func) -> CheckResult:
     func : callable
         The student's function.
     """
-    from .fields import make_field
-    from .planner import goal_influence
 
     cases = [_Case(label, (goal.copy(), obstacles.copy(), rho0),
-                   np.array(float(bool(goal_influence(make_field(goal, obstacles, rho0=rho0))))),
+                   np.array(float(bool(goal_influence(fields.make_field(goal, obstacles, rho0=rho0))))),
                    extra={"goal": goal, "obstacles": obstacles, "rho0": rho0})
              for label, goal, obstacles, rho0 in _gnron_cases()]
 

@@ -17,7 +17,7 @@ MODULES = {path.stem: path for path in sorted(PACKAGE.glob("*.py"))}
 MAX_POSITIONAL = 20
 # the heavy libraries a lazy import may keep out of `import scara_course`
 # the checks team's modules (reported to the lead, not changed here: another branch edits them)
-NOT_OURS = ("checks", "student")
+NOT_OURS = ()
 HEAVY = ("numba", "sympy", "matplotlib", "ipywidgets", "tqdm", "nbformat", "nbgrader", "numpydoc", "IPython")
 
 
