@@ -568,12 +568,14 @@ def main() -> int:
 
     table = Table()
     began = time.perf_counter()
+    # first, while the process holds little: the other sections keep large results alive, whose
+    # scanning by the garbage collector would be counted against every explorer update
+    explorer(table, args.repeats, numba)
     single = single_plans(table, args.repeats, numba)
     origins, _, fresh = single["seed_obstacles (origins)"]
     first_calls(table, args.repeats, origins, fresh, numba)
     batches(table, args.problems, args.repeats, numba)
     potentials(table, args.repeats)
-    explorer(table, args.repeats, numba)
 
     info = machine()
     text = "\n".join([
