@@ -663,7 +663,7 @@ def _spread(wanted, low, high, gap):
     return placed
 
 
-def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
+def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None, _max_points=None) -> Figure:
     r"""Distance of O2 (dashed), O3 (dotted) and the body (solid) to each obstacle against step.
 
     The horizontal line is :math:`\rho_0`: below it a control point feels the obstacle. The
@@ -681,6 +681,8 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
         lies higher).
     _handles : dict, optional
         Filled with the artists by role, for :func:`update_clearance_in_place` (the explorer's).
+    _max_points : int, optional
+        Rows sampled for the curves (default 4,000; the explorer's narrow panel needs fewer).
 
     Returns
     -------
@@ -695,7 +697,8 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
         ax.text(0.5, 0.5, "no obstacles", transform=ax.transAxes, ha="center", va="center", fontsize=14)
         ax.set_title("Clearance: the plan has no obstacles", fontsize=10)
         return fig
-    rows = _rows(len(plan.path))
+    max_points = _MAX_LINE_POINTS if _max_points is None else _max_points
+    rows = _rows(len(plan.path), max_points)
     dist = plan.distances(rows)
     approaches = maps.closest_approach(plan)
     rho0 = np.unique(plan.field.rho0)
@@ -703,7 +706,8 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
     top = max(ylim_factor * float(rho0.max()), 1.25 * float(nearest.max()))
     last = max(len(plan.path) - 1, 1)
     handles = {} if _handles is None else _handles
-    handles.update(curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor)
+    handles.update(curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor,
+                   max_points=max_points)
     for b in range(len(obstacles)):
         c = _obstacle_color(b)
         handles["curves"].append((ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)[0],
@@ -719,7 +723,9 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None) -> Figure:
         handles["labels"].append(ax.annotate(
             _minimum_text(a), (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha,
             va="bottom", color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
-            arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5),
+            # patchA=None: the leader starts at the label's anchor, under its box, instead of being
+            # clipped to the box by bisection at every draw (the box hides the difference)
+            arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5, patchA=None),
             bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9)))
     clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
     handles["clipped"] = ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right",
@@ -782,7 +788,7 @@ def update_clearance_in_place(ax, handles: dict, plan) -> bool:
     rho0 = np.unique(plan.field.rho0)
     if len(obstacles) != handles["count"] or not len(obstacles) or not np.array_equal(rho0, handles["rho0"]):
         return False
-    rows = _rows(len(plan.path))
+    rows = _rows(len(plan.path), handles["max_points"])
     dist = plan.distances(rows)
     approaches = maps.closest_approach(plan)
     nearest = np.array([a.distance for a in approaches])

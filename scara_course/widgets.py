@@ -465,7 +465,9 @@ class ObstacleExplorer(widgets.VBox):
         # the scene is flat (equal scales): zoom in to use the panel
         left.set_position(left.get_subplotspec().get_position(fig).expanded(1.0, 1.22).translated(0.0, -0.05))
         self._limits_3d = _snap_3d_limits(left, self._limits_3d)
-        plotting.plot_clearance(result, ax=right, _handles=self._handles[1])
+        # the panel is a few hundred pixels wide: 1,500 rows draw the same curves as 4,000 (the
+        # minima are marked exactly, from every row)
+        plotting.plot_clearance(result, ax=right, _handles=self._handles[1], _max_points=1500)
         self._limits_2d = _snap_2d_limits(right, self._limits_2d)
         self._clearance_number = None
         self._split_clearance_title(right)
