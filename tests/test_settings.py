@@ -84,6 +84,7 @@ def scenarios(draw):
         walk_steps=draw(st.integers(1, 60)), walk_size=draw(st.floats(0.005, 0.05)),
         stuck_window=draw(st.integers(20, 300)), stuck_progress=draw(st.floats(0.0, 0.5)),
         contact=draw(st.floats(0.0, 0.01)),
+        repulsion=draw(st.sampled_from(["classic", "goal-aware"])), goal_power=draw(st.floats(1.5, 3.0)),
     )
 
 
