@@ -15,11 +15,11 @@ import math
 import numpy as np
 
 from ._checks import check_configuration, check_scalar
+from ._engine import validate_collision
 from .errors import InputTypeError
 from .fields import Field, make_field
 from .geometry import body_distances, closest_on_segment
 from .kinematics import REVOLUTE, Scara, joint_difference
-from .planner import check_collision
 
 __all__ = ["MAX_STEP", "body_clearance", "body_speed", "densify", "path_length", "prepare"]
 
@@ -134,6 +134,6 @@ def prepare(start, goal, obstacles, arm, clearance) -> tuple[np.ndarray, Field, 
     field_.arm.check_limits(field_.goal, "goal")
     # strictly inside the clearance is in collision for these planners (the test below is "<")
     contact = math.nextafter(clearance, -math.inf) if clearance > 0 else 0.0
-    check_collision(field_, start, "start", contact)
-    check_collision(field_, field_.goal, "goal", contact)
+    validate_collision(field_, start, "start", contact)
+    validate_collision(field_, field_.goal, "goal", contact)
     return start, field_, clearance

@@ -81,6 +81,8 @@ def _ompl(scenario: Scenario, seed: int, clearance: float) -> Plan:
 register("potential field, origins", lambda s, seed, c: s.plan(control_points="origins"))
 register("potential field, links", lambda s, seed, c: s.plan(control_points="links"))
 register("potential field, links + escape", lambda s, seed, c: s.plan(control_points="links", escape=True, seed=seed))
+register("potential field, origins + goal-aware",
+         lambda s, seed, c: s.plan(control_points="origins", repulsion="goal-aware"))
 register("wavefront", _wavefront)
 register("OMPL RRT-Connect", _ompl)
 
