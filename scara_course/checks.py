@@ -155,6 +155,11 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("rho0_limit", ("scara_course.planner:goal_influence", *_PLANNERS),
              "measure the distances from O2 and O3 at the goal to every obstacle yourself",
              (_K + "origins",)),
+    Question("goal_aware_force",
+             (_F + "_goal_aware_force", _G + "goal_aware_force_scalar", _G + "goal_aware_force_array",
+              _G + "goal_aware_energy_array", _S + "goal_aware_force", _S + "goal_aware_potential", *_TORQUES),
+             "write |e|^n F_classic - (n/2) eta (1/rho - 1/rho0)^2 |e|^(n-2) e yourself, e = o - o_goal",
+             (_F + "repulsive_force", _F + "repulsive_energy")),
 )}
 
 
@@ -1619,7 +1624,8 @@ def _document_refusals() -> None:
                             (check_descent_step, "descent_step"), (check_segment_distance, "segment_distance"),
                             (check_link_point_jacobian, "link_point_jacobian"), (check_plan_path, "plan_path"),
                             (check_wave, "wave"), (check_descend, "descend"),
-                            (check_goal_in_influence, "goal_in_influence"), (check_rho0_limit, "rho0_limit")):
+                            (check_goal_in_influence, "goal_in_influence"), (check_rho0_limit, "rho0_limit"),
+                            (check_goal_aware_force, "goal_aware_force")):
         text = textwrap.fill(_QUESTIONS[exercise].describe(), 96, initial_indent="    ", subsequent_indent="    ")
         check.__doc__ = check.__doc__.rstrip() + "\n\n    Notes\n    -----\n" + text + "\n"
 
@@ -1838,6 +1844,96 @@ def check_rho0_limit(func) -> CheckResult:
     ]
     return _run("rho0_limit", func, cases, (), mistakes=mistakes,
                 question=_QUESTIONS["rho0_limit"])
+
+
+# == notebook 10: goal-aware repulsion (Ge & Cui 2000) ===========================================
+# The force of one obstacle on one control point, checked against the force SymPy derived
+# (scara_course.symbolic.goal_aware_force, generated into scara_course._generated).
+__all__ += ["check_goal_aware_force"]
+
+
+def _goal_aware_cases() -> list[_Case]:
+    """Points inside an influence at several distances from their goal and powers, one outside, one at the goal."""
+    rng = np.random.default_rng(10)
+    cases = []
+    for rho, distance, n in [(0.08, 0.3, 2.0), (0.15, 0.05, 2.0), (0.12, 0.4, 3.0), (0.05, 0.2, 1.5),
+                             (0.18, 0.6, 4.0), (0.3, 0.3, 2.0), (0.1, 0.0, 2.0)]:
+        b = rng.uniform(-0.8, 0.8, 3)
+        o = _near(b, rho, rng)
+        o_goal = _near(o, distance, rng) if distance else o.copy()
+        expected = fields._goal_aware_force(o, o_goal, b[None, :], 0.5, 0.2, n)
+        where = "at its goal" if not distance else f"|o - o_goal| = {distance}"
+        cases.append(_Case(f"o = {_fmt(o)}, o_goal = {_fmt(o_goal)}, b = {_fmt(b)}, eta = 0.5, rho0 = 0.2, "
+                           f"goal_power = {n} (rho = {rho}, {where})",
+                           (o, o_goal, b, 0.5, 0.2, n), expected, extra={"rho": rho}))
+    return cases
+
+
+def _goal_aware_parts(case) -> tuple[np.ndarray, np.ndarray, float, float, float]:
+    """The classic force, the offset e = o - o_goal, its length, the classic energy and n; inside rho0 only."""
+    o, o_goal, b, eta, rho0, n = case.args
+    rho = case.extra["rho"]
+    if rho > rho0:
+        raise ValueError
+    classic = eta * (1 / rho - 1 / rho0) / rho**2 * (o - b) / rho
+    e = o - o_goal
+    return classic, e, float(np.linalg.norm(e)), 0.5 * eta * (1 / rho - 1 / rho0) ** 2, n
+
+
+def check_goal_aware_force(func) -> CheckResult:
+    r"""Check ``func(o, o_goal, b, eta, rho0, goal_power) -> F``: goal-aware repulsion of one obstacle b on o.
+
+    With :math:`e = o - o_f`, :math:`n` = ``goal_power`` and :math:`F_{rep}` the classic force,
+
+    .. math:: F = \lVert e\rVert^n F_{rep} - \frac n2\,\eta\Big(\frac1\rho - \frac1{\rho_0}\Big)^2
+              \lVert e\rVert^{n-2} e \ (\rho \le \rho_0), \qquad 0 \ (\rho > \rho_0),
+
+    the force :math:`-\nabla_o U` of :math:`U = \tfrac12\eta(1/\rho - 1/\rho_0)^2\lVert e\rVert^n`.
+
+    Parameters
+    ----------
+    func : callable
+        o, o_goal and b have shape (3,); eta, rho0 and goal_power are floats. Returns shape (3,).
+
+    Returns
+    -------
+    CheckResult
+    """
+    cases = _goal_aware_cases()
+
+    def term(case, scale_power: float = 0.0, factor: float = 1.0, sign: float = 1.0):
+        classic, e, length, energy, n = _goal_aware_parts(case)
+        pull = (n / 2) * 2 * energy * (length ** (n - 2 + scale_power) if length else 0.0) * e
+        return length**n * classic - sign * factor * pull
+
+    def outside(case):
+        o, o_goal, b, eta, rho0, n = case.args
+        rho = case.extra["rho"]
+        if rho <= rho0:
+            raise ValueError
+        e = o - o_goal
+        classic = eta * (1 / rho - 1 / rho0) / rho**2 * (o - b) / rho
+        energy = 0.5 * eta * (1 / rho - 1 / rho0) ** 2
+        return np.linalg.norm(e) ** n * classic - n * energy * np.linalg.norm(e) ** (n - 2) * e
+
+    mistakes = [
+        ("the factor |o - o_goal|^n moves with o too: add minus its gradient times the classic energy, "
+         "-(n/2) eta (1/rho - 1/rho0)^2 |e|^(n-2) e with e = o - o_goal",
+         lambda c: _goal_aware_parts(c)[2] ** _goal_aware_parts(c)[4] * _goal_aware_parts(c)[0]),
+        ("sign of the second term: it is minus the gradient of |e|^n, so it pulls o towards its goal "
+         "(-(n/2) eta (1/rho - 1/rho0)^2 |e|^(n-2) e)", lambda c: term(c, sign=-1.0)),
+        ("the gradient of |e|^n is n |e|^(n-2) e (e itself carries one power of |e|), not n |e|^(n-1) e",
+         lambda c: term(c, scale_power=1.0)),
+        ("the gradient of |e|^n is n |e|^(n-2) e (e itself carries one power of |e|), not n |e|^n e",
+         lambda c: term(c, scale_power=2.0)),
+        ("the second term is (n/2) eta (1/rho - 1/rho0)^2 |e|^(n-2) e: the energy's 1/2 stays",
+         lambda c: term(c, factor=2.0)),
+        ("multiply the classic force by |o - o_goal|^n: that factor is what makes the goal a minimum again",
+         lambda c: _goal_aware_parts(c)[0]),
+        ("beyond the radius of influence (rho > rho0) the force is zero", outside),
+    ]
+    return _run("goal-aware force", func, cases, (3,), mistakes, question=_QUESTIONS["goal_aware_force"],
+                directional=True)
 
 
 _document_refusals()

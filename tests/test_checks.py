@@ -467,6 +467,10 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
         fields.make_field(goal, obstacles, rho0=rho0))), {}, "scara_course.planner.goal_influence"),
     (checks.check_rho0_limit, lambda goal, obstacles: 0.2 if sc.planner.goal_influence(
         fields.make_field(goal, obstacles)) else 1.0, {}, "scara_course.planner.goal_influence"),
+    (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: fields._goal_aware_force(
+        o, o_goal, b[None], eta, rho0, n), {}, "scara_course.fields._goal_aware_force"),
+    (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: np.array(sc._generated.goal_aware_force_scalar(
+        *(o - b), *(o - o_goal), eta, rho0, n)), {}, "scara_course._generated.goal_aware_force_scalar"),
 ]
 
 

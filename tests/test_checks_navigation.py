@@ -117,3 +117,57 @@ def test_rho0_limit_answer_and_mistakes(kwargs, hint, capsys):
     assert bool(result) == (hint is None)
     if hint:
         assert hint in result.hint
+
+
+def goal_aware_answer(o, o_goal, b, eta, rho0, n, mistake=None):
+    """A student's goal-aware force, written from the formula, with switches for the mistakes."""
+    rho = np.linalg.norm(o - b)
+    if rho > rho0 and mistake != "no cutoff":
+        return np.zeros(3)
+    e = o - o_goal
+    length = np.linalg.norm(e)
+    classic = eta * (1 / rho - 1 / rho0) / rho**2 * (o - b) / rho
+    energy = 0.5 * eta * (1 / rho - 1 / rho0) ** 2
+    power = {"|e|^(n-1)": n - 1, "|e|^n": n}.get(mistake, n - 2)
+    pull = n * energy * length**power * e if length > 0 else np.zeros(3)
+    if mistake == "classic only":
+        return classic
+    if mistake == "no goal term":
+        return length**n * classic
+    return length**n * classic - {"sign": -1.0, "no 1/2": 2.0}.get(mistake, 1.0) * pull
+
+
+@pytest.mark.parametrize(("mistake", "hint"), [
+    (None, None),
+    ("no goal term", "moves with o too"),
+    ("sign", "sign of the second term"),
+    ("|e|^(n-1)", "not n |e|^(n-1) e"),
+    ("|e|^n", "not n |e|^n e"),
+    ("no 1/2", "the energy's 1/2 stays"),
+    ("classic only", "multiply the classic force by |o - o_goal|^n"),
+    ("no cutoff", "beyond the radius of influence"),
+])
+def test_goal_aware_force_answer_and_mistakes(mistake, hint, capsys):
+    from scara_course.checks import check_goal_aware_force
+
+    result = check_goal_aware_force(lambda *args: goal_aware_answer(*args, mistake=mistake))
+    assert bool(result) == (hint is None)
+    if hint:
+        assert hint in result.hint
+
+
+def test_goal_aware_force_check_expects_minus_the_gradient_of_the_energy(capsys):
+    """Central differences of U = eta/2 (1/rho - 1/rho0)^2 |o - o_goal|^n pass the check: its values are -grad U."""
+    from scara_course.checks import check_goal_aware_force
+
+    def energy(o, o_goal, b, eta, rho0, n):
+        rho = np.linalg.norm(o - b)
+        return 0.0 if rho > rho0 else 0.5 * eta * (1 / rho - 1 / rho0) ** 2 * np.linalg.norm(o - o_goal) ** n
+
+    def numeric(o, o_goal, b, eta, rho0, n, h=1e-6):
+        steps = h * np.eye(3)
+        return np.array([-(energy(o + s, o_goal, b, eta, rho0, n) - energy(o - s, o_goal, b, eta, rho0, n)) / (2 * h)
+                         for s in steps])
+
+    result = check_goal_aware_force(numeric)
+    assert result and result.passed == result.total == 7
