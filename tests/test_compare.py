@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from plan_contract import TRAP
 
-from scara_course import InputValueError, seed_obstacles
+from scara_course import GoalInfluenceWarning, InputValueError, seed_obstacles
 from scara_course import compare as comparison
 from scara_course._paths import body_clearance
 from scara_course.cli import main
@@ -58,6 +58,21 @@ def test_the_trap_stops_the_field_and_not_the_planners_that_search(result):
     assert rows["wavefront"]["success_rate"] == 1.0 and rows["wavefront"]["min_body_clearance"] >= 0.05
     # the report's finding, in the table: origins alone let the quill pass 4 mm from b2
     assert rows["potential field, origins"]["min_body_clearance"] < 0.005
+
+
+def test_the_goal_aware_row_reaches_a_goal_inside_an_influence_and_not_the_trap(result):
+    report = seed_obstacles()
+    moved = report.obstacles.copy()
+    moved[2] = (-0.55, 0.37, 0.0)  # b3 near the goal: O3 is 0.168 m from it there, rho0 = 0.2
+    gnron = report.replace(obstacles=moved, name="b3 near the goal")
+    goal_aware = comparison.PLANNERS["potential field, origins + goal-aware"]
+    with pytest.warns(GoalInfluenceWarning):
+        classic = comparison.PLANNERS["potential field, origins"](gnron, 0, 0.05)
+    aware = goal_aware(gnron, 0, 0.05)
+    assert classic.status == "goal_in_influence"
+    assert aware.converged and aware.field.repulsion == "goal-aware" and aware.settings["control_points"] == "origins"
+    trap = {r["planner"]: r["status"] for r in result.runs if r["scenario"] == "trap"}
+    assert trap["potential field, origins + goal-aware"] == "local_minimum"  # a goal-aware field has minima too
 
 
 def test_the_table_has_a_line_per_planner(result):
