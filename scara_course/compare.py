@@ -15,7 +15,8 @@ a placement that puts the start or the goal within ``clearance`` of it is drawn 
 The planners are :data:`PLANNERS`, a mapping from a name to a function of a
 :class:`~scara_course.Scenario` (and a seed) returning a :class:`~scara_course.Plan`: adding a
 planner is adding an entry (:func:`register`). The potential-field planners run with the
-scenario's own gains and settings (the report's); the wavefront and OMPL with ``clearance``.
+scenario's own gains and settings (the report's; one row with goal-aware repulsion); the wavefront and OMPL
+with ``clearance``.
 
 *Success* is reaching the goal. The median planning time is over all runs, the median
 joint-space path length over the successful ones, and the minimum body clearance is the
