@@ -30,7 +30,7 @@ import sys
 import types
 from dataclasses import dataclass, field
 
-from ._checks import _in_package
+from ._validation import _in_package
 from .errors import LibraryAnswerError
 
 __all__ = ["Question", "call_answer"]

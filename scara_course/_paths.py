@@ -14,8 +14,8 @@ import math
 
 import numpy as np
 
-from ._checks import check_configuration, check_scalar
 from ._engine import validate_collision
+from ._validation import validate_configuration, validate_scalar
 from .errors import InputTypeError
 from .fields import Field, make_field
 from .geometry import body_distances, closest_on_segment
@@ -128,8 +128,8 @@ def prepare(start, goal, obstacles, arm, clearance) -> tuple[np.ndarray, Field, 
     if arm is not None and not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
     field_ = make_field(goal, obstacles, arm=arm)
-    clearance = check_scalar(clearance, "clearance", low=0.0)
-    start = check_configuration(start, "start", allow_batch=False)
+    clearance = validate_scalar(clearance, "clearance", low=0.0)
+    start = validate_configuration(start, "start", allow_batch=False)
     field_.arm.check_limits(start, "start")
     field_.arm.check_limits(field_.goal, "goal")
     # strictly inside the clearance is in collision for these planners (the test below is "<")

@@ -54,8 +54,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _guard, fields, student
-from ._checks import _in_package, check_obstacles
 from ._guard import Question
+from ._validation import _in_package, validate_obstacles
 from .errors import InputValueError, LibraryAnswerError
 from .geometry import closest_on_segment
 from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
@@ -1101,7 +1101,7 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
     default = arm is None  # only answers for the report's arm are saved for later notebooks
     arm = arm or Scara()
     zeta, eta, rho0 = (3.0, 2.5), (0.5, 0.5), 0.2
-    obs = None if obstacles is None else check_obstacles(obstacles)
+    obs = None if obstacles is None else validate_obstacles(obstacles)
     cases = []
     for q, goal, these in _torque_inputs(arm, obs, rho0):
         field_ = fields.make_field(goal, () if these is None else these, arm=arm, zeta=zeta, eta=eta, rho0=rho0)

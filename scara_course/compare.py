@@ -33,8 +33,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import check_int, check_scalar
 from ._paths import body_clearance, path_length
+from ._validation import validate_int, validate_scalar
 from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from .planner import Plan
 from .scenarios import Scenario, seed_obstacles
@@ -100,8 +100,8 @@ def scenarios(n: int, *, seed: int = 0, clearance: float = CLEARANCE) -> list[Sc
     clearance : float
         A placement within this distance of the body at the start or the goal is drawn again.
     """
-    n = check_int(n, "n", low=1, high=100_000)
-    seed = check_int(seed, "seed", low=0)
+    n = validate_int(n, "n", low=1, high=100_000)
+    seed = validate_int(seed, "seed", low=0)
     report = seed_obstacles()
     start, goal, obstacles = TRAP
     found = [report, report.replace(start=start, goal=goal, obstacles=obstacles, name="trap")]
@@ -186,7 +186,7 @@ def compare(n: int = 12, *, seed: int = 0, planners=None, clearance: float = CLE
     -------
     Comparison
     """
-    clearance = check_scalar(clearance, "clearance", low=0.0)
+    clearance = validate_scalar(clearance, "clearance", low=0.0)
     if not isinstance(progress, (bool, np.bool_)):
         raise InputTypeError(f"progress must be True or False, got {progress!r}")
     if planners is None:

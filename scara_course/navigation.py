@@ -38,8 +38,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import check_int
 from ._paths import body_clearance, densify, prepare
+from ._validation import validate_int
 from .errors import InputTypeError, InputValueError
 from .kinematics import REVOLUTE
 from .planner import Plan
@@ -197,7 +197,7 @@ def _axes(arm, cells) -> tuple[tuple[np.ndarray, ...], tuple[bool, ...]]:
 def _check_cells(cells) -> tuple[int, int, int]:
     if isinstance(cells, (str, bytes)) or not hasattr(cells, "__len__") or len(cells) != 3:
         raise InputValueError(f"cells must be three whole numbers (theta1, theta2, d3), got {cells!r}")
-    return tuple(check_int(n, f"cells[{k}]", low=2, high=2048) for k, n in enumerate(cells))
+    return tuple(validate_int(n, f"cells[{k}]", low=2, high=2048) for k, n in enumerate(cells))
 
 
 def _corner_nodes(q: np.ndarray, axes, periodic, shape, nodes: np.ndarray) -> np.ndarray:

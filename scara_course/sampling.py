@@ -47,8 +47,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._checks import check_choice, check_int, check_scalar
 from ._paths import body_clearance, body_speed, densify, prepare
+from ._validation import validate_choice, validate_int, validate_scalar
 from .errors import InputTypeError
 from .kinematics import REVOLUTE
 from .planner import Plan
@@ -186,9 +186,9 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
     """
     t0 = time.perf_counter()
     start, field_, clearance = prepare(start, goal, obstacles, arm, clearance)
-    check_choice(planner, "planner", PLANNERS)
-    time_limit = check_scalar(time_limit, "time_limit", low=0.0, low_inclusive=False, high=3600.0)
-    seed = check_int(seed, "seed", low=0, high=2**31 - 2)
+    validate_choice(planner, "planner", PLANNERS)
+    time_limit = validate_scalar(time_limit, "time_limit", low=0.0, low_inclusive=False, high=3600.0)
+    seed = validate_int(seed, "seed", low=0, high=2**31 - 2)
     if not isinstance(simplify, (bool, np.bool_)):
         raise InputTypeError(f"simplify must be True or False, got {simplify!r}")
     reason = unavailable_reason()
