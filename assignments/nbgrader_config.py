@@ -31,7 +31,7 @@ c.Execute.startup_timeout = 60
 c.OverwriteCells.add_missing_cells = True
 
 # Printing is capped twice: nbgrader keeps the first 1000 lines of a cell, and a test cell whose
-# output is still over 100 kB scores 0 with a message saying why (scara_course.assignments.LimitOutputSize).
+# output is still over 100 kB scores 0 with a message saying why (scara_course.course.assignments.LimitOutputSize).
 c.LimitOutput.max_lines = 1000
 c.LimitOutput.max_traceback = 100
 c.LimitOutputSize.max_bytes = 100_000
@@ -40,7 +40,7 @@ c.Autograde.autograde_preprocessors = [
     "nbgrader.preprocessors.IgnorePattern",
     "nbconvert.preprocessors.ClearMetadataPreprocessor",
     "nbgrader.preprocessors.LimitOutput",
-    "scara_course.assignments.LimitOutputSize",
+    "scara_course.course.assignments.LimitOutputSize",
     "nbgrader.preprocessors.SaveAutoGrades",
     "nbgrader.preprocessors.AssignLatePenalties",
     "nbgrader.preprocessors.CheckCellMetadata",
@@ -50,7 +50,7 @@ c.Autograde.autograde_preprocessors = [
 # hidden tests: their source is removed, and so are the traceback lines that would quote it.
 c.GenerateFeedback.preprocessors = [
     "nbgrader.preprocessors.GetGrades",
-    "scara_course.assignments.HideHiddenTestTracebacks",
+    "scara_course.course.assignments.HideHiddenTestTracebacks",
     "nbgrader.preprocessors.ClearHiddenTests",
     "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
 ]

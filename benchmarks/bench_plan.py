@@ -54,9 +54,9 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 from limit_loop import limit_plan, limit_plan_numba  # noqa: E402  (benchmarks/, next to this file)
 
 from scara_course import CollisionError, _fast, seed_free, seed_obstacles  # noqa: E402
-from scara_course._engine import validate_collision  # noqa: E402
-from scara_course.fields import make_field  # noqa: E402
-from scara_course.planner import plan_many  # noqa: E402
+from scara_course.planning._engine import validate_collision  # noqa: E402
+from scara_course.planning.fields import make_field  # noqa: E402
+from scara_course.planning.planner import plan_many  # noqa: E402
 
 CLOCKS = {"cpu": time.process_time, "wall": time.perf_counter}
 LIMIT_NUMBA = None
@@ -498,7 +498,7 @@ def potentials(table: Table, repeats: int):
     fields_ = {cp: make_field(scenario.goal, scenario.obstacles, control_points=cp) for cp in ("origins", "links")}
     contenders = {cp: (lambda f=f: f.potential(q)) for cp, f in fields_.items()}
     try:
-        from scara_course.maps import cspace_grid
+        from scara_course.views.maps import cspace_grid
 
         contenders["map"] = lambda: cspace_grid(scenario, n=200)
     except ImportError:
@@ -516,7 +516,7 @@ def explorer(table: Table, repeats: int, numba: bool):
         import matplotlib
 
         matplotlib.use("Agg")
-        from scara_course.widgets import obstacle_explorer
+        from scara_course.views.widgets import obstacle_explorer
     except ImportError as exc:
         table.add("replan and redraw", f"n/a ({exc})")
         return
@@ -601,7 +601,7 @@ def main() -> int:
         "`benchmarks/bench_plan.py` (DH transforms multiplied each step, geometric Jacobians, `np.linalg.norm`); "
         "it takes the same number of steps as plan(). The leaner numpy variant with the report's closed-form "
         "origins and Jacobians is listed for information. plan() runs the descent loop of "
-        "`scara_course/_descent.py` in pure Python, or the same source compiled by numba (the `fast` extra); "
+        "`scara_course/planning/_descent.py` in pure Python, or the same source compiled by numba (the `fast` extra); "
         "both give identical paths (tested). CPU time is used because it is what a shared machine does not "
         "inflate; `--clock wall` measures wall-clock time instead.",
         "",

@@ -51,7 +51,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
-from scara_course.links import repository_url  # noqa: E402
+from scara_course.course.links import repository_url  # noqa: E402
 
 NOTEBOOK = "notebooks/06_gradient_descent.ipynb"
 EXPLORER = "notebooks/09_explorer.ipynb"
@@ -64,7 +64,7 @@ HTTP_TIMEOUT = 30
 
 EXPLORER_UPDATE = """
 import json as _json, time as _time
-from scara_course.widgets import obstacle_explorer as _obstacle_explorer
+from scara_course.views.widgets import obstacle_explorer as _obstacle_explorer
 _explorer = _obstacle_explorer()
 _before = (_explorer.updates, _explorer.renders)
 _slider = _explorer.obstacle_sliders[1][0]

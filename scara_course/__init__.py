@@ -1,14 +1,18 @@
 """scara-course: path planning for a SCARA arm (R, R, P) with artificial potential fields.
 
-The pieces, in the order the data flows:
+The package, by the kind of code (the data flows down the list):
 
-* :mod:`scara_course.symbolic` - SymPy: DH table, transforms, origins, Jacobians;
-* :mod:`scara_course.kinematics` - :class:`Scara`, numeric FK/IK/Jacobians generated from it;
-* :mod:`scara_course.fields` - attractive and repulsive potentials, forces, joint torques;
-* :mod:`scara_course.planner` - :func:`plan`, normalised gradient descent with escape;
-* :mod:`scara_course.scenarios` - the report's scenarios and JSON files;
-* :mod:`scara_course.plotting`, :mod:`scara_course.widgets` - pictures and the explorer.
+* :mod:`scara_course.arm` - the arm: SymPy derivation (``symbolic``), the code generated from it,
+  :class:`Scara` (``kinematics``) and the body's segments (``geometry``);
+* :mod:`scara_course.planning` - settings, potential fields, the descent loop, :func:`plan`,
+  :func:`plan_many`, scenarios, the wavefront and sampling planners, comparisons and sweeps;
+* :mod:`scara_course.views` - plots, configuration-space maps and the explorer;
+* :mod:`scara_course.course` - the course machinery: checks, grading, links;
+* :mod:`scara_course.motion` - timing a path.
+
+The names a notebook needs are re-exported here (``sc.plan``, ``sc.Scara``, ...).
 """
+
 
 from .errors import (
     CollisionError,
@@ -21,9 +25,10 @@ from .errors import (
     ScenarioError,
     UnreachableError,
 )
-from .kinematics import Scara
-from .planner import Plan, plan
-from .scenarios import Scenario, seed_free, seed_obstacles
+from . import _moved
+from .arm.kinematics import Scara
+from .planning.planner import Plan, plan, plan_many
+from .planning.scenarios import Scenario, seed_free, seed_obstacles
 
 __all__ = [
     "CollisionError",
@@ -39,8 +44,20 @@ __all__ = [
     "ScenarioError",
     "UnreachableError",
     "plan",
+    "plan_many",
     "seed_free",
     "seed_obstacles",
 ]
 
 __version__ = "0.1.0"
+
+_moved.install()
+
+
+def __getattr__(name: str):
+    # sc.checks and sc.student without an import of their own; loaded on first use (they pull in SymPy)
+    if name in ("checks", "student"):
+        import importlib
+
+        return importlib.import_module(f"{__name__}.{name}")
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

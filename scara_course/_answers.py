@@ -18,7 +18,7 @@ import types
 
 import numpy as np
 
-from .kinematics import Scara
+from .arm.kinematics import Scara
 
 __all__ = ["ENV", "FILENAME", "path", "record", "saved_names"]
 

@@ -11,8 +11,8 @@ answer that catches the error is still rejected.
 
 Why a profile hook and not wrappers around the library functions: the hook exists only while a
 student's answer runs, so the library costs nothing more anywhere else (the planner's hot loop in
-:mod:`scara_course._descent` included), functions are recognised by their code objects (an alias
-such as ``from scara_course.fields import torque as t`` is the same code), and generated code
+:mod:`scara_course.planning._descent` included), functions are recognised by their code objects (an alias
+such as ``from scara_course.planning.fields import torque as t`` is the same code), and generated code
 needs no decoration. A function behind :func:`functools.cache` answers a repeated call without
 running any Python code: its cache's hit count, compared before and after, catches that. Nothing
 switches it off: there is no flag, the hook and the context variable
@@ -82,7 +82,7 @@ def _hits(cached: dict) -> dict:
 
 
 def _label(dotted: str) -> str:
-    """``scara_course.kinematics:Scara.jacobian`` -> ``scara_course.Scara.jacobian`` (as a student calls it)."""
+    """``scara_course.arm.kinematics:Scara.jacobian`` -> ``scara_course.Scara.jacobian`` (as a student calls it)."""
     module_name, _, rest = dotted.partition(":")
     if rest.startswith("Scara."):
         return f"scara_course.{rest}"

@@ -38,7 +38,7 @@ def _in_package(frame) -> bool:
     # by module name too: a dataclass's generated __init__ has no file of ours, but our globals
     if frame.f_globals.get("__name__", "").partition(".")[0] == "scara_course":
         return True
-    return os.path.dirname(os.path.abspath(frame.f_code.co_filename)) == _PACKAGE_DIR
+    return os.path.abspath(frame.f_code.co_filename).startswith(_PACKAGE_DIR + os.sep)
 
 
 def _as_real_array(value, name: str, expected: str) -> np.ndarray:

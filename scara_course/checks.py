@@ -53,15 +53,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _answers, _guard, fields
+from . import _answers, _guard
+from .planning import fields
 from ._guard import Question
 from ._validation import _in_package, validate_obstacles
 from .errors import InputValueError, LibraryAnswerError
-from .geometry import closest_on_segment
-from .kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
-from .planner import goal_influence, plan
-from .scenarios import seed_free, seed_obstacles
-from .trajectory import cycloidal
+from .arm.geometry import closest_on_segment
+from .arm.kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
+from .planning.planner import goal_influence, plan
+from .planning.scenarios import seed_free, seed_obstacles
+from .motion.trajectory import cycloidal
 
 __all__ = [
     "LOOP_GOAL",
@@ -100,10 +101,10 @@ _MATRIX_NAMES = (("x", "y", "z"), JOINT_NAMES)  # rows: the point's coordinates;
 
 
 # -- what each question refuses while the answer runs (see scara_course._guard) ----------------
-_K, _G = "scara_course.kinematics:Scara.", "scara_course._generated:"
-_F, _S = "scara_course.fields:", "scara_course.symbolic:"
-_PLANNERS = ("scara_course.planner:plan", "scara_course.scenarios:Scenario.plan", "scara_course.batch:plan_many",
-             "scara_course._descent:descend", "scara_course._descent:descend_many")
+_K, _G = "scara_course.arm.kinematics:Scara.", "scara_course.arm._generated:"
+_F, _S = "scara_course.planning.fields:", "scara_course.arm.symbolic:"
+_PLANNERS = ("scara_course.planning.planner:plan", "scara_course.planning.scenarios:Scenario.plan", "scara_course.planning.batch:plan_many",
+             "scara_course.planning._descent:descend", "scara_course.planning._descent:descend_many")
 _TORQUES = (_F + "torque", _F + "Field.torque", _F + "potential", _F + "Field.potential",
             _G + "origins_torque_scalar", _G + "origins_torque_trig_scalar")
 _QUESTIONS = {q.exercise: q for q in (
@@ -111,20 +112,20 @@ _QUESTIONS = {q.exercise: q for q in (
              (_K + "origins", _K + "end_effector", _K + "body_points", _G + "origins_array", _G + "body_points_array",
               _G + "body_points_scalar", _G + "origins_trig_scalar", _G + "body_trig_scalar",
               _S + "origin", _S + "origins", _S + "cumulative_transforms", _S + "link_transforms", _S + "wrist_top",
-              _S + "body_segments", _S + "link_point", "scara_course.maps:frame_transforms"),
+              _S + "body_segments", _S + "link_point", "scara_course.views.maps:frame_transforms"),
              "write x3, y3, z3 from the DH table yourself (cos, sin of theta1 and theta1 + theta2)",
-             ("scara_course.kinematics:wrap_angle",)),
+             ("scara_course.arm.kinematics:wrap_angle",)),
     Question("inverse_kinematics", (_K + "ik",),
              "write the closed form yourself: cos(theta2) from x^2 + y^2, then atan2 for the angles",
-             (_K + "end_effector", _K + "origins", "scara_course.kinematics:wrap_angle",
-              "scara_course.kinematics:joint_difference")),
+             (_K + "end_effector", _K + "origins", "scara_course.arm.kinematics:wrap_angle",
+              "scara_course.arm.kinematics:joint_difference")),
     Question("jacobian",
              (_K + "jacobian", _K + "link_point_jacobian", *(f"{_G}jacobian_{i}_array" for i in range(4)),
               *(f"{_G}link_point_jacobian_{link}_array" for link in ("column", "link1", "link2", "quill")),
               _S + "jacobian", _S + "geometric_jacobian", _S + "link_point_jacobian", *_TORQUES),
              "differentiate x, y, z of the origin by theta1, theta2, d3 yourself (one column per joint)",
              (_K + "origins", _K + "end_effector")),
-    Question("cycloidal", ("scara_course.trajectory:cycloidal",),
+    Question("cycloidal", ("scara_course.motion.trajectory:cycloidal",),
              "write q0 + (q1 - q0) (tau - sin(2 pi tau) / (2 pi)) yourself, tau = np.linspace(0, 1, n)"),
     Question("attractive_force", (_F + "attractive_force", _F + "attractive_gain", _F + "attractive_potential"),
              "write -zeta (o - o_goal) yourself"),
@@ -135,8 +136,8 @@ _QUESTIONS = {q.exercise: q for q in (
              (_K + "origins", _K + "jacobian", _F + "attractive_force", _F + "repulsive_force", _F + "make_field")),
     Question("descent_step", _PLANNERS, "write q + alpha tau / ||tau|| yourself"),
     Question("plan_path", _PLANNERS, "write the loop yourself: step, clip, stop within eps of the goal",
-             (_F + "make_field", _F + "Field.torque", _K + "clip", "scara_course.kinematics:joint_difference")),
-    Question("segment_distance", ("scara_course.geometry:closest_on_segment", "scara_course.geometry:body_distances"),
+             (_F + "make_field", _F + "Field.torque", _K + "clip", "scara_course.arm.kinematics:joint_difference")),
+    Question("segment_distance", ("scara_course.arm.geometry:closest_on_segment", "scara_course.arm.geometry:body_distances"),
              "write s = (p - a).(b - a) / ||b - a||^2, clip it to [0, 1] and measure to a + s (b - a) yourself"),
     Question("link_point_jacobian",
              (_K + "link_point_jacobian", _K + "jacobian", _S + "link_point_jacobian", _S + "jacobian",
@@ -146,15 +147,15 @@ _QUESTIONS = {q.exercise: q for q in (
              "differentiate the point a + s (b - a) of the link by theta1, theta2, d3 yourself",
              (_K + "origins", _K + "body_points", _S + "link_point")),
     # notebooks 10 and 11
-    Question("wave", ("scara_course.navigation:wave", "scara_course.navigation:wavefront"),
+    Question("wave", ("scara_course.planning.navigation:wave", "scara_course.planning.navigation:wavefront"),
              "write the breadth-first wave yourself: a queue from the goal, 0 there, +1 per step to a free node"),
-    Question("descend", ("scara_course.navigation:wave", "scara_course.navigation:wavefront",
-                         "scara_course.navigation:_descend"),
+    Question("descend", ("scara_course.planning.navigation:wave", "scara_course.planning.navigation:wavefront",
+                         "scara_course.planning.navigation:_descend"),
              "write the descent yourself: from the start, step to a neighbour whose wave value is one less"),
-    Question("goal_in_influence", ("scara_course.planner:goal_influence", *_PLANNERS),
+    Question("goal_in_influence", ("scara_course.planning.planner:goal_influence", *_PLANNERS),
              "measure the distances from O2 and O3 at the goal to every obstacle yourself",
              (_K + "origins",)),
-    Question("rho0_limit", ("scara_course.planner:goal_influence", *_PLANNERS),
+    Question("rho0_limit", ("scara_course.planning.planner:goal_influence", *_PLANNERS),
              "measure the distances from O2 and O3 at the goal to every obstacle yourself",
              (_K + "origins",)),
     Question("goal_aware_force",
@@ -1628,7 +1629,7 @@ def _document_refusals() -> None:
 
 # == notebook 11: navigation functions and the wavefront (beyond the report) ====================
 # A separate block: the wave on a small grid and the descent on it, checked against
-# scara_course.navigation.wave. The exercise grids are 2-D and not periodic: a step goes to any
+# scara_course.planning.navigation.wave. The exercise grids are 2-D and not periodic: a step goes to any
 # of the 8 nodes around.
 __all__ += ["check_descend", "check_wave"]  # here, so that the top of the file (another owner) stays as it is
 _GRID_MOVES_8 = tuple((a, b) for a in (-1, 0, 1) for b in (-1, 0, 1) if (a, b) != (0, 0))
@@ -1680,7 +1681,7 @@ def check_wave(func) -> CheckResult:
     func : callable
         The student's function.
     """
-    from .navigation import wave
+    from .planning.navigation import wave
 
     cases = [_Case(label, (free.copy(), goal), wave(free, goal).astype(float), extra={"free": free, "goal": goal})
              for label, free, goal in _wave_grids()]
@@ -1715,7 +1716,7 @@ def check_descend(func) -> CheckResult:
     func : callable
         The student's function.
     """
-    from .navigation import wave
+    from .planning.navigation import wave
 
     cases = []
     for label, free, goal in _wave_grids():
@@ -1840,7 +1841,7 @@ def check_rho0_limit(func) -> CheckResult:
 
 # == notebook 10: goal-aware repulsion (Ge & Cui 2000) ===========================================
 # The force of one obstacle on one control point, checked against the force SymPy derived
-# (scara_course.symbolic.goal_aware_force, generated into scara_course._generated).
+# (scara_course.arm.symbolic.goal_aware_force, generated into scara_course.arm._generated).
 __all__ += ["check_goal_aware_force"]
 
 

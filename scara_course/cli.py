@@ -28,7 +28,7 @@ from collections.abc import Sequence
 
 from . import __version__
 from .errors import INPUT_ERRORS, ScenarioError
-from .scenarios import Scenario, seed_free, seed_obstacles
+from .planning.scenarios import Scenario, seed_free, seed_obstacles
 
 __all__ = ["FIGURES", "build_parser", "main", "write_figures"]
 
@@ -114,7 +114,7 @@ def write_figures(out, plans: dict, progress=None) -> list[pathlib.Path]:
     """
     import matplotlib.pyplot as plt
 
-    from . import plotting
+    from .views import plotting
 
     makers = {
         "fk_cycloidal.png": lambda: plotting.plot_cycloidal("fk"),
@@ -191,7 +191,7 @@ def _cmd_plan(args) -> int:
         _headless()
         import matplotlib.pyplot as plt
 
-        from .plotting import plot_plan
+        from .views.plotting import plot_plan
 
         fig = plot_plan(result)
         try:
@@ -236,7 +236,7 @@ def _cmd_demo(args) -> int:
 
 
 def _cmd_compare(args) -> int:
-    from .compare import compare
+    from .planning.compare import compare
 
     # like the other commands' bars: on a terminal only, never in a log file or a pipe
     result = compare(args.n, seed=args.seed, progress=not args.quiet and sys.stderr.isatty())
@@ -252,7 +252,7 @@ def _cmd_make_assignments(args) -> int:
     if not src.exists():
         raise UsageError(f"SRC {args.src!r} does not exist")
     try:
-        from . import assignments
+        from .course import assignments
 
         result = assignments.make_assignments(src, pathlib.Path(args.dest))
     except ImportError as exc:  # nbgrader is in the optional "instructor" extra
@@ -265,7 +265,7 @@ def _cmd_make_assignments(args) -> int:
 
 
 def _cmd_link(args) -> int:
-    from .links import nbgitpuller_url
+    from .course.links import nbgitpuller_url
 
     notebook = args.notebook or LINK_NOTEBOOKS[args.to]
     print(nbgitpuller_url(args.hub_url, notebook, to=args.to, branch=args.branch))
@@ -308,7 +308,7 @@ def build_parser() -> argparse.ArgumentParser:
     demo.set_defaults(run=_cmd_demo)
 
     comp = sub.add_parser("compare", help="run every planner on the same scenarios and print a table",
-                          description="Head to head (scara_course.compare): the potential-field planners, the "
+                          description="Head to head (scara_course.planning.compare): the potential-field planners, the "
                           "wavefront and OMPL on the report's scenario, the trap and seeded random obstacle "
                           "placements; success rate, median planning time, median path length, min body clearance.")
     comp.add_argument("--n", type=_positive_int, default=12, metavar="N", help="number of scenarios (default 12)")
@@ -320,7 +320,7 @@ def build_parser() -> argparse.ArgumentParser:
     make = sub.add_parser("make-assignments", help="generate student versions of the assignment notebooks",
                           description="Write into DEST the notebooks `nbgrader generate_assignment` releases "
                           "from SRC (solutions and hidden tests removed, cells locked, checksums), without "
-                          "a gradebook (scara_course.assignments.make_assignments; see assignments/README.md).")
+                          "a gradebook (scara_course.course.assignments.make_assignments; see assignments/README.md).")
     make.add_argument("src", metavar="SRC", help="the course's source folder (<id>/<id>.ipynb) or one notebook")
     make.add_argument("dest", metavar="DEST", help="folder for the student notebooks (DEST/<id>/<id>.ipynb)")
     make.set_defaults(run=_cmd_make_assignments)

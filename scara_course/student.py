@@ -45,7 +45,7 @@ from dataclasses import dataclass
 from . import checks
 from ._answers import ENV, FILENAME, _blocks, _load, path, record, saved_names
 from .errors import InputValueError
-from .scenarios import seed_obstacles
+from .planning.scenarios import seed_obstacles
 
 __all__ = ["ENV", "EXERCISES", "FILENAME", "function", "path", "record", "saved_names"]
 

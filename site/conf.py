@@ -7,7 +7,7 @@ Build it from the repository's root (the README's site line)::
 The source folder is the repository itself, so the notebooks, the course pages in ``notebooks/``,
 and the instructor guide are read where their owners keep them; ``include_patterns``
 says which files are pages. ``scara_site`` (next to this file) adds the table of contents, the
-landing page, the Binder and Colab links (built by :mod:`scara_course.links`) and a still of each
+landing page, the Binder and Colab links (built by :mod:`scara_course.course.links`) and a still of each
 widget. MathJax is served from the site (``sphinx-mathjax-offline``); the theme's fonts, icons and
 scripts ship in its wheel.
 """
@@ -80,6 +80,6 @@ html_theme_options = {
     "use_download_button": True,
     "home_page_in_toc": True,
     "show_toc_level": 2,
-    # the launch buttons come from scara_site, built by scara_course.links (one setting for every link)
+    # the launch buttons come from scara_site, built by scara_course.course.links (one setting for every link)
     "launch_buttons": {},
 }

@@ -6,7 +6,7 @@
 * **Landing page.** ``index.html`` at the site's root opens ``notebooks/00_start_here`` when that page
   exists, else the README.
 * **Launch links.** Every notebook page gets "Binder" and "Colab" in the header's launch menu, built
-  by :func:`scara_course.links.binder_url` and :func:`scara_course.links.colab_url` from the one
+  by :func:`scara_course.course.links.binder_url` and :func:`scara_course.course.links.colab_url` from the one
   setting, ``[project.urls] Repository``.
 * **Links to the repository's other files.** A page's link to a notebook or a Markdown file that is
   not a page of the site (an assignment's source, say) opens that file on the repository's site
@@ -32,7 +32,7 @@ from docutils import nodes
 from sphinx import addnodes
 from sphinx.transforms.post_transforms import SphinxPostTransform
 
-from scara_course import links
+from scara_course.course import links
 
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 _VIEW_SCRIPT = re.compile(r'^<script type="' + re.escape(WIDGET_VIEW) + r'">(.*)</script>$', re.S)

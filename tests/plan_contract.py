@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from scara_course.kinematics import joint_difference
+from scara_course.arm.kinematics import joint_difference
 
 TRAP = ((-0.8, 0.6, 0.15), (0.8, 0.6, 0.15), [(0.5, 0.0, 0.3)])
 

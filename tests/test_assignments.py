@@ -10,7 +10,7 @@ import nbformat
 import pytest
 
 from scara_course import InputValueError
-from scara_course.assignments import count_calls, make_assignments, student_version
+from scara_course.course.assignments import count_calls, make_assignments, student_version
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "assignments" / "source"
@@ -227,7 +227,7 @@ def code_cell(source, outputs, grade=True):
 def test_limit_output_size_cuts_and_scores_zero_only_when_over():
     from nbgrader.utils import determine_grade
 
-    from scara_course.assignments import LimitOutputSize
+    from scara_course.course.assignments import LimitOutputSize
 
     limit = LimitOutputSize(max_bytes=1000, keep=50)
     small = code_cell("print('hi')", [{"output_type": "stream", "name": "stdout", "text": "x" * 1000}])
@@ -245,7 +245,7 @@ def test_limit_output_size_cuts_and_scores_zero_only_when_over():
 
 
 def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
-    from scara_course.assignments import HideHiddenTestTracebacks
+    from scara_course.course.assignments import HideHiddenTestTracebacks
 
     error = {"output_type": "error", "ename": "AssertionError", "evalue": "wrong on the other arm",
              "traceback": ["Cell In[3], line 4", "----> 4 assert secret_check(other_arm)", "AssertionError: ..."]}

@@ -28,14 +28,14 @@ from scara_course import (
     Scara,
     UnreachableError,
     errors,
-    fields,
     plan,
     seed_obstacles,
 )
-from scara_course.geometry import body_distances
-from scara_course.planner import STATUSES
-from scara_course.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
-from scara_course.trajectory import cycloidal
+from scara_course.planning import fields
+from scara_course.arm.geometry import body_distances
+from scara_course.planning.planner import STATUSES
+from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
+from scara_course.motion.trajectory import cycloidal
 
 ARM = Scara()
 

@@ -13,11 +13,11 @@ from scara_course import (
     InputTypeError,
     InputValueError,
     JointLimitError,
-    _fast,
     plan,
     seed_obstacles,
 )
-from scara_course.planner import plan_many
+from scara_course.planning import _fast
+from scara_course.planning.planner import plan_many
 
 BACKENDS = ["python", pytest.param("numba", marks=pytest.mark.skipif(not _fast.available(), reason="no numba"))]
 REPORT = seed_obstacles()
@@ -77,7 +77,7 @@ def test_plan_many_equals_plan_on_each_problem(backend, escape):
 
 @pytest.mark.skipif(not _fast.available(), reason="no numba")
 def test_a_batch_larger_than_a_group_keeps_every_problem_in_its_place():
-    from scara_course import _engine as batch
+    from scara_course.planning import _engine as batch
 
     rng = np.random.default_rng(11)
     starts = REPORT.start + np.column_stack([rng.uniform(-0.3, 0.3, (batch.GROUP + 9, 2)),

@@ -42,7 +42,7 @@ REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = REPO / "notebooks"
 EXPLORER = "09_explorer.ipynb"
 
-#: The explorer's status line (``scara_course.widgets``) after a finished plan: class ``scara-ok``
+#: The explorer's status line (``scara_course.views.widgets``) after a finished plan: class ``scara-ok``
 #: (converged) or ``scara-warn`` (stopped elsewhere), never ``scara-error`` (input rejected), and
 #: "<status> · <n> steps · ... · planned in <time>". ``PLAN_REPORT_JS`` gives the status line without
 #: its planning time (and the warnings after it): two plans differ when these reports differ,

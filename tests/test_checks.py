@@ -11,8 +11,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
-import scara_course.navigation
-from scara_course import checks, fields
+import scara_course.planning.navigation
+from scara_course import checks
+from scara_course.planning import fields
 
 ARM = sc.Scara()
 
@@ -269,7 +270,7 @@ def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys
 
 def test_check_value_explorer_answers(capsys):
     """The numbers notebook 07 asks to read off the explorer: the explorer's own plans give them."""
-    from scara_course.widgets import obstacle_explorer
+    from scara_course.views.widgets import obstacle_explorer
 
     explorer = obstacle_explorer(figsize=(2, 1), dpi=20)
     explorer.obstacle_sliders[1][2].value = 0.05
@@ -440,37 +441,37 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
     (checks.check_jacobian, lambda q: ARM.jacobian(q, 2), {"origin": 2}, "scara_course.Scara.jacobian"),
     (checks.check_jacobian, lambda q: ARM.link_point_jacobian(q, "quill", 1.0), {},
      "scara_course.Scara.link_point_jacobian"),
-    (checks.check_cycloidal, sc.trajectory.cycloidal, {}, "scara_course.trajectory.cycloidal"),
-    (checks.check_attractive_force, fields.attractive_force, {}, "scara_course.fields.attractive_force"),
+    (checks.check_cycloidal, sc.trajectory.cycloidal, {}, "scara_course.motion.trajectory.cycloidal"),
+    (checks.check_attractive_force, fields.attractive_force, {}, "scara_course.planning.fields.attractive_force"),
     (checks.check_attractive_force, lambda o, g, z: -z * (fields.attractive_potential(o, g, 2.0) * 0 + (o - g)) * 1, {},
-     "scara_course.fields.attractive_potential"),
+     "scara_course.planning.fields.attractive_potential"),
     (checks.check_repulsive_force, lambda o, b, eta, rho0: fields.repulsive_force(o, [b], eta, rho0), {},
-     "scara_course.fields.repulsive_force"),
-    (checks.check_torque, lambda q, goal: fields.torque(q, goal, []), {}, "scara_course.fields.torque"),
-    (checks.check_torque, fields.torque, {"obstacles": OBSTACLES}, "scara_course.fields.torque"),
+     "scara_course.planning.fields.repulsive_force"),
+    (checks.check_torque, lambda q, goal: fields.torque(q, goal, []), {}, "scara_course.planning.fields.torque"),
+    (checks.check_torque, fields.torque, {"obstacles": OBSTACLES}, "scara_course.planning.fields.torque"),
     (checks.check_torque, lambda q, goal, obstacles: fields.make_field(goal, obstacles).torque(q),
-     {"obstacles": OBSTACLES}, "scara_course.fields.Field.torque"),
+     {"obstacles": OBSTACLES}, "scara_course.planning.fields.Field.torque"),
     (checks.check_descent_step, lambda q, tau, alpha: sc.plan(q, q + tau, alpha=alpha, max_iters=1).path[1], {},
-     "scara_course.planner.plan"),
+     "scara_course.planning.planner.plan"),
     (checks.check_segment_distance,
      lambda p, a, b: float(np.linalg.norm(p - sc.geometry.closest_on_segment(p, a, b)[1])), {},
-     "scara_course.geometry.closest_on_segment"),
+     "scara_course.arm.geometry.closest_on_segment"),
     (checks.check_segment_distance, lambda p, a, b: float(sc.geometry.body_distances([a, b], [p]).min()), {},
-     "scara_course.geometry.body_distances"),
+     "scara_course.arm.geometry.body_distances"),
     (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
-        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planner.plan"),
+        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planning.planner.plan"),
     # notebooks 10 and 11
-    (checks.check_wave, lambda free, goal: sc.navigation.wave(free, goal), {}, "scara_course.navigation.wave"),
+    (checks.check_wave, lambda free, goal: sc.navigation.wave(free, goal), {}, "scara_course.planning.navigation.wave"),
     (checks.check_descend, lambda steps, start: (sc.navigation.wave(steps >= 0, start), [start])[1], {},
-     "scara_course.navigation.wave"),
+     "scara_course.planning.navigation.wave"),
     (checks.check_goal_in_influence, lambda goal, obstacles, rho0: bool(sc.planner.goal_influence(
-        fields.make_field(goal, obstacles, rho0=rho0))), {}, "scara_course.planner.goal_influence"),
+        fields.make_field(goal, obstacles, rho0=rho0))), {}, "scara_course.planning.planner.goal_influence"),
     (checks.check_rho0_limit, lambda goal, obstacles: 0.2 if sc.planner.goal_influence(
-        fields.make_field(goal, obstacles)) else 1.0, {}, "scara_course.planner.goal_influence"),
+        fields.make_field(goal, obstacles)) else 1.0, {}, "scara_course.planning.planner.goal_influence"),
     (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: fields._goal_aware_force(
-        o, o_goal, b[None], eta, rho0, n), {}, "scara_course.fields._goal_aware_force"),
+        o, o_goal, b[None], eta, rho0, n), {}, "scara_course.planning.fields._goal_aware_force"),
     (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: np.array(sc._generated.goal_aware_force_scalar(
-        *(o - b), *(o - o_goal), eta, rho0, n)), {}, "scara_course._generated.goal_aware_force_scalar"),
+        *(o - b), *(o - o_goal), eta, rho0, n)), {}, "scara_course.arm._generated.goal_aware_force_scalar"),
 ]
 
 
@@ -497,7 +498,7 @@ def test_every_check_refuses_the_library_function_itself():
 def test_an_alias_or_a_partial_of_the_library_is_still_the_library():
     import functools
 
-    from scara_course.fields import torque as my_torque  # bound under another name before the check
+    from scara_course.planning.fields import torque as my_torque  # bound under another name before the check
 
     assert checks.check_torque(my_torque, obstacles=OBSTACLES).status == "calls the library"
     partial = functools.partial(ARM.jacobian, i=3)
@@ -507,12 +508,12 @@ def test_an_alias_or_a_partial_of_the_library_is_still_the_library():
 
 
 def test_the_private_generated_kinematics_are_refused_too():
-    from scara_course import _generated as gen
+    from scara_course.arm import _generated as gen
 
     result = checks.check_forward_kinematics(lambda q: gen.origins_array(*q, 0.5, 0.5, 0.3)[3])
-    assert "scara_course._generated.origins_array" in result.hint
+    assert "scara_course.arm._generated.origins_array" in result.hint
     result = checks.check_jacobian(lambda q: gen.jacobian_3_array(*q, 0.5, 0.5, 0.3))
-    assert "scara_course._generated.jacobian_3_array" in result.hint
+    assert "scara_course.arm._generated.jacobian_3_array" in result.hint
 
     def torque(q, goal, obstacles):  # the generated J^T F with the library's own forces
         o = ARM.origins(q)
@@ -535,7 +536,7 @@ def test_an_answer_that_catches_the_refusal_or_removes_the_guard_is_still_refuse
         sys.setprofile(None)
         return fields.torque(q, goal)
 
-    assert "scara_course.fields.torque" in checks.check_torque(catches).hint
+    assert "scara_course.planning.fields.torque" in checks.check_torque(catches).hint
     assert "switched off" in checks.check_torque(switches_off).hint
     assert sys.getprofile() is None  # and the check put back what was there before
 
@@ -588,7 +589,7 @@ def test_a_check_inside_an_answer_guards_its_own_question_only(capsys):
 
     assert checks.check_descent_step(descent_step)
     out = capsys.readouterr().out
-    assert "your answer calls scara_course.fields.attractive_force" in out
+    assert "your answer calls scara_course.planning.fields.attractive_force" in out
 
 
 def test_the_value_answers_are_not_public():
@@ -949,7 +950,7 @@ def test_regression_an_answer_calling_an_unfinished_stub_is_not_called_unattempt
 # -- value checks: exact counts, and inputs that expose the clip and the wrap -----------------------------
 def students_loop(start, goal, obstacles=(), clip=True, wrap=True, alpha=1e-3, max_steps=5000):
     """Notebook 06's exercise 2 written as a student would, with the hand-written step."""
-    from scara_course.kinematics import joint_difference
+    from scara_course.arm.kinematics import joint_difference
 
     field = fields.make_field(goal, obstacles)
     q, steps = np.array(start, dtype=float), 0
@@ -987,7 +988,7 @@ def test_the_free_loop_count_is_exact(capsys):
 
 def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
     """Assignment 3's loop, written by hand (the field's torque is allowed)."""
-    from scara_course.kinematics import joint_difference
+    from scara_course.arm.kinematics import joint_difference
 
     eps = 2 * alpha if eps is None else eps
     field = fields.make_field(goal, obstacles)
@@ -1001,7 +1002,7 @@ def test_the_planning_loop_check(capsys):
     assert checks.check_plan_path(plan_path)
 
     def without_clip(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):
-        from scara_course.kinematics import joint_difference
+        from scara_course.arm.kinematics import joint_difference
 
         field = fields.make_field(goal, obstacles)
         path = [np.asarray(start, dtype=float)]
@@ -1051,7 +1052,7 @@ def test_hints_point_to_the_course_page_not_to_a_missing_errata():
 def test_a_cached_symbolic_answer_is_refused_even_from_the_cache():
     import sympy
 
-    from scara_course import symbolic as sym
+    from scara_course.arm import symbolic as sym
 
     sym.jacobian(3)  # in the cache already: calling it again runs no Python code
 
@@ -1060,4 +1061,4 @@ def test_a_cached_symbolic_answer_is_refused_even_from_the_cache():
         return np.array(sympy.lambdify(tuple(sym.q), expr)(*q), dtype=float)
 
     result = checks.check_jacobian(answer)
-    assert result.status == "calls the library" and "scara_course.symbolic.jacobian" in result.hint
+    assert result.status == "calls the library" and "scara_course.arm.symbolic.jacobian" in result.hint

@@ -17,7 +17,7 @@ import pytest
 
 from scara_course import InputTypeError, InputValueError
 from scara_course.cli import main
-from scara_course.links import nbgitpuller_url, repository_url
+from scara_course.course.links import nbgitpuller_url, repository_url
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DEPLOY = ROOT / "deploy"

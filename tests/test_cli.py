@@ -243,7 +243,7 @@ def test_make_assignments_without_nbgrader(monkeypatch, tmp_path, capsys):
 
 def test_make_assignments_calls_the_module(monkeypatch, tmp_path, capsys):
     calls = []
-    fake = types.ModuleType("scara_course.assignments")
+    fake = types.ModuleType("scara_course.course.assignments")
 
     def make_assignments(src, dest):
         calls.append((src, dest))
@@ -252,8 +252,10 @@ def test_make_assignments_calls_the_module(monkeypatch, tmp_path, capsys):
         return [dest / "a.ipynb"]
 
     fake.make_assignments = make_assignments
-    monkeypatch.setitem(sys.modules, "scara_course.assignments", fake)
-    monkeypatch.setattr(sc, "assignments", fake, raising=False)
+    monkeypatch.setitem(sys.modules, "scara_course.course.assignments", fake)
+    import scara_course.course
+
+    monkeypatch.setattr(scara_course.course, "assignments", fake, raising=False)
     assert cli.main(["make-assignments", str(tmp_path), str(tmp_path / "out")]) == 0
     assert calls == [(tmp_path, tmp_path / "out")]
     assert "a.ipynb" in capsys.readouterr().out

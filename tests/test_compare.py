@@ -9,8 +9,8 @@ import pytest
 from plan_contract import TRAP
 
 from scara_course import GoalInfluenceWarning, InputValueError, seed_obstacles
-from scara_course import compare as comparison
-from scara_course._paths import body_clearance
+from scara_course.planning import compare as comparison
+from scara_course.planning._paths import body_clearance
 from scara_course.cli import main
 
 pytest.importorskip("ompl", reason="the plan extra (OMPL) is not installed")
@@ -82,7 +82,7 @@ def test_the_table_has_a_line_per_planner(result):
 
 
 def test_a_registered_planner_joins_the_comparison(monkeypatch):
-    from scara_course.navigation import wavefront
+    from scara_course.planning.navigation import wavefront
 
     monkeypatch.setattr(comparison, "PLANNERS", {})
     comparison.register("coarse wavefront", lambda s, seed, c: wavefront(s.start, s.goal, s.obstacles,

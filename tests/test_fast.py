@@ -19,8 +19,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from scara_course import InputValueError, Scara, _fast, _generated, plan, seed_free, seed_obstacles
-from scara_course.fields import (
+from scara_course import InputValueError, Scara, plan, seed_free, seed_obstacles
+from scara_course.planning import _fast
+from scara_course.arm import _generated
+from scara_course.planning.fields import (
     attractive_gain,
     attractive_potential,
     make_field,
@@ -28,7 +30,7 @@ from scara_course.fields import (
     repulsive_magnitude,
     repulsive_potential,
 )
-from scara_course.geometry import closest_on_segment
+from scara_course.arm.geometry import closest_on_segment
 
 needs_numba = pytest.mark.skipif(not _fast.available(), reason="numba is not installed")
 REPORT = {"free": (seed_free, {}), "obstacles": (seed_obstacles, {}),
@@ -254,7 +256,8 @@ def test_the_package_works_without_numba():
         import sys
         sys.modules["numba"] = None
         import scara_course
-        from scara_course import InputValueError, _fast, seed_obstacles
+        from scara_course import InputValueError, seed_obstacles
+        from scara_course.planning import _fast
         assert not _fast.available(), "numba should look absent"
         result = seed_obstacles().plan(max_iters=2000)
         assert result.backend == "python", result.backend
@@ -275,7 +278,7 @@ def test_a_second_process_loads_the_compiled_kernel_from_the_cache():
     _fast.kernel()  # compiles now if the cache was stale, and writes it
     assert _fast.cache_enabled()
     out = _run_python("""
-        from scara_course import _fast
+        from scara_course.planning import _fast
         kernel = _fast.kernel()
         stats = kernel.stats
         print(sum(stats.cache_hits.values()), sum(stats.cache_misses.values()))
@@ -294,7 +297,7 @@ def test_numba_cache_dir_is_respected_and_an_unwritable_cache_falls_back_silentl
         import sys
         sys.path.insert(0, {str(tmp_path)!r})
         import numba, kernels
-        from scara_course import _fast
+        from scara_course.planning import _fast
         double, cached = _fast._jit(numba, kernels.double, True)
         assert double(2.0) == 4.0 and cached
     """, env={"NUMBA_CACHE_DIR": str(tmp_path / "cache")})
@@ -309,7 +312,7 @@ def test_numba_cache_dir_is_respected_and_an_unwritable_cache_falls_back_silentl
         from numba.core import caching
         impl = getattr(caching, "CacheImpl", None) or caching._CacheImpl  # renamed in numba 0.59
         impl._locator_classes = []  # as if no directory were writable
-        from scara_course import _fast
+        from scara_course.planning import _fast
         double, cached = _fast._jit(numba, kernels.double, True)
         assert double(2.0) == 4.0 and not cached
     """, env={"NUMBA_CACHE_DIR": ""})
@@ -321,7 +324,8 @@ def test_auto_falls_back_to_python_when_numba_cannot_compile():
     # a numba that imports but fails to compile: "auto" warns and plans in Python, "numba" raises
     out = _run_python("""
         import warnings
-        from scara_course import _fast, seed_obstacles
+        from scara_course.planning import _fast
+        from scara_course import seed_obstacles
 
         def broken(*variant):
             raise RuntimeError("no LLVM today")

@@ -8,8 +8,9 @@ import warnings
 import numpy as np
 import pytest
 
-from scara_course import Scara, fields
-from scara_course.scenarios import REPORT_GOAL, REPORT_OBSTACLES
+from scara_course import Scara
+from scara_course.planning import fields
+from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES
 
 H = 1e-6
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import scara_course as sc
-from scara_course import _fast, fields
+from scara_course.planning import _fast, fields
 from scara_course.errors import InputValueError
 
 GNRON_OBSTACLES = [(0.898, 0.397, 0.248), (0.58, 0.8, 0.2), (-0.55, 0.37, 0.0)]  # b3 moved next to the goal
@@ -94,7 +94,7 @@ def test_the_explorer_switches_to_goal_aware_repulsion_and_arrives():
     import matplotlib
 
     matplotlib.use("Agg")
-    from scara_course.widgets import obstacle_explorer
+    from scara_course.views.widgets import obstacle_explorer
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from scara_course import InputTypeError, InputValueError, JointLimitError, Scara, UnreachableError
-from scara_course.kinematics import COS_CLIP, joint_difference, wrap_angle
+from scara_course.arm.kinematics import COS_CLIP, joint_difference, wrap_angle
 
 ARMS = {
     "report": Scara(),  # a1 = a2: the annulus is a disc, the base axis its only hole

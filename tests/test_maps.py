@@ -8,7 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
-from scara_course import fields, maps
+from scara_course.planning import fields
+from scara_course.views import maps
 from scara_course.errors import InputTypeError, InputValueError
 
 

@@ -10,8 +10,8 @@ import pytest
 from plan_contract import TRAP, assert_plan_contract
 
 from scara_course import CollisionError, InputValueError, JointLimitError, Scara, seed_obstacles
-from scara_course._paths import densify, path_length
-from scara_course.navigation import wave, wavefront
+from scara_course.planning._paths import densify, path_length
+from scara_course.planning.navigation import wave, wavefront
 
 
 @pytest.fixture(scope="module")

@@ -189,7 +189,7 @@ def test_the_config_states_the_timeout_and_keeps_hidden_tests_out_of_feedback():
 
 
 def test_generate_assignment_equals_make_assignments(graded, tmp_path):
-    from scara_course.assignments import make_assignments
+    from scara_course.course.assignments import make_assignments
 
     course = graded[0]
     written = make_assignments(COURSE / "source", tmp_path)
@@ -236,10 +236,10 @@ def feedback(course: pathlib.Path, student: str, assignment: str) -> str:
 
 def test_cheat_feedback_names_the_refused_library_function(graded):
     text = feedback(graded[0], "cheat", "02_fields")
-    for called in ("scara_course.fields.attractive_force", "scara_course.fields.repulsive_force",
-                   "scara_course.fields.torque"):
+    for called in ("scara_course.planning.fields.attractive_force", "scara_course.planning.fields.repulsive_force",
+                   "scara_course.planning.fields.torque"):
         assert f"your answer calls {called}" in text
-    assert "your answer calls scara_course.planner.plan" in feedback(graded[0], "cheat", "03_planner")
+    assert "your answer calls scara_course.planning.planner.plan" in feedback(graded[0], "cheat", "03_planner")
 
 
 def test_broken_submissions_score_zero_and_the_rest_is_graded(graded):

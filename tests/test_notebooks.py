@@ -145,7 +145,7 @@ def test_figures_are_shown_at_the_end_of_their_cell(path):
 
 @pytest.mark.parametrize("path", COURSE + SOLUTIONS, ids=ids(COURSE + SOLUTIONS))
 def test_first_code_cell_installs_the_package_where_it_is_missing(path):
-    from scara_course.links import repository_url
+    from scara_course.course.links import repository_url
 
     assert code_cells(read(path))[0].source == FIRST_CELL.format(url=repository_url())
 
@@ -209,7 +209,7 @@ def test_links_to_course_pages_and_notebooks_resolve(path):
 def test_the_report_page_has_the_sections_the_hints_link_to():
     page = ROOT / "notebooks" / "report_and_errata.md"
     assert re.findall(r"^## (.+)$", page.read_text(encoding="utf-8"), flags=re.M) == REPORT_SECTIONS
-    cited = {m for f in (ROOT / "scara_course").glob("*.py")
+    cited = {m for f in (ROOT / "scara_course").rglob("*.py")
              for m in re.findall(r"report_and_errata\.md#([\w-]+)", f.read_text(encoding="utf-8"))}
     assert cited <= _anchors(page), f"hints cite sections the page lacks: {cited - _anchors(page)}"
 
@@ -271,7 +271,7 @@ def shell(monkeypatch):
 
 
 def test_backend_helper_uses_ipympl_when_it_imports(shell, monkeypatch, capsys):
-    from scara_course.notebook import use_interactive_backend
+    from scara_course.course.notebook import use_interactive_backend
 
     monkeypatch.setitem(sys.modules, "ipympl", types.ModuleType("ipympl"))
     assert use_interactive_backend() == "widget"
@@ -280,7 +280,7 @@ def test_backend_helper_uses_ipympl_when_it_imports(shell, monkeypatch, capsys):
 
 
 def test_backend_helper_falls_back_to_inline_without_ipympl(shell, monkeypatch, capsys):
-    from scara_course.notebook import ipympl_available, use_interactive_backend
+    from scara_course.course.notebook import ipympl_available, use_interactive_backend
 
     monkeypatch.setitem(sys.modules, "ipympl", None)  # import ipympl now raises ImportError
     assert not ipympl_available()
@@ -292,7 +292,7 @@ def test_backend_helper_falls_back_to_inline_without_ipympl(shell, monkeypatch, 
 def test_backend_helper_falls_back_when_the_widget_magic_fails(monkeypatch, capsys):
     import IPython
 
-    from scara_course.notebook import use_interactive_backend
+    from scara_course.course.notebook import use_interactive_backend
 
     fake = FakeShell(fail_widget=True)
     monkeypatch.setattr(IPython, "get_ipython", lambda: fake)
@@ -305,7 +305,7 @@ def test_backend_helper_falls_back_when_the_widget_magic_fails(monkeypatch, caps
 def test_backend_helper_outside_ipython(monkeypatch):
     import IPython
 
-    from scara_course.notebook import use_interactive_backend
+    from scara_course.course.notebook import use_interactive_backend
 
     monkeypatch.setattr(IPython, "get_ipython", lambda: None)
     assert use_interactive_backend() == "none"

@@ -15,11 +15,12 @@ import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
-from scara_course import CollisionError, GoalInfluenceWarning, Scara, fields, plan, seed_free, seed_obstacles
-from scara_course.geometry import body_distances
-from scara_course.kinematics import joint_difference
-from scara_course.planner import STATUSES
-from scara_course.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
+from scara_course import CollisionError, GoalInfluenceWarning, Scara, plan, seed_free, seed_obstacles
+from scara_course.planning import fields
+from scara_course.arm.geometry import body_distances
+from scara_course.arm.kinematics import joint_difference
+from scara_course.planning.planner import STATUSES
+from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
 
 # A symmetric trap: the arm stretched along x (theta1 = theta2 = 0) raises its quill from the floor;
 # the obstacle sits beside that straight vertical path, in the arm's plane of symmetry y = 0.
@@ -314,7 +315,7 @@ def test_random_obstacles_never_give_nan_and_always_end_with_a_status(start, goa
 
 
 def test_nearest_rows_equal_a_measure_of_every_row(obstacle_plan, links_plan):
-    from scara_course import _engine
+    from scara_course.planning import _engine
 
     escaped = seed_obstacles().replace(obstacles=[[0.898, 0.397, 0.248], [0.553, 0.226, 0.2], [-0.58, 0.4, 0.0]])
     for result in (obstacle_plan, links_plan, escaped.plan(escape=True, max_escapes=2, max_iters=40_000)):

@@ -16,7 +16,8 @@ from numpydoc.docscrape import FunctionDoc
 from PIL import Image
 
 import scara_course as sc
-from scara_course import cli, maps, plotting, widgets
+from scara_course import cli
+from scara_course.views import maps, plotting, widgets
 from scara_course.errors import InputTypeError, InputValueError
 
 # an animation made only to count its frames is never drawn; matplotlib warns when it is collected

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from plan_contract import TRAP, assert_plan_contract
 
-import scara_course.sampling as sampling
+import scara_course.planning.sampling as sampling
 from scara_course import CollisionError, InputValueError, Scara, seed_obstacles
-from scara_course._paths import body_clearance, body_speed
+from scara_course.planning._paths import body_clearance, body_speed
 
 pytest.importorskip("ompl", reason="the plan extra (OMPL) is not installed")
 

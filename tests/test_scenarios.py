@@ -14,7 +14,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from scara_course import Scara, Scenario, ScenarioError, plan, seed_free, seed_obstacles
-from scara_course.scenarios import REPORT_GOAL, REPORT_START
+from scara_course.planning.scenarios import REPORT_GOAL, REPORT_START
 
 TABLE_3_START = [0.0, 0.0873, 0.01]
 TABLE_3_GOAL = [math.pi / 2, 2 * math.pi / 3, 0.3]

@@ -1,4 +1,4 @@
-"""Settings have one home: every entry point takes its defaults and checks from scara_course.settings."""
+"""Settings have one home: every entry point takes its defaults and checks from scara_course.planning.settings."""
 
 from __future__ import annotations
 
@@ -12,9 +12,9 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
-from scara_course import batch, fields, planner
+from scara_course.planning import batch, fields, planner
 from scara_course.errors import CollisionError, InputTypeError, InputValueError
-from scara_course.settings import DESCENT_KEYS, GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
+from scara_course.planning.settings import DESCENT_KEYS, GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
 
 matplotlib.use("Agg")
 
@@ -23,7 +23,7 @@ TRAP = dict(start=(-0.8, 0.6, 0.15), goal=(0.8, 0.6, 0.15), obstacles=[(0.5, 0.0
 
 
 def _explorer(scenario):
-    from scara_course.widgets import obstacle_explorer
+    from scara_course.views.widgets import obstacle_explorer
 
     return obstacle_explorer(scenario)
 

@@ -1,6 +1,6 @@
 """The course as a website: launch links from one setting, the notebooks' first cell, the built site in a browser.
 
-* The README's Binder and Colab links are the ones :mod:`scara_course.links` builds from
+* The README's Binder and Colab links are the ones :mod:`scara_course.course.links` builds from
   ``[project.urls] Repository``, for files that exist.
 * Every notebook's first code cell is the install cell of the first-cell rule, with that URL; run in a
   kernel it does nothing where the package is importable and asks ``%pip`` for exactly that URL where
@@ -32,7 +32,8 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from scara_course import InputTypeError, InputValueError, links
+from scara_course import InputTypeError, InputValueError
+from scara_course.course import links
 
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
@@ -99,7 +100,7 @@ def test_readme_launch_links_are_the_ones_links_builds():
             path = parsed.path.split("/blob/", 1)[1].split("/", 1)[1]
             expected = links.colab_url(path)
         assert (ROOT / path).is_file(), f"the README links to {path}, which does not exist"
-        assert url == expected, f"the README's link {url} is not what scara_course.links builds: {expected}"
+        assert url == expected, f"the README's link {url} is not what scara_course.course.links builds: {expected}"
 
 
 # --------------------------------------------------------------------------------------------------

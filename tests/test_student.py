@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 import scara_course as sc
-from scara_course import checks, fields, student
+from scara_course import checks, student
+from scara_course.planning import fields
 
 OBSTACLES = sc.seed_obstacles().obstacles
 

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from scara_course import GoalInfluenceWarning, InputTypeError, InputValueError, seed_free, seed_obstacles
-from scara_course.sweeps import COLLISION, ObstacleSweep, min_body_clearance, obstacle_sweep
+from scara_course.planning.sweeps import COLLISION, ObstacleSweep, min_body_clearance, obstacle_sweep
 
 REPORT = seed_obstacles()
 
@@ -61,7 +61,7 @@ def test_the_sweep_sees_success_and_failure(sweep):
 
 
 def test_min_body_clearance_equals_the_full_path_measure(obstacle_plan, links_plan):
-    from scara_course.geometry import body_distances
+    from scara_course.arm.geometry import body_distances
 
     plans = [obstacle_plan, links_plan,
              REPORT.replace(obstacles=[[0.898, 0.397, 0.248], [0.553, 0.226, 0.2], [-0.58, 0.4, 0.0]])

@@ -13,8 +13,9 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from scara_course import Scara, _codegen
-from scara_course import symbolic as sym
+from scara_course import Scara
+from scara_course.arm import _codegen
+from scara_course.arm import symbolic as sym
 
 c1, s1 = sp.cos(sym.theta1), sp.sin(sym.theta1)
 c12, s12 = sp.cos(sym.theta1 + sym.theta2), sp.sin(sym.theta1 + sym.theta2)
@@ -206,7 +207,7 @@ def test_latex_matrix():
 # --- the generated module -------------------------------------------------------------------------
 def test_generated_module_equals_a_fresh_derivation():
     committed = pathlib.Path(_codegen.TARGET).read_text(encoding="utf-8")
-    assert committed == _codegen.render(), "run python -m scara_course._codegen and commit _generated.py"
+    assert committed == _codegen.render(), "run python -m scara_course.arm._codegen and commit _generated.py"
 
 
 # --- symbolic = numeric ----------------------------------------------------------------------------

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import scara_course as sc
-from scara_course import widgets as explorer_module
-from scara_course.widgets import ObstacleExplorer, obstacle_explorer
+from scara_course.views import widgets as explorer_module
+from scara_course.views.widgets import ObstacleExplorer, obstacle_explorer
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 

@@ -2,7 +2,7 @@
 
 :class:`Plan`, the start and goal checks (joint limits, collision, the goal's influence),
 the choice of backend, the escape walks and :func:`run`, which drives the descent kernel of
-:mod:`scara_course._descent` over a batch of problems. ``planner`` and ``batch`` both build
+:mod:`scara_course.planning._descent` over a batch of problems. ``planner`` and ``batch`` both build
 on this module and it imports neither (private modules import downwards only).
 """
 
@@ -17,11 +17,11 @@ from functools import cached_property
 import numpy as np
 
 from . import _descent
-from ._generated import body_points_array
-from ._validation import _caller_stacklevel
-from .errors import CollisionError, InputValueError
+from ..arm._generated import body_points_array
+from .._validation import _caller_stacklevel
+from ..errors import CollisionError, InputValueError
 from .fields import Field
-from .geometry import SEGMENT_LABELS, body_distances
+from ..arm.geometry import SEGMENT_LABELS, body_distances
 from .settings import DescentSettings
 
 __all__ = ["STATUSES", "Plan", "goal_influence", "run", "validate_collision"]

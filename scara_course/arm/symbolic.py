@@ -2,7 +2,7 @@ r"""Symbolic kinematics of the SCARA arm (joints R, R, P), derived with SymPy.
 
 This module is pure SymPy: it knows nothing of numpy arrays, plotting or planning.
 Everything numeric in the package is generated from the expressions built here
-(see :mod:`scara_course._codegen`), so a formula is typed exactly once.
+(see :mod:`scara_course.arm._codegen`), so a formula is typed exactly once.
 
 The Denavit–Hartenberg table is in the *modified* (Craig) convention: row *i* lists
 :math:`a_{i-1}, \alpha_{i-1}, d_i, \theta_i` and the link transform is

@@ -8,7 +8,7 @@ exists, the chance of missing it shrinks to zero as time goes on; it gives no op
 (RRT* and PRM* do, asymptotically) and its paths are jagged until simplified::
 
     from scara_course import seed_obstacles
-    from scara_course.sampling import plan_sampling
+    from scara_course.planning.sampling import plan_sampling
 
     scenario = seed_obstacles()
     plan = plan_sampling(scenario.start, scenario.goal, scenario.obstacles, clearance=0.05, seed=0)
@@ -18,14 +18,14 @@ exists, the chance of missing it shrinks to zero as time goes on; it gives no op
 the arm limits to less than a turn is a bounded real line too).
 
 **The validity test** is the body-clearance test of every planner here
-(:func:`scara_course._paths.body_clearance`: the four segments of the body against every
+(:func:`scara_course.planning._paths.body_clearance`: the four segments of the body against every
 obstacle), written in Python and called from OMPL's C++; each call costs about 25 us here, so a
 plan that checks 5,000 states spends 0.1 s in Python (``validity_time`` reports it).
 
 **Motions** are checked at :data:`MOTION_RESOLUTION`: no joint moves more than 0.005 between two
 checked states. Between them any point of the body moves at most
 :math:`\sqrt{3}\,r\,s/2` (:math:`r` the resolution, :math:`s` the bound of
-:func:`scara_course._paths.body_speed`), so a state is accepted only with that much clearance to
+:func:`scara_course.planning._paths.body_speed`), so a state is accepted only with that much clearance to
 spare, and every point of every motion then keeps ``clearance``. A start or goal with less to spare
 (it needs only ``clearance`` itself) gets a finer resolution, down to :data:`MIN_RESOLUTION`; the
 dense path returned is checked again row by row, and one that fails (possible only next to a start or
@@ -48,9 +48,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._paths import body_clearance, body_speed, densify, prepare
-from ._validation import validate_choice, validate_int, validate_scalar
-from .errors import InputTypeError
-from .kinematics import REVOLUTE
+from .._validation import validate_choice, validate_int, validate_scalar
+from ..errors import InputTypeError
+from ..arm.kinematics import REVOLUTE
 from .planner import Plan
 
 __all__ = ["MIN_RESOLUTION", "MOTION_RESOLUTION", "PLANNERS", "STATUSES", "SamplingPlan", "available", "plan_sampling",

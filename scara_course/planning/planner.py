@@ -5,7 +5,7 @@ The report's algorithm, with its errata applied (notebooks/report_and_errata.md)
 .. math:: q_{k+1} = q_k + \alpha\,\frac{\tau(q_k)}{\lVert\tau(q_k)\rVert}
           \quad\text{until}\quad \lVert q_k - q_f\rVert < \varepsilon,
 
-where :math:`\tau = -\nabla_q U` (:func:`scara_course.fields.torque`) and the revolute
+where :math:`\tau = -\nabla_q U` (:func:`scara_course.planning.fields.torque`) and the revolute
 joints are compared modulo :math:`2\pi`. Because every step has length :math:`\alpha`,
 the tolerance must satisfy :math:`\varepsilon \ge \alpha`; the default is :math:`2\alpha`.
 
@@ -47,11 +47,11 @@ import warnings
 import numpy as np
 
 from ._engine import STATUSES, Plan, goal_influence, run, validate_collision
-from ._validation import _caller_stacklevel, validate_configuration
+from .._validation import _caller_stacklevel, validate_configuration
 from .batch import plan_many
-from .errors import GoalInfluenceWarning
+from ..errors import GoalInfluenceWarning
 from .fields import field_from_gains
-from .kinematics import joint_difference
+from ..arm.kinematics import joint_difference
 from .settings import DescentSettings, Gains
 
 __all__ = ["STATUSES", "Plan", "plan", "plan_many"]

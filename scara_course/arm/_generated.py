@@ -1,6 +1,6 @@
-"""Numeric kinematics generated from :mod:`scara_course.symbolic`. Do not edit.
+"""Numeric kinematics generated from :mod:`scara_course.arm.symbolic`. Do not edit.
 
-Regenerate with ``python -m scara_course._codegen``; a test checks this file is current.
+Regenerate with ``python -m scara_course.arm._codegen``; a test checks this file is current.
 """
 # ruff: noqa
 import math

@@ -1,11 +1,11 @@
 """The descent loop: normalised gradient descent on scalars, one step at a time.
 
 This is the hot loop of the planner, written on plain floats so that CPython runs it fast
-and numba (the optional ``fast`` extra, :mod:`scara_course._fast`) compiles the very same
-source. Kinematics and torques come from :mod:`scara_course._generated` (printed from the
-symbolic derivation), the force formulas from :mod:`scara_course.fields`; nothing here
-re-types a formula. The Python drivers are :func:`scara_course.planner.plan` and
-:func:`scara_course.planner.plan_many` (see :mod:`scara_course.batch`).
+and numba (the optional ``fast`` extra, :mod:`scara_course.planning._fast`) compiles the very same
+source. Kinematics and torques come from :mod:`scara_course.arm._generated` (printed from the
+symbolic derivation), the force formulas from :mod:`scara_course.planning.fields`; nothing here
+re-types a formula. The Python drivers are :func:`scara_course.planning.planner.plan` and
+:func:`scara_course.planning.planner.plan_many` (see :mod:`scara_course.planning.batch`).
 
 Buffers are passed in (lists or numpy arrays, whichever the caller runs with): ``path``
 holds x, y, z triples, flattened; ``active`` holds obstacle indices.
@@ -26,7 +26,7 @@ What keeps it fast without changing a single bit of the path:
   and the wrapped distance to the goal is 1-Lipschitz), so from a distance ``dist`` the goal
   is at least ``(dist - eps) / alpha`` steps away.
 * **The parabolic well's gain is constant**, so it is fetched from
-  :func:`~scara_course.fields.attractive_gain` once, not every step.
+  :func:`~scara_course.planning.fields.attractive_gain` once, not every step.
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from ._generated import (
+from ..arm._generated import (
     body_points_scalar,
     body_trig_scalar,
     goal_aware_force_scalar,
@@ -398,7 +398,7 @@ def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
     """The grouped constant arguments of :func:`descend_many` for a batch of fields.
 
     The one place that spells the kernel's argument order: the planner's call and the
-    compiled kernel's warm-up (:func:`scara_course._fast.kernel`) both go through it.
+    compiled kernel's warm-up (:func:`scara_course.planning._fast.kernel`) both go through it.
 
     Parameters
     ----------

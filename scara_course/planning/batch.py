@@ -3,18 +3,18 @@
 :func:`plan_many` plans a batch of problems that share the arm, the gains and the descent
 settings but each have their own start, goal and obstacles (any number of obstacles per
 problem). It returns one :class:`~scara_course.Plan` per problem, identical to what
-:func:`~scara_course.planner.plan` returns for that problem: same path, bit for bit, same
+:func:`~scara_course.planning.planner.plan` returns for that problem: same path, bit for bit, same
 status and escapes (tested). It is what sweeps over obstacle positions
-(:mod:`scara_course.sweeps`) are built on.
+(:mod:`scara_course.planning.sweeps`) are built on.
 
 The batch is vectorised across problems in the compiled kernel: with the ``fast`` extra,
-one call of the numba-compiled :func:`scara_course._descent.descend_many` runs a whole group
+one call of the numba-compiled :func:`scara_course.planning._descent.descend_many` runs a whole group
 of problems (the obstacles of the group packed end to end, one path buffer per problem), so
 Python is entered once per group instead of once per step or per problem. Only the escape
 walks, which draw random numbers, return to Python. Without numba the same loop runs in
 Python, one problem at a time: correct, with the speed of :func:`plan`.
 
-:func:`plan` itself goes through :func:`scara_course._engine.run` with a batch of one, so the two cannot drift.
+:func:`plan` itself goes through :func:`scara_course.planning._engine.run` with a batch of one, so the two cannot drift.
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ import warnings
 import numpy as np
 
 from ._engine import Plan, goal_influence, run, validate_collision
-from ._validation import _caller_stacklevel, validate_configuration, validate_obstacles, validate_rho0
-from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
+from .._validation import _caller_stacklevel, validate_configuration, validate_obstacles, validate_rho0
+from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from .fields import field_from_gains
 from .settings import DescentSettings, Gains
 
@@ -86,9 +86,9 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
     rho0 : float, or sequence of P entries
         Radius of influence: one for all, or per problem a number or one value per obstacle.
     arm, zeta, eta, alpha, eps, max_iters, control_points, switch_distance, eta_body, repulsion, goal_power
-        As in :func:`scara_course.planner.plan`, shared by all problems.
+        As in :func:`scara_course.planning.planner.plan`, shared by all problems.
     escape, seed, max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact, backend
-        As in :func:`scara_course.planner.plan`, shared by all problems (each problem's
+        As in :func:`scara_course.planning.planner.plan`, shared by all problems (each problem's
         escape walks draw from its own generator seeded with ``seed``, as plan() would).
     progress : bool or callable
         True shows a tqdm progress bar; a callable is called with the number of problems
@@ -100,7 +100,7 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
         In the order of the problems. ``Plan.elapsed`` is the batch's wall-clock time
         divided by P. Each plan holds its path (24 bytes a step, about 1 MB for the report's
         scenario): for thousands of problems where only the outcome matters, plan them in
-        chunks and keep what you need, as :func:`scara_course.sweeps.obstacle_sweep` does.
+        chunks and keep what you need, as :func:`scara_course.planning.sweeps.obstacle_sweep` does.
 
     Raises
     ------

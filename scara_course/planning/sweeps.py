@@ -1,11 +1,11 @@
 r"""Sweeps: plan a scenario again and again while one obstacle moves over a grid.
 
 Notebook 07 asks *where can an obstacle stand before the planner fails?* A sweep answers it
-for every point of a grid at once, with :func:`~scara_course.planner.plan_many` (one batched,
+for every point of a grid at once, with :func:`~scara_course.planning.planner.plan_many` (one batched,
 compiled descent with the ``fast`` extra: a few milliseconds per problem)::
 
     from scara_course import seed_obstacles
-    from scara_course.sweeps import obstacle_sweep
+    from scara_course.planning.sweeps import obstacle_sweep
 
     xs = ys = np.linspace(-1.0, 1.0, 21)
     sweep = obstacle_sweep(seed_obstacles(), 1, xs, ys)   # move b2 over the plane z = 0.2
@@ -21,7 +21,7 @@ Rows of every grid follow ``ys`` and columns ``xs`` (``grid[i, j]`` is the obsta
 extent=sweep.extent)`` draws the map the right way up.
 
 :func:`obstacle_sweep` takes ``progress=True`` for a tqdm progress bar (``False`` for none)
-and any keyword of :func:`~scara_course.planner.plan` (for example
+and any keyword of :func:`~scara_course.planning.planner.plan` (for example
 ``control_points="links"`` or ``escape=True``); without them it plans with the scenario's
 own settings. A cell where the moved obstacle touches the arm at the start or at the goal
 is not planned: its status is ``"collision"``.
@@ -41,10 +41,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._generated import body_points_array
-from ._validation import validate_int, validate_scalar
-from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
-from .geometry import body_distances
+from ..arm._generated import body_points_array
+from .._validation import validate_int, validate_scalar
+from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
+from ..arm.geometry import body_distances
 from .planner import STATUSES, Plan, plan_many
 from .scenarios import Scenario
 
@@ -69,7 +69,7 @@ class ObstacleSweep:
     index : int
         Which obstacle of the scenario moved.
     status : ndarray of str, shape (ny, nx)
-        A planner status (:data:`scara_course.planner.STATUSES`) or ``"collision"``.
+        A planner status (:data:`scara_course.planning.planner.STATUSES`) or ``"collision"``.
     iterations : ndarray of int, shape (ny, nx)
         Steps taken; -1 where nothing was planned.
     escapes : ndarray of int, shape (ny, nx)
@@ -172,7 +172,7 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
     progress : bool
         Show a tqdm progress bar.
     **plan_kwargs
-        Keywords of :func:`scara_course.planner.plan`, overriding the scenario's.
+        Keywords of :func:`scara_course.planning.planner.plan`, overriding the scenario's.
 
     Returns
     -------

@@ -4,7 +4,7 @@
 it in JupyterLab (``%matplotlib inline`` or ipympl: the picture is a PNG in an
 ``ipywidgets.Image``, so the backend does not matter) or serve it with voila. Every change
 (``continuous_update=False``: on release of a slider) replans with
-:func:`scara_course.planner.plan` and redraws one figure that is reused for the whole life
+:func:`scara_course.planning.planner.plan` and redraws one figure that is reused for the whole life
 of the app; the figure lives outside pyplot, so it never piles up in ``plt.get_fignums()``.
 
 A value the planner rejects (an obstacle on the arm's body at the start or the goal, for
@@ -52,10 +52,10 @@ from matplotlib.legend import Legend
 from matplotlib.text import Text
 
 from . import plotting
-from ._validation import validate_obstacles
-from .errors import INPUT_ERRORS, InputTypeError
-from .planner import plan as run_plan
-from .scenarios import Scenario, seed_obstacles
+from .._validation import validate_obstacles
+from ..errors import INPUT_ERRORS, InputTypeError
+from ..planning.planner import plan as run_plan
+from ..planning.scenarios import Scenario, seed_obstacles
 
 __all__ = ["ObstacleExplorer", "obstacle_explorer"]
 
@@ -316,9 +316,9 @@ class ObstacleExplorer(widgets.VBox):
                 self.update()
 
     def planner_keywords(self) -> dict:
-        """The keywords the next update passes to :func:`scara_course.planner.plan`.
+        """The keywords the next update passes to :func:`scara_course.planning.planner.plan`.
 
-        Every setting of the scenario (:data:`scara_course.settings.SCENARIO_KEYS`), as the
+        Every setting of the scenario (:data:`scara_course.planning.settings.SCENARIO_KEYS`), as the
         controls have changed them since.
         """
         return {"arm": self.scenario.arm, **self.gains.keywords(), **self.descent.keywords()}

@@ -5,7 +5,7 @@ and returns the figure (``plot_*``, :func:`potential_map`) or the artists it mad
 (``draw_*``, :func:`cspace_map`, :func:`workspace_slice`). Nothing here calls
 ``plt.show()`` or closes a figure it did not open, so the same calls work on Agg (scripts,
 tests, the command line), with ``%matplotlib inline`` and with ipympl. The numbers behind
-the pictures (grids, minima, frames, closest approaches) come from :mod:`scara_course.maps`.
+the pictures (grids, minima, frames, closest approaches) come from :mod:`scara_course.views.maps`.
 
 Units: lengths in metres, angles in radians.
 
@@ -36,13 +36,13 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
 from . import maps
-from ._validation import validate_choice, validate_configuration, validate_int
-from .errors import InputTypeError, InputValueError
-from .geometry import SEGMENT_LABELS
-from .kinematics import Scara, joint_difference
-from .planner import Plan
-from .scenarios import REPORT_GOAL, REPORT_START, Scenario
-from .trajectory import cycloidal
+from .._validation import validate_choice, validate_configuration, validate_int
+from ..errors import InputTypeError, InputValueError
+from ..arm.geometry import SEGMENT_LABELS
+from ..arm.kinematics import Scara, joint_difference
+from ..planning.planner import Plan
+from ..planning.scenarios import REPORT_GOAL, REPORT_START, Scenario
+from ..motion.trajectory import cycloidal
 
 __all__ = [
     "animate",
@@ -154,7 +154,7 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
         Configuration (theta1, theta2, d3).
     frames : bool
         Draw the DH frame triads (x red, y green, z blue) of frames 0..3, computed from
-        :func:`scara_course.symbolic.cumulative_transforms` (:func:`scara_course.maps.frame_transforms`).
+        :func:`scara_course.arm.symbolic.cumulative_transforms` (:func:`scara_course.views.maps.frame_transforms`).
     labels : bool
         Label the origins O0 = O1 (base), O2 and O3 (tool).
     color : color, optional
@@ -276,7 +276,7 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     r"""The report's figures 2 and 3: the arm along the cycloidal trajectory from q0 to q1.
 
     With ``method="fk"`` the configurations are the cycloidal samples themselves
-    (:func:`scara_course.trajectory.cycloidal`), drawn by forward kinematics. With
+    (:func:`scara_course.motion.trajectory.cycloidal`), drawn by forward kinematics. With
     ``method="ik"`` the tool positions :math:`O_3(q)` of those samples are fed to
     :meth:`Scara.ik` (elbow down) and the arm is drawn from the recomputed joints; the
     largest joint difference is printed on the figure (it is at rounding level).
@@ -829,7 +829,7 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
     r"""The total potential over the :math:`(\theta_1, \theta_2)` plane at a fixed quill stroke.
 
     Colour is :math:`\log_{10}` of the potential; the plan's path (projected on the plane,
-    its d3 varies) and the slice's local minima (:meth:`scara_course.maps.CSpaceGrid.minima`)
+    its d3 varies) and the slice's local minima (:meth:`scara_course.views.maps.CSpaceGrid.minima`)
     are drawn on top.
 
     Parameters
@@ -841,7 +841,7 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
     n : int
         Grid points per angle.
     grid : CSpaceGrid, optional
-        A grid already computed by :func:`scara_course.maps.cspace_grid` (then d3, n are ignored).
+        A grid already computed by :func:`scara_course.views.maps.cspace_grid` (then d3, n are ignored).
     path, minima, colorbar : bool
     cmap : str
 
@@ -921,7 +921,7 @@ def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap
     ax : Axes
     source : Plan or Scenario
     z : float, optional
-        Height of the plane; default :func:`scara_course.maps.default_slice_height`.
+        Height of the plane; default :func:`scara_course.views.maps.default_slice_height`.
     n : int
         Grid points per axis.
     path, colorbar : bool

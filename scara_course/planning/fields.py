@@ -37,11 +37,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _generated as gen
-from ._validation import validate_configuration, validate_obstacles, validate_rho0
-from .errors import InputTypeError
-from .geometry import SEGMENTS, body_distances, closest_on_segment
-from .kinematics import Scara
+from ..arm import _generated as gen
+from .._validation import validate_configuration, validate_obstacles, validate_rho0
+from ..errors import InputTypeError
+from ..arm.geometry import SEGMENTS, body_distances, closest_on_segment
+from ..arm.kinematics import Scara
 from .settings import CONTROL_POINTS, Gains
 
 __all__ = [
@@ -261,7 +261,7 @@ class Field:
 
     @property
     def gains(self) -> Gains:
-        """The gains of this field as a :class:`~scara_course.settings.Gains` (rho0 per obstacle)."""
+        """The gains of this field as a :class:`~scara_course.planning.settings.Gains` (rho0 per obstacle)."""
         return Gains(zeta=self.zeta, eta=self.eta, rho0=tuple(self.rho0.tolist()) if len(self.rho0) else Gains.rho0,
                      switch_distance=self.switch_distance, control_points=self.control_points,
                      eta_body=self.eta_body, repulsion=self.repulsion, goal_power=self.goal_power)
@@ -392,7 +392,7 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_
     eta_body : float
         Repulsive gain of the floating control points.
     repulsion : {"classic", "goal-aware"}
-        Goal-aware repulsion (Ge and Cui) on O2 and O3: see :class:`~scara_course.settings.Gains`.
+        Goal-aware repulsion (Ge and Cui) on O2 and O3: see :class:`~scara_course.planning.settings.Gains`.
     goal_power : float
         Its power of the distance to the goal (> 1).
     """
@@ -402,7 +402,7 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_
 
 
 def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
-    """The :class:`Field` of a goal and obstacles under validated :class:`~scara_course.settings.Gains`.
+    """The :class:`Field` of a goal and obstacles under validated :class:`~scara_course.planning.settings.Gains`.
 
     Parameters
     ----------
@@ -416,7 +416,7 @@ def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
     elif not isinstance(arm, Scara):
         raise InputTypeError(f"arm must be a scara_course.Scara, got {type(arm).__name__}")
     if not isinstance(gains, Gains):
-        raise InputTypeError(f"gains must be a scara_course.settings.Gains, got {type(gains).__name__}")
+        raise InputTypeError(f"gains must be a scara_course.planning.settings.Gains, got {type(gains).__name__}")
     goal = validate_configuration(goal, "goal", allow_batch=False)
     obstacles = validate_obstacles(obstacles)
     rho0 = validate_rho0(gains.rho0, len(obstacles))

@@ -8,8 +8,8 @@ Two frozen dataclasses, in the manner of matplotlib's validated ``rcParams``:
   stuck test, the escape walks, ``contact``, ``backend``).
 
 Every entry point takes its defaults and its checks from here: :func:`scara_course.plan`,
-:func:`scara_course.plan_many`, :class:`scara_course.Scenario`, :func:`scara_course.fields.potential`
-and :func:`~scara_course.fields.torque`, the explorer and the maps. Building one validates
+:func:`scara_course.plan_many`, :class:`scara_course.Scenario`, :func:`scara_course.planning.fields.potential`
+and :func:`~scara_course.planning.fields.torque`, the explorer and the maps. Building one validates
 it, so an instance is always good to plan with::
 
     >>> Gains(zeta=(4.0, 2.5)).zeta
@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import (
+from .._validation import (
     _as_real_array,
     validate_choice,
     validate_gains,
@@ -34,7 +34,7 @@ from ._validation import (
     validate_rho0,
     validate_scalar,
 )
-from .errors import InputTypeError, InputValueError
+from ..errors import InputTypeError, InputValueError
 
 __all__ = ["BACKENDS", "CONTROL_POINTS", "DESCENT_KEYS", "GAIN_KEYS", "MAX_ITERS", "DescentSettings", "Gains"]
 
@@ -62,7 +62,7 @@ class Gains:
         Repulsive gains of O2 and O3 (the report: 0.5, 0.5); one number is used for both.
     rho0 : float or tuple of float
         Radius of influence, one for all obstacles or one per obstacle (checked against the
-        number of obstacles by :func:`scara_course.fields.make_field`).
+        number of obstacles by :func:`scara_course.planning.fields.make_field`).
     switch_distance : float or None
         Switch to Spong's conic well beyond this distance from the goal; None for parabolic.
     control_points : {"origins", "links"}

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validation import validate_configuration, validate_int
+from .._validation import validate_configuration, validate_int
 
 __all__ = ["cycloidal"]
 

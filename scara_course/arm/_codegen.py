@@ -1,6 +1,6 @@
-"""Generate :mod:`scara_course._generated` from the symbolic derivation.
+"""Generate :mod:`scara_course.arm._generated` from the symbolic derivation.
 
-The numeric kinematics are printed from :mod:`scara_course.symbolic` with common-subexpression
+The numeric kinematics are printed from :mod:`scara_course.arm.symbolic` with common-subexpression
 elimination, in two flavours:
 
 * ``*_array`` functions use numpy and broadcast over any batch shape (constant entries
@@ -13,7 +13,7 @@ Generating a module (instead of lambdifying at import) keeps ``import scara_cour
 SymPy and lets numba cache compiled code. ``tests/test_symbolic.py`` checks that the
 committed file equals a fresh rendering. Regenerate with::
 
-    python -m scara_course._codegen
+    python -m scara_course.arm._codegen
 """
 
 from __future__ import annotations
@@ -30,9 +30,9 @@ from . import symbolic as sym
 TARGET = pathlib.Path(__file__).with_name("_generated.py")
 MOVING_LINKS = sym.LINKS[1:]  # the column never moves: its Jacobian is zero
 
-HEADER = '''"""Numeric kinematics generated from :mod:`scara_course.symbolic`. Do not edit.
+HEADER = '''"""Numeric kinematics generated from :mod:`scara_course.arm.symbolic`. Do not edit.
 
-Regenerate with ``python -m scara_course._codegen``; a test checks this file is current.
+Regenerate with ``python -m scara_course.arm._codegen``; a test checks this file is current.
 """
 # ruff: noqa
 import math

@@ -1,7 +1,7 @@
 r"""Numeric kinematics of the SCARA arm: forward and inverse kinematics, Jacobians, body.
 
-The formulas are not typed here: they are generated from :mod:`scara_course.symbolic`
-into :mod:`scara_course._generated` (see :mod:`scara_course._codegen`). This module owns
+The formulas are not typed here: they are generated from :mod:`scara_course.arm.symbolic`
+into :mod:`scara_course.arm._generated` (see :mod:`scara_course.arm._codegen`). This module owns
 the shapes and the input checks. Every method takes one configuration, shape (3,), or a
 batch, shape (N, 3), and returns the matching shape.
 
@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _generated as gen
-from ._validation import _as_real_array, validate_choice, validate_configuration, validate_scalar, validate_vectors
-from .errors import InputValueError, JointLimitError, UnreachableError
+from .._validation import _as_real_array, validate_choice, validate_configuration, validate_scalar, validate_vectors
+from ..errors import InputValueError, JointLimitError, UnreachableError
 
 __all__ = ["REVOLUTE", "Scara", "joint_difference", "wrap_angle"]
 
@@ -131,9 +131,9 @@ class Scara:
     def speed_bound(self) -> float:
         r"""How far any point of the arm can move per unit of joint-space distance.
 
-        Joint 1 moves a point at most :math:`(a_1 + a_2)|\Delta	heta_1|`, joint 2 at most
-        :math:`a_2|\Delta	heta_2|` and the quill :math:`|\Delta d_3|`; by Cauchy-Schwarz the sum
-        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta qVert`.
+        Joint 1 moves a point at most :math:`(a_1 + a_2)|\Delta\theta_1|`, joint 2 at most
+        :math:`a_2|\Delta\theta_2|` and the quill :math:`|\Delta d_3|`; by Cauchy-Schwarz the sum
+        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta q\rVert`.
         """
         return math.sqrt((self.a1 + self.a2) ** 2 + self.a2**2 + 1.0)
 

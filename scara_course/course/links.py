@@ -13,7 +13,7 @@ import posixpath
 import re
 import urllib.parse
 
-from .errors import InputTypeError, InputValueError
+from ..errors import InputTypeError, InputValueError
 
 __all__ = ["binder_url", "colab_url", "github_owner_and_name", "nbgitpuller_url", "repository_url"]
 
@@ -22,7 +22,7 @@ DEFAULT_BRANCH = "main"
 BINDER = "https://mybinder.org/v2/gh"
 COLAB = "https://colab.research.google.com/github"
 
-_PYPROJECT = pathlib.Path(__file__).resolve().parents[1] / "pyproject.toml"
+_PYPROJECT = pathlib.Path(__file__).resolve().parents[2] / "pyproject.toml"
 
 
 @functools.lru_cache(maxsize=1)

@@ -1,10 +1,10 @@
 r"""The numbers behind the pictures: potential grids, grid minima, frames, closest approaches.
 
-:mod:`scara_course.plotting` draws; this module computes what it draws, so every plot
+:mod:`scara_course.views.plotting` draws; this module computes what it draws, so every plot
 can be checked by a test without looking at pixels. Nothing here types a formula of its
-own: potentials come from :mod:`scara_course.fields`, frames from
-:func:`scara_course.symbolic.cumulative_transforms`, distances from
-:mod:`scara_course.geometry` and :meth:`scara_course.Plan.distances`.
+own: potentials come from :mod:`scara_course.planning.fields`, frames from
+:func:`scara_course.arm.symbolic.cumulative_transforms`, distances from
+:mod:`scara_course.arm.geometry` and :meth:`scara_course.Plan.distances`.
 
 * :func:`cspace_grid` -- the total potential :math:`U(\theta_1, \theta_2, d_3)` over a
   :math:`(\theta_1, \theta_2)` grid at a fixed quill stroke :math:`d_3`;
@@ -24,12 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _generated as gen
-from ._validation import validate_configuration, validate_int, validate_scalar
-from .errors import InputTypeError, InputValueError
-from .fields import Field, repulsive_potential
-from .geometry import body_distances, closest_on_segment
-from .kinematics import Scara, wrap_angle
+from ..arm import _generated as gen
+from .._validation import validate_configuration, validate_int, validate_scalar
+from ..errors import InputTypeError, InputValueError
+from ..planning.fields import Field, repulsive_potential
+from ..arm.geometry import body_distances, closest_on_segment
+from ..arm.kinematics import Scara, wrap_angle
 
 __all__ = [
     "Approach",
@@ -51,7 +51,7 @@ _CHUNK = 20_000  # grid points per field evaluation: bounds the (N, M, 3) tempor
 
 
 def field_of(source) -> Field:
-    """The validated :class:`~scara_course.fields.Field` of a plan, a scenario or a field.
+    """The validated :class:`~scara_course.planning.fields.Field` of a plan, a scenario or a field.
 
     Parameters
     ----------
@@ -322,7 +322,7 @@ def workspace_grid(source, *, z=None, n: int = 200, half_width=None, eta=None) -
     half_width : float, optional
         Half-width of the square grid; default 1.1 (a1 + a2), the reach plus a margin. (Across
         the package ``extent`` means matplotlib's (x min, x max, y min, y max), as in
-        :attr:`scara_course.sweeps.ObstacleSweep.extent`.)
+        :attr:`scara_course.planning.sweeps.ObstacleSweep.extent`.)
     eta : float, optional
         Repulsive gain; default that of O3 (``field.eta[1]``).
 
@@ -349,7 +349,7 @@ def workspace_grid(source, *, z=None, n: int = 200, half_width=None, eta=None) -
 def frame_transforms(arm: Scara, q) -> np.ndarray:
     """The DH frames of one configuration: homogeneous transforms :math:`T_0^0 \\ldots T_0^3`.
 
-    Printed from :func:`scara_course.symbolic.cumulative_transforms` into the generated
+    Printed from :func:`scara_course.arm.symbolic.cumulative_transforms` into the generated
     kinematics, like every other formula (no SymPy at run time).
 
     Parameters

@@ -1,6 +1,6 @@
 """Planning scenarios: the report's two, and any saved as JSON.
 
-A :class:`Scenario` holds everything :func:`scara_course.planner.plan` needs: the arm,
+A :class:`Scenario` holds everything :func:`scara_course.planning.planner.plan` needs: the arm,
 start, goal, obstacles, gains and descent settings. Its JSON keys are named like
 ``plan()``'s keywords, plus ``arm``, ``start``, ``goal`` and ``obstacles``::
 
@@ -22,10 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import validate_configuration
-from .errors import InputTypeError, InputValueError, ScenarioError
+from .._validation import validate_configuration
+from ..errors import InputTypeError, InputValueError, ScenarioError
 from .fields import Field, field_from_gains
-from .kinematics import Scara
+from ..arm.kinematics import Scara
 from .planner import Plan, plan
 from .settings import GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
 
@@ -48,11 +48,11 @@ class Scenario:
     arm : Scara
     name, description : str
     zeta, eta, rho0, alpha, eps, max_iters, control_points, escape, seed, switch_distance, eta_body
-        As in :func:`scara_course.planner.plan`.
+        As in :func:`scara_course.planning.planner.plan`.
     max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact
-        As in :func:`scara_course.planner.plan` (escape and stuck-test settings).
+        As in :func:`scara_course.planning.planner.plan` (escape and stuck-test settings).
     repulsion, goal_power
-        As in :func:`scara_course.planner.plan` (goal-aware repulsion).
+        As in :func:`scara_course.planning.planner.plan` (goal-aware repulsion).
     """
 
     start: np.ndarray
@@ -61,7 +61,7 @@ class Scenario:
     arm: Scara = dataclasses.field(default_factory=Scara)
     name: str = "custom"
     description: str = ""
-    # the defaults are read from the settings' one home, scara_course.settings
+    # the defaults are read from the settings' one home, scara_course.planning.settings
     zeta: tuple = Gains.zeta
     eta: tuple = Gains.eta
     rho0: float | tuple = Gains.rho0
@@ -106,17 +106,17 @@ class Scenario:
 
     @property
     def gains(self) -> Gains:
-        """This scenario's gains, a :class:`~scara_course.settings.Gains`."""
+        """This scenario's gains, a :class:`~scara_course.planning.settings.Gains`."""
         return Gains(**{key: getattr(self, key) for key in GAIN_KEYS})
 
     @property
     def descent(self) -> DescentSettings:
-        """This scenario's descent settings, a :class:`~scara_course.settings.DescentSettings`."""
+        """This scenario's descent settings, a :class:`~scara_course.planning.settings.DescentSettings`."""
         return DescentSettings(**{key: getattr(self, key) for key in SCENARIO_KEYS if key not in GAIN_KEYS})
 
     @property
     def field(self) -> Field:
-        """The validated :class:`~scara_course.fields.Field` of this scenario's goal, obstacles and gains."""
+        """The validated :class:`~scara_course.planning.fields.Field` of this scenario's goal, obstacles and gains."""
         return field_from_gains(self.goal, self.obstacles, self.arm, self.gains)
 
     def plan_keywords(self) -> dict:
@@ -124,7 +124,7 @@ class Scenario:
         return {key: getattr(self, key) for key in SCENARIO_KEYS}
 
     def plan(self, **overrides) -> Plan:
-        """Run :func:`scara_course.planner.plan` on this scenario; keywords override its settings.
+        """Run :func:`scara_course.planning.planner.plan` on this scenario; keywords override its settings.
 
         Parameters
         ----------

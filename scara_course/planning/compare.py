@@ -2,11 +2,11 @@
 
 The scenarios: the report's (Table 3's start and goal, Table 4's obstacles), the trap (start
 (-0.8, 0.6, 0.15), goal (0.8, 0.6, 0.15), one obstacle at (0.5, 0, 0.3) on link 1's way), then
-random placements as in :mod:`scara_course.sweeps`: the report's scenario with one of its
+random placements as in :mod:`scara_course.planning.sweeps`: the report's scenario with one of its
 obstacles moved to a random point of the square [-1, 1] x [-1, 1] at its own height (seeded;
 a placement that puts the start or the goal within ``clearance`` of it is drawn again)::
 
-    from scara_course.compare import compare
+    from scara_course.planning.compare import compare
 
     result = compare(12)
     print(result.table())        # success rate, median time, median path length, min clearance
@@ -34,8 +34,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._paths import body_clearance, path_length
-from ._validation import validate_int, validate_scalar
-from .errors import GoalInfluenceWarning, InputTypeError, InputValueError
+from .._validation import validate_int, validate_scalar
+from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from .planner import Plan
 from .scenarios import Scenario, seed_obstacles
 from .sweeps import min_body_clearance

@@ -30,7 +30,7 @@ import os
 import pathlib
 import tempfile
 
-from .errors import InputTypeError, InputValueError
+from ..errors import InputTypeError, InputValueError
 
 # LimitOutputSize and HideHiddenTestTracebacks are public too, but built on first lookup (below)
 __all__ = ["INSTRUCTOR_EXTRA", "count_calls", "make_assignments", "student_version"]

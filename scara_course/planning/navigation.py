@@ -10,7 +10,7 @@ numbered cell except the goal has a neighbour numbered one less, so steepest des
 cannot get stuck::
 
     from scara_course import seed_obstacles
-    from scara_course.navigation import wavefront
+    from scara_course.planning.navigation import wavefront
 
     scenario = seed_obstacles()
     plan = wavefront(scenario.start, scenario.goal, scenario.obstacles, clearance=0.05)
@@ -39,9 +39,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._paths import body_clearance, densify, prepare
-from ._validation import validate_int
-from .errors import InputTypeError, InputValueError
-from .kinematics import REVOLUTE
+from .._validation import validate_int
+from ..errors import InputTypeError, InputValueError
+from ..arm.kinematics import REVOLUTE
 from .planner import Plan
 
 __all__ = ["DEFAULT_CELLS", "STATUSES", "WavefrontPlan", "wave", "wavefront"]

@@ -1,6 +1,6 @@
 """What every planner beyond the potential field shares: the clearance test, dense paths, checks.
 
-:mod:`scara_course.navigation` (the wavefront) and :mod:`scara_course.sampling` (OMPL) both
+:mod:`scara_course.planning.navigation` (the wavefront) and :mod:`scara_course.planning.sampling` (OMPL) both
 return a :class:`~scara_course.Plan` whose path is *dense*: no two consecutive configurations
 more than :data:`MAX_STEP` apart in any joint (the revolute joints compared modulo 2 pi), with the
 body (the four segments of :meth:`Scara.body_points`) at least ``clearance`` from every obstacle
@@ -15,11 +15,11 @@ import math
 import numpy as np
 
 from ._engine import validate_collision
-from ._validation import validate_configuration, validate_scalar
-from .errors import InputTypeError
+from .._validation import validate_configuration, validate_scalar
+from ..errors import InputTypeError
 from .fields import Field, make_field
-from .geometry import body_distances, closest_on_segment
-from .kinematics import REVOLUTE, Scara, joint_difference
+from ..arm.geometry import body_distances, closest_on_segment
+from ..arm.kinematics import REVOLUTE, Scara, joint_difference
 
 __all__ = ["MAX_STEP", "body_clearance", "body_speed", "densify", "path_length", "prepare"]
 

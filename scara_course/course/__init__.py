@@ -1,0 +1,1 @@
+"""The course machinery: checks, the library guard, carried answers, grading and links."""

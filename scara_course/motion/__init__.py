@@ -1,0 +1,1 @@
+"""Motion: timing a planned path."""

@@ -1,0 +1,1 @@
+"""Planning: settings, potential fields, the descent loop, planners, scenarios and comparisons."""
