@@ -53,7 +53,8 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from limit_loop import limit_plan, limit_plan_numba  # noqa: E402  (benchmarks/, next to this file)
 
-from scara_course import CollisionError, _fast, seed_free, seed_obstacles  # noqa: E402
+from scara_course import CollisionError, seed_free, seed_obstacles  # noqa: E402
+from scara_course.planning import _fast  # noqa: E402
 from scara_course.planning._engine import validate_collision  # noqa: E402
 from scara_course.planning.fields import make_field  # noqa: E402
 from scara_course.planning.planner import plan_many  # noqa: E402

@@ -16,8 +16,8 @@ import time
 
 
 def warm() -> int:
-    from scara_course.planning import _fast
     from scara_course import seed_obstacles
+    from scara_course.planning import _fast
 
     if not _fast.available():
         print(f"numba is not installed, nothing to warm: {_fast.unavailable_reason()}")

@@ -14,6 +14,8 @@ The names a notebook needs are re-exported here (``sc.plan``, ``sc.Scara``, ...)
 """
 
 
+from . import _moved, arm, course, motion, planning, views  # noqa: F401  (sc.planning.fields, ... once imported)
+from .arm.kinematics import Scara
 from .errors import (
     CollisionError,
     DegreesWarning,
@@ -25,10 +27,8 @@ from .errors import (
     ScenarioError,
     UnreachableError,
 )
-from . import _moved
-from .arm.kinematics import Scara
 from .planning.planner import Plan, plan, plan_many
-from .planning.scenarios import Scenario, seed_free, seed_obstacles
+from .planning.scenarios import Scenario, seed_free, seed_obstacles, seed_trap
 
 __all__ = [
     "CollisionError",
@@ -47,6 +47,7 @@ __all__ = [
     "plan_many",
     "seed_free",
     "seed_obstacles",
+    "seed_trap",
 ]
 
 __version__ = "0.1.0"
@@ -55,8 +56,9 @@ _moved.install()
 
 
 def __getattr__(name: str):
-    # sc.checks and sc.student without an import of their own; loaded on first use (they pull in SymPy)
-    if name in ("checks", "student"):
+    # sc.checks and sc.student without an import of their own, loaded on first use (they pull in SymPy);
+    # sc.fields and the other old flat names through the finder that warns (scara_course._moved)
+    if name in ("checks", "student") or name in _moved.MOVED:
         import importlib
 
         return importlib.import_module(f"{__name__}.{name}")

@@ -26,7 +26,8 @@ FILENAME = "my_scara.py"
 ENV = "SCARA_COURSE_STUDENT_DIR"
 HEADER = ('"""Your answers to the scara-course exercises, saved when they passed their checks.\n\n'
           "Edit freely: a later notebook uses an answer only if it still passes its check.\n"
-          '"""\n\nimport math\n\nimport numpy as np\n\nimport scara_course as sc\nfrom scara_course import fields\n')
+          '"""\n\nimport math\n\nimport numpy as np\n\nimport scara_course as sc\n'
+          'from scara_course.planning import fields\n')
 _BLOCK = re.compile(r"^# --- answer: (?P<name>[A-Za-z_][A-Za-z0-9_]*)\n.*?^# --- end: (?P=name)\n",
                     re.MULTILINE | re.DOTALL)
 _HEADER_NAMES = {"math": math, "np": np}

@@ -54,15 +54,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _answers, _guard
-from .planning import fields
 from ._guard import Question
 from ._validation import _in_package, validate_obstacles
-from .errors import InputValueError, LibraryAnswerError
 from .arm.geometry import closest_on_segment
 from .arm.kinematics import REVOLUTE, Scara, joint_difference, wrap_angle
+from .errors import InputValueError, LibraryAnswerError
+from .motion.trajectory import cycloidal
+from .planning import fields
 from .planning.planner import goal_influence, plan
 from .planning.scenarios import seed_free, seed_obstacles
-from .motion.trajectory import cycloidal
 
 __all__ = [
     "LOOP_GOAL",
@@ -103,7 +103,8 @@ _MATRIX_NAMES = (("x", "y", "z"), JOINT_NAMES)  # rows: the point's coordinates;
 # -- what each question refuses while the answer runs (see scara_course._guard) ----------------
 _K, _G = "scara_course.arm.kinematics:Scara.", "scara_course.arm._generated:"
 _F, _S = "scara_course.planning.fields:", "scara_course.arm.symbolic:"
-_PLANNERS = ("scara_course.planning.planner:plan", "scara_course.planning.scenarios:Scenario.plan", "scara_course.planning.batch:plan_many",
+_PLANNERS = ("scara_course.planning.planner:plan", "scara_course.planning.scenarios:Scenario.plan",
+             "scara_course.planning.batch:plan_many",
              "scara_course.planning._descent:descend", "scara_course.planning._descent:descend_many")
 _TORQUES = (_F + "torque", _F + "Field.torque", _F + "potential", _F + "Field.potential",
             _G + "origins_torque_scalar", _G + "origins_torque_trig_scalar")
@@ -137,7 +138,8 @@ _QUESTIONS = {q.exercise: q for q in (
     Question("descent_step", _PLANNERS, "write q + alpha tau / ||tau|| yourself"),
     Question("plan_path", _PLANNERS, "write the loop yourself: step, clip, stop within eps of the goal",
              (_F + "make_field", _F + "Field.torque", _K + "clip", "scara_course.arm.kinematics:joint_difference")),
-    Question("segment_distance", ("scara_course.arm.geometry:closest_on_segment", "scara_course.arm.geometry:body_distances"),
+    Question("segment_distance",
+             ("scara_course.arm.geometry:closest_on_segment", "scara_course.arm.geometry:body_distances"),
              "write s = (p - a).(b - a) / ||b - a||^2, clip it to [0, 1] and measure to a + s (b - a) yourself"),
     Question("link_point_jacobian",
              (_K + "link_point_jacobian", _K + "jacobian", _S + "link_point_jacobian", _S + "jacobian",

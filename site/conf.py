@@ -14,10 +14,8 @@ scripts ship in its wheel.
 
 from __future__ import annotations
 
-import hashlib
 import os
 import pathlib
-import shutil
 import sys
 import tempfile
 
@@ -25,7 +23,9 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path[:0] = [str(HERE), str(ROOT)]
 
-from scara_course import links  # noqa: E402
+from execution_cache import execution_cache_path  # noqa: E402
+
+from scara_course.course import links  # noqa: E402
 
 project = "scara-course"
 author = "scara-course developers"
@@ -51,15 +51,8 @@ templates_path = [str(HERE / "_templates")]
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence"]
 myst_heading_anchors = 3  # links such as report_and_errata.md#attractive-force-sign resolve
 nb_execution_mode = "cache"  # executed once, again only when a notebook's code or the package changes
-# jupyter-cache keys on a notebook's code cells only; a change to the package must re-execute too, so
-# the cache lives in a folder named after the package's source
-_package = hashlib.sha256()
-for _path in sorted((ROOT / "scara_course").rglob("*.py")):
-    _package.update(_path.relative_to(ROOT).as_posix().encode() + b"\0" + _path.read_bytes())
-nb_execution_cache_path = str(ROOT / "_build" / ".jupyter_cache" / _package.hexdigest()[:16])
-for _old in (ROOT / "_build" / ".jupyter_cache").glob("[0-9a-f]" * 16):  # caches of earlier package sources
-    if str(_old) != nb_execution_cache_path:
-        shutil.rmtree(_old, ignore_errors=True)
+# one cache, named after the package's source, shared with the test run (execution_cache.py)
+nb_execution_cache_path = str(execution_cache_path(ROOT, prune=True))
 nb_execution_raise_on_error = True  # a cell that raises fails the build
 nb_execution_timeout = 300
 nb_execution_show_tb = True  # the failing cell's traceback goes to the build log

@@ -9,7 +9,9 @@ import numpy as np
 
 from scara_course.arm.kinematics import joint_difference
 
-TRAP = ((-0.8, 0.6, 0.15), (0.8, 0.6, 0.15), [(0.5, 0.0, 0.3)])
+# not the course's trap (scara_course.seed_trap): an obstacle on the elbow's circle at theta1 = 0, so link 1
+# cannot pass it for any theta2 and the only way is round the back, through theta1 = +-pi
+WALL = ((-0.8, 0.6, 0.15), (0.8, 0.6, 0.15), [(0.5, 0.0, 0.3)])
 
 
 def assert_plan_contract(plan, start, goal, clearance: float, max_step: float = 0.02) -> None:

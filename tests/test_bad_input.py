@@ -31,11 +31,11 @@ from scara_course import (
     plan,
     seed_obstacles,
 )
-from scara_course.planning import fields
 from scara_course.arm.geometry import body_distances
-from scara_course.planning.planner import STATUSES
-from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
 from scara_course.motion.trajectory import cycloidal
+from scara_course.planning import fields
+from scara_course.planning.planner import DESCENT_STATUSES
+from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
 
 ARM = Scara()
 
@@ -306,8 +306,9 @@ def test_500_obstacles_plan_to_a_status(control_points):
     clear = [body_distances(ARM.body_points(q), candidates).min(axis=0) for q in (REPORT_START, REPORT_GOAL)]
     obstacles = candidates[np.minimum(*clear) > 0.25][:500]
     assert len(obstacles) == 500
-    result = plan(REPORT_START, REPORT_GOAL, obstacles, control_points=control_points)
-    assert result.status in STATUSES
+    # 2,000 steps among 500 obstacles are what is to be shown: the loop, the clearances, no NaN
+    result = plan(REPORT_START, REPORT_GOAL, obstacles, control_points=control_points, max_iters=2000)
+    assert result.status in DESCENT_STATUSES and result.iterations <= 2000
     assert np.all(np.isfinite(result.path))
     assert result.clearance["body"].shape == (500,)
 

@@ -19,7 +19,6 @@ from scara_course import (
 from scara_course.planning import _fast
 from scara_course.planning.planner import plan_many
 
-BACKENDS = ["python", pytest.param("numba", marks=pytest.mark.skipif(not _fast.available(), reason="no numba"))]
 REPORT = seed_obstacles()
 B2_TRAP = (0.553, 0.226, 0.2)  # b2 moved here: the report's descent stalls in a local minimum
 B2_IN_GOAL = (0.022, 0.506, 0.2)  # b2 moved here: the goal lies inside its influence
@@ -52,11 +51,14 @@ def _same(a, b):
     assert a.settings == b.settings
 
 
-@pytest.mark.parametrize("backend", BACKENDS)
+# the compiled batch packs a group of problems into one kernel call, the single plan is a group of one: two
+# code paths. (On the python backend both are the same loop, one problem at a time: no test there; the
+# python loop is held to an independent reference below and in test_fast.py.)
+@pytest.mark.skipif(not _fast.available(), reason="no numba")
 @pytest.mark.parametrize("escape", [False, True])
-def test_plan_many_equals_plan_on_each_problem(backend, escape):
+def test_plan_many_equals_plan_on_each_problem(escape):
     mix = _mix()
-    kwargs = {"backend": backend, "escape": escape, "max_escapes": 2, "stuck_window": 150}
+    kwargs = {"backend": "numba", "escape": escape, "max_escapes": 2, "stuck_window": 150}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", GoalInfluenceWarning)
         singles = [plan(REPORT.start, REPORT.goal, obstacles, max_iters=steps, **kwargs) for obstacles, steps in mix]
@@ -73,6 +75,17 @@ def test_plan_many_equals_plan_on_each_problem(backend, escape):
     assert {"converged", "max_iterations", "goal_in_influence"} <= statuses
     assert "local_minimum" in statuses or escape
     assert any(result.escapes for result in singles) == escape
+
+
+def test_plan_many_on_python_follows_the_plain_reference_loop():
+    from test_fast import reference_path  # the descent written as plainly as possible
+
+    problems = [REPORT.obstacles, _with_b2(B2_TRAP), np.zeros((0, 3))]
+    got = plan_many(REPORT.start, REPORT.goal, problems, max_iters=3000, stuck_window=150, backend="python")
+    for obstacles, result in zip(problems, got, strict=True):
+        expected, status = reference_path(REPORT.start, REPORT.goal, obstacles, max_iters=3000, stuck_window=150)
+        np.testing.assert_array_equal(result.path, expected)
+        assert result.status == {"stuck": "local_minimum"}.get(status, status)
 
 
 @pytest.mark.skipif(not _fast.available(), reason="no numba")

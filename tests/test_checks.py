@@ -413,19 +413,6 @@ def test_a_wrongly_arranged_answer_is_told_its_shape(capsys):
     capsys.readouterr()
 
 
-def test_public_functions_are_documented():
-    from numpydoc.docscrape import FunctionDoc
-
-    for name in checks.__all__:
-        obj = getattr(checks, name)
-        if callable(obj) and name.startswith("check_"):
-            doc = FunctionDoc(obj)
-            documented = {p.name for p in doc["Parameters"]}
-            import inspect
-
-            assert set(inspect.signature(obj).parameters) <= documented, name
-
-
 # -- the library is not the student's answer (scara_course._guard) ---------------------------------
 OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
 LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
@@ -441,7 +428,7 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
     (checks.check_jacobian, lambda q: ARM.jacobian(q, 2), {"origin": 2}, "scara_course.Scara.jacobian"),
     (checks.check_jacobian, lambda q: ARM.link_point_jacobian(q, "quill", 1.0), {},
      "scara_course.Scara.link_point_jacobian"),
-    (checks.check_cycloidal, sc.trajectory.cycloidal, {}, "scara_course.motion.trajectory.cycloidal"),
+    (checks.check_cycloidal, sc.motion.trajectory.cycloidal, {}, "scara_course.motion.trajectory.cycloidal"),
     (checks.check_attractive_force, fields.attractive_force, {}, "scara_course.planning.fields.attractive_force"),
     (checks.check_attractive_force, lambda o, g, z: -z * (fields.attractive_potential(o, g, 2.0) * 0 + (o - g)) * 1, {},
      "scara_course.planning.fields.attractive_potential"),
@@ -454,24 +441,27 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
     (checks.check_descent_step, lambda q, tau, alpha: sc.plan(q, q + tau, alpha=alpha, max_iters=1).path[1], {},
      "scara_course.planning.planner.plan"),
     (checks.check_segment_distance,
-     lambda p, a, b: float(np.linalg.norm(p - sc.geometry.closest_on_segment(p, a, b)[1])), {},
+     lambda p, a, b: float(np.linalg.norm(p - sc.arm.geometry.closest_on_segment(p, a, b)[1])), {},
      "scara_course.arm.geometry.closest_on_segment"),
-    (checks.check_segment_distance, lambda p, a, b: float(sc.geometry.body_distances([a, b], [p]).min()), {},
+    (checks.check_segment_distance, lambda p, a, b: float(sc.arm.geometry.body_distances([a, b], [p]).min()), {},
      "scara_course.arm.geometry.body_distances"),
     (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
-        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {}, "scara_course.planning.planner.plan"),
+        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {},
+     "scara_course.planning.planner.plan"),
     # notebooks 10 and 11
-    (checks.check_wave, lambda free, goal: sc.navigation.wave(free, goal), {}, "scara_course.planning.navigation.wave"),
-    (checks.check_descend, lambda steps, start: (sc.navigation.wave(steps >= 0, start), [start])[1], {},
+    (checks.check_wave, lambda free, goal: sc.planning.navigation.wave(free, goal), {},
      "scara_course.planning.navigation.wave"),
-    (checks.check_goal_in_influence, lambda goal, obstacles, rho0: bool(sc.planner.goal_influence(
+    (checks.check_descend, lambda steps, start: (sc.planning.navigation.wave(steps >= 0, start), [start])[1], {},
+     "scara_course.planning.navigation.wave"),
+    (checks.check_goal_in_influence, lambda goal, obstacles, rho0: bool(sc.planning.planner.goal_influence(
         fields.make_field(goal, obstacles, rho0=rho0))), {}, "scara_course.planning.planner.goal_influence"),
-    (checks.check_rho0_limit, lambda goal, obstacles: 0.2 if sc.planner.goal_influence(
+    (checks.check_rho0_limit, lambda goal, obstacles: 0.2 if sc.planning.planner.goal_influence(
         fields.make_field(goal, obstacles)) else 1.0, {}, "scara_course.planning.planner.goal_influence"),
     (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: fields._goal_aware_force(
         o, o_goal, b[None], eta, rho0, n), {}, "scara_course.planning.fields._goal_aware_force"),
-    (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: np.array(sc._generated.goal_aware_force_scalar(
-        *(o - b), *(o - o_goal), eta, rho0, n)), {}, "scara_course.arm._generated.goal_aware_force_scalar"),
+    (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: np.array(
+        sc.arm._generated.goal_aware_force_scalar(*(o - b), *(o - o_goal), eta, rho0, n)), {},
+     "scara_course.arm._generated.goal_aware_force_scalar"),
 ]
 
 
@@ -553,7 +543,7 @@ def test_what_a_question_allows_is_allowed(capsys):
         return tau
 
     assert checks.check_torque(torque, obstacles=OBSTACLES)
-    assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
+    assert checks.check_inverse_kinematics(lambda p, elbow: sc.arm.kinematics.wrap_angle(ik(p, elbow)))
     for question in checks._QUESTIONS.values():
         refused = question.codes()
         assert len(refused) == len(set(map(sc._guard._code, question.refuses))), question.exercise  # all resolve

@@ -6,12 +6,11 @@ import json
 
 import numpy as np
 import pytest
-from plan_contract import TRAP
 
-from scara_course import GoalInfluenceWarning, InputValueError, seed_obstacles
+from scara_course import GoalInfluenceWarning, InputValueError, seed_obstacles, seed_trap
+from scara_course.cli import main
 from scara_course.planning import compare as comparison
 from scara_course.planning._paths import body_clearance
-from scara_course.cli import main
 
 pytest.importorskip("ompl", reason="the plan extra (OMPL) is not installed")
 
@@ -25,8 +24,8 @@ def test_the_scenarios_are_the_report_the_trap_then_seeded_placements():
     found = comparison.scenarios(6, seed=0)
     report = seed_obstacles()
     np.testing.assert_array_equal(found[0].obstacles, report.obstacles)
-    np.testing.assert_array_equal(found[1].start, TRAP[0])
-    np.testing.assert_array_equal(found[1].obstacles, TRAP[2])
+    np.testing.assert_array_equal(found[1].start, seed_trap().start)
+    np.testing.assert_array_equal(found[1].obstacles, seed_trap().obstacles)
     for scenario in found[2:]:
         moved = np.flatnonzero(np.any(scenario.obstacles != report.obstacles, axis=1))
         assert len(moved) == 1  # one obstacle moved, at its own height, inside the square

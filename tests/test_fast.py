@@ -20,8 +20,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from scara_course import InputValueError, Scara, plan, seed_free, seed_obstacles
-from scara_course.planning import _fast
 from scara_course.arm import _generated
+from scara_course.arm.geometry import closest_on_segment
+from scara_course.planning import _fast
 from scara_course.planning.fields import (
     attractive_gain,
     attractive_potential,
@@ -30,7 +31,6 @@ from scara_course.planning.fields import (
     repulsive_magnitude,
     repulsive_potential,
 )
-from scara_course.arm.geometry import closest_on_segment
 
 needs_numba = pytest.mark.skipif(not _fast.available(), reason="numba is not installed")
 REPORT = {"free": (seed_free, {}), "obstacles": (seed_obstacles, {}),

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 import scara_course as sc
-from scara_course.planning import _fast, fields
 from scara_course.errors import InputValueError
+from scara_course.planning import _fast, fields
 
 GNRON_OBSTACLES = [(0.898, 0.397, 0.248), (0.58, 0.8, 0.2), (-0.55, 0.37, 0.0)]  # b3 moved next to the goal
 
@@ -27,7 +27,7 @@ def test_classic_repulsion_cannot_reach_a_goal_inside_an_influence_and_goal_awar
         warnings.simplefilter("error")  # the goal is a minimum again: nothing to warn about
         goal_aware = scenario.plan(repulsion="goal-aware")
     assert goal_aware.converged and goal_aware.goal_in_influence == ()
-    gap = np.linalg.norm(sc.kinematics.joint_difference(goal_aware.final, scenario.goal))
+    gap = np.linalg.norm(sc.arm.kinematics.joint_difference(goal_aware.final, scenario.goal))
     assert gap < goal_aware.settings["eps"]
 
 

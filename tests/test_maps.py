@@ -8,9 +8,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
+from scara_course.errors import InputTypeError, InputValueError
 from scara_course.planning import fields
 from scara_course.views import maps
-from scara_course.errors import InputTypeError, InputValueError
 
 
 def test_field_of_accepts_plan_scenario_and_field(obstacle_plan):
@@ -23,17 +23,30 @@ def test_field_of_accepts_plan_scenario_and_field(obstacle_plan):
         maps.field_of("seed-obstacles")
 
 
-def test_cspace_grid_is_the_field_evaluated_point_by_point():
+def _report_potential(scenario, q):
+    """U(q) of the report's field written out from its formulas (section 4): parabolic wells on O2 and O3,
+    0.5 eta (1/rho - 1/rho0)^2 inside each obstacle's influence; the origins from the arm's kinematics."""
+    o = scenario.arm.origins(q)[2:]
+    o_goal = scenario.arm.origins(scenario.goal)[2:]
+    u = sum(0.5 * z * np.sum((o[i] - o_goal[i]) ** 2) for i, z in enumerate(scenario.zeta))
+    for b in scenario.obstacles:
+        for i, e in enumerate(scenario.eta):
+            rho = np.linalg.norm(o[i] - b)
+            if rho <= scenario.rho0:
+                u += 0.5 * e * (1.0 / rho - 1.0 / scenario.rho0) ** 2
+    return u
+
+
+def test_cspace_grid_is_the_report_potential_at_its_nodes():
     scenario = sc.seed_obstacles()
     grid = maps.cspace_grid(scenario, n=24)
     assert grid.potential.shape == (24, 24)
     assert grid.d3 == scenario.goal[2]  # default: the goal's stroke
     assert grid.periodic == (True, True)
-    field = maps.field_of(scenario)
     rng = np.random.default_rng(0)
     for i, j in rng.integers(0, 24, size=(10, 2)):
         q = np.array([grid.theta1[j], grid.theta2[i], grid.d3])
-        assert grid.potential[i, j] == pytest.approx(field.potential(q[None])[0])
+        assert grid.potential[i, j] == pytest.approx(_report_potential(scenario, q), rel=1e-12)
 
 
 def test_cspace_grid_at_another_stroke_and_range():

@@ -7,7 +7,7 @@ from collections import deque
 
 import numpy as np
 import pytest
-from plan_contract import TRAP, assert_plan_contract
+from plan_contract import WALL, assert_plan_contract
 
 from scara_course import CollisionError, InputValueError, JointLimitError, Scara, seed_obstacles
 from scara_course.planning._paths import densify, path_length
@@ -16,12 +16,12 @@ from scara_course.planning.navigation import wave, wavefront
 
 @pytest.fixture(scope="module")
 def trap_plan():
-    start, goal, obstacles = TRAP
+    start, goal, obstacles = WALL
     return wavefront(start, goal, obstacles, clearance=0.05)
 
 
 def test_wavefront_solves_the_trap(trap_plan):
-    start, goal, _ = TRAP
+    start, goal, _ = WALL
     assert_plan_contract(trap_plan, start, goal, 0.05)
     # link 1 sweeps over the obstacle at theta1 = 0: the only way is round the back, through theta1 = pi
     theta1 = trap_plan.path[:, 0]
@@ -102,7 +102,7 @@ def test_wave_refuses_a_blocked_goal_and_a_wrong_periodic():
 
 def test_no_path_is_a_status_not_an_exception():
     """theta1 limited to (-1.5, 1.5): link 1 cannot pass the obstacle on the x axis, and cannot go round."""
-    start, goal, obstacles = TRAP
+    start, goal, obstacles = WALL
     arm = Scara(theta1_limits=(-1.5, 1.5))
     plan = wavefront(start, goal, obstacles, arm=arm, clearance=0.05, cells=(64, 64, 4))
     assert plan.status == "no_path" and not plan.converged
@@ -119,7 +119,7 @@ def test_a_limited_joint_is_not_wrapped():
 
 
 def test_start_or_goal_in_collision_is_an_error():
-    start, goal, obstacles = TRAP
+    start, goal, obstacles = WALL
     touching = (0.0, 0.6, 0.15)  # link 1 lies on the obstacle
     with pytest.raises(CollisionError, match="start"):
         wavefront(touching, goal, obstacles)
@@ -138,7 +138,7 @@ def test_start_or_goal_in_collision_is_an_error():
     ({"clearance": math.nan}, "clearance"),
 ])
 def test_bad_arguments_are_named(kwargs, name):
-    start, goal, obstacles = TRAP
+    start, goal, obstacles = WALL
     with pytest.raises(InputValueError, match=name):
         wavefront(start, goal, obstacles, **kwargs)
 

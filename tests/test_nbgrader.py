@@ -48,17 +48,18 @@ CHEAT = {
     "a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
                     "    return sc.Scara(a1=a1, a2=a2, d1=d1).ik(p, elbow=elbow)",
     "a1-q3-answer": "def jacobian3(q, a1=0.5, a2=0.5):\n    return sc.Scara(a1=a1, a2=a2).jacobian(q, 3)",
-    "a2-q1-answer": "def attractive_force(o, o_goal, zeta):\n    return sc.fields.attractive_force(o, o_goal, zeta)",
+    "a2-q1-answer": "def attractive_force(o, o_goal, zeta):\n"
+                    "    return sc.planning.fields.attractive_force(o, o_goal, zeta)",
     "a2-q2-answer": "def repulsive_force(o, b, eta, rho0):\n"
-                    "    return sc.fields.repulsive_force(o, np.atleast_2d(b), eta, rho0)",
+                    "    return sc.planning.fields.repulsive_force(o, np.atleast_2d(b), eta, rho0)",
     "a2-q3-answer": "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-                    "    return sc.fields.torque(q, goal, obstacles, zeta=zeta, eta=eta, rho0=rho0)",
+                    "    return sc.planning.fields.torque(q, goal, obstacles, zeta=zeta, eta=eta, rho0=rho0)",
     # a3-q1 (one step q + alpha tau/|tau|) has no library function to call: the cheat leaves it
     "a3-q2-answer": "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
                     "    return sc.plan(start, goal, obstacles, alpha=alpha, eps=eps or 2 * alpha, "
                     "max_iters=max_iters).path",
     "a3-q3-answer": "def segment_distance(p, a, b):\n"
-                    "    return float(np.linalg.norm(np.asarray(p) - sc.geometry.closest_on_segment(p, a, b)[1]))\n"
+                    "    return float(np.linalg.norm(np.asarray(p) - sc.arm.geometry.closest_on_segment(p, a, b)[1]))\n"
                     "quill_clearance = sc.seed_obstacles().plan().clearance['body'][1]",
 }
 

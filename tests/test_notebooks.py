@@ -1,17 +1,23 @@
-"""The committed notebooks: clean (no outputs, counts, widget state), numbered, nbval-ready.
+"""The committed notebooks: clean (no outputs, counts, widget state), numbered, and run.
 
-The notebooks themselves run under ``pytest --nbval-lax --nbval-current-env notebooks
-assignments/source``; this file checks what nbval does not: how they are committed, and that
-the explorer notebook still runs when ipympl cannot be imported (static inline figures).
+The course notebooks run here, once each per test run, one test per code cell (as nbval reports them):
+each is executed top to bottom in a fresh kernel into the jupyter-cache the site's build reads
+(``site/execution_cache.py``), so ``sphinx-build`` shows those very outputs instead of executing the
+notebooks a second time. The solutions and assignments run under nbval (the README's test command).
+This file also checks how the notebooks are committed, and that the explorer notebook still runs when
+ipympl cannot be imported (static inline figures).
 """
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import os
 import pathlib
 import re
 import subprocess
 import sys
+import tempfile
 import types
 
 import nbformat
@@ -60,6 +66,60 @@ def read(path):
 
 def code_cells(nb):
     return [c for c in nb.cells if c.cell_type == "code"]
+
+
+# -- the course notebooks run, once -------------------------------------------------------------------
+def _execution_cache_path() -> pathlib.Path:
+    sys.path.insert(0, str(ROOT / "site"))
+    try:
+        from execution_cache import execution_cache_path
+    finally:
+        sys.path.remove(str(ROOT / "site"))
+    return execution_cache_path(ROOT)
+
+
+@functools.cache
+def executed(path: pathlib.Path) -> nbformat.NotebookNode:
+    """``path`` executed top to bottom in a fresh kernel, an error kept in its cell's outputs.
+
+    Taken from the shared cache when the site's build (or an earlier run) executed the same code
+    against the same package; a run without errors is cached for the site's build.
+    """
+    from jupyter_cache import get_cache
+    from jupyter_cache.base import CacheBundleIn
+    from jupyter_cache.executors.utils import single_nb_execution
+
+    nb = read(path)
+    cache = get_cache(str(_execution_cache_path()))
+    with contextlib.suppress(KeyError):
+        cache.match_cache_notebook(nb)
+        return cache.merge_match_into_notebook(nb)[1]
+    # as the site's build does (site/conf.py): a student's passing answers go to a throw-away folder
+    saved = os.environ.get("SCARA_COURSE_STUDENT_DIR")
+    os.environ["SCARA_COURSE_STUDENT_DIR"] = tempfile.mkdtemp(prefix="scara-notebooks-student-")
+    try:
+        result = single_nb_execution(nb, cwd=str(path.parent), timeout=300, allow_errors=True)
+    finally:
+        if saved is None:
+            del os.environ["SCARA_COURSE_STUDENT_DIR"]
+        else:
+            os.environ["SCARA_COURSE_STUDENT_DIR"] = saved
+    failed = result.err or any(o.output_type == "error" for c in code_cells(nb) for o in c.outputs)
+    if not failed:
+        cache.cache_notebook_bundle(CacheBundleIn(nb, str(path)), check_validity=False, overwrite=True)
+    return nb
+
+
+CELLS = [(path, k) for path in COURSE for k in range(len(code_cells(read(path))))]
+
+
+@pytest.mark.timeout(600)
+@pytest.mark.parametrize(("path", "k"), CELLS, ids=[f"{p.stem}::Cell {k}" for p, k in CELLS])
+def test_course_notebook_cell_runs(path, k):
+    cell = code_cells(executed(path))[k]
+    errors = [o for o in cell.outputs if o.output_type == "error"]
+    assert not errors, re.sub(r"\x1b\[[0-9;]*m", "", "\n".join(errors[0].traceback))
+    assert cell.execution_count is not None, "not executed"
 
 
 def test_course_notebooks_are_numbered_from_00():

@@ -16,10 +16,10 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 from scara_course import CollisionError, GoalInfluenceWarning, Scara, plan, seed_free, seed_obstacles
-from scara_course.planning import fields
 from scara_course.arm.geometry import body_distances
 from scara_course.arm.kinematics import joint_difference
-from scara_course.planning.planner import STATUSES
+from scara_course.planning import fields
+from scara_course.planning.planner import DESCENT_STATUSES
 from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
 
 # A symmetric trap: the arm stretched along x (theta1 = theta2 = 0) raises its quill from the floor;
@@ -127,7 +127,7 @@ def test_plan_fields(obstacle_plan):
     result = obstacle_plan
     assert result.path.shape == (result.iterations + 1, 3)
     np.testing.assert_array_equal(result.path[0], REPORT_START)
-    assert result.status in STATUSES
+    assert result.status in DESCENT_STATUSES
     assert result.converged is True
     assert result.escapes == 0
     np.testing.assert_array_equal(result.goal, REPORT_GOAL)
@@ -306,7 +306,7 @@ def test_random_obstacles_never_give_nan_and_always_end_with_a_status(start, goa
         except CollisionError:
             assume(False)
     assert np.all(np.isfinite(result.path))
-    assert result.status in STATUSES
+    assert result.status in DESCENT_STATUSES
     assert result.iterations <= 400
     assert (result.status == "max_iterations") == (result.iterations == 400 and not result.converged)
     assert np.all(result.arm.within_limits(result.path))

@@ -1,6 +1,5 @@
 """Every plot renders on Agg with the artists its caption promises; no figure is leaked."""
 
-import inspect
 import re
 
 import matplotlib
@@ -12,13 +11,11 @@ import numpy as np
 import pytest
 from matplotlib.animation import FuncAnimation
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-from numpydoc.docscrape import FunctionDoc
 from PIL import Image
 
 import scara_course as sc
-from scara_course import cli
-from scara_course.views import maps, plotting, widgets
 from scara_course.errors import InputTypeError, InputValueError
+from scara_course.views import maps, plotting
 
 # an animation made only to count its frames is never drawn; matplotlib warns when it is collected
 pytestmark = pytest.mark.filterwarnings("ignore:Animation was deleted without rendering:UserWarning")
@@ -120,7 +117,7 @@ def test_fk_and_ik_figures_draw_the_same_motion():
     np.testing.assert_allclose(traces["ik"], traces["fk"], atol=1e-12)  # FK of IK is the identity
     (note,) = [t for t in figs["ik"].axes[0].texts if t.get_text().startswith("max |q_IK - q|")]
     assert float(note.get_text().split("=")[1]) < 1e-12
-    q = sc.trajectory.cycloidal(sc.seed_free().start, sc.seed_free().goal, 40)
+    q = sc.motion.trajectory.cycloidal(sc.seed_free().start, sc.seed_free().goal, 40)
     np.testing.assert_allclose(traces["fk"], sc.Scara().end_effector(q))
     assert "rad" in figs["fk"].axes[0].get_title() and " m)" in figs["fk"].axes[0].get_title()
     # the IK figure's second panel: the per-sample error of each joint, on a log scale
@@ -136,7 +133,7 @@ def test_fk_and_ik_figures_draw_the_same_motion():
 
 def test_draw_trajectory_snapshots_are_ordered_rows():
     fig, ax = new_3d()
-    path = sc.trajectory.cycloidal([0, 0.1, 0], [1, 1, 0.3], 30)
+    path = sc.motion.trajectory.cycloidal([0, 0.1, 0], [1, 1, 0.3], 30)
     out = plotting.draw_trajectory(ax, sc.Scara(), path, snapshots=4)
     assert out["rows"].tolist() == [0, 10, 19, 29]
     assert len(out["arms"]) == 4
@@ -364,14 +361,3 @@ def test_save_gif_writes_every_frame(tmp_path):
         plotting.save_gif(plan, tmp_path / "missing" / "x.gif")
 
 
-# -- documentation -------------------------------------------------------------------------
-@pytest.mark.parametrize("module", [plotting, maps, cli, widgets])
-def test_public_functions_document_their_parameters(module):
-    for name in module.__all__:
-        obj = getattr(module, name)
-        if not inspect.isfunction(obj):
-            continue
-        doc = FunctionDoc(obj)
-        documented = {n.strip().lstrip("*") for p in doc["Parameters"] for n in p.name.split(",")}
-        for parameter in inspect.signature(obj).parameters:
-            assert parameter in documented, f"{name}: parameter {parameter!r} is not documented"

@@ -12,8 +12,8 @@ from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
-from scara_course.planning import batch, fields, planner
 from scara_course.errors import CollisionError, InputTypeError, InputValueError
+from scara_course.planning import batch, fields, planner
 from scara_course.planning.settings import DESCENT_KEYS, GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
 
 matplotlib.use("Agg")
@@ -103,16 +103,49 @@ def test_for_any_scenario_the_explorers_first_plan_is_scenario_plan(scenario):
     app.figure.clear()
 
 
-def test_every_entry_point_reads_its_defaults_from_the_settings():
+def test_every_entry_point_reads_its_keywords_and_defaults_from_the_settings():
     defaults = {**Gains().keywords(), **DescentSettings().keywords()}
-    for entry in (planner.plan, batch.plan_many):
+    for entry, expected in ((planner.plan, defaults), (sc.Scenario, {k: defaults[k] for k in SCENARIO_KEYS}),
+                            (fields.make_field, Gains().keywords()), (fields.potential, Gains().keywords()),
+                            (fields.torque, Gains().keywords())):
         parameters = inspect.signature(entry).parameters
-        assert {k: parameters[k].default for k in defaults} == defaults, entry.__name__
-    for entry in (fields.make_field, fields.potential, fields.torque):
-        parameters = inspect.signature(entry).parameters
-        assert {k: parameters[k].default for k in GAIN_KEYS} == Gains().keywords(), entry.__name__
+        assert {k: parameters[k].default for k in expected} == expected, entry.__name__
+        assert all(parameters[k].kind is inspect.Parameter.KEYWORD_ONLY for k in expected), entry.__name__
+        assert inspect.getdoc(entry).count("\nzeta : ") == 1 and "{settings}" not in inspect.getdoc(entry)
+    parameters = inspect.signature(batch.plan_many).parameters
+    assert {k: parameters[k].default for k in defaults if k != "rho0"} == {k: v for k, v in defaults.items()
+                                                                          if k != "rho0"}
+    assert parameters["rho0"].default is None  # per problem, or the gains' own
     scenario = sc.Scenario(start=(0, 0, 0), goal=(1, 1, 0.1))
     assert scenario.plan_keywords() == {k: v for k, v in defaults.items() if k != "backend"}
+
+
+def test_plan_many_takes_rho0_from_its_gains_unless_given():
+    start, goal, obstacles = (0.0, 0.0873, 0.01), (1.5, 2.0, 0.3), [(0.9, 0.4, 0.25)]
+    one = batch.plan_many([start], [goal], [obstacles], gains=Gains(rho0=0.3), max_iters=5)[0]
+    assert one.field.rho0.tolist() == [0.3]
+    other = batch.plan_many([start], [goal], [obstacles], gains=Gains(rho0=0.3), rho0=0.25, max_iters=5)[0]
+    assert other.field.rho0.tolist() == [0.25]
+
+
+@pytest.mark.parametrize("entry", [lambda **k: sc.plan((0, 0, 0), (1, 1, 0.1), **k),
+                                   lambda **k: sc.plan_many([(0, 0, 0)], [(1, 1, 0.1)], **k),
+                                   lambda **k: sc.Scenario((0, 0, 0), (1, 1, 0.1), **k),
+                                   lambda **k: fields.torque((0, 0, 0), (1, 1, 0.1), **k)])
+def test_a_keyword_that_is_no_setting_is_refused_by_name(entry):
+    with pytest.raises(InputTypeError, match="'alhpa'"):
+        entry(alhpa=1e-3)
+    with pytest.raises(InputTypeError, match="gains must be a Gains"):
+        entry(gains={"zeta": 1.0})
+
+
+def test_objects_and_keywords_combine_and_a_keyword_wins():
+    descent = DescentSettings(alpha=1e-3, max_iters=50)
+    a = sc.plan((0, 0, 0), (1, 1, 0.1), descent=descent, max_iters=20)
+    assert a.iterations == 20 and a.settings["alpha"] == 1e-3
+    scenario = sc.Scenario((0, 0, 0), (1, 1, 0.1), gains=Gains(zeta=2.0), alpha=1e-3)
+    assert scenario.gains.zeta == (2.0, 2.0) and scenario.descent.alpha == 1e-3 and scenario.zeta == (2.0, 2.0)
+    assert scenario.replace(zeta=1.0).gains.zeta == (1.0, 1.0) and scenario.replace(zeta=1.0).alpha == 1e-3
 
 
 def test_the_settings_are_the_report_defaults():
@@ -141,4 +174,4 @@ def test_settings_are_frozen_and_keyword_names_are_plans():
     with pytest.raises(AttributeError):
         Gains().zeta = (1.0, 1.0)
     assert set(GAIN_KEYS) | set(DESCENT_KEYS) == set(inspect.signature(planner.plan).parameters) - {
-        "start", "goal", "obstacles", "arm"}
+        "start", "goal", "obstacles", "arm", "gains", "descent"}

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 
 from scara_course import InputTypeError, InputValueError
-from scara_course.planning.scenarios import REPORT_GOAL, REPORT_START
 from scara_course.motion.trajectory import cycloidal
+from scara_course.planning.scenarios import REPORT_GOAL, REPORT_START
 
 
 def test_ends_exactly_at_both_configurations():

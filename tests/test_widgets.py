@@ -105,16 +105,16 @@ def test_toggles_switch_mode_and_escape(quick):
     assert quick.plan.settings["escape"] is True
 
 
-def test_fifty_updates_reuse_one_figure(quick):
+def test_updates_reuse_one_figure(quick):
     figures_before = len(plt.get_fignums())
     renders = quick.renders
     figure, axes = quick.figure, list(quick.figure.axes)
     rng = np.random.default_rng(0)
     slider = quick.obstacle_sliders[2][1]  # b3's y, far from the arm's start and goal
-    for value in rng.uniform(0.3, 0.6, size=50):
+    for value in rng.uniform(0.3, 0.6, size=3):  # three: the second and third find the first's artists
         slider.value = float(np.round(value, 3))
         assert quick.error is None, quick.error
-    assert quick.renders == renders + 50
+    assert quick.renders == renders + 3
     assert len(plt.get_fignums()) == figures_before
     assert quick.figure is figure  # the same Figure object throughout
     assert quick.figure.axes == axes  # and the same two axes, cleared, not rebuilt

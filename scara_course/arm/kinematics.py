@@ -16,9 +16,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _generated as gen
 from .._validation import _as_real_array, validate_choice, validate_configuration, validate_scalar, validate_vectors
 from ..errors import InputValueError, JointLimitError, UnreachableError
+from . import _generated as gen
 
 __all__ = ["REVOLUTE", "Scara", "joint_difference", "wrap_angle"]
 
@@ -126,6 +126,12 @@ class Scara:
     def reach(self) -> tuple[float, float]:
         """Inner and outer radius of the reachable annulus in the xy plane."""
         return (abs(self.a1 - self.a2), self.a1 + self.a2)
+
+    @property
+    def periodic(self) -> tuple[bool, bool, bool]:
+        """Which joints wrap round: the revolute ones whose limits span at least a whole turn."""
+        return tuple(bool(revolute and high - low >= 2 * math.pi)
+                     for (low, high), revolute in zip(self._lims, REVOLUTE, strict=True))
 
     @property
     def speed_bound(self) -> float:
@@ -318,8 +324,6 @@ class Scara:
                 raise JointLimitError(
                     f"{name} has {label} = {bad[j]:.10g}, outside its limits [{low:g}, {high:g}]"
                     + (" (the quill's stroke, in metres)" if label == "d3" else " (radians)"))
-
-    check_limits = validate_limits  # the name before validators were called validate_*; kept for callers
 
     def clip(self, q) -> np.ndarray:
         """Project q onto the joint-limit box (what the planner does after each step).

@@ -11,7 +11,13 @@ import importlib.metadata
 import pathlib
 import posixpath
 import re
+import sys
 import urllib.parse
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - the tomli backport, a dependency on 3.10 only
+    import tomli as tomllib
 
 from ..errors import InputTypeError, InputValueError
 
@@ -35,13 +41,10 @@ def repository_url() -> str:
         The ``Repository`` entry of ``[project.urls]`` in ``pyproject.toml``.
     """
     if _PYPROJECT.is_file():  # a source checkout: the file itself is the setting, even before a reinstall
-        # a regular expression, not tomllib: that is Python >= 3.11 and the package supports 3.10
-        text = _PYPROJECT.read_text(encoding="utf-8")
-        section = re.search(r"^\[project\.urls\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
-        found = re.findall(r'^Repository\s*=\s*"([^"]+)"', section.group(1) if section else "", re.M)
-        if not found:
+        with _PYPROJECT.open("rb") as handle:
+            url = tomllib.load(handle).get("project", {}).get("urls", {}).get("Repository")
+        if not isinstance(url, str):
             raise InputValueError(f"{_PYPROJECT} names no Repository under [project.urls]")
-        url = found[0]
     else:
         entries = importlib.metadata.metadata("scara-course").get_all("Project-URL") or []
         found = [entry.split(",", 1)[1].strip() for entry in entries if entry.split(",", 1)[0].strip() == "Repository"]

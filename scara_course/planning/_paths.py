@@ -14,14 +14,14 @@ import math
 
 import numpy as np
 
-from ._engine import validate_collision
 from .._validation import validate_configuration, validate_scalar
-from ..errors import InputTypeError
-from .fields import Field, make_field
 from ..arm.geometry import body_distances, closest_on_segment
 from ..arm.kinematics import REVOLUTE, Scara, joint_difference
+from ..errors import InputTypeError
+from ._engine import validate_collision
+from .fields import Field, make_field
 
-__all__ = ["MAX_STEP", "body_clearance", "body_speed", "densify", "path_length", "prepare"]
+__all__ = ["MAX_STEP", "body_clearance", "densify", "path_length", "prepare"]
 
 MAX_STEP = 0.02  # the contract: the largest change of any joint between two consecutive rows
 _DENSIFY_STEP = 0.019  # what densify aims at, so that rounding never pushes a step past MAX_STEP
@@ -50,18 +50,6 @@ def body_clearance(arm: Scara, q, obstacles: np.ndarray) -> np.ndarray:
         _, nearest = closest_on_segment(obstacles[None], points[:-1, None], points[1:, None])
         return np.sqrt(((nearest - obstacles) ** 2).sum(axis=-1)).min()
     return body_distances(arm.body_points(q), obstacles).min(axis=(-2, -1))
-
-
-def body_speed(arm: Scara) -> float:
-    """Bound on how far any body point moves per unit of joint-space (Euclidean) length.
-
-    The same bound the planner and the sweeps use: :math:`\\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}`.
-
-    Parameters
-    ----------
-    arm : Scara
-    """
-    return math.sqrt((arm.a1 + arm.a2) ** 2 + arm.a2**2 + 1.0)
 
 
 def densify(waypoints, max_step: float = _DENSIFY_STEP, *, periodic=None, return_segments: bool = False):

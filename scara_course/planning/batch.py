@@ -24,15 +24,14 @@ import warnings
 
 import numpy as np
 
-from ._engine import Plan, goal_influence, run, validate_collision
 from .._validation import _caller_stacklevel, validate_configuration, validate_obstacles, validate_rho0
 from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
+from ._engine import goal_influence, run, validate_collision
 from .fields import field_from_gains
-from .settings import DescentSettings, Gains
+from .plans import Plan
+from .settings import DESCENT_KEYS, GAIN_KEYS, DescentSettings, Gains, settings_from, takes_settings
 
 __all__ = ["plan_many"]
-
-_G, _D = Gains, DescentSettings  # every default below is read from these (settings' one home)
 
 
 def _batched(value, name: str, n: int | None) -> np.ndarray:
@@ -67,13 +66,13 @@ def _rho0_sets(rho0, sets: list[np.ndarray]) -> list:
     return [validate_rho0(r, len(obs), f"rho0[{i}]") for i, (r, obs) in enumerate(zip(rho0, sets, strict=True))]
 
 
-def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-              alpha=_D.alpha, eps=_D.eps, max_iters=_D.max_iters, control_points=_G.control_points,
-              escape=_D.escape, seed=_D.seed, switch_distance=_G.switch_distance, eta_body=_G.eta_body,
-              max_escapes=_D.max_escapes, walk_steps=_D.walk_steps, walk_size=_D.walk_size,
-              stuck_window=_D.stuck_window, stuck_progress=_D.stuck_progress, contact=_D.contact,
-              backend=_D.backend, progress=False, repulsion=_G.repulsion, goal_power=_G.goal_power) -> list[Plan]:
+@takes_settings(Gains, DescentSettings, exclude=("rho0",))
+def plan_many(starts, goals, obstacle_sets=None, *, arm=None, rho0=None, gains: Gains | None = None,
+              descent: DescentSettings | None = None, progress=False, **settings) -> list[Plan]:
     """Plan a batch of problems at once: one :class:`Plan` per problem, identical to :func:`plan`'s.
+
+    The settings are :func:`scara_course.plan`'s, shared by all problems (each problem's escape
+    walks draw from its own generator seeded with ``seed``, as plan() would).
 
     Parameters
     ----------
@@ -83,16 +82,17 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
         The obstacles of each problem (``()`` for none; the counts may differ); default none
         for all. The number of problems P is the length of whichever of starts, goals and
         obstacle_sets is batched (they must agree).
-    rho0 : float, or sequence of P entries
-        Radius of influence: one for all, or per problem a number or one value per obstacle.
-    arm, zeta, eta, alpha, eps, max_iters, control_points, switch_distance, eta_body, repulsion, goal_power
-        As in :func:`scara_course.planning.planner.plan`, shared by all problems.
-    escape, seed, max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact, backend
-        As in :func:`scara_course.planning.planner.plan`, shared by all problems (each problem's
-        escape walks draw from its own generator seeded with ``seed``, as plan() would).
+    arm : Scara, optional
+        Default ``Scara()``, shared by all problems.
+    rho0 : float, or sequence of P entries, optional
+        Radius of influence: one for all, or per problem a number or one value per obstacle;
+        default the gains' (0.2).
+    gains, descent : Gains, DescentSettings, optional
+        As in :func:`scara_course.plan`, shared by all problems.
     progress : bool or callable
         True shows a tqdm progress bar; a callable is called with the number of problems
         finished after each group.
+    {settings}
 
     Returns
     -------
@@ -115,13 +115,9 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
     GoalInfluenceWarning
         Once, naming the problems whose goal lies inside an obstacle's influence.
     """
-    settings = DescentSettings(alpha=alpha, eps=eps, max_iters=max_iters, escape=escape, seed=seed,
-                               max_escapes=max_escapes, walk_steps=walk_steps, walk_size=walk_size,
-                               stuck_window=stuck_window, stuck_progress=stuck_progress, contact=contact,
-                               backend=backend)
-    shared = dict(zeta=zeta, eta=eta, switch_distance=switch_distance, control_points=control_points,
-                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
-    Gains(**shared)  # the shared gains are checked once, before any problem
+    # the shared gains are checked once, before any problem; rho0 is per problem (below)
+    shared, descent = settings_from(settings, gains, descent, where="plan_many()",
+                                    keys=tuple(k for k in GAIN_KEYS + DESCENT_KEYS if k != "rho0"))
     sizes = [len(a) for a in (np.asarray(starts, dtype=object), np.asarray(goals, dtype=object))
              if np.ndim(a) == 2]
     if obstacle_sets is not None and hasattr(obstacle_sets, "__len__"):
@@ -132,15 +128,15 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
     starts = _batched(starts, "starts", n)
     goals = _batched(goals, "goals", len(starts))
     sets = _obstacle_sets(obstacle_sets, len(starts))
-    radii = _rho0_sets(rho0, sets)
+    radii = _rho0_sets(shared.rho0 if rho0 is None else rho0, sets)
     fields, influences = [], []
     for i, (goal, obstacles, r) in enumerate(zip(goals, sets, radii, strict=True)):
-        field_ = field_from_gains(goal, obstacles, arm, Gains(rho0=r, **shared))
+        field_ = field_from_gains(goal, obstacles, arm, shared.replace(rho0=r))
         arm = field_.arm  # validated once, then shared
         arm.validate_limits(starts[i], f"starts[{i}]")
         arm.validate_limits(field_.goal, f"goals[{i}]")
-        validate_collision(field_, starts[i], f"starts[{i}]", settings.contact)
-        validate_collision(field_, field_.goal, f"goals[{i}]", settings.contact)
+        validate_collision(field_, starts[i], f"starts[{i}]", descent.contact)
+        validate_collision(field_, field_.goal, f"goals[{i}]", descent.contact)
         fields.append(field_)
         influences.append(goal_influence(field_))
     hit = [i for i, found in enumerate(influences) if found]
@@ -156,7 +152,7 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
         bar = tqdm(total=len(fields), desc="planning", unit="problem")
         progress = bar.update
     try:
-        return run(fields, settings, list(starts), influences, progress=progress or None)
+        return run(fields, descent, list(starts), influences, progress=progress or None)
     finally:
         if bar is not None:
             bar.close()

@@ -1,7 +1,7 @@
 """Head to head: every planner of the course on the same scenarios (``scara-course compare``).
 
-The scenarios: the report's (Table 3's start and goal, Table 4's obstacles), the trap (start
-(-0.8, 0.6, 0.15), goal (0.8, 0.6, 0.15), one obstacle at (0.5, 0, 0.3) on link 1's way), then
+The scenarios: the report's (Table 3's start and goal, Table 4's obstacles), the course's
+trap (:func:`~scara_course.planning.scenarios.seed_trap`: notebook 07's lamp above the elbow's circle), then
 random placements as in :mod:`scara_course.planning.sweeps`: the report's scenario with one of its
 obstacles moved to a random point of the square [-1, 1] x [-1, 1] at its own height (seeded;
 a placement that puts the start or the goal within ``clearance`` of it is drawn again)::
@@ -13,7 +13,7 @@ a placement that puts the start or the goal within ``clearance`` of it is drawn 
     result.rows                  # one dict per planner, as ``scara-course compare --json`` prints
 
 The planners are :data:`PLANNERS`, a mapping from a name to a function of a
-:class:`~scara_course.Scenario` (and a seed) returning a :class:`~scara_course.Plan`: adding a
+:class:`~scara_course.Scenario` (and a seed) returning a :class:`~scara_course.planning.plans.PlanResult`: adding a
 planner is adding an entry (:func:`register`). The potential-field planners run with the
 scenario's own gains and settings (the report's; one row with goal-aware repulsion); the wavefront and OMPL
 with ``clearance``.
@@ -33,23 +33,21 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._paths import body_clearance, path_length
 from .._validation import validate_int, validate_scalar
 from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
-from .planner import Plan
-from .scenarios import Scenario, seed_obstacles
+from ._paths import body_clearance, path_length
+from .plans import PlanResult
+from .scenarios import Scenario, seed_obstacles, seed_trap
 from .sweeps import min_body_clearance
 
-__all__ = ["PLANNERS", "TRAP", "Comparison", "compare", "register", "scenarios"]
+__all__ = ["PLANNERS", "Comparison", "compare", "register", "scenarios"]
 
-TRAP = ((-0.8, 0.6, 0.15), (0.8, 0.6, 0.15), ((0.5, 0.0, 0.3),))  # start, goal, obstacles
 CLEARANCE = 0.05
-COLUMNS = ("planner", "success_rate", "median_time", "median_path_length", "min_body_clearance")
 
-PLANNERS: dict[str, Callable[[Scenario, int, float], Plan]] = {}
+PLANNERS: dict[str, Callable[[Scenario, int, float], PlanResult]] = {}
 
 
-def register(name: str, run: Callable[[Scenario, int, float], Plan]) -> None:
+def register(name: str, run: Callable[[Scenario, int, float], PlanResult]) -> None:
     """Add a planner to :data:`PLANNERS` (or replace one of that name).
 
     Parameters
@@ -57,7 +55,7 @@ def register(name: str, run: Callable[[Scenario, int, float], Plan]) -> None:
     name : str
         Its row label.
     run : callable
-        ``run(scenario, seed, clearance) -> Plan``; the plan's ``elapsed`` is its planning time.
+        ``run(scenario, seed, clearance) -> PlanResult``; the plan's ``elapsed`` is its planning time.
     """
     if not isinstance(name, str) or not name:
         raise InputTypeError(f"name must be a non-empty string, got {name!r}")
@@ -66,13 +64,13 @@ def register(name: str, run: Callable[[Scenario, int, float], Plan]) -> None:
     PLANNERS[name] = run
 
 
-def _wavefront(scenario: Scenario, seed: int, clearance: float) -> Plan:
+def _wavefront(scenario: Scenario, seed: int, clearance: float) -> PlanResult:
     from .navigation import wavefront
 
     return wavefront(scenario.start, scenario.goal, scenario.obstacles, arm=scenario.arm, clearance=clearance)
 
 
-def _ompl(scenario: Scenario, seed: int, clearance: float) -> Plan:
+def _ompl(scenario: Scenario, seed: int, clearance: float) -> PlanResult:
     from .sampling import plan_sampling
 
     return plan_sampling(scenario.start, scenario.goal, scenario.obstacles, arm=scenario.arm, clearance=clearance,
@@ -103,8 +101,7 @@ def scenarios(n: int, *, seed: int = 0, clearance: float = CLEARANCE) -> list[Sc
     n = validate_int(n, "n", low=1, high=100_000)
     seed = validate_int(seed, "seed", low=0)
     report = seed_obstacles()
-    start, goal, obstacles = TRAP
-    found = [report, report.replace(start=start, goal=goal, obstacles=obstacles, name="trap")]
+    found = [report, seed_trap()]
     rng = np.random.default_rng(seed)
     k = 0
     while len(found) < n:

@@ -37,12 +37,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..arm import _generated as gen
 from .._validation import validate_configuration, validate_obstacles, validate_rho0
-from ..errors import InputTypeError
+from ..arm import _generated as gen
 from ..arm.geometry import SEGMENTS, body_distances, closest_on_segment
 from ..arm.kinematics import Scara
-from .settings import CONTROL_POINTS, Gains
+from ..errors import InputTypeError
+from .settings import CONTROL_POINTS, GAIN_KEYS, Gains, settings_from, takes_settings
 
 __all__ = [
     "CONTROL_POINTS",
@@ -159,11 +159,10 @@ def _obstacle_arrays(obstacles, rho0):
 
 
 def _influence(points, obstacles, rho0):
-    """Distances (..., M), floored distances and a mask of points inside each influence."""
+    """Offsets (..., M, 3), floored distances (..., M) and a mask of points inside each influence."""
     diff = np.asarray(points, dtype=float)[..., None, :] - obstacles
     rho = np.linalg.norm(diff, axis=-1)
-    safe = np.maximum(rho, RHO_FLOOR)
-    return diff, rho, safe, rho <= rho0
+    return diff, np.maximum(rho, RHO_FLOOR), rho <= rho0
 
 
 def repulsive_potential(points, obstacles, eta, rho0):
@@ -181,7 +180,7 @@ def repulsive_potential(points, obstacles, eta, rho0):
     ndarray, shape (...)
     """
     obstacles, rho0 = _obstacle_arrays(obstacles, rho0)
-    _, _, safe, inside = _influence(points, obstacles, rho0)
+    _, safe, inside = _influence(points, obstacles, rho0)
     return np.where(inside, repulsive_energy(safe, eta, rho0), 0.0).sum(axis=-1)
 
 
@@ -196,7 +195,7 @@ def repulsive_force(points, obstacles, eta, rho0):
     rho0 : float or array_like, shape (M,)
     """
     obstacles, rho0 = _obstacle_arrays(obstacles, rho0)
-    diff, _, safe, inside = _influence(points, obstacles, rho0)
+    diff, safe, inside = _influence(points, obstacles, rho0)
     # grad rho = diff / rho; at rho = 0 diff is 0, so the force is 0 there (no direction)
     scale = np.where(inside, repulsive_magnitude(safe, eta, rho0) / safe, 0.0)
     return np.einsum("...m,...mi->...i", scale, diff)
@@ -363,12 +362,10 @@ class Field:
         return tau
 
 
-_G = Gains  # every default below is read from Gains (settings' one home)
 
 
-def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-               switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
-               repulsion=_G.repulsion, goal_power=_G.goal_power) -> Field:
+@takes_settings(Gains)
+def make_field(goal, obstacles=(), *, arm=None, gains: Gains | None = None, **settings) -> Field:
     """Validate the arguments shared by :func:`potential`, :func:`torque` and the planner.
 
     Parameters
@@ -379,25 +376,11 @@ def make_field(goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_
         Point obstacles; ``()`` for none.
     arm : Scara, optional
         Default ``Scara()``, the report's arm.
-    zeta : (float, float)
-        Attractive gains of O2 and O3 (report: 3.0, 2.5).
-    eta : (float, float)
-        Repulsive gains of O2 and O3 (report: 0.5, 0.5).
-    rho0 : float or array_like, shape (M,)
-        Radius of influence, one for all or one per obstacle.
-    switch_distance : float, optional
-        Switch to Spong's conic well beyond this distance from the goal position.
-    control_points : {"origins", "links"}
-        ``"links"`` adds floating repulsive control points on the body segments.
-    eta_body : float
-        Repulsive gain of the floating control points.
-    repulsion : {"classic", "goal-aware"}
-        Goal-aware repulsion (Ge and Cui) on O2 and O3: see :class:`~scara_course.planning.settings.Gains`.
-    goal_power : float
-        Its power of the distance to the goal (> 1).
+    gains : Gains, optional
+        The gains as one object (default: the report's); a keyword below changes one field.
+    {settings}
     """
-    gains = Gains(zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance, control_points=control_points,
-                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
+    gains, _ = settings_from(settings, gains, where="make_field()", keys=GAIN_KEYS)
     return field_from_gains(goal, obstacles, arm, gains)
 
 
@@ -425,43 +408,41 @@ def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
                  gains.switch_distance, gains.control_points, gains.repulsion, gains.goal_power)
 
 
-def potential(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-              switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
-              repulsion=_G.repulsion, goal_power=_G.goal_power):
+@takes_settings(Gains)
+def potential(q, goal, obstacles=(), *, arm=None, gains: Gains | None = None, **settings):
     """Total potential U(q): attractive wells on O2, O3 plus repulsion from the obstacles.
 
     Parameters
     ----------
     q : array_like, shape (3,) or (N, 3)
         Configuration(s) at which to evaluate.
-    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body, repulsion, goal_power
+    goal, obstacles, arm, gains
         As in :func:`make_field`.
+    {settings}
 
     Returns
     -------
     float ndarray, shape () or (N,)
     """
-    field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
-                       control_points=control_points, eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
-    return field.potential(validate_configuration(q, "q"))
+    gains, _ = settings_from(settings, gains, where="potential()", keys=GAIN_KEYS)
+    return field_from_gains(goal, obstacles, arm, gains).potential(validate_configuration(q, "q"))
 
 
-def torque(q, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0,
-           switch_distance=_G.switch_distance, control_points=_G.control_points, eta_body=_G.eta_body,
-           repulsion=_G.repulsion, goal_power=_G.goal_power):
+@takes_settings(Gains)
+def torque(q, goal, obstacles=(), *, arm=None, gains: Gains | None = None, **settings):
     r"""Joint torque :math:`\tau = \sum_i J_i^T (F_{att,i} + \sum_b F_{rep,i,b})` = :math:`-\nabla_q U`.
 
     Parameters
     ----------
     q : array_like, shape (3,) or (N, 3)
         Configuration(s) at which to evaluate.
-    goal, obstacles, arm, zeta, eta, rho0, switch_distance, control_points, eta_body, repulsion, goal_power
+    goal, obstacles, arm, gains
         As in :func:`make_field`.
+    {settings}
 
     Returns
     -------
     ndarray, shape (3,) or (N, 3)
     """
-    field = make_field(goal, obstacles, arm=arm, zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance,
-                       control_points=control_points, eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
-    return field.torque(validate_configuration(q, "q"))
+    gains, _ = settings_from(settings, gains, where="torque()", keys=GAIN_KEYS)
+    return field_from_gains(goal, obstacles, arm, gains).torque(validate_configuration(q, "q"))

@@ -38,28 +38,28 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._paths import body_clearance, densify, prepare
 from .._validation import validate_int
+from ..arm.kinematics import joint_difference
 from ..errors import InputTypeError, InputValueError
-from ..arm.kinematics import REVOLUTE
-from .planner import Plan
+from ._paths import body_clearance, densify, prepare
+from .plans import PlanResult
 
-__all__ = ["DEFAULT_CELLS", "STATUSES", "WavefrontPlan", "wave", "wavefront"]
+__all__ = ["DEFAULT_CELLS", "WAVEFRONT_STATUSES", "WavefrontPlan", "wave", "wavefront"]
 
-STATUSES = ("converged", "no_path")
+WAVEFRONT_STATUSES = ("converged", "no_path")
 DEFAULT_CELLS = (128, 128, 7)  # 1 m arm: a step of 2 pi / 128 moves the tool <= 5 cm; d3 every 5 cm
 _MAX_REPAIRS = 200
 _CHUNK = 32_768  # configurations per body-clearance batch (bounds the temporaries)
 
 
 @dataclass(frozen=True, eq=False)
-class WavefrontPlan(Plan):
-    """A :class:`~scara_course.Plan` from :func:`wavefront`, with the grid and its timings.
+class WavefrontPlan(PlanResult):
+    """A :class:`~scara_course.planning.plans.PlanResult` from :func:`wavefront`, with the grid and its timings.
 
     Attributes
     ----------
-    path, status, escapes, escape_rows, field, settings, elapsed, goal_in_influence, backend
-        As in :class:`~scara_course.Plan` (``backend`` names the planner's machinery).
+    path, status, field, settings, elapsed, goal_in_influence, backend
+        As in :class:`~scara_course.planning.plans.PlanResult`; ``status`` is one of :data:`WAVEFRONT_STATUSES`.
     build_time : float
         Seconds spent measuring the grid and spreading the wave (the navigation function).
     query_time : float
@@ -82,7 +82,7 @@ class WavefrontPlan(Plan):
     repairs: int = 0
 
     def to_dict(self) -> dict:
-        """:meth:`Plan.to_dict` plus the build and query times and the repairs."""
+        """:meth:`PlanResult.to_dict` plus the build and query times and the repairs."""
         return {**super().to_dict(), "build_time": self.build_time, "query_time": self.query_time,
                 "repairs": self.repairs}
 
@@ -174,8 +174,7 @@ def _descend(steps: np.ndarray, start: int, goal_q: np.ndarray, nodes: np.ndarra
         around = _neighbours(index, shape, periodic, offsets)[0]
         around = around[around >= 0]
         lower = around[flat_steps[around] == flat_steps[current] - 1]
-        gap = nodes[lower] - goal_q
-        gap = np.where(REVOLUTE, (gap + math.pi) % (2 * math.pi) - math.pi, gap)
+        gap = joint_difference(nodes[lower], goal_q)
         current = int(lower[np.argmin((gap**2).sum(axis=1))])
         chain.append(current)
     return chain
@@ -183,15 +182,9 @@ def _descend(steps: np.ndarray, start: int, goal_q: np.ndarray, nodes: np.ndarra
 
 def _axes(arm, cells) -> tuple[tuple[np.ndarray, ...], tuple[bool, ...]]:
     """Node coordinates of each joint and which joints wrap round."""
-    axes, periodic = [], []
-    for (low, high), n, revolute in zip(arm.limits, cells, REVOLUTE, strict=True):
-        if revolute and high - low >= 2 * math.pi:
-            axes.append(-math.pi + 2 * math.pi * np.arange(n) / n)
-            periodic.append(True)
-        else:
-            axes.append(np.linspace(low, high, n))
-            periodic.append(False)
-    return tuple(axes), tuple(periodic)
+    axes = [-math.pi + 2 * math.pi * np.arange(n) / n if wraps else np.linspace(low, high, n)
+            for (low, high), n, wraps in zip(arm.limits, cells, arm.periodic, strict=True)]
+    return tuple(axes), arm.periodic
 
 
 def _check_cells(cells) -> tuple[int, int, int]:
@@ -213,8 +206,7 @@ def _corner_nodes(q: np.ndarray, axes, periodic, shape, nodes: np.ndarray) -> np
             choices.append((below, below + 1))
     corners = np.array(list(itertools.product(*choices)))
     flat = np.unique(np.ravel_multi_index(tuple(corners.T), shape))
-    gap = nodes[flat] - q
-    gap = np.where(REVOLUTE, (gap + math.pi) % (2 * math.pi) - math.pi, gap)
+    gap = joint_difference(nodes[flat], q)
     return flat[np.argsort((gap**2).sum(axis=1), kind="stable")]
 
 
@@ -296,6 +288,6 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
             blocked[min(ends, key=lambda n: node_clearance[n])] = True
         repairs += 1
     settings = {"planner": "wavefront", "clearance": clearance, "cells": cells}
-    return WavefrontPlan(path=path, status=status, escapes=0, escape_rows=(), field=field_, settings=settings,
+    return WavefrontPlan(path=path, status=status, field=field_, settings=settings,
                          elapsed=build + query, backend="numpy", build_time=build, query_time=query, axes=axes,
                          wave=steps, blocked=blocked.reshape(cells), repairs=repairs)

@@ -46,26 +46,27 @@ import warnings
 
 import numpy as np
 
-from ._engine import STATUSES, Plan, goal_influence, run, validate_collision
 from .._validation import _caller_stacklevel, validate_configuration
-from .batch import plan_many
-from ..errors import GoalInfluenceWarning
-from .fields import field_from_gains
 from ..arm.kinematics import joint_difference
-from .settings import DescentSettings, Gains
+from ..errors import GoalInfluenceWarning
+from ._engine import goal_influence, run, validate_collision
+from .batch import plan_many
+from .fields import field_from_gains
+from .plans import DESCENT_STATUSES, Plan
+from .settings import DescentSettings, Gains, settings_from, takes_settings
 
-__all__ = ["STATUSES", "Plan", "plan", "plan_many"]
-
-_G, _D = Gains, DescentSettings  # every default below is read from these (settings' one home)
+__all__ = ["DESCENT_STATUSES", "Plan", "plan", "plan_many"]
 
 
-def plan(start, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=_G.rho0, alpha=_D.alpha,
-         eps=_D.eps, max_iters=_D.max_iters, control_points=_G.control_points, escape=_D.escape, seed=_D.seed,
-         switch_distance=_G.switch_distance, eta_body=_G.eta_body, max_escapes=_D.max_escapes,
-         walk_steps=_D.walk_steps, walk_size=_D.walk_size, stuck_window=_D.stuck_window,
-         stuck_progress=_D.stuck_progress, contact=_D.contact, backend=_D.backend, repulsion=_G.repulsion,
-         goal_power=_G.goal_power) -> Plan:
+@takes_settings(Gains, DescentSettings)
+def plan(start, goal, obstacles=(), *, arm=None, gains: Gains | None = None, descent: DescentSettings | None = None,
+         **settings) -> Plan:
     r"""Plan a path from start to goal by normalised gradient descent on the potential.
+
+    Every setting is a keyword, with the default and the check of its field in
+    :class:`~scara_course.planning.settings.Gains` or
+    :class:`~scara_course.planning.settings.DescentSettings`; ``gains`` and ``descent`` pass
+    them as objects (a keyword given too changes that one field).
 
     Parameters
     ----------
@@ -76,41 +77,11 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=
         Point obstacles; ``()`` for none.
     arm : Scara, optional
         Default ``Scara()``.
-    zeta, eta : (float, float)
-        Attractive and repulsive gains of O2 and O3.
-    rho0 : float or array_like, shape (M,)
-        Radius of influence.
-    alpha : float
-        Step length in joint space (> 0).
-    eps : float, optional
-        Stop when :math:`\lVert q - q_f\rVert < \varepsilon`; default ``2 * alpha``; must be >= alpha.
-    max_iters : int
-        Most steps taken (>= 1).
-    control_points : {"origins", "links"}
-        ``"links"`` adds floating repulsive control points on the body (Spong).
-    escape : bool
-        Escape local minima by seeded random walks.
-    seed : int
-        Seed of the random walks.
-    switch_distance : float, optional
-        Use Spong's combined parabolic/conic attractive well, switching at this distance.
-    eta_body : float
-        Repulsive gain of the floating control points.
-    max_escapes, walk_steps, walk_size : int, int, float
-        Bound on the number of walks, their length in steps and the size of a step.
-    stuck_window, stuck_progress : int, float
-        Stuck test: net progress over ``stuck_window`` steps below ``stuck_progress`` of the
-        distance walked.
-    contact : float
-        Distance at which a point obstacle counts as touching the body.
-    backend : {"auto", "python", "numba"}
-        ``"auto"`` uses the compiled loop when numba is installed; both give identical paths.
-    repulsion : {"classic", "goal-aware"}
-        ``"goal-aware"``: O2's and O3's repulsive potentials times their distance to the goal
-        position to the power ``goal_power`` (Ge and Cui 2000): the goal stays the minimum even
-        inside an obstacle's influence. The floating control points stay classic.
-    goal_power : float
-        The power of the goal-aware factor (> 1).
+    gains : Gains, optional
+        The field's gains as one object (default: the report's).
+    descent : DescentSettings, optional
+        The descent's settings as one object (default: the report's).
+    {settings}
 
     Returns
     -------
@@ -119,46 +90,26 @@ def plan(start, goal, obstacles=(), *, arm=None, zeta=_G.zeta, eta=_G.eta, rho0=
     Raises
     ------
     InputValueError, InputTypeError
-        A bad argument; the message names it.
+        A bad argument, or a keyword that is no setting; the message names it.
     JointLimitError
         start or goal beyond the joint limits.
     CollisionError
         start or goal with the body on an obstacle.
     """
-    gains = Gains(zeta=zeta, eta=eta, rho0=rho0, switch_distance=switch_distance, control_points=control_points,
-                  eta_body=eta_body, repulsion=repulsion, goal_power=goal_power)
-    settings = DescentSettings(alpha=alpha, eps=eps, max_iters=max_iters, escape=escape, seed=seed,
-                               max_escapes=max_escapes, walk_steps=walk_steps, walk_size=walk_size,
-                               stuck_window=stuck_window, stuck_progress=stuck_progress, contact=contact,
-                               backend=backend)
-    return plan_with(start, goal, obstacles, arm=arm, gains=gains, settings=settings)
-
-
-def plan_with(start, goal, obstacles=(), *, arm=None, gains: Gains | None = None,
-              settings: DescentSettings | None = None) -> Plan:
-    """:func:`plan` with its settings as objects: ``gains`` and ``settings`` (defaults: the report's).
-
-    Parameters
-    ----------
-    start, goal, obstacles, arm
-        As in :func:`plan`.
-    gains : Gains, optional
-    settings : DescentSettings, optional
-    """
-    field_ = field_from_gains(goal, obstacles, arm, Gains() if gains is None else gains)
-    settings = DescentSettings() if settings is None else settings
+    gains, descent = settings_from(settings, gains, descent, where="plan()")
+    field_ = field_from_gains(goal, obstacles, arm, gains)
     start = validate_configuration(start, "start", allow_batch=False)
     field_.arm.validate_limits(start, "start")
     field_.arm.validate_limits(field_.goal, "goal")
-    validate_collision(field_, start, "start", settings.contact)
-    validate_collision(field_, field_.goal, "goal", settings.contact)
+    validate_collision(field_, start, "start", descent.contact)
+    validate_collision(field_, field_.goal, "goal", descent.contact)
     influence = goal_influence(field_)
     if influence:
         warnings.warn(
             "the goal lies inside an obstacle's radius of influence (" + "; ".join(influence)
             + "): it is no longer a minimum of the potential, so descent cannot arrive there",
             GoalInfluenceWarning, stacklevel=_caller_stacklevel())
-    return run([field_], settings, [start], [influence])[0]
+    return run([field_], descent, [start], [influence])[0]
 
 
 def distance_to_goal(plan_: Plan) -> float:

@@ -25,7 +25,7 @@ plan that checks 5,000 states spends 0.1 s in Python (``validity_time`` reports 
 **Motions** are checked at :data:`MOTION_RESOLUTION`: no joint moves more than 0.005 between two
 checked states. Between them any point of the body moves at most
 :math:`\sqrt{3}\,r\,s/2` (:math:`r` the resolution, :math:`s` the bound of
-:func:`scara_course.planning._paths.body_speed`), so a state is accepted only with that much clearance to
+:attr:`scara_course.Scara.speed_bound`), so a state is accepted only with that much clearance to
 spare, and every point of every motion then keeps ``clearance``. A start or goal with less to spare
 (it needs only ``clearance`` itself) gets a finer resolution, down to :data:`MIN_RESOLUTION`; the
 dense path returned is checked again row by row, and one that fails (possible only next to a start or
@@ -47,16 +47,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._paths import body_clearance, body_speed, densify, prepare
 from .._validation import validate_choice, validate_int, validate_scalar
+from ..arm.kinematics import REVOLUTE, wrap_angle
 from ..errors import InputTypeError
-from ..arm.kinematics import REVOLUTE
-from .planner import Plan
+from ._paths import body_clearance, densify, prepare
+from .plans import PlanResult
 
-__all__ = ["MIN_RESOLUTION", "MOTION_RESOLUTION", "PLANNERS", "STATUSES", "SamplingPlan", "available", "plan_sampling",
+__all__ = ["MIN_RESOLUTION", "MOTION_RESOLUTION", "PLANNERS", "SAMPLING_STATUSES", "SamplingPlan", "available",
+           "plan_sampling",
            "unavailable_reason"]
 
-STATUSES = ("converged", "not_found")
+SAMPLING_STATUSES = ("converged", "not_found")
 PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "EST", "BITstar")
 MOTION_RESOLUTION = 0.005  # largest change of any joint between two states checked along a motion
 MIN_RESOLUTION = 0.0005  # the finest it gets, for a start or goal with little clearance to spare
@@ -79,13 +80,13 @@ def available() -> bool:
 
 
 @dataclass(frozen=True, eq=False)
-class SamplingPlan(Plan):
-    """A :class:`~scara_course.Plan` from :func:`plan_sampling`, with OMPL's figures.
+class SamplingPlan(PlanResult):
+    """A :class:`~scara_course.planning.plans.PlanResult` from :func:`plan_sampling`, with OMPL's figures.
 
     Attributes
     ----------
-    path, status, escapes, escape_rows, field, settings, elapsed, goal_in_influence, backend
-        As in :class:`~scara_course.Plan` (``backend`` names the planner's machinery).
+    path, status, field, settings, elapsed, goal_in_influence, backend
+        As in :class:`~scara_course.planning.plans.PlanResult`; ``status`` is one of :data:`SAMPLING_STATUSES`.
     planner : str
         The OMPL planner used.
     waypoints : ndarray, shape (K, 3)
@@ -106,7 +107,7 @@ class SamplingPlan(Plan):
     validity_time: float = 0.0
 
     def to_dict(self) -> dict:
-        """:meth:`Plan.to_dict` plus OMPL's timings and counts."""
+        """:meth:`PlanResult.to_dict` plus OMPL's timings and counts."""
         return {**super().to_dict(), "planner": self.planner, "planning_time": self.planning_time,
                 "simplify_time": self.simplify_time, "validity_checks": self.validity_checks,
                 "validity_time": self.validity_time}
@@ -115,21 +116,19 @@ class SamplingPlan(Plan):
 def _space(ob, arm):
     """The state space: SO(2) for a free revolute joint, a bounded real line otherwise; and which is which."""
     space = ob.CompoundStateSpace()
-    parts, periodic = [], []
-    for (low, high), revolute in zip(arm.limits, REVOLUTE, strict=True):
-        if revolute and high - low >= 2 * math.pi:
+    parts = []
+    for (low, high), wraps in zip(arm.limits, arm.periodic, strict=True):
+        if wraps:
             part = ob.SO2StateSpace()
-            periodic.append(True)
         else:
             part = ob.RealVectorStateSpace(1)
             bounds = ob.RealVectorBounds(1)
             bounds.setLow(float(low))
             bounds.setHigh(float(high))
             part.setBounds(bounds)
-            periodic.append(False)
         space.addSubspace(part, 1.0)
         parts.append(part)
-    return space, parts, tuple(periodic)
+    return space, parts, arm.periodic
 
 
 def _read(state, periodic) -> np.ndarray:
@@ -139,7 +138,7 @@ def _read(state, periodic) -> np.ndarray:
 def _write(state, q, periodic) -> None:
     for i, wraps in enumerate(periodic):
         if wraps:
-            state[i].value = float((q[i] + math.pi) % (2 * math.pi) - math.pi)
+            state[i].value = float(wrap_angle(q[i]))
         else:
             state[i][0] = float(q[i])
 
@@ -201,12 +200,12 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
     arm, obstacles, goal = field_.arm, field_.obstacles, field_.goal
     # accepted states keep this much to spare, so that the unchecked stretches between them keep clearance;
     # a start or goal with less to spare gets a finer resolution (down to MIN_RESOLUTION) to match it
-    speed = body_speed(arm) * math.sqrt(3.0) / 2.0
+    speed = arm.speed_bound * math.sqrt(3.0) / 2.0
     ends_spare = float(np.min(body_clearance(arm, np.array([start, goal]), obstacles))) - clearance
     resolution = min(MOTION_RESOLUTION, max(MIN_RESOLUTION, ends_spare / speed))
     spare = speed * resolution
     needed = clearance + spare
-    ends = [np.where(REVOLUTE, (q + math.pi) % (2 * math.pi) - math.pi, q) for q in (start, goal)]
+    ends = [np.where(REVOLUTE, wrap_angle(q), q) for q in (start, goal)]
     counter = {"calls": 0, "time": 0.0}
 
     def is_valid(state) -> bool:
@@ -260,7 +259,7 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
             path = start[None]
     settings = {"planner": planner, "clearance": clearance, "time_limit": time_limit, "seed": seed,
                 "simplify": bool(simplify), "motion_resolution": resolution}
-    return SamplingPlan(path=path, status=status, escapes=0, escape_rows=(), field=field_, settings=settings,
+    return SamplingPlan(path=path, status=status, field=field_, settings=settings,
                         elapsed=time.perf_counter() - t0, backend="ompl", planner=planner, waypoints=waypoints,
                         planning_time=planning_time, simplify_time=simplify_time,
                         validity_checks=counter["calls"], validity_time=counter["time"])

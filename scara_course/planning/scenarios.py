@@ -23,23 +23,33 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import validate_configuration
+from ..arm.kinematics import Scara
 from ..errors import InputTypeError, InputValueError, ScenarioError
 from .fields import Field, field_from_gains
-from ..arm.kinematics import Scara
 from .planner import Plan, plan
-from .settings import GAIN_KEYS, SCENARIO_KEYS, DescentSettings, Gains
+from .settings import SCENARIO_KEYS, DescentSettings, Gains, settings_from, takes_settings
 
-__all__ = ["REQUIRED_KEYS", "Scenario", "seed_free", "seed_obstacles"]
+__all__ = ["REQUIRED_KEYS", "TRAP_GOAL", "TRAP_START", "Scenario", "seed_free", "seed_obstacles", "seed_trap"]
 
 REQUIRED_KEYS = ("start", "goal", "obstacles")
 REPORT_START = (0.0, 0.0873, 0.01)  # Table 3
 REPORT_GOAL = (math.pi / 2, 2 * math.pi / 3, 0.3)
 REPORT_OBSTACLES = ((0.898, 0.397, 0.248), (0.58, 0.8, 0.2), (-0.58, 0.4, 0.0))  # Table 4
+# the course's trap (notebooks 07 and 11, the head-to-head): theta1 from -0.8 to 0.8 under a lamp
+TRAP_START = (-0.8, 0.9, 0.1)
+TRAP_GOAL = (0.8, 0.9, 0.1)
+TRAP_HEIGHT = 0.1  # the lamp's height above the circle O2 moves on
 
 
-@dataclass(frozen=True, eq=False)
+@takes_settings(Gains, DescentSettings, exclude=("backend",))
+@dataclass(frozen=True, eq=False, init=False)
 class Scenario:
     """A complete planning problem; ``Scenario.plan()`` runs it.
+
+    It holds the arm, start, goal and obstacles, and its settings as two objects, ``gains``
+    and ``descent``; each setting also reads as an attribute (``scenario.rho0``) and is a
+    keyword of the constructor, as in :func:`scara_course.plan` (everything but ``backend``,
+    which is the machine's business, not the problem's).
 
     Parameters
     ----------
@@ -47,72 +57,38 @@ class Scenario:
     obstacles : array_like, shape (M, 3)
     arm : Scara
     name, description : str
-    zeta, eta, rho0, alpha, eps, max_iters, control_points, escape, seed, switch_distance, eta_body
-        As in :func:`scara_course.planning.planner.plan`.
-    max_escapes, walk_steps, walk_size, stuck_window, stuck_progress, contact
-        As in :func:`scara_course.planning.planner.plan` (escape and stuck-test settings).
-    repulsion, goal_power
-        As in :func:`scara_course.planning.planner.plan` (goal-aware repulsion).
+    gains : Gains, optional
+        The field's gains (default: the report's); a keyword below changes one field.
+    descent : DescentSettings, optional
+        The descent's settings (default: the report's); a keyword below changes one field.
+    {settings}
     """
 
     start: np.ndarray
     goal: np.ndarray
-    obstacles: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros((0, 3)))
-    arm: Scara = dataclasses.field(default_factory=Scara)
-    name: str = "custom"
-    description: str = ""
-    # the defaults are read from the settings' one home, scara_course.planning.settings
-    zeta: tuple = Gains.zeta
-    eta: tuple = Gains.eta
-    rho0: float | tuple = Gains.rho0
-    alpha: float = DescentSettings.alpha
-    eps: float | None = DescentSettings.eps
-    max_iters: int = DescentSettings.max_iters
-    control_points: str = Gains.control_points
-    escape: bool = DescentSettings.escape
-    seed: int = DescentSettings.seed
-    switch_distance: float | None = Gains.switch_distance
-    eta_body: float = Gains.eta_body
-    max_escapes: int = DescentSettings.max_escapes
-    walk_steps: int = DescentSettings.walk_steps
-    walk_size: float = DescentSettings.walk_size
-    stuck_window: int = DescentSettings.stuck_window
-    stuck_progress: float = DescentSettings.stuck_progress
-    contact: float = DescentSettings.contact
-    repulsion: str = Gains.repulsion
-    goal_power: float = Gains.goal_power
+    obstacles: np.ndarray
+    arm: Scara
+    name: str
+    description: str
+    gains: Gains
+    descent: DescentSettings
 
-    def __post_init__(self):
-        set_ = object.__setattr__
-        if self.arm is None:
-            set_(self, "arm", Scara())
-        set_(self, "start", validate_configuration(self.start, "start", allow_batch=False))
-        for key in ("name", "description"):
-            if not isinstance(getattr(self, key), str):
-                raise InputTypeError(f"{key} must be a string, got {getattr(self, key)!r}")
-        gains = Gains(**{key: getattr(self, key) for key in GAIN_KEYS})
-        settings = DescentSettings(**{key: getattr(self, key) for key in SCENARIO_KEYS if key not in GAIN_KEYS})
-        field_ = field_from_gains(self.goal, self.obstacles, self.arm, gains)
+    def __init__(self, start, goal, obstacles=(), arm=None, name="custom", description="", *,
+                 gains: Gains | None = None, descent: DescentSettings | None = None, **settings):
+        gains, descent = settings_from(settings, gains, descent, where="Scenario()", keys=SCENARIO_KEYS)
+        arm = Scara() if arm is None else arm
+        start = validate_configuration(start, "start", allow_batch=False)
+        for key, value in (("name", name), ("description", description)):
+            if not isinstance(value, str):
+                raise InputTypeError(f"{key} must be a string, got {value!r}")
+        field_ = field_from_gains(goal, obstacles, arm, gains)
         # a file whose start or goal the arm cannot reach is refused when read, not when planned
-        self.arm.validate_limits(self.start, "start")
-        self.arm.validate_limits(field_.goal, "goal")
-        # store the validated, plain Python values: what to_json writes and from_json reads back, exactly
-        set_(self, "goal", field_.goal)
-        set_(self, "obstacles", field_.obstacles)
-        for source in (gains, settings):
-            for key, value in source.keywords().items():
-                if key != "backend":
-                    set_(self, key, value)
-
-    @property
-    def gains(self) -> Gains:
-        """This scenario's gains, a :class:`~scara_course.planning.settings.Gains`."""
-        return Gains(**{key: getattr(self, key) for key in GAIN_KEYS})
-
-    @property
-    def descent(self) -> DescentSettings:
-        """This scenario's descent settings, a :class:`~scara_course.planning.settings.DescentSettings`."""
-        return DescentSettings(**{key: getattr(self, key) for key in SCENARIO_KEYS if key not in GAIN_KEYS})
+        arm.validate_limits(start, "start")
+        arm.validate_limits(field_.goal, "goal")
+        # the validated values: what to_json writes and from_json reads back, exactly
+        for key, value in (("start", start), ("goal", field_.goal), ("obstacles", field_.obstacles), ("arm", arm),
+                           ("name", name), ("description", description), ("gains", gains), ("descent", descent)):
+            object.__setattr__(self, key, value)
 
     @property
     def field(self) -> Field:
@@ -120,7 +96,7 @@ class Scenario:
         return field_from_gains(self.goal, self.obstacles, self.arm, self.gains)
 
     def plan_keywords(self) -> dict:
-        """The keywords this scenario passes to :func:`plan`: every setting but ``backend``."""
+        """Every setting of this scenario by name (all but ``backend``): what :meth:`plan` passes on."""
         return {key: getattr(self, key) for key in SCENARIO_KEYS}
 
     def plan(self, **overrides) -> Plan:
@@ -133,8 +109,7 @@ class Scenario:
             included (for example ``control_points="links"``).
         """
         kwargs = {"start": self.start, "goal": self.goal, "obstacles": self.obstacles, "arm": self.arm,
-                  **self.plan_keywords()}
-        kwargs.update(overrides)
+                  "gains": self.gains, "descent": self.descent, **overrides}
         return plan(**kwargs)
 
     def replace(self, **changes) -> Scenario:
@@ -232,7 +207,7 @@ class Scenario:
         """
         if not isinstance(data, dict):
             raise ScenarioError(f"a scenario must be a JSON object, got {type(data).__name__}")
-        known = {f.name for f in dataclasses.fields(cls)}
+        known = {"name", "description", "arm", *REQUIRED_KEYS, *SCENARIO_KEYS}
         unknown = sorted(set(data) - known)
         if unknown:
             raise ScenarioError(f"unknown scenario key {unknown[0]!r}; known keys: {', '.join(sorted(known))}")
@@ -249,6 +224,17 @@ class Scenario:
             return cls(**kwargs)
         except (InputValueError, InputTypeError) as exc:
             raise ScenarioError(f"scenario key {_key_of(exc, kwargs)!r}: {exc}") from None
+
+
+def _setting(key: str) -> property:
+    owner = "gains" if key in Gains.__dataclass_fields__ else "descent"
+    return property(lambda self: getattr(getattr(self, owner), key),
+                    doc=f"This scenario's ``{key}`` (``scenario.{owner}.{key}``).")
+
+
+for _key in SCENARIO_KEYS:  # scenario.rho0, scenario.alpha, ...: read through to gains and descent
+    setattr(Scenario, _key, _setting(_key))
+del _key
 
 
 def _numbers(value, key):
@@ -316,3 +302,17 @@ def seed_obstacles() -> Scenario:
     """The report's second run (§4.2): the three obstacles of Table 4, eta = 0.5, rho0 = 0.2."""
     return Scenario(start=REPORT_START, goal=REPORT_GOAL, obstacles=REPORT_OBSTACLES, name="seed-obstacles",
                     description="The report's plan among three obstacles (section 4.2): 34,793 steps.")
+
+
+def seed_trap() -> Scenario:
+    """The course's trap: a point obstacle (a "lamp") 0.1 m above the elbow's circle, at theta1 = 0.
+
+    The arm goes from theta1 = -0.8 to 0.8 (:data:`TRAP_START`, :data:`TRAP_GOAL`). The links pass
+    0.1 m under the lamp and never touch it, but O2 crosses its influence on the short way: the
+    potential has a ridge along theta1 and the descent stops in front of it, in a true local minimum
+    (notebook 07 finds it with Newton's method: the Hessian there is positive definite). A planner
+    that asks only for clearance goes straight under the lamp.
+    """
+    arm = Scara()
+    return Scenario(start=TRAP_START, goal=TRAP_GOAL, obstacles=[(arm.a1, 0.0, arm.d1 + TRAP_HEIGHT)], name="trap",
+                    description="notebook 07's lamp: a local minimum in front of a ridge the body passes under")

@@ -7,10 +7,14 @@ Two frozen dataclasses, in the manner of matplotlib's validated ``rcParams``:
 * :class:`DescentSettings`: how the descent walks it (``alpha``, ``eps``, ``max_iters``, the
   stuck test, the escape walks, ``contact``, ``backend``).
 
-Every entry point takes its defaults and its checks from here: :func:`scara_course.plan`,
-:func:`scara_course.plan_many`, :class:`scara_course.Scenario`, :func:`scara_course.planning.fields.potential`
-and :func:`~scara_course.planning.fields.torque`, the explorer and the maps. Building one validates
-it, so an instance is always good to plan with::
+Every entry point takes its keywords, defaults, checks and their documentation from here:
+:func:`scara_course.plan`, :func:`scara_course.plan_many`, :class:`scara_course.Scenario`,
+:func:`~scara_course.planning.fields.make_field`, :func:`~scara_course.planning.fields.potential` and
+:func:`~scara_course.planning.fields.torque` are declared with :func:`takes_settings`, which gives them
+one keyword-only parameter per field (a real :func:`inspect.signature`, for tab completion and the
+docs) and :func:`settings_from`, which checks the names and builds the objects. A new setting is one
+field here and one line of its docstring. Building one validates it, so an instance is always good to
+plan with::
 
     >>> Gains(zeta=(4.0, 2.5)).zeta
     (4.0, 2.5)
@@ -21,7 +25,9 @@ it, so an instance is always good to plan with::
 from __future__ import annotations
 
 import dataclasses
+import inspect
 import numbers
+import textwrap
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,7 +42,8 @@ from .._validation import (
 )
 from ..errors import InputTypeError, InputValueError
 
-__all__ = ["BACKENDS", "CONTROL_POINTS", "DESCENT_KEYS", "GAIN_KEYS", "MAX_ITERS", "DescentSettings", "Gains"]
+__all__ = ["BACKENDS", "CONTROL_POINTS", "DESCENT_KEYS", "GAIN_KEYS", "MAX_ITERS", "SCENARIO_KEYS", "DescentSettings",
+           "Gains", "settings_from", "takes_settings"]
 
 CONTROL_POINTS = ("origins", "links")
 REPULSIONS = ("classic", "goal-aware")
@@ -44,7 +51,8 @@ BACKENDS = ("auto", "python", "numba")
 MAX_ITERS = 10_000_000  # the path buffer is allocated up front: 10 million steps is 240 MB
 
 
-def _is_number(value) -> bool:
+def _is_scalar(value) -> bool:
+    """One value rather than a sequence (what kind of value is :func:`validate_scalar`'s to judge)."""
     if isinstance(value, np.ndarray):
         return value.ndim == 0
     return value is None or isinstance(value, (numbers.Number, np.generic, str, bytes))
@@ -90,7 +98,7 @@ class Gains:
         set_ = object.__setattr__
         set_(self, "zeta", validate_gains(self.zeta, "zeta", 2))
         set_(self, "eta", validate_gains(self.eta, "eta", 2))
-        if _is_number(self.rho0):
+        if _is_scalar(self.rho0):
             set_(self, "rho0", validate_scalar(self.rho0, "rho0", low=0.0, low_inclusive=False))
         else:
             radii = _as_real_array(self.rho0, "rho0", "one number or one number per obstacle")
@@ -212,3 +220,89 @@ GAIN_KEYS = tuple(f.name for f in dataclasses.fields(Gains))
 DESCENT_KEYS = tuple(f.name for f in dataclasses.fields(DescentSettings))
 # what a scenario or the explorer carries: everything but the backend, which is the machine's business
 SCENARIO_KEYS = GAIN_KEYS + tuple(key for key in DESCENT_KEYS if key != "backend")
+_OWNER = {**dict.fromkeys(GAIN_KEYS, Gains), **dict.fromkeys(DESCENT_KEYS, DescentSettings)}
+
+
+def _parameters_section(cls) -> str:
+    """The entries of the Parameters section of a settings class's docstring (the section ends it)."""
+    return inspect.cleandoc(cls.__doc__).split("Parameters\n----------\n", 1)[1].strip("\n")
+
+
+def settings_from(settings: dict, gains: Gains | None = None, descent: DescentSettings | None = None, *,
+                  where: str, keys=GAIN_KEYS + DESCENT_KEYS) -> tuple[Gains, DescentSettings]:
+    """The :class:`Gains` and :class:`DescentSettings` of an entry point's keywords, checked by name.
+
+    Parameters
+    ----------
+    settings : dict
+        Keyword arguments, each a field of :class:`Gains` or :class:`DescentSettings`.
+    gains, descent : Gains, DescentSettings, optional
+        What the keywords change (default: the report's settings).
+    where : str
+        The entry point, for the error message (``"plan()"``).
+    keys : tuple of str
+        The settings this entry point takes.
+
+    Returns
+    -------
+    (Gains, DescentSettings)
+
+    Raises
+    ------
+    InputTypeError
+        A keyword that is no setting of this entry point, or gains/descent of the wrong type.
+    """
+    unknown = [key for key in settings if key not in keys]
+    if unknown:
+        raise InputTypeError(f"{where} got an unexpected keyword argument {unknown[0]!r}; its settings are "
+                             f"the fields of Gains and DescentSettings: {', '.join(keys)}")
+    for value, cls, name in ((gains, Gains, "gains"), (descent, DescentSettings, "descent")):
+        if value is not None and not isinstance(value, cls):
+            raise InputTypeError(f"{name} must be a {cls.__name__}, got {value!r}")
+    gains, descent = gains or Gains(), descent or DescentSettings()
+    changes = {Gains: {}, DescentSettings: {}}
+    for key, value in settings.items():
+        changes[_OWNER[key]][key] = value
+    return (gains.replace(**changes[Gains]) if changes[Gains] else gains,
+            descent.replace(**changes[DescentSettings]) if changes[DescentSettings] else descent)
+
+
+def takes_settings(*classes, exclude: tuple = ()):
+    """Declare an entry point's settings: one keyword-only parameter per field of ``classes``.
+
+    The decorated function is written ``def f(..., **settings)`` and reads them with
+    :func:`settings_from`; its :func:`inspect.signature` shows every field with its default
+    instead of ``**settings``, and ``{settings}`` in its docstring becomes the fields' entries
+    from the classes' own docstrings (one home for the words too).
+
+    Parameters
+    ----------
+    *classes : type
+        :class:`Gains` and/or :class:`DescentSettings`.
+    exclude : tuple of str
+        Fields the entry point does not take (or documents itself).
+    """
+    def decorate(target):
+        # a class: its __init__ takes the settings, its own docstring documents them
+        func = target.__init__ if inspect.isclass(target) else target
+        signature = inspect.signature(func)
+        own = [p for p in signature.parameters.values() if p.kind is not inspect.Parameter.VAR_KEYWORD]
+        taken = [f for cls in classes for f in dataclasses.fields(cls) if f.name not in exclude]
+        func.__signature__ = signature.replace(parameters=own + [
+            inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default, annotation=f.type)
+            for f in taken])
+        entries = "\n".join(_parameters_section(cls) for cls in classes)
+        if exclude:  # drop the entries of the excluded fields (an entry: a name line and its indented lines)
+            kept, keep = [], True
+            for line in entries.splitlines():
+                if line and not line.startswith(" "):
+                    keep = not {n.strip() for n in line.split(":")[0].split(",")} <= set(exclude)
+                if keep:
+                    kept.append(line)
+            entries = "\n".join(kept)
+        line = next(line for line in target.__doc__.splitlines() if "{settings}" in line)
+        indent = line[: len(line) - len(line.lstrip())]  # the docstring's own (3.13 strips it at compile time)
+        target.__doc__ = target.__doc__.replace("{settings}", textwrap.indent(entries, indent).lstrip())
+        return target
+
+    return decorate

@@ -41,17 +41,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..arm._generated import body_points_array
 from .._validation import validate_int, validate_scalar
-from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
 from ..arm.geometry import body_distances
-from .planner import STATUSES, Plan, plan_many
+from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
+from .planner import DESCENT_STATUSES, Plan, plan_many
 from .scenarios import Scenario
 
 __all__ = ["COLLISION", "ObstacleSweep", "min_body_clearance", "obstacle_sweep"]
 
 COLLISION = "collision"  # the status of a cell whose start or goal touches the moved obstacle
-SWEEP_STATUSES = (*STATUSES, COLLISION)
+SWEEP_STATUSES = (*DESCENT_STATUSES, COLLISION)
 _BATCH = 64  # problems per plan_many call: bounds the memory held by their paths
 
 
@@ -69,7 +68,7 @@ class ObstacleSweep:
     index : int
         Which obstacle of the scenario moved.
     status : ndarray of str, shape (ny, nx)
-        A planner status (:data:`scara_course.planning.planner.STATUSES`) or ``"collision"``.
+        A planner status (:data:`scara_course.planning.planner.DESCENT_STATUSES`) or ``"collision"``.
     iterations : ndarray of int, shape (ny, nx)
         Steps taken; -1 where nothing was planned.
     escapes : ndarray of int, shape (ny, nx)
@@ -269,7 +268,3 @@ def min_body_clearance(plan_: Plan) -> float:
         inf without obstacles.
     """
     return plan_.min_body_clearance  # Plan.nearest_rows measures it this way: one home
-
-
-def _body_points(*args):
-    return body_points_array(*args)

@@ -24,12 +24,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..arm import _generated as gen
 from .._validation import validate_configuration, validate_int, validate_scalar
-from ..errors import InputTypeError, InputValueError
-from ..planning.fields import Field, repulsive_potential
+from ..arm import _generated as gen
 from ..arm.geometry import body_distances, closest_on_segment
 from ..arm.kinematics import Scara, wrap_angle
+from ..errors import InputTypeError, InputValueError
+from ..planning.fields import Field, repulsive_potential
 
 __all__ = [
     "Approach",

@@ -35,14 +35,14 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
-from . import maps
 from .._validation import validate_choice, validate_configuration, validate_int
-from ..errors import InputTypeError, InputValueError
 from ..arm.geometry import SEGMENT_LABELS
 from ..arm.kinematics import Scara, joint_difference
-from ..planning.planner import Plan
-from ..planning.scenarios import REPORT_GOAL, REPORT_START, Scenario
+from ..errors import InputTypeError, InputValueError
 from ..motion.trajectory import cycloidal
+from ..planning.plans import PlanResult
+from ..planning.scenarios import REPORT_GOAL, REPORT_START, Scenario
+from . import maps
 
 __all__ = [
     "animate",
@@ -74,13 +74,10 @@ _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more poin
 
 
 # -- helpers ---------------------------------------------------------------------------------
-def _plan_type():
-    return Plan
-
-
 def _validate_plan(plan, name: str = "plan"):
-    if not isinstance(plan, _plan_type()):
-        raise InputTypeError(f"{name} must be a scara_course.Plan (from plan() or Scenario.plan()), "
+    if not isinstance(plan, PlanResult):
+        raise InputTypeError(f"{name} must be a plan (a scara_course.Plan from plan() or Scenario.plan(), or "
+                             f"another planner's PlanResult), "
                              f"got {type(plan).__name__}")
     return plan
 
@@ -635,7 +632,7 @@ def plot_joints(plan, *, axes=None) -> Figure:
         top.axhline(goal[j], color=color, linestyle="--", linewidth=1, label=f"goal {name}")
     bottom.plot(rows, q[:, 2], color="C2", label="$d_3$")
     bottom.axhline(plan.goal[2], color="C2", linestyle="--", linewidth=1, label="goal $d_3$")
-    for k, row in enumerate(plan.escape_rows):
+    for k, row in enumerate(getattr(plan, "escape_rows", ())):  # a descent's Plan only
         for a in axes:
             a.axvline(row, color="0.5", linestyle=":", linewidth=1, label="random walk" if k == 0 else None)
     top.set_ylabel("angle (rad)")
@@ -868,7 +865,7 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
         _root(ax).colorbar(out["image"], ax=ax, shrink=0.85, extend="max",
                            label=f"potential U at $d_3$ = {grid.d3:.3g} m (log scale)")
     span = (float(grid.theta1[0]), float(grid.theta1[0]) + 2 * math.pi)
-    if path and isinstance(source, _plan_type()):
+    if path and isinstance(source, PlanResult):
         rows = _rows(len(source.path))
         line = maps.split_wrapped(source.path[rows, :2], span)
         out["path"] = ax.plot(line[:, 0], line[:, 1], color="white", linewidth=2.0, label="path (projected)")[0]
@@ -963,7 +960,7 @@ def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap
     if len(obstacles):
         out["obstacles"] = ax.plot(obstacles[:, 0], obstacles[:, 1], marker="o", linestyle="none", color="k",
                                    markerfacecolor="C3", label="obstacles")[0]
-    if path and isinstance(source, _plan_type()):
+    if path and isinstance(source, PlanResult):
         origins = field.arm.origins(source.path[_rows(len(source.path))])
         out["O2"] = ax.plot(*origins[:, 2, :2].T, color=O2_COLOR, linestyle="--", linewidth=1.3,
                             label="trace of $O_2$ (at z = $d_1$, projected)")[0]
@@ -1004,7 +1001,7 @@ def potential_map(plan_or_scenario, *, d3=None, n=200, z=None, figsize=(13.0, 5.
     -------
     Figure
     """
-    if not isinstance(plan_or_scenario, (_plan_type(), Scenario)):
+    if not isinstance(plan_or_scenario, (PlanResult, Scenario)):
         raise InputTypeError(f"plan_or_scenario must be a Plan or a Scenario, got {type(plan_or_scenario).__name__}")
     fig, (left, right) = plt.subplots(1, 2, figsize=figsize, layout="constrained")
     cspace_map(left, plan_or_scenario, d3=d3, n=n)

@@ -51,11 +51,11 @@ from matplotlib.figure import Figure
 from matplotlib.legend import Legend
 from matplotlib.text import Text
 
-from . import plotting
 from .._validation import validate_obstacles
 from ..errors import INPUT_ERRORS, InputTypeError
 from ..planning.planner import plan as run_plan
 from ..planning.scenarios import Scenario, seed_obstacles
+from . import plotting
 
 __all__ = ["ObstacleExplorer", "obstacle_explorer"]
 
