@@ -9,7 +9,7 @@ Everything runs on 127.0.0.1 and is torn down by PID before the script ends, als
    course's repository URL is redirected by git's ``insteadOf`` to a bare clone of this checkout, so
    nothing leaves the machine. The pull goes through nbgitpuller's own API, as its page's script does.
 4. Each student, at the same time, runs ``notebooks/06_gradient_descent.ipynb`` cell by cell on their
-   own kernel through the kernel websocket (jupyter_kernel_client), then one explorer update
+   own kernel through the kernel websocket (KernelChannel, the protocol a browser tab speaks), then one explorer update
    (``kernel_start_s``, ``notebook_s``, ``explorer_update_s``; ``peak_rss_mib`` of server and kernel).
 5. Nothing lost: a student's edit to the notebook survives a restart of their server and of the hub,
    and pulling the course again, after the instructor pushed a change, keeps it (and brings the change).
@@ -393,16 +393,17 @@ class Student:
 
     def run_notebook(self, course: str) -> dict:
         """Notebook 06 cell by cell, then one explorer update, on a kernel of this student's own."""
-        from jupyter_kernel_client import JupyterKernelClient
-
         notebook = self.contents(f"{course}/{NOTEBOOK}")["content"]
         folder = f"{course}/{pathlib.PurePosixPath(NOTEBOOK).parent}"
-        # JupyterHub 5+ refuses a ?token= websocket: the token goes in the Authorization header
-        client = JupyterKernelClient(server_url=self.base, token=None, headers=self.headers)
         result = {}
         with PeakRss(self.server_process()) as rss:
             t0 = time.perf_counter()
-            client.start(path=folder, timeout=120)
+            kernel = requests.post(f"{self.base}/api/kernels", headers=self.headers, timeout=120,
+                                   json={"name": "python3", "path": folder})
+            kernel.raise_for_status()
+            kernel_id = kernel.json()["id"]
+            # JupyterHub 5+ refuses a ?token= websocket: the token goes in the Authorization header
+            client = KernelChannel(self.base, kernel_id, self.headers)
             try:
                 first = client.execute("import os; print(os.getcwd())", timeout=120)
                 result["kernel_start_s"] = time.perf_counter() - t0
@@ -428,9 +429,72 @@ class Student:
                 text = "".join(o.get("text", "") for o in reply["outputs"] if o.get("name") == "stdout")
                 result["explorer_update_s"] = json.loads(text.strip().splitlines()[-1])["explorer_update_s"]
             finally:
-                client.stop(shutdown_kernel=True, timeout=60)
+                client.close()
+                requests.delete(f"{self.base}/api/kernels/{kernel_id}", headers=self.headers, timeout=60)
         result["peak_rss_mib"] = rss.peak / 2**20
         return result
+
+
+# -- the kernel client: a kernel's websocket, as a browser tab speaks it -------------------------
+class KernelChannel:
+    """``/api/kernels/<id>/channels``: the Jupyter messaging protocol (5.3) as JSON over one websocket.
+
+    What JupyterLab and Voila speak from a browser tab, and the benchmark's only kernel client: a
+    request goes out on the shell channel; its outputs come back on iopub, its reply on shell.
+    """
+
+    def __init__(self, base_url: str, kernel_id: str, headers: dict | None = None):
+        import websocket
+
+        self.session = uuid.uuid4().hex
+        self.ws = websocket.create_connection(
+            f"ws{base_url[4:]}/api/kernels/{kernel_id}/channels?session_id={self.session}", timeout=HTTP_TIMEOUT,
+            header=[f"{key}: {value}" for key, value in (headers or {}).items()])
+
+    def send(self, msg_type: str, content: dict) -> str:
+        msg_id = uuid.uuid4().hex
+        self.ws.send(json.dumps({"header": {"msg_id": msg_id, "msg_type": msg_type, "username": "student",
+                                            "session": self.session, "date": datetime.datetime.now().isoformat(),
+                                            "version": "5.3"},
+                                 "parent_header": {}, "metadata": {}, "content": content, "channel": "shell"}))
+        return msg_id
+
+    def _messages(self, msg_id: str, timeout: float):
+        """The messages answering ``msg_id``, until ``timeout`` seconds have passed."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            message = json.loads(self.ws.recv())
+            if message.get("parent_header", {}).get("msg_id") == msg_id:
+                yield message
+        raise ClassroomError(f"no answer to {msg_id} within {timeout:g} s")
+
+    def kernel_info(self, timeout: float = HTTP_TIMEOUT) -> dict:
+        msg_id = self.send("kernel_info_request", {})
+        return next(m for m in self._messages(msg_id, timeout) if m.get("channel") == "shell")["content"]
+
+    def execute(self, code: str, timeout: float) -> dict:
+        """Run code: ``{"status": "ok" | "error" | ..., "outputs": [nbformat-like outputs]}``."""
+        msg_id = self.send("execute_request", {"code": code, "silent": False, "store_history": True,
+                                               "user_expressions": {}, "allow_stdin": False, "stop_on_error": True})
+        outputs, status, idle = [], None, False
+        for message in self._messages(msg_id, timeout):
+            kind, content = message["header"]["msg_type"], message["content"]
+            if message.get("channel") == "shell" and kind == "execute_reply":
+                status = content["status"]
+            elif kind == "status":
+                idle = content["execution_state"] == "idle"
+            elif kind == "stream":
+                outputs.append({"output_type": "stream", "name": content["name"], "text": content["text"]})
+            elif kind in ("display_data", "execute_result"):
+                outputs.append({"output_type": kind, "data": content["data"]})
+            elif kind == "error":
+                outputs.append({"output_type": "error", "ename": content["ename"], "evalue": content["evalue"]})
+            if status is not None and idle:
+                return {"status": status, "outputs": outputs}
+        raise AssertionError("unreachable")  # _messages raises on timeout
+
+    def close(self) -> None:
+        self.ws.close()
 
 
 # -- Voila -------------------------------------------------------------------------------------
@@ -438,29 +502,17 @@ def voila_kernel_freed(url: str, kernel_id: str) -> bool:
     return requests.get(f"{url}/api/kernels/{kernel_id}", timeout=HTTP_TIMEOUT).status_code == 404
 
 
-def open_tab(url: str, kernel_id: str):
+def open_tab(url: str, kernel_id: str) -> KernelChannel:
     """What a browser tab does once the page is in: connect to the kernel's websocket and ask for its info.
 
-    Returns the open websocket; closing it is closing the tab.
+    Returns the open channel; closing it is closing the tab.
     """
-    import websocket
-
-    ws = websocket.create_connection(f"ws{url[4:]}/api/kernels/{kernel_id}/channels?session_id={uuid.uuid4().hex}",
-                                     timeout=HTTP_TIMEOUT)
+    channel = KernelChannel(url, kernel_id)
     try:
-        msg_id = uuid.uuid4().hex
-        ws.send(json.dumps({"header": {"msg_id": msg_id, "msg_type": "kernel_info_request", "username": "student",
-                                       "session": uuid.uuid4().hex, "date": datetime.datetime.now().isoformat(),
-                                       "version": "5.3"},
-                            "parent_header": {}, "metadata": {}, "content": {}, "channel": "shell"}))
-        deadline = time.monotonic() + HTTP_TIMEOUT
-        while time.monotonic() < deadline:
-            message = json.loads(ws.recv())
-            if message.get("parent_header", {}).get("msg_id") == msg_id and message.get("channel") == "shell":
-                return ws
-        raise ClassroomError(f"kernel {kernel_id} did not answer kernel_info_request")
+        channel.kernel_info()
+        return channel
     except BaseException:
-        ws.close()
+        channel.close()
         raise
 
 

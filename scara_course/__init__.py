@@ -14,41 +14,14 @@ The names a notebook needs are re-exported here (``sc.plan``, ``sc.Scara``, ...)
 """
 
 
-from . import _moved, arm, course, motion, planning, views  # noqa: F401  (sc.planning.fields, ... once imported)
+from . import _moved, arm, course, errors, motion, planning, views  # noqa: F401  (sc.planning.fields, ...)
 from .arm.kinematics import Scara
-from .errors import (
-    CollisionError,
-    DegreesWarning,
-    GoalInfluenceWarning,
-    InputTypeError,
-    InputValueError,
-    JointLimitError,
-    LibraryAnswerError,
-    ScenarioError,
-    UnreachableError,
-)
+from .errors import *  # noqa: F403  the exceptions and warnings (errors.__all__)
 from .planning.planner import Plan, plan, plan_many
 from .planning.scenarios import Scenario, seed_free, seed_obstacles, seed_trap
 
-__all__ = [
-    "CollisionError",
-    "DegreesWarning",
-    "GoalInfluenceWarning",
-    "InputTypeError",
-    "InputValueError",
-    "JointLimitError",
-    "LibraryAnswerError",
-    "Plan",
-    "Scara",
-    "Scenario",
-    "ScenarioError",
-    "UnreachableError",
-    "plan",
-    "plan_many",
-    "seed_free",
-    "seed_obstacles",
-    "seed_trap",
-]
+__all__ = [*errors.__all__, "Plan", "Scara", "Scenario", "plan", "plan_many", "seed_free", "seed_obstacles",
+           "seed_trap"]
 
 __version__ = "0.1.0"
 

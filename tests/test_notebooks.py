@@ -210,6 +210,14 @@ def test_first_code_cell_installs_the_package_where_it_is_missing(path):
     assert code_cells(read(path))[0].source == FIRST_CELL.format(url=repository_url())
 
 
+@pytest.mark.parametrize("path", ALL, ids=ids(ALL))
+def test_no_cell_but_the_first_installs_a_package(path):
+    """Installing mid-notebook fails offline (the site's build) and changes a student's environment under them."""
+    later = [k for k, c in enumerate(code_cells(read(path)))
+             if k and re.search(r"^\s*[%!]\s*(pip|conda|uv)\b", c.source, re.M)]
+    assert later == []
+
+
 @pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
 def test_each_notebook_ends_with_a_summary_and_a_link_to_the_next(path):
     last = read(path).cells[-1]

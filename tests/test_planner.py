@@ -315,11 +315,11 @@ def test_random_obstacles_never_give_nan_and_always_end_with_a_status(start, goa
 
 
 def test_nearest_rows_equal_a_measure_of_every_row(obstacle_plan, links_plan):
-    from scara_course.planning import _engine
+    from scara_course.planning import plans
 
     escaped = seed_obstacles().replace(obstacles=[[0.898, 0.397, 0.248], [0.553, 0.226, 0.2], [-0.58, 0.4, 0.0]])
     for result in (obstacle_plan, links_plan, escaped.plan(escape=True, max_escapes=2, max_iters=40_000)):
-        full = _engine._path_distances(result.arm, result.path, result.obstacles)  # every row
+        full = plans._path_distances(result.arm, result.path, result.obstacles)  # every row
         for key, (rows, distances) in result.nearest_rows().items():
             np.testing.assert_array_equal(rows, full[key].argmin(axis=0))
             np.testing.assert_array_equal(distances, full[key].min(axis=0))

@@ -133,7 +133,8 @@ def test_function_level_imports_of_the_package_keep_a_heavy_library_out():
         for node in ast.walk(tree):
             if isinstance(node, ast.ImportFrom) and node.level and id(node) not in top_level:
                 base = _resolve(name, node)
-                targets = [base] if node.module else [f"{base}.{a.name}" if base else a.name for a in node.names]
+                names = [f"{base}.{a.name}" if base else a.name for a in node.names]  # submodules, or names in base
+                targets = [name if name in MODULES else base for name in names]
                 # an eager module (or a name of a package's __init__) is loaded already: no reason to wait
                 if all(t in eager or t not in MODULES for t in targets):
                     needless.append(f"{name}.py:{node.lineno} imports {targets} lazily")

@@ -434,10 +434,8 @@ def torque(q, goal, obstacles=(), *, arm=None, gains: Gains | None = None, **set
 
     Parameters
     ----------
-    q : array_like, shape (3,) or (N, 3)
-        Configuration(s) at which to evaluate.
-    goal, obstacles, arm, gains
-        As in :func:`make_field`.
+    q, goal, obstacles, arm, gains
+        As in :func:`potential`.
     {settings}
 
     Returns

@@ -174,12 +174,9 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
 
     Raises
     ------
-    InputValueError, InputTypeError
-        A bad argument; the message names it.
-    JointLimitError
-        start or goal beyond the joint limits.
-    CollisionError
-        start or goal with the body within ``clearance`` of an obstacle.
+    InputValueError, InputTypeError, JointLimitError, CollisionError
+        As :func:`~scara_course.planning.navigation.wavefront` raises them (the same checks of start,
+        goal, obstacles and clearance).
     ImportError
         OMPL is not installed (``pip install 'scara-course[plan]'``) or cannot be loaded.
     """

@@ -73,7 +73,7 @@ class Scenario:
     gains: Gains
     descent: DescentSettings
 
-    def __init__(self, start, goal, obstacles=(), arm=None, name="custom", description="", *,
+    def __init__(self, start, goal, obstacles=(), arm=None, *, name="custom", description="",
                  gains: Gains | None = None, descent: DescentSettings | None = None, **settings):
         gains, descent = settings_from(settings, gains, descent, where="Scenario()", keys=SCENARIO_KEYS)
         arm = Scara() if arm is None else arm

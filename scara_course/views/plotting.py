@@ -82,6 +82,12 @@ def _validate_plan(plan, name: str = "plan"):
     return plan
 
 
+def _artists_dict(artists) -> dict:
+    if not isinstance(artists, dict):
+        raise InputTypeError(f"artists must be a dict to fill with the drawn artists, got {type(artists).__name__}")
+    return artists
+
+
 def _root(ax) -> Figure:
     fig = ax.figure
     return fig if isinstance(fig, Figure) else fig.figure
@@ -397,7 +403,7 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
 
 # -- plans -------------------------------------------------------------------------------
 def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=True, legend=True, elev=24.0,
-              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis", _handles=None) -> Figure:
+              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis", artists=None) -> Figure:
     """A plan in 3D: start, ghosted goal, snapshots, traces of O2 and O3, obstacles, closest approaches.
 
     The arm is also drawn, highlighted, at the step where the body comes closest to the
@@ -428,7 +434,7 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
         Points around each sphere of influence (fewer draw faster).
     cmap : str or Colormap
         Colours of the snapshots, from the start (0) to the goal (1).
-    _handles : dict, optional
+    artists : dict, optional
         Filled with the artists by role, for :func:`update_plan_in_place` (the explorer's).
 
     Returns
@@ -444,7 +450,8 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     colormap = plt.get_cmap(cmap)
     last = max(len(path) - 1, 1)
     snapshot_rows = np.linspace(0, len(path) - 1, snapshots + 2)[1:-1].round().astype(int)
-    handles = {"snapshots": [], "approaches": []} if _handles is None else _handles
+    handles = _artists_dict({} if artists is None else artists)
+    handles.update(snapshots=[], approaches=[])
     handles.update(snapshots=[], approaches=[], converged=plan.converged, obstacles=plan.obstacles.copy(),
                    rho0=plan.field.rho0.copy(), cmap=colormap, count=snapshots)
     for row in snapshot_rows:
@@ -526,7 +533,7 @@ def _move_arm(handles: dict, arm, q, color=None) -> None:
 
 
 def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
-    """Redraw a plan on an axes :func:`plot_plan` drew (with ``_handles``) by moving its artists.
+    """Redraw a plan on an axes :func:`plot_plan` drew (with ``artists``) by moving them.
 
     What stays (the start and goal arms, obstacles that did not move) is left alone; an
     obstacle's sphere is rebuilt only where the obstacle moved. Returns False, changing
@@ -538,7 +545,7 @@ def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
     ----------
     ax : Axes3D
     handles : dict
-        What :func:`plot_plan` put in its ``_handles``.
+        What :func:`plot_plan` put in its ``artists``.
     plan : Plan
     title : str
     """
@@ -660,7 +667,7 @@ def _spread(wanted, low, high, gap):
     return placed
 
 
-def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None, _max_points=None) -> Figure:
+def plot_clearance(plan, *, ax=None, ylim_factor=2.5, artists=None, max_points=None) -> Figure:
     r"""Distance of O2 (dashed), O3 (dotted) and the body (solid) to each obstacle against step.
 
     The horizontal line is :math:`\rho_0`: below it a control point feels the obstacle. The
@@ -676,9 +683,9 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None, _max_points
     ylim_factor : float
         Top of the y axis in units of the largest :math:`\rho_0` (raised if a closest approach
         lies higher).
-    _handles : dict, optional
+    artists : dict, optional
         Filled with the artists by role, for :func:`update_clearance_in_place` (the explorer's).
-    _max_points : int, optional
+    max_points : int, optional
         Rows sampled for the curves (default 4,000; the explorer's narrow panel needs fewer).
 
     Returns
@@ -694,7 +701,7 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None, _max_points
         ax.text(0.5, 0.5, "no obstacles", transform=ax.transAxes, ha="center", va="center", fontsize=14)
         ax.set_title("Clearance: the plan has no obstacles", fontsize=10)
         return fig
-    max_points = _MAX_LINE_POINTS if _max_points is None else _max_points
+    max_points = _MAX_LINE_POINTS if max_points is None else validate_int(max_points, "max_points", low=2)
     rows = _rows(len(plan.path), max_points)
     dist = plan.distances(rows)
     approaches = maps.closest_approach(plan)
@@ -702,7 +709,7 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, _handles=None, _max_points
     nearest = np.array([a.distance for a in approaches])
     top = max(ylim_factor * float(rho0.max()), 1.25 * float(nearest.max()))
     last = max(len(plan.path) - 1, 1)
-    handles = {} if _handles is None else _handles
+    handles = {} if artists is None else _artists_dict(artists)
     handles.update(curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor,
                    max_points=max_points)
     for b in range(len(obstacles)):
@@ -769,7 +776,7 @@ def _minimum_labels(approaches, nearest, top, last) -> list[tuple[str, float]]:
 
 
 def update_clearance_in_place(ax, handles: dict, plan) -> bool:
-    """Redraw :func:`plot_clearance` (drawn with ``_handles``) for another plan by moving its artists.
+    """Redraw :func:`plot_clearance` (drawn with ``artists``) for another plan by moving them.
 
     Returns False, changing nothing, when the structure differs (another number of
     obstacles or other radii of influence): then draw afresh.
@@ -778,7 +785,7 @@ def update_clearance_in_place(ax, handles: dict, plan) -> bool:
     ----------
     ax : Axes
     handles : dict
-        What :func:`plot_clearance` put in its ``_handles``.
+        What :func:`plot_clearance` put in its ``artists``.
     plan : Plan
     """
     obstacles = plan.obstacles

@@ -458,7 +458,7 @@ class ObstacleExplorer(widgets.VBox):
         # coarse spheres and no distance labels in 3D (the clearance panel has them): text and
         # translucent polygons are most of the drawing time
         plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False, distance_labels=False,
-                           sphere_resolution=12, title=title, _handles=self._handles[0])
+                           sphere_resolution=12, title=title, artists=self._handles[0])
         # the key on a line of its own just above the panel, the title above it
         left.set_title(title, fontsize=9, pad=_KEY_PAD)
         self._key_text = left.text2D(0.5, 1.0, key, transform=left.transAxes, ha="center", va="bottom", fontsize=9)
@@ -467,7 +467,7 @@ class ObstacleExplorer(widgets.VBox):
         self._limits_3d = _snap_3d_limits(left, self._limits_3d)
         # the panel is a few hundred pixels wide: 1,500 rows draw the same curves as 4,000 (the
         # minima are marked exactly, from every row)
-        plotting.plot_clearance(result, ax=right, _handles=self._handles[1], _max_points=1500)
+        plotting.plot_clearance(result, ax=right, artists=self._handles[1], max_points=1500)
         self._limits_2d = _snap_2d_limits(right, self._limits_2d)
         self._clearance_number = None
         self._split_clearance_title(right)
