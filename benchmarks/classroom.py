@@ -463,10 +463,20 @@ class KernelChannel:
         """The messages answering ``msg_id``, until ``timeout`` seconds have passed."""
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
-            message = json.loads(self.ws.recv())
+            message = self._decode(self.ws.recv())
             if message.get("parent_header", {}).get("msg_id") == msg_id:
                 yield message
         raise ClassroomError(f"no answer to {msg_id} within {timeout:g} s")
+
+    @staticmethod
+    def _decode(frame) -> dict:
+        """A text frame is the message's JSON; a binary one (a message with buffers, such as a widget's
+        picture) is Jupyter's framing: a count n, n big-endian uint32 offsets, the JSON, the buffers."""
+        if isinstance(frame, str):
+            return json.loads(frame)
+        count = int.from_bytes(frame[:4], "big")
+        offsets = [int.from_bytes(frame[4 + 4 * i:8 + 4 * i], "big") for i in range(count)]
+        return json.loads(frame[offsets[0]:offsets[1] if count > 1 else len(frame)].decode("utf-8"))
 
     def kernel_info(self, timeout: float = HTTP_TIMEOUT) -> dict:
         msg_id = self.send("kernel_info_request", {})

@@ -151,7 +151,7 @@ def _point_jacobian(point: sp.Matrix) -> sp.Matrix:
     return point.jacobian(sym.q)
 
 
-@pytest.mark.parametrize("link", sym.LINKS)
+@pytest.mark.parametrize("link", sym.SEGMENTS)
 def test_link_point_jacobian_is_the_derivative_of_the_link_point(link):
     start, end = sym.body_segments()[link]
     assert_same(sym.link_point(link), (1 - sym.s) * start + sym.s * end)
@@ -178,8 +178,8 @@ def test_link_point_jacobian_at_the_ends_equals_the_end_jacobians():
 
 def test_body_segments_chain_from_base_to_tool():
     segments = sym.body_segments()
-    assert tuple(segments) == sym.LINKS
-    ends = [segments[name] for name in sym.LINKS]
+    assert tuple(segments) == sym.SEGMENTS
+    ends = [segments[name] for name in sym.SEGMENTS]
     assert ends[0][0] == sp.zeros(3, 1)
     for (_, end), (start, _) in itertools.pairwise(ends):
         assert_same(end, start)
@@ -241,7 +241,7 @@ def test_jacobian_symbolic_equals_numeric(random_q, i):
         np.testing.assert_allclose(ARM.jacobian(q, i), _numeric(sym.jacobian(i), q), rtol=0, atol=1e-14)
 
 
-@pytest.mark.parametrize("link", sym.LINKS)
+@pytest.mark.parametrize("link", sym.SEGMENTS)
 def test_link_point_jacobian_symbolic_equals_numeric(random_q, link):
     rng = np.random.default_rng(1)
     for q in random_q:
@@ -252,7 +252,7 @@ def test_link_point_jacobian_symbolic_equals_numeric(random_q, link):
 
 def test_body_points_symbolic_equals_numeric(random_q):
     segments = sym.body_segments()
-    corners = [segments[name][0] for name in sym.LINKS] + [segments["quill"][1]]
+    corners = [segments[name][0] for name in sym.SEGMENTS] + [segments["quill"][1]]
     for q in random_q:
         expected = np.array([_numeric(c, q)[:, 0] for c in corners])
         np.testing.assert_allclose(ARM.body_points(q), expected, rtol=0, atol=1e-14)

@@ -28,7 +28,7 @@ from sympy.printing.pycode import PythonCodePrinter
 from . import symbolic as sym
 
 TARGET = pathlib.Path(__file__).with_name("_generated.py")
-MOVING_LINKS = sym.LINKS[1:]  # the column never moves: its Jacobian is zero
+MOVING_SEGMENTS = sym.SEGMENTS[1:]  # the column never moves: its Jacobian is zero
 
 HEADER = '''"""Numeric kinematics generated from :mod:`scara_course.arm.symbolic`. Do not edit.
 
@@ -93,7 +93,7 @@ def render() -> str:
     """The full text of ``_generated.py``, derived afresh."""
     q_args = (sym.theta1, sym.theta2, sym.d3)
     params = sym.parameters
-    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\nSEGMENTS = {tuple(sym.LINKS)!r}\n"]
+    parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\nSEGMENTS = {tuple(sym.SEGMENTS)!r}\n"]
 
     origins = sp.Matrix.vstack(*(o.T for o in sym.origins()))
     parts.append(_array_function("origins_array", q_args + params, origins, (4, 3),
@@ -110,7 +110,7 @@ def render() -> str:
     parts.append(_array_function("body_points_array", q_args + params, body, (5, 3),
                                  "Base, column top, O2, quill top, O3: the body polyline, batch + (5, 3)."))
     link_args = (*q_args, sym.s, *params)
-    for link in sym.LINKS:
+    for link in sym.SEGMENTS:
         parts.append(_array_function(f"link_point_jacobian_{link}_array", link_args,
                                      sym.link_point_jacobian(link), (3, 3),
                                      f"d/dq of the point at fraction s along {link}, batch + (3, 3)."))
@@ -127,7 +127,7 @@ def render() -> str:
         "origins_torque_scalar", q_args + params + tuple(f2) + tuple(f3), list(tau),
         "J2^T F2 + J3^T F3 as a tuple (tau1, tau2, tau3)."))
     f = sp.Matrix(sp.symbols("fx fy fz", real=True))
-    for link in MOVING_LINKS:
+    for link in MOVING_SEGMENTS:
         tau = sym.link_point_jacobian(link).T * f
         parts.append(_scalar_function(
             f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
@@ -245,7 +245,7 @@ def _shared_trig_functions(q_args, params, segments, f2, f3, f) -> list[str]:
     parts.append(_trig_scalar_function(
         "origins_torque_trig_scalar", params + tuple(f2) + tuple(f3), list(tau),
         f"origins_torque_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
-    for link in MOVING_LINKS:
+    for link in MOVING_SEGMENTS:
         tau = sym.link_point_jacobian(link).T * f
         parts.append(_trig_scalar_function(
             f"link_torque_{link}_trig_scalar", (sym.s, *params, *f), list(tau),

@@ -22,7 +22,7 @@ import sympy as sp
 __all__ = [
     "DH_TABLE",
     "JOINT_TYPES",
-    "LINKS",
+    "SEGMENTS",
     "a1",
     "a2",
     "body_segments",
@@ -62,7 +62,7 @@ DH_TABLE = (
     (a2, sp.pi, d3, sp.Integer(0)),
 )
 
-LINKS = ("column", "link1", "link2", "quill")
+SEGMENTS = ("column", "link1", "link2", "quill")  # the body, one name everywhere
 
 
 def dh_transform(a_prev, alpha_prev, d, theta) -> sp.Matrix:

@@ -85,13 +85,13 @@ def _kernel(backend: str, goal_aware: bool = False):
     return "python", _descent.variant(goal_aware)
 
 
-def _random_walk(field_: Field, q: np.ndarray, settings: DescentSettings, rng: np.random.Generator,
+def _random_walk(field_: Field, q: np.ndarray, descent: DescentSettings, rng: np.random.Generator,
                  steps_left: int):
     """A seeded random walk from q that stays within the limits and out of collision."""
     arm, obstacles = field_.arm, field_.obstacles
-    size, contact = settings.walk_size, settings.contact
+    size, contact = descent.walk_size, descent.contact
     walk = []
-    for _ in range(min(settings.walk_steps, steps_left)):
+    for _ in range(min(descent.walk_steps, steps_left)):
         for _attempt in range(20):
             candidate = q + rng.uniform(-size, size, 3)
             if not arm.within_limits(candidate):
@@ -106,7 +106,7 @@ def _random_walk(field_: Field, q: np.ndarray, settings: DescentSettings, rng: n
     return walk
 
 
-def run(fields: list[Field], settings: DescentSettings, starts: list, influences: list, *,
+def run(fields: list[Field], descent: DescentSettings, starts: list, influences: list, *,
         progress=None) -> list[Plan]:
     """Descend (and escape) from checked starts; the common core of plan() and plan_many().
 
@@ -114,7 +114,7 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
     ----------
     fields : list of Field
         One per problem, all with the same arm, gains and control points.
-    settings : DescentSettings
+    descent : DescentSettings
     starts : list of ndarray, shape (3,)
     influences : list of tuple of str
         :func:`goal_influence` of each field.
@@ -122,9 +122,9 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
         Called with the number of problems finished after each group.
     """
     began = time.perf_counter()
-    name, many = _kernel(settings.backend, bool(fields) and fields[0].repulsion == "goal-aware")
+    name, many = _kernel(descent.backend, bool(fields) and fields[0].repulsion == "goal-aware")
     compiled = name == "numba"
-    max_iters = settings.max_iters
+    max_iters = descent.max_iters
     width = 3 * (max_iters + 1)
     group = GROUP if compiled else 1  # Python: one list buffer, reused
     rows: list = [None] * len(fields)
@@ -141,7 +141,7 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
         paths = buffers
         for p, i in enumerate(members):
             paths[p][0], paths[p][1], paths[p][2] = (float(v) for v in starts[i])
-        inputs = _descent.kernel_inputs([fields[i] for i in members], settings, compiled)
+        inputs = _descent.kernel_inputs([fields[i] for i in members], descent, compiled)
         ints = (lambda v: np.asarray(v, dtype=np.int64)) if compiled else list
         ks, codes = ints([0] * count), ints([0] * count)
         escapes = [0] * count
@@ -153,13 +153,13 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
             again = []
             for p in which:
                 k = int(ks[p])
-                if not (int(codes[p]) in _STUCK and settings.escape and escapes[p] < settings.max_escapes
+                if not (int(codes[p]) in _STUCK and descent.escape and escapes[p] < descent.max_escapes
                         and k < max_iters):
                     continue
                 if rngs[p] is None:  # each problem walks with its own generator, seeded as plan() seeds it
-                    rngs[p] = np.random.default_rng(settings.seed)
+                    rngs[p] = np.random.default_rng(descent.seed)
                 here = np.array([paths[p][3 * k], paths[p][3 * k + 1], paths[p][3 * k + 2]])
-                walk = _random_walk(fields[members[p]], here, settings, rngs[p], max_iters - k)
+                walk = _random_walk(fields[members[p]], here, descent, rngs[p], max_iters - k)
                 escapes[p] += 1
                 escape_rows[p].append(k)
                 for q in walk:
@@ -179,7 +179,7 @@ def run(fields: list[Field], settings: DescentSettings, starts: list, influences
             progress(count)
     elapsed = (time.perf_counter() - began) / max(len(fields), 1)
     plans = []
-    record = {**settings.keywords(), "eps": settings.tolerance}
+    record = {**descent.keywords(), "eps": descent.tolerance}
     for i, field_ in enumerate(fields):
         code, escapes_made, made_at = outcome[i]
         if code == _descent.CONVERGED:

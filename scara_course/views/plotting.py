@@ -36,7 +36,7 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
 from .._validation import validate_choice, validate_configuration, validate_int
-from ..arm.geometry import SEGMENT_LABELS
+from ..arm.geometry import SEGMENT_LABELS, SEGMENTS
 from ..arm.kinematics import Scara, joint_difference
 from ..errors import InputTypeError, InputValueError
 from ..motion.trajectory import cycloidal
@@ -527,7 +527,7 @@ def _move_arm(handles: dict, arm, q, color=None) -> None:
                       ("joints", [1, 2, 3])):
         handles[key].set_data_3d(*pts[rows].T)
     if color is not None:
-        for key in ("link1", "link2", "quill"):
+        for key in SEGMENTS[1:]:  # the moving segments
             handles[key].set_color(color)
         handles["joints"].set_markeredgecolor(color)
 

@@ -48,14 +48,21 @@ import numpy as np
 import PIL.Image
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.legend import Legend
-from matplotlib.text import Text
 
 from .._validation import validate_obstacles
 from ..errors import INPUT_ERRORS, InputTypeError
 from ..planning.planner import plan as run_plan
 from ..planning.scenarios import Scenario, seed_obstacles
 from . import plotting
+from ._blitting import (
+    background_key,
+    dynamic_artists,
+    in_drawing_order,
+    remove_artists,
+    signature,
+    snap_2d_limits,
+    snap_3d_limits,
+)
 
 __all__ = ["ObstacleExplorer", "obstacle_explorer"]
 
@@ -438,8 +445,8 @@ class ObstacleExplorer(widgets.VBox):
             if (plotting.update_plan_in_place(left, self._handles[0], result, title)
                     and plotting.update_clearance_in_place(right, self._handles[1], result)):
                 self._key_text.set_text(key)
-                self._limits_3d = _snap_3d_limits(left, self._limits_3d)
-                self._limits_2d = _snap_2d_limits(right, self._limits_2d)
+                self._limits_3d = snap_3d_limits(left, self._limits_3d)
+                self._limits_2d = snap_2d_limits(right, self._limits_2d)
                 self._split_clearance_title(right)
                 self._render()
                 self.renders += 1
@@ -453,7 +460,7 @@ class ObstacleExplorer(widgets.VBox):
             fig.add_subplot(grid[1])
         left, right = fig.axes
         for ax in (left, right):
-            _remove_artists(ax)
+            remove_artists(ax)
         self._handles = ({}, {})
         # coarse spheres and no distance labels in 3D (the clearance panel has them): text and
         # translucent polygons are most of the drawing time
@@ -464,11 +471,11 @@ class ObstacleExplorer(widgets.VBox):
         self._key_text = left.text2D(0.5, 1.0, key, transform=left.transAxes, ha="center", va="bottom", fontsize=9)
         # the scene is flat (equal scales): zoom in to use the panel
         left.set_position(left.get_subplotspec().get_position(fig).expanded(1.0, 1.22).translated(0.0, -0.05))
-        self._limits_3d = _snap_3d_limits(left, self._limits_3d)
+        self._limits_3d = snap_3d_limits(left, self._limits_3d)
         # the panel is a few hundred pixels wide: 1,500 rows draw the same curves as 4,000 (the
         # minima are marked exactly, from every row)
         plotting.plot_clearance(result, ax=right, artists=self._handles[1], max_points=1500)
-        self._limits_2d = _snap_2d_limits(right, self._limits_2d)
+        self._limits_2d = snap_2d_limits(right, self._limits_2d)
         self._clearance_number = None
         self._split_clearance_title(right)
         self._render()
@@ -510,17 +517,17 @@ class ObstacleExplorer(widgets.VBox):
         """
         fig = self.figure
         canvas = fig.canvas
-        layers = [(ax, _dynamic_artists(ax)) for ax in fig.axes]
+        layers = [(ax, dynamic_artists(ax)) for ax in fig.axes]
         signatures = {}
         for _, artists in layers:
             for artist in artists:
-                signatures[id(artist)] = _signature(artist)
+                signatures[id(artist)] = signature(artist)
         previous = self._signatures
         still = {id(a) for _, artists in layers for a in artists if signatures[id(a)] in previous}
         for _, artists in layers:
             for artist in artists:
                 artist.set_animated(id(artist) not in still)  # animated: left out of a full draw
-        key = (_background_key(fig), frozenset(signatures[i] for i in still))
+        key = (background_key(fig), frozenset(signatures[i] for i in still))
         if key != self._background_key:
             canvas.draw()
             self._background = canvas.copy_from_bbox(fig.bbox)
@@ -528,7 +535,7 @@ class ObstacleExplorer(widgets.VBox):
         else:
             canvas.restore_region(self._background)
         for ax, artists in layers:
-            for artist in _in_drawing_order(ax, [a for a in artists if id(a) not in still]):
+            for artist in in_drawing_order(ax, [a for a in artists if id(a) not in still]):
                 ax.draw_artist(artist)
         self._signatures = set(signatures.values())
         buffer = io.BytesIO()
@@ -537,109 +544,3 @@ class ObstacleExplorer(widgets.VBox):
         rgb = np.asarray(canvas.buffer_rgba())[..., :3]
         PIL.Image.fromarray(rgb).save(buffer, format="png", compress_level=1, compress_type=zlib.Z_RLE)
         self.image.value = buffer.getvalue()
-
-
-def _signature(artist) -> tuple:
-    """What an artist looks like (kind, data, style), hashable: equal signatures draw equal pixels."""
-    kind = type(artist).__name__
-    if isinstance(artist, Text):
-        extra = (artist.xy, artist.xyann) if hasattr(artist, "xyann") else ()
-        return (kind, artist.get_text(), artist.get_position(), getattr(artist, "_position3d", None) is not None
-                and tuple(np.ravel(artist._position3d)), artist.get_color(), artist.get_fontsize(),
-                artist.get_fontweight(), artist.get_zorder(), extra)
-    if isinstance(artist, Legend):
-        return (kind, tuple(t.get_text() for t in artist.get_texts()))
-    style = (artist.get_alpha(), artist.get_zorder())
-    if hasattr(artist, "get_data_3d"):
-        data = np.asarray(artist.get_data_3d(), dtype=float)
-        return (kind, data.tobytes(), style, str(artist.get_color()), artist.get_linewidth(), artist.get_linestyle(),
-                artist.get_marker(),
-                artist.get_markersize(), str(artist.get_markerfacecolor()), str(artist.get_markeredgecolor()))
-    if hasattr(artist, "get_xydata"):
-        return (kind, artist.get_xydata().tobytes(), style, str(artist.get_color()), artist.get_linewidth(),
-                artist.get_linestyle(), artist.get_marker(), artist.get_markersize())
-    verts = getattr(artist, "_vec", None)  # a 3D collection's points
-    if verts is None and hasattr(artist, "get_paths"):
-        verts = np.concatenate([p.vertices.ravel() for p in artist.get_paths()] or [np.zeros(0)])
-    colors = [np.asarray(get(), dtype=float).tobytes() for get in (getattr(artist, "get_facecolor", None),
-                                                                   getattr(artist, "get_edgecolor", None)) if get]
-    return (kind, np.asarray(verts, dtype=float).tobytes(), style, tuple(colors))
-
-
-def _sticky(current: tuple[float, float], needed: tuple[float, float], pad: float, slack: float):
-    """Limits that change only when they must: the current ones while they hold what is needed
-    with less than ``slack`` to spare on either side, else the needed ones widened by ``pad``."""
-    low, high = current
-    if low <= needed[0] and needed[1] <= high and needed[0] - low <= slack and high - needed[1] <= slack:
-        return current
-    return needed[0] - pad, needed[1] + pad
-
-
-def _snap_3d_limits(ax, previous) -> tuple:
-    """Keep the scene's previous limits while the plan fits them snugly, so that dragging an
-    obstacle a little keeps the axes (and the background drawn for them) as they were."""
-    needed = (ax.get_xlim(), ax.get_ylim(), ax.get_zlim())
-    if previous is None:
-        previous = needed
-    limits = tuple(_sticky(old, new, 0.05, 0.15) for old, new in zip(previous, needed, strict=True))
-    ax.set_xlim(*limits[0])
-    ax.set_ylim(*limits[1])
-    ax.set_zlim(*limits[2])
-    ax.set_box_aspect([high - low for low, high in limits], zoom=1.4)
-    return limits
-
-
-def _snap_2d_limits(ax, previous) -> tuple:
-    """The clearance panel's limits, kept while they fit snugly (same reason)."""
-    needed = (ax.get_xlim(), ax.get_ylim())
-    if previous is None:
-        previous = needed
-    width = needed[0][1] - needed[0][0]
-    x = _sticky(previous[0], needed[0], 0.05 * width, 0.15 * width)
-    y = (0.0, needed[1][1]) if previous[1][1] != needed[1][1] else previous[1]
-    ax.set_xlim(*x)
-    ax.set_ylim(*y)
-    return x, y
-
-
-def _dynamic_artists(ax) -> list:
-    """What a plan puts on an axes: lines, collections, texts, patches, the legend and the title."""
-    artists = [*ax.lines, *ax.collections, *ax.texts, *ax.patches, *ax.images, ax.title]
-    if ax.get_legend() is not None:
-        artists.append(ax.get_legend())
-    return artists
-
-
-def _in_drawing_order(ax, artists) -> list:
-    """The order a full draw uses: a 3D axes first sorts its collections by depth, then every
-    axes draws its children by zorder, in the order they were added."""
-    if hasattr(ax, "do_3d_projection") or ax.name == "3d":
-        offset = max(axis.get_zorder() for axis in ax._axis_map.values()) + 1
-        depth_sorted = sorted((a for a in artists if hasattr(a, "do_3d_projection") and a.get_visible()),
-                              key=lambda a: a.do_3d_projection(), reverse=True)
-        for i, artist in enumerate(depth_sorted):
-            artist.zorder = offset + i
-    wanted = {id(a) for a in artists}
-    order = [a for a in ax.get_children() if id(a) in wanted]
-    order += [a for a in artists if a not in order]  # the title and legend, if get_children left them out
-    return sorted(order, key=lambda a: a.get_zorder())
-
-
-def _background_key(fig) -> tuple:
-    """What the background depends on: the figure's size and each axes' place, view and limits."""
-    key = [tuple(fig.get_size_inches()), fig.dpi]
-    for ax in fig.axes:
-        key.append(tuple(ax.get_position().bounds))
-        key.append((ax.get_xlim(), ax.get_ylim()))
-        if ax.name == "3d":
-            key.append((ax.get_zlim(), ax.elev, ax.azim, tuple(ax._box_aspect)))
-    return tuple(key)
-
-
-def _remove_artists(ax) -> None:
-    """Empty an axes but keep its ticks: ``ax.cla()`` rebuilds every tick, a third of a redraw."""
-    for artist in [*ax.lines, *ax.collections, *ax.texts, *ax.patches, *ax.images]:
-        artist.remove()
-    if ax.get_legend() is not None:
-        ax.get_legend().remove()
-    ax.set_autoscale_on(True)
