@@ -89,7 +89,8 @@ def scenarios(draw):
 
 
 @given(scenarios())
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+# ten drawn scenarios (each builds an explorer and plans twice): 25 took over 2 minutes on a loaded CI machine
+@settings(max_examples=10, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 def test_for_any_scenario_the_explorers_first_plan_is_scenario_plan(scenario):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -90,6 +90,12 @@ def _run_notebook_06(folder: pathlib.Path, monkeypatch) -> str:
     """Execute notebook 06 with folder as working directory and student folder; the student cells' text."""
     monkeypatch.setenv("SCARA_COURSE_STUDENT_DIR", str(folder))
     nb = nbformat.read(NOTEBOOK, as_version=4)
+    # the whole notebook runs in tests/test_notebooks.py; here only what the student-code cells need: the
+    # imports, the scene, and the cells that take the saved functions (no figures, no animation)
+    code = [c for c in nb.cells if c.cell_type == "code"]
+    nb.cells = code[:2] + [c for c in code[2:] if "scene = sc.seed_obstacles()" in c.source
+                           or "student.function" in c.source or "my_plan(" in c.source]
+    assert len(nb.cells) == 5, "notebook 06 changed: pick the cells this test needs again"
     NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(folder)}}).execute()
     text = []
     for cell in nb.cells:
