@@ -63,23 +63,10 @@ STEP_SLACK = 1.001
 STEP_FLOOR = 1e-9
 # which repulsion the loop applies to O2 and O3: False is the classic one. A global, not an
 # argument: variant(True) (and _fast, for numba) runs the same code with it set, and numba folds
-# it as a constant, so the classic loop carries no goal-aware branch at all
+# it as a constant, so the classic loop carries no goal-aware branch at all (a runtime flag makes
+# the compiled classic loop about 1.3 times slower: benchmarks/bench_variants.py)
 GOAL_AWARE = False
-
-# the helpers descend calls: _fast compiles each of these, then descend itself
-HELPERS = (
-    "body_points_scalar",
-    "body_trig_scalar",
-    "link_torque_link1_trig_scalar",
-    "link_torque_link2_trig_scalar",
-    "link_torque_quill_trig_scalar",
-    "origins_torque_trig_scalar",
-    "origins_trig_scalar",
-    "attractive_gain",
-    "repulsive_magnitude",
-    "_segment_push",
-    "goal_aware_force_scalar",
-)
+# no list of helpers: _fast finds every function descend_many calls, and compiles each
 
 
 def _segment_push(ax, ay, az, bx, by, bz, px, py, pz):

@@ -1,16 +1,43 @@
 """The compiled backend (the ``fast`` extra): the descent loop of :mod:`._descent`, compiled by numba.
 
-Nothing is re-written for numba. :func:`kernel` compiles the helpers :mod:`._descent` calls
-(the generated ``*_scalar`` kinematics and the force formulas of :mod:`.fields`), then
-rebuilds :func:`._descent.descend` and :func:`._descent.descend_many` from their own code
-objects with globals in which those helpers are the compiled ones, and compiles them too.
-The paths are therefore identical to the pure-Python loop's, bit for bit (tested).
+Nothing is re-written for numba. :func:`kernel` walks the code of
+:func:`._descent.descend_many` and finds every Python function it calls, and every function
+those call (the inner :func:`._descent.descend`, the generated ``*_scalar`` kinematics, the
+force formulas of :mod:`.fields`): there is no list of helpers to keep. Each function is
+rebuilt from its own code object with globals in which its callees are the compiled ones,
+and compiled. The paths are therefore identical to the pure-Python loop's, bit for bit
+(tested).
 
-Compilation (several seconds) is cached on disk with numba's ``cache=True``, in
-``__pycache__`` next to :mod:`._descent` or in ``NUMBA_CACHE_DIR``; a later process loads
-the machine code instead of compiling it. The cached function's name carries a hash of the
-helpers' source, because numba itself only notices edits to the file of the cached
-function. Where no cache directory is writable the kernel is compiled in memory instead.
+Variants are cloned code, not a runtime flag
+    The goal-aware loop is the same code with the global :data:`._descent.GOAL_AWARE` set,
+    which numba folds as a constant, so the classic loop carries no goal-aware branch at all.
+    A runtime flag (the flag passed in ``gains`` and tested where the global is) would give
+    one kernel instead of two, but it was measured (``benchmarks/bench_variants.py``, both
+    kernels in one process, interleaved): the classic loop runs about 1.3 times slower with
+    the flag (1.35x on the report's origins plan, 1.26x with links), the goal-aware loop no
+    faster. The classic loop is the one the course runs most, so the variants stay cloned.
+    (Origins versus links, and ``plan`` versus ``plan_many``, are not variants: ``links`` is a
+    runtime flag that costs nothing measurable, and both planners call the one batched kernel.)
+
+The on-disk cache, and why it is keyed and checked
+    Compilation (several seconds) is cached by numba (``cache=True``, in ``__pycache__``
+    next to :mod:`._descent` or in ``NUMBA_CACHE_DIR``); a later process loads the machine
+    code. numba itself keys a cached function on its qualified name and the time stamp of
+    its own file, so it would miss an edit to a helper in another file, and it knows nothing
+    of the constants a clone was given. Worse, the symbols inside a cached library are named
+    after each function's qualified name and a counter that restarts in every process: two
+    clones compiled in two processes can define the same symbol, and a process that loads
+    both links the second library's calls to the first one's code (issue 21: the goal-aware
+    plan answered with the classic loop, depending on which process filled the cache).
+
+    So every clone's qualified name carries :func:`cache_key`: a hash of the source of every
+    function compiled in, every global value they read (the variant's constants among them)
+    and this module's source. Two libraries that can define the same symbol then hold the
+    same code. And after loading, :func:`kernel` runs a canary: a few hundred steps of small
+    problems on both backends, compared bit for bit. A kernel that disagrees is dropped from
+    the cache and compiled afresh, with a :class:`~scara_course.errors.CompiledKernelWarning`;
+    if the fresh one disagrees too, numba counts as unavailable.
+    Where no cache directory is writable the kernel is compiled in memory instead.
 
 numba is imported on first use, not with the package: ``import scara_course`` stays quick,
 and without numba (or with a broken one) ``backend="auto"`` quietly runs the Python loop.
@@ -18,20 +45,28 @@ and without numba (or with a broken one) ``backend="auto"`` quietly runs the Pyt
 
 from __future__ import annotations
 
+import builtins
+import dis
 import functools
 import hashlib
 import inspect
+import marshal
+import sys
 import types
+import warnings
 
 import numpy as np
 
 from . import _descent
+from ._validation import _caller_stacklevel
+from .errors import CompiledKernelWarning
 from .fields import make_field
 from .settings import DescentSettings
 
-__all__ = ["available", "cache_enabled", "kernel", "unavailable_reason"]
+__all__ = ["available", "cache_enabled", "cache_key", "compiled_functions", "kernel", "unavailable_reason"]
 
 _state: dict = {}
+_PLAIN = (bool, int, float, complex, str, bytes, type(None))
 
 
 def _import_numba():
@@ -59,24 +94,142 @@ def unavailable_reason() -> str:
     return _state["reason"]
 
 
-def _source_hash() -> str:
-    """A short hash of the source of descend, descend_many and every helper they call."""
+# -- what is compiled in ------------------------------------------------------------------------
+def _global_reads(code: types.CodeType):
+    """(name, attribute or None) for every global the code (and its nested code) reads."""
+    found = []
+    stack = [code]
+    while stack:
+        code = stack.pop()
+        instructions = list(dis.get_instructions(code))
+        for i, ins in enumerate(instructions):
+            if ins.opname in ("LOAD_GLOBAL", "LOAD_NAME"):
+                after = instructions[i + 1] if i + 1 < len(instructions) else None
+                attribute = after.argval if after is not None and after.opname in ("LOAD_ATTR", "LOAD_METHOD") \
+                    else None
+                found.append((ins.argval, attribute))
+        stack.extend(c for c in code.co_consts if isinstance(c, types.CodeType))
+    return found
+
+
+def _describe(value) -> str:
+    """A stable text for a global value compiled in (no memory addresses)."""
+    if isinstance(value, _PLAIN):
+        return f"{type(value).__name__}:{value!r}"
+    if isinstance(value, tuple) and all(isinstance(v, _PLAIN) for v in value):
+        return f"tuple:{value!r}"
+    if isinstance(value, types.ModuleType):
+        return f"module:{value.__name__}"
+    name = getattr(value, "__qualname__", None) or getattr(value, "__name__", None)
+    if name is not None:
+        return f"{type(value).__name__}:{getattr(value, '__module__', '')}.{name}"
+    raise TypeError(f"the compiled loop reads a global of type {type(value).__name__} ({value!r}), "
+                    f"which the cache key cannot describe")
+
+
+class _Tree(types.SimpleNamespace):
+    """The functions reached from a root (callees first), with the globals each reads."""
+
+
+def _tree(root: types.FunctionType, overrides: dict) -> _Tree:
+    """Every Python function root reaches through its globals, callees before callers.
+
+    ``overrides`` replace globals of root's module (for root and every function of that
+    module), as :func:`kernel` sets :data:`._descent.GOAL_AWARE`.
+    """
+    order: list = []
+    reads: dict = {}
+    namespaces: dict = {}
+
+    def visit(func, path):
+        if func in namespaces:
+            return
+        if func in path:
+            raise TypeError(f"{func.__qualname__} calls itself: the compiled loop rebuilds no recursive function")
+        if func.__closure__:
+            raise TypeError(f"{func.__qualname__} is a closure: the compiled loop can only rebuild plain functions")
+        namespace = dict(func.__globals__)
+        if func.__globals__ is root.__globals__:
+            namespace.update(overrides)
+        seen = []
+        for name, attribute in _global_reads(func.__code__):
+            if name in namespace:
+                value = namespace[name]
+            elif hasattr(builtins, name):
+                value = getattr(builtins, name)
+            else:
+                raise NameError(f"{func.__qualname__} reads the global {name!r}, which is not defined")
+            if isinstance(value, types.FunctionType):
+                visit(value, (*path, func))
+                seen.append((name, value))
+            elif isinstance(value, types.ModuleType) and attribute is not None:
+                inner = getattr(value, attribute, None)
+                if isinstance(inner, types.FunctionType):
+                    raise TypeError(f"{func.__qualname__} calls {name}.{attribute}, a Python function reached "
+                                    f"through its module: import it by name, so that the compiled loop compiles it")
+                seen.append((f"{name}.{attribute}", inner if inner is not None else value))
+            else:
+                seen.append((name, value))
+        namespaces[func] = namespace
+        reads[func] = seen
+        order.append(func)
+
+    visit(root, ())
+    return _Tree(order=order, reads=reads, namespaces=namespaces, root=root)
+
+
+def _source(func) -> str:
+    try:
+        return inspect.getsource(func)
+    except (OSError, TypeError):  # no source file: the code object itself
+        return marshal.dumps(func.__code__).hex()
+
+
+def _key(tree: _Tree) -> str:
     digest = hashlib.sha256()
-    for func in [getattr(_descent, name) for name in _descent.HELPERS] + [_descent.descend, _descent.descend_many]:
-        try:
-            digest.update(inspect.getsource(func).encode())
-        except (OSError, TypeError):  # no source file: fall back to the bytecode
-            digest.update(func.__code__.co_code)
-    return digest.hexdigest()[:12]
+    digest.update(_source(sys.modules[__name__]).encode())  # how the clones are built and compiled
+    for func in tree.order:
+        digest.update(f"\0{func.__module__}.{func.__qualname__}\0{_source(func)}".encode())
+        for name, value in tree.reads[func]:
+            if isinstance(value, types.FunctionType):
+                value = f"function:{value.__module__}.{value.__qualname__}"
+            else:
+                value = _describe(value)
+            digest.update(f"\0{name}={value}".encode())
+    return digest.hexdigest()[:16]
 
 
-def _rebuild(func, namespace: dict, salt: str):
-    """func's code with the given globals, renamed so that numba's cache sees the salt."""
-    clone = types.FunctionType(func.__code__, namespace, func.__name__, func.__defaults__)
-    clone.__qualname__ = f"{func.__qualname__}_{salt}"
-    return clone
+def _variant_tree(goal_aware: bool) -> _Tree:
+    # a constant to numba: the other branch is gone
+    return _tree(_descent.descend_many, {"GOAL_AWARE": bool(goal_aware)})
 
 
+def compiled_functions(goal_aware: bool = False) -> list[str]:
+    """The qualified names of every function compiled into the kernel, callees first.
+
+    Parameters
+    ----------
+    goal_aware : bool
+        Which variant (:func:`kernel`).
+    """
+    return [f"{func.__module__}.{func.__qualname__}" for func in _variant_tree(goal_aware).order]
+
+
+def cache_key(goal_aware: bool = False) -> str:
+    """The hash that names a variant's compiled kernel (and every symbol in it) in numba's cache.
+
+    It covers the source of every function compiled in (:func:`compiled_functions`), every
+    global value they read, among them the variant's constants, and this module's source.
+
+    Parameters
+    ----------
+    goal_aware : bool
+        Which variant (:func:`kernel`).
+    """
+    return _key(_variant_tree(goal_aware))
+
+
+# -- compiling --------------------------------------------------------------------------------
 def _jit(numba, func, cache: bool):
     """numba.njit(func), cached on disk when a cache directory is writable."""
     if cache:
@@ -87,37 +240,103 @@ def _jit(numba, func, cache: bool):
     return numba.njit(func), False
 
 
+def _build(numba, tree: _Tree, salt: str, cache: bool):
+    """Clone and compile every function of the tree; the root cached on disk if it can be."""
+    compiled: dict = {}
+    for func in tree.order:
+        namespace = tree.namespaces[func]
+        for name, value in tree.reads[func]:
+            if isinstance(value, types.FunctionType):
+                namespace[name] = compiled[value]
+        clone = types.FunctionType(func.__code__, namespace, func.__name__, func.__defaults__)
+        # the salt names the cache entry and every symbol of the library, so that no two
+        # libraries holding different code define the same symbol (see the module docstring)
+        clone.__qualname__ = f"{func.__qualname__}_{salt}"
+        if func is tree.root:
+            return _jit(numba, clone, cache)
+        # compiled into the root's library (and so into its cache): no cache of their own
+        compiled[func] = numba.njit(clone)
+    raise AssertionError("the root is the last function of the tree")
+
+
 @functools.cache
 def _compiled(goal_aware: bool = False):
     numba = _import_numba()
     if numba is None:
         raise ImportError(unavailable_reason())
-    namespace = dict(vars(_descent), GOAL_AWARE=goal_aware)  # a constant to numba: the other branch is gone
-    for name in _descent.HELPERS:
-        # compiled inline into the callers (and so into their cache): no cache of their own
-        namespace[name] = numba.njit(getattr(_descent, name))
-    # descend is compiled into descend_many, the one entry point, and cached with it
-    namespace["descend"] = numba.njit(_rebuild(_descent.descend, namespace, ""))
-    salt = _source_hash() + ("_goal_aware" if goal_aware else "")
-    many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, salt), True)
-    _warm_up(many, goal_aware)
+    tree = _variant_tree(goal_aware)
+    key = _key(tree)
+    many, cached = _build(numba, tree, key, True)
+    loaded = _run_canary(many, goal_aware)
+    if loaded is None:
+        return many, cached
+    # a cached library holding other code than this variant's: drop it, compile afresh under
+    # another name (the dropped library's symbols stay loaded in this process)
+    if cached:
+        many._cache.flush()
+    warnings.warn(f"numba's cache held a compiled {'goal-aware' if goal_aware else 'classic'} descent loop that "
+                  f"disagrees with the Python loop ({loaded}); it was dropped from the cache and compiled again",
+                  CompiledKernelWarning, stacklevel=_caller_stacklevel())
+    many, _ = _build(numba, _variant_tree(goal_aware), key + "_recompiled", False)
+    again = _run_canary(many, goal_aware)
+    if again is not None:
+        raise RuntimeError(f"numba's compiled descent loop disagrees with the Python loop ({again})")
     return many, cached
 
 
-def _warm_up(many, goal_aware: bool) -> None:
-    """Compile (or load from the cache) with the argument types the planner passes.
+# -- the canary ---------------------------------------------------------------------------------
+# a few hundred steps of two small batches whose start lies inside the obstacles' influence,
+# so that every force the loop adds (attractive, both repulsions, the links) moves the path
+_CANARY_START = (0.3, 0.9, 0.05)
+_CANARY_GOAL = (1.2, 0.4, 0.15)
+_CANARY_OBSTACLES = ((0.45, 0.5, 0.25), (0.05, 0.75, 0.2), (0.9, 0.6, 0.1))
+_CANARY_BATCHES = ({"control_points": "origins", "switch_distance": None},
+                   {"control_points": "links", "switch_distance": 0.3})
+_CANARY_STEPS = 150
 
-    The arguments come from the planner's own constructor, :func:`._descent.kernel_inputs`,
-    on a one-obstacle field with floating control points (so every branch of the loop is
-    typed as the planner will call it).
-    """
-    field_ = make_field((0.0, 0.5, 0.1), ((0.6, 0.6, 0.1),), control_points="links",
-                        repulsion="goal-aware" if goal_aware else "classic")
-    settings = DescentSettings(max_iters=2)
-    ints = np.zeros(1, dtype=np.int64)
-    paths = np.zeros((1, 3 * (settings.max_iters + 1)))
-    paths[0, :3] = (0.0, 0.4, 0.1)
-    many(ints.copy(), ints.copy(), ints.copy(), paths, *_descent.kernel_inputs([field_], settings, True))
+
+def _canary_inputs(goal_aware: bool, batch: dict, compiled: bool):
+    repulsion = "goal-aware" if goal_aware else "classic"
+    fields = [make_field(goal, _CANARY_OBSTACLES, rho0=0.35, repulsion=repulsion, **batch)
+              for goal in (_CANARY_GOAL, (0.9, 1.1, 0.2))]
+    settings = DescentSettings(alpha=5e-3, max_iters=_CANARY_STEPS)
+    width = 3 * (settings.max_iters + 1)
+    count = len(fields)
+    if compiled:
+        ints = functools.partial(np.zeros, count, dtype=np.int64)
+        paths = np.zeros((count, width))
+    else:
+        ints = functools.partial(list, [0] * count)
+        paths = [[0.0] * width for _ in fields]
+    for p in range(count):
+        paths[p][0:3] = _CANARY_START
+    which = np.arange(count, dtype=np.int64) if compiled else list(range(count))
+    return which, ints(), ints(), paths, _descent.kernel_inputs(fields, settings, compiled)
+
+
+def _canary_run(many, goal_aware: bool, compiled: bool):
+    """(ks, codes, paths) of the canary's batches under a kernel."""
+    out = []
+    for batch in _CANARY_BATCHES:
+        which, ks, codes, paths, inputs = _canary_inputs(goal_aware, batch, compiled)
+        many(which, ks, codes, paths, *inputs)
+        out.append(([int(k) for k in ks], [int(c) for c in codes],
+                    [np.asarray(paths[p], dtype=float)[: 3 * (int(ks[p]) + 1)] for p in range(len(ks))]))
+    return out
+
+
+def _run_canary(many, goal_aware: bool):
+    """None if the compiled kernel gives the Python loop's result bit for bit, else what differs."""
+    expected = _canary_run(_descent.variant(goal_aware), goal_aware, False)
+    got = _canary_run(many, goal_aware, True)
+    for batch, (want, have) in zip(_CANARY_BATCHES, zip(expected, got, strict=True), strict=True):
+        if want[0] != have[0] or want[1] != have[1]:
+            return f"{batch['control_points']}: steps and codes {have[0]}, {have[1]} instead of {want[0]}, {want[1]}"
+        for p, (a, b) in enumerate(zip(want[2], have[2], strict=True)):
+            if not np.array_equal(a, b):
+                row = int(np.flatnonzero((a != b).reshape(-1, 3).any(axis=1))[0])
+                return f"{batch['control_points']}: problem {p} leaves the Python path at step {row}"
+    return None
 
 
 def kernel(goal_aware: bool = False):

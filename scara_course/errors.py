@@ -9,6 +9,7 @@ from __future__ import annotations
 
 __all__ = [
     "CollisionError",
+    "CompiledKernelWarning",
     "DegreesWarning",
     "GoalInfluenceWarning",
     "InputTypeError",
@@ -58,3 +59,7 @@ class DegreesWarning(UserWarning):
 
 class GoalInfluenceWarning(UserWarning):
     """The goal lies inside an obstacle's radius of influence, so it is no longer a minimum."""
+
+
+class CompiledKernelWarning(RuntimeWarning):
+    """numba's cache held a compiled descent loop that disagrees with the Python loop; it was dropped."""
