@@ -23,6 +23,7 @@ def warm() -> int:
         return 0
     t0 = time.perf_counter()
     plan = seed_obstacles().plan(backend="numba")
+    _fast.kernel(goal_aware=True)  # the goal-aware loop is a kernel of its own (notebooks 10 and 11)
     if not _fast.cache_enabled():
         print("numba found no writable cache directory: every student will compile the loop", file=sys.stderr)
         return 1

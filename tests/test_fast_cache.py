@@ -34,8 +34,9 @@ VARIANTS = ("classic", "goal-aware")
 
 def _run(code: str, cache_dir) -> subprocess.CompletedProcess:
     env = {**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)}
-    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, env=env,
-                          timeout=600, check=False)
+    return subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, env=env, timeout=600, check=False
+    )
 
 
 # every kernel variant the package compiles, and each way into it: classic / goal-aware x
@@ -75,8 +76,14 @@ PLANS = """
 
 
 def _plans(cache_dir, *variants) -> dict:
-    out = subprocess.run([sys.executable, "-c", textwrap.dedent(PLANS), *variants], capture_output=True, text=True,
-                         env={**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)}, timeout=600, check=False)
+    out = subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(PLANS), *variants],
+        capture_output=True,
+        text=True,
+        env={**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)},
+        timeout=600,
+        check=False,
+    )
     assert out.returncode == 0, out.stderr
     return json.loads(out.stdout.splitlines()[-1]) | {"stderr": out.stderr}
 
@@ -86,11 +93,14 @@ def filled_cache(tmp_path_factory):
     """A cache directory holding both variants, each compiled in a process of its own."""
     cache_dir = tmp_path_factory.mktemp("numba_cache")
     for variant in VARIANTS:
-        out = _run(f"""
+        out = _run(
+            f"""
             from scara_course import _fast
             kernel = _fast.kernel({variant == "goal-aware"})
             assert sum(kernel.stats.cache_misses.values()) == 1, "compiled, not loaded"
-        """, cache_dir)
+        """,
+            cache_dir,
+        )
         assert out.returncode == 0, out.stderr
     return cache_dir
 
@@ -126,7 +136,8 @@ def test_a_cached_library_holding_the_other_variant_is_dropped_and_compiled_agai
     assert all(len(files) == 1 for files in data.values()), data
     # misdirect: the goal-aware entry now holds the classic machine code (as issue 21 did by linking)
     shutil.copyfile(data["classic"][0], data["goal-aware"][0])
-    out = _run("""
+    out = _run(
+        """
         import warnings
         import scara_course as sc
         from scara_course import _fast, errors
@@ -142,7 +153,9 @@ def test_a_cached_library_holding_the_other_variant_is_dropped_and_compiled_agai
         told = [str(w.message) for w in caught if issubclass(w.category, errors.CompiledKernelWarning)]
         print(p.status, p.iterations, p.backend, len(told))
         print(told[0] if told else "")
-    """, cache_dir)
+    """,
+        cache_dir,
+    )
     assert out.returncode == 0, out.stderr
     status, warned = out.stdout.splitlines()[:2]
     assert status.split() == ["converged", "3443", "numba", "1"]
@@ -155,8 +168,11 @@ def test_a_cached_library_holding_the_other_variant_is_dropped_and_compiled_agai
 # -- what is compiled in, and the key that names it (no numba compile needed) ------------------
 def test_every_function_the_loop_imports_is_compiled_in():
     # an independent list: the Python functions _descent's namespace holds from the modules it imports
-    imported = {f"{v.__module__}.{v.__qualname__}" for v in vars(_descent).values()
-                if isinstance(v, types.FunctionType) and v.__module__ in (_generated.__name__, fields.__name__)}
+    imported = {
+        f"{v.__module__}.{v.__qualname__}"
+        for v in vars(_descent).values()
+        if isinstance(v, types.FunctionType) and v.__module__ in (_generated.__name__, fields.__name__)
+    }
     for goal_aware in (False, True):
         names = _fast.compiled_functions(goal_aware)
         assert imported <= set(names), imported - set(names)
@@ -176,14 +192,21 @@ def _module(tmp_path, name: str, source: str):
 
 def _loop(tmp_path, tag: str, scale: str = "2.0", offset: str = "1.0"):
     """A loop that calls a helper in another module, which calls a helper of its own."""
-    _module(tmp_path, f"helpers_{tag}", f"""
+    _module(
+        tmp_path,
+        f"helpers_{tag}",
+        f"""
         SCALE = {scale}
         def inner(x):
             return SCALE * x
         def outer(x, y):
             return inner(x) + y
-    """)
-    return _module(tmp_path, f"loop_{tag}", f"""
+    """,
+    )
+    return _module(
+        tmp_path,
+        f"loop_{tag}",
+        f"""
         from helpers_{tag} import outer
         OFFSET = {offset}
         def loop(n):
@@ -191,7 +214,8 @@ def _loop(tmp_path, tag: str, scale: str = "2.0", offset: str = "1.0"):
             for i in range(n):
                 total += outer(float(i), OFFSET)
             return total
-    """)
+    """,
+    )
 
 
 def test_the_key_covers_helpers_in_other_modules_their_constants_and_the_variant(tmp_path):
@@ -235,16 +259,21 @@ def test_the_canary_sees_every_force_of_the_loop():
         return out
 
     def gain(index, value):
-        return lambda inputs: inputs._replace(gains=inputs.gains[:index] + (value,) + inputs.gains[index + 1:])
+        return lambda inputs: inputs._replace(gains=(*inputs.gains[:index], value, *inputs.gains[index + 1 :]))
 
     for goal_aware in (False, True):
         reference = run(goal_aware)
         assert run(not goal_aware) != reference
-        mutants = {"zeta2": gain(0, 2.0), "zeta3": gain(1, 2.0), "switch_distance": gain(2, np.inf),
-                   "eta2": gain(3, 0.3), "eta3": gain(4, 0.3), "eta_body": gain(5, 0.3),
-                   "a1": lambda inputs: inputs._replace(arm=(inputs.arm[0] * (1 + 1e-12), *inputs.arm[1:])),
-                   "quill limit": lambda inputs: inputs._replace(arm=(*inputs.arm[:7], inputs.arm[7] + 0.05,
-                                                                      inputs.arm[8]))}
+        mutants = {
+            "zeta2": gain(0, 2.0),
+            "zeta3": gain(1, 2.0),
+            "switch_distance": gain(2, np.inf),
+            "eta2": gain(3, 0.3),
+            "eta3": gain(4, 0.3),
+            "eta_body": gain(5, 0.3),
+            "a1": lambda inputs: inputs._replace(arm=(inputs.arm[0] * (1 + 1e-12), *inputs.arm[1:])),
+            "quill limit": lambda inputs: inputs._replace(arm=(*inputs.arm[:7], inputs.arm[7] + 0.05, inputs.arm[8])),
+        }
         if goal_aware:
             mutants["goal_power"] = gain(7, 3.0)
         for name, mutate in mutants.items():
