@@ -33,10 +33,11 @@ The on-disk cache, and why it is keyed and checked
     So every clone's qualified name carries :func:`cache_key`: a hash of the source of every
     function compiled in, every global value they read (the variant's constants among them)
     and this module's source. Two libraries that can define the same symbol then hold the
-    same code. And after loading, :func:`kernel` runs a canary: a few hundred steps of small
-    problems on both backends, compared bit for bit. A kernel that disagrees is dropped from
-    the cache and compiled afresh, with a :class:`~scara_course.errors.CompiledKernelWarning`;
-    if the fresh one disagrees too, numba counts as unavailable.
+    same code. And after loading, :func:`kernel` runs a canary: 150 steps of four small
+    problems (origins and links, in the obstacles' influence) on both backends, compared bit
+    for bit (about 20 ms). A kernel loaded from the cache that disagrees is dropped from the
+    cache and compiled afresh, with a :class:`~scara_course.errors.CompiledKernelWarning`;
+    a freshly compiled kernel that disagrees makes numba count as unavailable.
     Where no cache directory is writable the kernel is compiled in memory instead.
 
 numba is imported on first use, not with the package: ``import scara_course`` stays quick,
@@ -267,25 +268,28 @@ def _compiled(goal_aware: bool = False):
     tree = _variant_tree(goal_aware)
     key = _key(tree)
     many, cached = _build(numba, tree, key, True)
-    loaded = _run_canary(many, goal_aware)
-    if loaded is None:
+    wrong = _run_canary(many, goal_aware)  # the first call: loads the cached library, or compiles
+    if wrong is None:
         return many, cached
-    # a cached library holding other code than this variant's: drop it, compile afresh under
-    # another name (the dropped library's symbols stay loaded in this process)
-    if cached:
-        many._cache.flush()
-    warnings.warn(f"numba's cache held a compiled {'goal-aware' if goal_aware else 'classic'} descent loop that "
-                  f"disagrees with the Python loop ({loaded}); it was dropped from the cache and compiled again",
+    if not sum(many.stats.cache_hits.values()):
+        raise RuntimeError(f"numba's compiled descent loop disagrees with the Python loop ({wrong})")
+    # a cached library holding other code than this variant's: drop it, and compile afresh under
+    # another name (the dropped library's symbols stay loaded in this process); the next process
+    # compiles it again under its own name, and caches it
+    many._cache.flush()
+    variant = "goal-aware" if goal_aware else "classic"
+    warnings.warn(f"numba's cache held a compiled {variant} descent loop that disagrees with the Python loop "
+                  f"({wrong}); it was dropped from the cache and compiled again",
                   CompiledKernelWarning, stacklevel=_caller_stacklevel())
     many, _ = _build(numba, _variant_tree(goal_aware), key + "_recompiled", False)
-    again = _run_canary(many, goal_aware)
-    if again is not None:
-        raise RuntimeError(f"numba's compiled descent loop disagrees with the Python loop ({again})")
+    wrong = _run_canary(many, goal_aware)
+    if wrong is not None:
+        raise RuntimeError(f"numba's compiled descent loop disagrees with the Python loop ({wrong})")
     return many, cached
 
 
 # -- the canary ---------------------------------------------------------------------------------
-# a few hundred steps of two small batches whose start lies inside the obstacles' influence,
+# 150 steps of two batches of two small problems, starting inside the obstacles' influence,
 # so that every force the loop adds (attractive, both repulsions, the links) moves the path
 _CANARY_START = (0.3, 0.9, 0.05)
 _CANARY_GOAL = (1.2, 0.4, 0.15)
