@@ -23,6 +23,7 @@ import re
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import precedence
 from sympy.printing.pycode import PythonCodePrinter
 
 from . import symbolic as sym
@@ -44,6 +45,15 @@ import numpy as np
 class _ScalarPrinter(PythonCodePrinter):
     def _print_Pi(self, expr):  # noqa: N802 (sympy's naming)
         return "math.pi"
+
+    def _print_Pow(self, expr, rational=False):  # noqa: N802 (sympy's naming)
+        # a square as a product: CPython's float ** 2 calls libm's pow, which here differs from
+        # x * x in the last bit about once in a thousand, while numba computes x * x; printed as a
+        # product, both loops round alike (issue 21: compiled and Python paths bit for bit)
+        if expr.exp == 2:
+            base = self.parenthesize(expr.base, precedence(expr), strict=False)
+            return f"{base}*{base}"
+        return super()._print_Pow(expr, rational=rational)
 
 
 class _ArrayPrinter(NumPyPrinter):

@@ -257,10 +257,10 @@ def link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, fx, fy, fz):
 
 def goal_aware_force_scalar(dx, dy, dz, ex, ey, ez, eta, rho0, goal_power):
     """Goal-aware repulsive force (fx, fy, fz) of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position."""
-    x0 = dx**2 + dy**2 + dz**2
+    x0 = dx*dx + dy*dy + dz*dz
     x1 = x0**(-3/2)
     x2 = 1/math.sqrt(x0) - 1/rho0
-    x3 = ex**2 + ey**2 + ez**2
+    x3 = ex*ex + ey*ey + ez*ez
     x4 = (1/2)*goal_power
     x5 = x2*x4/x3
     x6 = eta*x2*x3**x4

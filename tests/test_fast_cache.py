@@ -278,3 +278,22 @@ def test_the_canary_sees_every_force_of_the_loop():
             mutants["goal_power"] = gain(7, 3.0)
         for name, mutate in mutants.items():
             assert run(goal_aware, mutate) != reference, f"the canary does not see {name}"
+
+
+@needs_numba
+def test_the_generated_functions_the_loop_calls_round_alike_under_numba_and_cpython():
+    # a canary compares bit for bit, so every generated function must: CPython's x**2 (libm's
+    # pow) and numba's x*x differed in the last bit about once in a thousand, before codegen
+    # printed squares as products
+    numba = _fast._import_numba()
+    names = [name.rpartition(".")[2] for name in _fast.compiled_functions(True) if name.startswith(_generated.__name__)]
+    rng = np.random.default_rng(21)
+    for name in names:
+        python = getattr(_generated, name)
+        compiled = numba.njit(python)
+        count = python.__code__.co_argcount
+        rows = rng.uniform(0.05, 1.5, (3000, count)) * rng.choice([-1.0, 1.0], (3000, count))
+        if name == "goal_aware_force_scalar":  # eta, rho0 and goal_power are positive
+            rows[:, 6:] = np.abs(rows[:, 6:]) + np.array([0.0, 0.0, 1.0])
+        for row in rows.tolist():
+            assert compiled(*row) == python(*row), (name, row)
