@@ -30,9 +30,10 @@ The on-disk cache, and why it is keyed and checked
     both links the second library's calls to the first one's code (issue 21: the goal-aware
     plan answered with the classic loop, depending on which process filled the cache).
 
-    So every clone's qualified name carries :func:`cache_key`: a hash of the source of every
-    function compiled in, every global value they read (the variant's constants among them)
-    and this module's source. Two libraries that can define the same symbol then hold the
+    So every clone's qualified name carries :func:`cache_key`: a hash of the code of every
+    function compiled in (the code objects themselves: bytecode, constants, names), every
+    global value they read (the variant's constants among them) and the code that clones
+    and compiles them. Two libraries that can define the same symbol then hold the
     same code. And after loading, :func:`kernel` runs a canary: 150 steps of four small
     problems (origins and links, in the obstacles' influence) on both backends, compared bit
     for bit (about 20 ms). A kernel loaded from the cache that disagrees is dropped from the
@@ -50,9 +51,6 @@ import builtins
 import dis
 import functools
 import hashlib
-import inspect
-import marshal
-import sys
 import types
 import warnings
 
@@ -179,18 +177,19 @@ def _tree(root: types.FunctionType, overrides: dict) -> _Tree:
     return _Tree(order=order, reads=reads, namespaces=namespaces, root=root)
 
 
-def _source(func) -> str:
-    try:
-        return inspect.getsource(func)
-    except (OSError, TypeError):  # no source file: the code object itself
-        return marshal.dumps(func.__code__).hex()
+def _code_text(code: types.CodeType) -> str:
+    """The code object as compiled (bytecode, constants, names), not the file as it is now."""
+    consts = [_code_text(c) if isinstance(c, types.CodeType) else f"{type(c).__name__}:{c!r}" for c in code.co_consts]
+    return f"{code.co_code.hex()}|{consts}|{code.co_names}|{code.co_varnames}|{code.co_argcount}"
 
 
 def _key(tree: _Tree) -> str:
     digest = hashlib.sha256()
-    digest.update(_source(sys.modules[__name__]).encode())  # how the clones are built and compiled
+    for recipe in (_build, _jit):  # how the clones are built and compiled
+        digest.update(_code_text(recipe.__code__).encode())
     for func in tree.order:
-        digest.update(f"\0{func.__module__}.{func.__qualname__}\0{_source(func)}".encode())
+        digest.update(f"\0{func.__module__}.{func.__qualname__}\0{_code_text(func.__code__)}".encode())
+        digest.update(repr(func.__defaults__).encode())
         for name, value in tree.reads[func]:
             if isinstance(value, types.FunctionType):
                 value = f"function:{value.__module__}.{value.__qualname__}"
@@ -219,8 +218,9 @@ def compiled_functions(goal_aware: bool = False) -> list[str]:
 def cache_key(goal_aware: bool = False) -> str:
     """The hash that names a variant's compiled kernel (and every symbol in it) in numba's cache.
 
-    It covers the source of every function compiled in (:func:`compiled_functions`), every
-    global value they read, among them the variant's constants, and this module's source.
+    It covers the code of every function compiled in (:func:`compiled_functions`), every
+    global value they read, among them the variant's constants, and the code that clones
+    and compiles them.
 
     Parameters
     ----------

@@ -181,16 +181,19 @@ def test_every_function_the_loop_imports_is_compiled_in():
 
 
 def _module(tmp_path, name: str, source: str):
+    """Import (or import again) module `name` from `source`, written to tmp_path."""
     (tmp_path / f"{name}.py").write_text(textwrap.dedent(source))
+    shutil.rmtree(tmp_path / "__pycache__", ignore_errors=True)  # a rewrite within a second looks unchanged
     sys.path.insert(0, str(tmp_path))
     try:
         importlib.invalidate_caches()
+        sys.modules.pop(name, None)
         return importlib.import_module(name)
     finally:
         sys.path.remove(str(tmp_path))
 
 
-def _loop(tmp_path, tag: str, scale: str = "2.0", offset: str = "1.0"):
+def _loop(tmp_path, tag: str, scale: str = "2.0", offset: str = "1.0", inner: str = "SCALE * x"):
     """A loop that calls a helper in another module, which calls a helper of its own."""
     _module(
         tmp_path,
@@ -198,7 +201,7 @@ def _loop(tmp_path, tag: str, scale: str = "2.0", offset: str = "1.0"):
         f"""
         SCALE = {scale}
         def inner(x):
-            return SCALE * x
+            return {inner}
         def outer(x, y):
             return inner(x) + y
     """,
@@ -218,18 +221,24 @@ def _loop(tmp_path, tag: str, scale: str = "2.0", offset: str = "1.0"):
     )
 
 
+def _loop_key(loop, overrides=None) -> str:
+    return _fast._key(_fast._tree(loop.loop, overrides or {}))
+
+
 def test_the_key_covers_helpers_in_other_modules_their_constants_and_the_variant(tmp_path):
-    base = _fast._key(_fast._tree(_loop(tmp_path, "a").loop, {}))
-    assert _fast._key(_fast._tree(_loop(tmp_path, "b").loop, {})) != base  # other module names
-    same = _fast._key(_fast._tree(_loop(tmp_path, "a2").loop, {}))
-    changed_constant = _fast._key(_fast._tree(_loop(tmp_path, "c", scale="3.0").loop, {}))
-    assert len({base, same, changed_constant}) == 3
-    twice = _fast._key(_fast._tree(importlib.import_module("loop_a2").loop, {}))
-    assert twice == same, "the key of unchanged code must not change from one call to the next"
-    root = importlib.import_module("loop_a2").loop
-    assert _fast._key(_fast._tree(root, {"OFFSET": 5.0})) != same  # a variant's constant
+    base = _loop_key(_loop(tmp_path, "a"))
+    assert _loop_key(_loop(tmp_path, "a")) == base, "unchanged code, another import: the same key"
+    changed = {
+        "a constant of a helper's module": _loop_key(_loop(tmp_path, "a", scale="3.0")),
+        "a helper's code": _loop_key(_loop(tmp_path, "a", inner="x * SCALE")),
+        "a constant of the loop's module": _loop_key(_loop(tmp_path, "a", offset="1.5")),
+        "a variant's constant": _loop_key(_loop(tmp_path, "a"), {"OFFSET": 5.0}),
+        "the modules' names": _loop_key(_loop(tmp_path, "b")),
+    }
+    for what, key in changed.items():
+        assert key != base, f"the key does not cover {what}"
     assert _fast.cache_key(False) != _fast.cache_key(True)
-    assert [f.__qualname__ for f in _fast._tree(root, {}).order] == ["inner", "outer", "loop"]
+    assert [f.__qualname__ for f in _fast._tree(_loop(tmp_path, "a").loop, {}).order] == ["inner", "outer", "loop"]
 
 
 def test_a_helper_reached_through_a_module_attribute_is_refused_by_name(tmp_path):
