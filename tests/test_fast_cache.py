@@ -6,9 +6,10 @@ variant's answer (the Python loop's, in the same process). A cached library that
 wrong loop (really there: the other variant's machine code under this variant's name) is
 caught by the canary, dropped and compiled again, with a warning.
 
-What it costs: two compiles of the loop (one per variant) and three loading processes, about
-30 s of CPU in all, shared by the three subprocess tests (a module fixture fills the cache).
-The other tests compile at most a three-line function.
+What it costs: three compiles of the loop (one per variant, side by side, and the one after
+the canary) and three loading processes, about 50 s of CPU in all (a module fixture fills the
+cache once for the three subprocess tests). The other tests compile at most the generated
+functions, a few seconds.
 """
 
 from __future__ import annotations
@@ -90,18 +91,28 @@ def _plans(cache_dir, *variants) -> dict:
 
 @pytest.fixture(scope="module")
 def filled_cache(tmp_path_factory):
-    """A cache directory holding both variants, each compiled in a process of its own."""
+    """A cache directory holding both variants, each compiled in a process of its own (side by side)."""
     cache_dir = tmp_path_factory.mktemp("numba_cache")
-    for variant in VARIANTS:
-        out = _run(
-            f"""
-            from scara_course import _fast
-            kernel = _fast.kernel({variant == "goal-aware"})
-            assert sum(kernel.stats.cache_misses.values()) == 1, "compiled, not loaded"
-        """,
-            cache_dir,
+    code = """
+        import sys
+        from scara_course import _fast
+        kernel = _fast.kernel(sys.argv[1] == "goal-aware")
+        assert sum(kernel.stats.cache_misses.values()) == 1, "compiled, not loaded"
+    """
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(cache_dir)}
+    runs = [
+        subprocess.Popen(
+            [sys.executable, "-c", textwrap.dedent(code), variant],
+            env=env,
+            text=True,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
         )
-        assert out.returncode == 0, out.stderr
+        for variant in VARIANTS
+    ]
+    for run in runs:
+        _, err = run.communicate(timeout=600)
+        assert run.returncode == 0, err
     return cache_dir
 
 
