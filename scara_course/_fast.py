@@ -13,11 +13,12 @@ Variants are cloned code, not a runtime flag
     which numba folds as a constant, so the classic loop carries no goal-aware branch at all.
     A runtime flag (the flag passed in ``gains`` and tested where the global is) would give
     one kernel instead of two, but it was measured (``benchmarks/bench_variants.py``, both
-    kernels in one process, interleaved): the classic loop runs about 1.3 times slower with
-    the flag (1.35x on the report's origins plan, 1.26x with links), the goal-aware loop no
-    faster. The classic loop is the one the course runs most, so the variants stay cloned.
-    (Origins versus links, and ``plan`` versus ``plan_many``, are not variants: ``links`` is a
-    runtime flag that costs nothing measurable, and both planners call the one batched kernel.)
+    kernels in one process, interleaved): the classic loop runs 1.2 to 1.4 times slower with
+    the flag (1.28x on the report's origins plan and 1.19x with links in the committed run,
+    1.35x and 1.26x in an earlier one), and the goal-aware loop is no faster (1.02x). The
+    classic loop is the one the course runs most, so the variants stay cloned. (Origins
+    versus links, and ``plan`` versus ``plan_many``, are not compiled apart: ``links`` is a
+    runtime flag in ``gains``, and both planners call the one batched kernel.)
 
 The on-disk cache, and why it is keyed and checked
     Compilation (several seconds) is cached by numba (``cache=True``, in ``__pycache__``
