@@ -31,9 +31,10 @@ import numpy as np
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from scara_course import _descent, _fast, seed_obstacles  # noqa: E402
-from scara_course.fields import make_field  # noqa: E402
-from scara_course.settings import DescentSettings  # noqa: E402
+from scara_course import seed_obstacles  # noqa: E402
+from scara_course.planning import _descent, _fast  # noqa: E402
+from scara_course.planning.fields import make_field  # noqa: E402
+from scara_course.planning.settings import DescentSettings  # noqa: E402
 
 GNRON = [(0.898, 0.397, 0.248), (0.58, 0.8, 0.2), (-0.55, 0.37, 0.0)]  # notebook 10's goal in an influence
 

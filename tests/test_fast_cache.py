@@ -27,7 +27,8 @@ import types
 import numpy as np
 import pytest
 
-from scara_course import _descent, _fast, _generated, fields
+from scara_course.arm import _generated
+from scara_course.planning import _descent, _fast, fields
 
 needs_numba = pytest.mark.skipif(not _fast.available(), reason="numba is not installed")
 VARIANTS = ("classic", "goal-aware")
@@ -47,8 +48,8 @@ PLANS = """
     import json, sys, warnings
     import numpy as np
     import scara_course as sc
-    from scara_course import _fast
-    from scara_course.planner import plan_many
+    from scara_course.planning import _fast
+    from scara_course.planning.planner import plan_many
     warnings.simplefilter("ignore", sc.GoalInfluenceWarning)
     s = sc.seed_obstacles()
     obs = [(0.898, 0.397, 0.248), (0.58, 0.8, 0.2), (-0.55, 0.37, 0.0)]
@@ -95,7 +96,7 @@ def filled_cache(tmp_path_factory):
     cache_dir = tmp_path_factory.mktemp("numba_cache")
     code = """
         import sys
-        from scara_course import _fast
+        from scara_course.planning import _fast
         kernel = _fast.kernel(sys.argv[1] == "goal-aware")
         assert sum(kernel.stats.cache_misses.values()) == 1, "compiled, not loaded"
     """
@@ -151,7 +152,8 @@ def test_a_cached_library_holding_the_other_variant_is_dropped_and_compiled_agai
         """
         import warnings
         import scara_course as sc
-        from scara_course import _fast, errors
+        from scara_course.planning import _fast
+        from scara_course import errors
         numba = _fast._import_numba()
         # the misdirection is real: loaded as it is, the goal-aware kernel runs the classic loop
         loaded, cached = _fast._build(numba, _fast._variant_tree(True), _fast.cache_key(True), True)
@@ -187,8 +189,8 @@ def test_every_function_the_loop_imports_is_compiled_in():
     for goal_aware in (False, True):
         names = _fast.compiled_functions(goal_aware)
         assert imported <= set(names), imported - set(names)
-        assert names[-2:] == ["scara_course._descent.descend", "scara_course._descent.descend_many"]
-        assert "scara_course._descent._segment_push" in names
+        assert names[-2:] == ["scara_course.planning._descent.descend", "scara_course.planning._descent.descend_many"]
+        assert "scara_course.planning._descent._segment_push" in names
 
 
 def _module(tmp_path, name: str, source: str):

@@ -57,9 +57,9 @@ import warnings
 
 import numpy as np
 
+from .._validation import _caller_stacklevel
+from ..errors import CompiledKernelWarning
 from . import _descent
-from ._validation import _caller_stacklevel
-from .errors import CompiledKernelWarning
 from .fields import make_field
 from .settings import DescentSettings
 
