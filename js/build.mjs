@@ -1,0 +1,40 @@
+// Build the front-end bundles into scara_course/views/static/ (committed, so that pip needs no Node).
+//   node build.mjs          write them
+//   node build.mjs --check  build in memory and fail, naming the files, when a committed one differs
+import { build } from "esbuild";
+import { existsSync, readFileSync, writeFileSync } from "node:fs";
+import { dirname, join, relative } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const out = join(here, "..", "scara_course", "views", "static");
+
+// widget entries are ES modules (anywidget imports them); the site's is a classic script, since a
+// page opened from file:// may not load module scripts (their origin is null)
+export const BUNDLES = [
+  { entry: "src/widget.js", file: "explorer.js", format: "esm" },
+  { entry: "src/replay_widget.js", file: "replay.js", format: "esm" },
+  { entry: "src/site.js", file: "scara-site.js", format: "iife" },
+];
+
+const common = { bundle: true, minify: true, legalComments: "eof", target: "es2020", write: false, logLevel: "warning",
+  absWorkingDir: here, charset: "utf8" };
+
+const check = process.argv.includes("--check");
+let stale = [];
+for (const { entry, file, format } of BUNDLES) {
+  if (!existsSync(join(here, entry))) continue;
+  const result = await build({ ...common, entryPoints: [entry], format });
+  const text = result.outputFiles[0].text;
+  const target = join(out, file);
+  if (check) {
+    if (!existsSync(target) || readFileSync(target, "utf8") !== text) stale.push(relative(join(here, ".."), target));
+  } else {
+    writeFileSync(target, text);
+    console.log(`${relative(join(here, ".."), target)}  ${(text.length / 1024).toFixed(0)} KiB`);
+  }
+}
+if (stale.length) {
+  console.error(`out of date with js/src (run: cd js && npm ci && npm run build): ${stale.join(", ")}`);
+  process.exit(1);
+}

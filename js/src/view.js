@@ -1,0 +1,715 @@
+// The explorer's view: the scene (three.js), the clearance curve (a 2D canvas), the status line,
+// the key and the controls. It holds no maths of the planner: it draws the numbers it is given
+// (from the kernel, or from planner.mjs on the static site) and reports what the hand changed.
+import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
+import { COLORS, bodyRow, bodyTip, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
+
+export const VERDICT_TEXT = {
+  safe: "Safe arrival",
+  touching: "Converged, but the body touches an obstacle",
+  stopped: "Stopped before the goal",
+  rejected: "Rejected",
+};
+
+const STATUS_WORDS = {
+  converged: "converged",
+  local_minimum: "stuck in a local minimum",
+  goal_in_influence: "the goal lies inside an obstacle's influence ρ0, so it is no longer a minimum",
+  max_iterations: "the step budget ran out",
+};
+
+// the controls' ranges (exact values are typed in the number boxes, which take any valid value)
+const NUMBER_CONTROLS = [
+  { key: "zeta2", label: "ζ2 (attract O2)", min: 0, max: 10, step: 0.1 },
+  { key: "zeta3", label: "ζ3 (attract O3)", min: 0, max: 10, step: 0.1 },
+  { key: "eta", label: "η (repel)", min: -3, max: 1, step: 0.05, log: true },
+  { key: "rho0", label: "ρ0 (influence, m)", min: 0.02, max: 0.5, step: 0.01 },
+  { key: "alpha", label: "α (step)", min: -5, max: -2, step: 0.05, log: true },
+];
+
+/** The word the status line shows, from the plan's numbers (Python: LiveExplorer.verdict). */
+export function verdictOf(result, threshold) {
+  if (!result || result.error) return "rejected";
+  if (result.status !== "converged") return "stopped";
+  const min = Math.min(...result.clearance);
+  return !(min < threshold) ? "safe" : "touching";
+}
+
+function fmt(x, digits = 3) {
+  return Number.isFinite(x) ? x.toFixed(digits) : "∞";
+}
+
+function el(tag, attrs = {}, ...children) {
+  const node = document.createElement(tag);
+  for (const [k, v] of Object.entries(attrs)) {
+    if (k === "class") node.className = v;
+    else if (k === "style") node.style.cssText = v;
+    else if (k.startsWith("on")) node.addEventListener(k.slice(2), v);
+    else node.setAttribute(k, v);
+  }
+  for (const child of children) node.append(child);
+  return node;
+}
+
+function labelSprite(text, color) {
+  const canvas = document.createElement("canvas");
+  canvas.width = 128;
+  canvas.height = 64;
+  const ctx = canvas.getContext("2d");
+  ctx.font = "bold 40px sans-serif";
+  ctx.textAlign = "center";
+  ctx.textBaseline = "middle";
+  ctx.lineWidth = 8;
+  ctx.strokeStyle = "white";
+  ctx.strokeText(text, 64, 32);
+  ctx.fillStyle = color;
+  ctx.fillText(text, 64, 32);
+  const sprite = new THREE.Sprite(
+    new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas), depthTest: false }),
+  );
+  sprite.scale.set(0.12, 0.06, 1);
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+/** An arm drawn as four cylinders (column, link 1, link 2, quill) from its five body points. */
+class ArmMesh {
+  constructor(color, { opacity = 1, radius = 0.014 } = {}) {
+    this.group = new THREE.Group();
+    const material = new THREE.MeshLambertMaterial({
+      color, transparent: opacity < 1, opacity, depthWrite: opacity >= 1,
+    });
+    this.segments = [0, 1, 2, 3].map(() => {
+      const mesh = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 1, 12), material);
+      this.group.add(mesh);
+      return mesh;
+    });
+    this.joints = [1, 2, 3].map(() => {
+      const mesh = new THREE.Mesh(new THREE.SphereGeometry(radius * 1.5, 12, 8), material);
+      this.group.add(mesh);
+      return mesh;
+    });
+  }
+
+  set(points) {  // points: 5 arrays of 3
+    const up = new THREE.Vector3(0, 1, 0);
+    for (let s = 0; s < 4; s++) {
+      const a = new THREE.Vector3(...points[s]);
+      const b = new THREE.Vector3(...points[s + 1]);
+      const d = b.clone().sub(a);
+      const length = d.length();
+      const mesh = this.segments[s];
+      mesh.visible = length > 1e-9;
+      mesh.scale.set(1, Math.max(length, 1e-9), 1);
+      mesh.position.copy(a).addScaledVector(d, 0.5);
+      if (length > 1e-9) mesh.quaternion.setFromUnitVectors(up, d.normalize());
+    }
+    this.joints.forEach((mesh, i) => mesh.position.set(...points[i + 1]));
+    this.group.visible = true;
+  }
+}
+
+/**
+ * Build the explorer inside ``root``.
+ *
+ * @param {HTMLElement} root
+ * @param {object} options
+ *   setup: {start, goal, startBody, goalBody (five [x, y, z] each), arm: {a1, a2, d1}, threshold}
+ *   scene: {obstacles: [[x, y, z]...], settings: {...}}
+ *   onChange(scene, timeStamp, kind): the hand changed the scene ("drag", "key", "control", "release")
+ *   source: "kernel" or "browser" (said in the status line's second row)
+ */
+export function createExplorer(root, options) {
+  ensureStyle();
+  const { setup } = options;
+  let scene = structuredClone(options.scene);
+  let last = null;  // the last numbers shown
+  const frames = [];  // {request, t}: when a plan's picture was drawn (benchmarks read this)
+  let renderQueued = false;
+  let drawnRequest = null;
+  let size = [0, 0];
+  let obstacleRows = [];
+  const threshold = setup.threshold;
+  const reach = setup.arm.a1 + setup.arm.a2;
+  const zMax = 1.25 * setup.arm.d1;
+
+  // -- DOM ----------------------------------------------------------------------------------
+  root.classList.add("scara-live");
+  root.tabIndex = 0;
+  const status = el("div", { class: "scara-live-status", role: "status", "aria-live": "polite" });
+  const headline = el("div", { class: "scara-live-headline" }, "planning…");
+  const details = el("div", { class: "scara-live-details" });
+  status.append(headline, details);
+  const sceneBox = el("div", { class: "scara-live-scene" });
+  const hint = el("div", { class: "scara-live-hint" },
+    "Drag an obstacle: it slides on the plane at its height. Shift-drag, or drag its cone, to change its height. " +
+    "Click one, then arrow keys move it (Shift: ×4), PageUp/PageDown raise and lower it. Drag elsewhere to turn the view.");
+  const curveCanvas = el("canvas", { class: "scara-live-curve" });
+  const side = el("div", { class: "scara-live-side" }, curveCanvas);
+  const key = el("div", { class: "scara-live-key" });
+  const main = el("div", { class: "scara-live-main" }, sceneBox, side);
+  const controls = el("div", { class: "scara-live-controls" });
+  root.append(status, main, hint, key, controls);
+
+  // -- three.js scene ---------------------------------------------------------------------------
+  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: false });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.setClearColor(0xffffff, 1);
+  sceneBox.append(renderer.domElement);
+  const world = new THREE.Scene();
+  const camera = new THREE.PerspectiveCamera(35, 1.6, 0.05, 20);
+  camera.up.set(0, 0, 1);
+  camera.position.set(1.25, -1.55, 1.05);
+  world.add(new THREE.AmbientLight(0xffffff, 1.6));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
+  sun.position.set(2, -1, 3);
+  world.add(sun);
+  const grid = new THREE.GridHelper(2.4, 12, COLORS.grid, COLORS.grid);
+  grid.rotation.x = Math.PI / 2;
+  world.add(grid);
+  const reachCircle = new THREE.LineLoop(
+    new THREE.BufferGeometry().setFromPoints(
+      Array.from({ length: 96 }, (_, i) => new THREE.Vector3(
+        reach * Math.cos((2 * Math.PI * i) / 96), reach * Math.sin((2 * Math.PI * i) / 96), 0))),
+    new THREE.LineBasicMaterial({ color: COLORS.reach }),
+  );
+  world.add(reachCircle);
+
+  const startArm = new ArmMesh(COLORS.start);
+  const goalArm = new ArmMesh(COLORS.goal, { opacity: 0.55 });
+  const closestArm = new ArmMesh(COLORS.closest, { radius: 0.01 });
+  closestArm.group.visible = false;
+  const endArm = new ArmMesh(COLORS.arm, { radius: 0.011 });  // where a plan that stopped short ends
+  endArm.group.visible = false;
+  world.add(startArm.group, goalArm.group, closestArm.group, endArm.group);
+  startArm.set(setup.startBody);
+  goalArm.set(setup.goalBody);
+  const traceGeometry = new THREE.BufferGeometry();
+  const trace = new THREE.Line(traceGeometry, new THREE.LineBasicMaterial({ color: COLORS.trace, linewidth: 2 }));
+  world.add(trace);
+
+  const obstacleGroup = new THREE.Group();
+  world.add(obstacleGroup);
+  let obstacleViews = [];
+  let selected = -1;
+
+  function buildObstacles() {
+    obstacleGroup.clear();
+    obstacleViews = scene.obstacles.map((p, i) => {
+      const color = obstacleColor(i);
+      const ball = new THREE.Mesh(new THREE.SphereGeometry(0.028, 20, 14),
+        new THREE.MeshLambertMaterial({ color, emissive: 0x000000 }));
+      ball.userData = { index: i, mode: "xy" };
+      const influence = new THREE.Mesh(new THREE.SphereGeometry(1, 32, 20),
+        new THREE.MeshLambertMaterial({ color, transparent: true, opacity: 0.13, depthWrite: false }));
+      influence.raycast = () => {};  // the sphere of influence is not a handle
+      const stem = new THREE.Line(new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), new THREE.Vector3()]),
+        new THREE.LineDashedMaterial({ color, dashSize: 0.02, gapSize: 0.015 }));
+      const handle = new THREE.Mesh(new THREE.ConeGeometry(0.02, 0.05, 14), new THREE.MeshLambertMaterial({ color }));
+      handle.rotation.x = Math.PI / 2;
+      handle.userData = { index: i, mode: "z" };
+      const foot = new THREE.Mesh(new THREE.RingGeometry(0.018, 0.03, 24),
+        new THREE.MeshBasicMaterial({ color, side: THREE.DoubleSide }));
+      foot.raycast = () => {};
+      const label = labelSprite(`b${i + 1}`, color);
+      obstacleGroup.add(ball, influence, stem, handle, foot, label);
+      return { ball, influence, stem, handle, foot, label };
+    });
+    placeObstacles();
+  }
+
+  function placeObstacles() {
+    const rho0 = scene.settings.rho0;
+    scene.obstacles.forEach((p, i) => {
+      const v = obstacleViews[i];
+      if (!v) return;
+      v.ball.position.set(...p);
+      v.ball.material.emissive.set(i === selected ? COLORS.selectedGlow : 0x000000);
+      v.ball.scale.setScalar(i === selected ? 1.35 : 1);
+      v.influence.position.set(...p);
+      v.influence.scale.setScalar(rho0);
+      v.stem.geometry.setFromPoints([new THREE.Vector3(p[0], p[1], 0), new THREE.Vector3(...p)]);
+      v.stem.computeLineDistances();
+      v.handle.position.set(p[0], p[1], p[2] + 0.075);
+      v.foot.position.set(p[0], p[1], 0.001);
+      v.label.position.set(p[0], p[1], p[2] + 0.14);
+    });
+  }
+
+  // -- dragging (added before OrbitControls, so that a grab disables the orbit first) ----------
+  const raycaster = new THREE.Raycaster();
+  const pointer = new THREE.Vector2();
+  let drag = null;
+
+  function rayFrom(event) {
+    const rect = renderer.domElement.getBoundingClientRect();
+    pointer.set(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
+    raycaster.setFromCamera(pointer, camera);
+    return raycaster.ray;
+  }
+
+  function planeFor(mode, p) {
+    if (mode === "xy") return new THREE.Plane(new THREE.Vector3(0, 0, 1), -p[2]);
+    const toCamera = camera.position.clone().sub(new THREE.Vector3(...p));
+    toCamera.z = 0;
+    if (toCamera.lengthSq() < 1e-12) toCamera.set(1, 0, 0);
+    return new THREE.Plane().setFromNormalAndCoplanarPoint(toCamera.normalize(), new THREE.Vector3(...p));
+  }
+
+  renderer.domElement.addEventListener("pointerdown", (event) => {
+    const ray = rayFrom(event);
+    const pickable = obstacleViews.flatMap((v) => [v.ball, v.handle]);
+    const hit = raycaster.intersectObjects(pickable, false)[0];
+    if (!hit) return;
+    const { index } = hit.object.userData;
+    const mode = event.shiftKey ? "z" : hit.object.userData.mode;
+    const p = scene.obstacles[index];
+    const plane = planeFor(mode, p);
+    const at = new THREE.Vector3();
+    if (!ray.intersectPlane(plane, at)) return;
+    orbit.enabled = false;
+    select(index);
+    drag = { index, mode, plane, offset: new THREE.Vector3(...p).sub(at), pointerId: event.pointerId };
+    renderer.domElement.setPointerCapture(event.pointerId);
+    root.focus({ preventScroll: true });
+    event.preventDefault();
+  });
+  renderer.domElement.addEventListener("pointermove", (event) => {
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    const at = new THREE.Vector3();
+    if (!rayFrom(event).intersectPlane(drag.plane, at)) return;
+    at.add(drag.offset);
+    const p = scene.obstacles[drag.index].slice();
+    if (drag.mode === "xy") {
+      const r = Math.hypot(at.x, at.y);
+      const limit = 1.2 * reach;
+      const k = r > limit ? limit / r : 1;
+      p[0] = at.x * k;
+      p[1] = at.y * k;
+    } else {
+      p[2] = Math.min(Math.max(at.z, 0), zMax);
+    }
+    moveObstacle(drag.index, p, event.timeStamp, "drag");
+  });
+  const endDrag = (event) => {
+    if (!drag || event.pointerId !== drag.pointerId) return;
+    drag = null;
+    orbit.enabled = true;
+    options.onChange(structuredClone(scene), event.timeStamp, "release");
+  };
+  renderer.domElement.addEventListener("pointerup", endDrag);
+  renderer.domElement.addEventListener("pointercancel", endDrag);
+
+  const orbit = new OrbitControls(camera, renderer.domElement);
+  orbit.target.set(0.0, 0.2, 0.1);
+  orbit.enableDamping = false;
+  orbit.addEventListener("change", () => requestRender());
+  orbit.update();
+
+  root.addEventListener("keydown", (event) => {
+    if (event.target.closest && event.target.closest("input, select, button")) return;
+    if (/^[1-9]$/.test(event.key) && Number(event.key) <= scene.obstacles.length) {
+      select(Number(event.key) - 1);
+      event.preventDefault();
+      return;
+    }
+    if (selected < 0) return;
+    const stepSize = event.shiftKey ? 0.02 : 0.005;
+    const moves = {
+      ArrowRight: [stepSize, 0, 0], ArrowLeft: [-stepSize, 0, 0], ArrowUp: [0, stepSize, 0],
+      ArrowDown: [0, -stepSize, 0], PageUp: [0, 0, stepSize], PageDown: [0, 0, -stepSize],
+    };
+    const d = moves[event.key];
+    if (!d) return;
+    event.preventDefault();
+    const p = scene.obstacles[selected].map((v, j) => v + d[j]);
+    p[2] = Math.min(Math.max(p[2], 0), zMax);
+    moveObstacle(selected, p, event.timeStamp, "key");
+  });
+
+  function select(index) {
+    selected = index;
+    placeObstacles();
+    obstacleRows.forEach((row, i) => row.classList.toggle("scara-live-selected", i === index));
+    requestRender();
+  }
+
+  function moveObstacle(index, p, timeStamp, kind) {
+    scene.obstacles[index] = p;
+    placeObstacles();
+    syncObstacleInputs();
+    requestRender();
+    options.onChange(structuredClone(scene), timeStamp, kind);
+  }
+
+  // -- the controls ------------------------------------------------------------------------------
+  const numberInputs = {};
+  const gains = el("div", { class: "scara-live-column" }, el("div", { class: "scara-live-heading" }, "Gains and step"));
+  for (const spec of NUMBER_CONTROLS) {
+    const range = el("input", { type: "range", min: spec.min, max: spec.max, step: spec.step, class: `scara-live-${spec.key}-range` });
+    const box = el("input", { type: "number", step: "any", class: `scara-live-${spec.key}` });
+    const toRange = (v) => (spec.log ? Math.log10(v) : v);
+    const fromRange = (v) => (spec.log ? 10 ** v : v);
+    range.addEventListener("input", (event) => {
+      const value = Number(fromRange(Number(range.value)).toPrecision(3));
+      box.value = value;
+      setSetting(spec.key, value, event.timeStamp);
+    });
+    box.addEventListener("change", (event) => {
+      const value = Number(box.value);
+      if (!(box.value !== "" && Number.isFinite(value))) return;
+      range.value = toRange(value);
+      setSetting(spec.key, value, event.timeStamp);
+    });
+    numberInputs[spec.key] = { range, box, toRange };
+    gains.append(el("label", { class: "scara-live-row" }, el("span", {}, spec.label), range, box));
+  }
+  const controlPoints = el("select", { class: "scara-live-control_points" },
+    el("option", { value: "origins" }, "origins O2, O3"), el("option", { value: "links" }, "links too"));
+  const repulsion = el("select", { class: "scara-live-repulsion" },
+    el("option", { value: "classic" }, "classic"), el("option", { value: "goal-aware" }, "goal-aware (Ge and Cui)"));
+  const escape = el("input", { type: "checkbox", class: "scara-live-escape" });
+  controlPoints.addEventListener("change", (e) => setSetting("control_points", controlPoints.value, e.timeStamp));
+  repulsion.addEventListener("change", (e) => setSetting("repulsion", repulsion.value, e.timeStamp));
+  escape.addEventListener("change", (e) => setSetting("escape", escape.checked, e.timeStamp));
+  gains.append(
+    el("label", { class: "scara-live-row" }, el("span", {}, "control points"), controlPoints),
+    el("label", { class: "scara-live-row" }, el("span", {}, "repulsion"), repulsion),
+    el("label", { class: "scara-live-row" }, el("span", {}, "escape local minima"), escape),
+  );
+  if (options.escape === false) {
+    escape.disabled = true;
+    escape.title = "random-walk escape needs the kernel's planner";
+  }
+  const obstacleBox = el("div", {});
+  const addButton = el("button", { type: "button", class: "scara-live-add" }, "Add obstacle");
+  const removeButton = el("button", { type: "button", class: "scara-live-remove" }, "Remove last");
+  addButton.addEventListener("click", (event) => {
+    const angle = -0.5 * Math.PI + 0.9 * scene.obstacles.length;
+    scene.obstacles.push([0.75 * reach * Math.cos(angle), 0.75 * reach * Math.sin(angle), 0.5 * setup.arm.d1]);
+    buildObstacles();
+    buildObstacleRows();
+    requestRender();
+    options.onChange(structuredClone(scene), event.timeStamp, "control");
+  });
+  removeButton.addEventListener("click", (event) => {
+    if (!scene.obstacles.length) return;
+    scene.obstacles.pop();
+    if (selected >= scene.obstacles.length) selected = -1;
+    buildObstacles();
+    buildObstacleRows();
+    requestRender();
+    options.onChange(structuredClone(scene), event.timeStamp, "control");
+  });
+  const obstaclesColumn = el("div", { class: "scara-live-column" },
+    el("div", { class: "scara-live-heading" }, "Obstacles (x, y, z in metres)"), obstacleBox,
+    el("div", { class: "scara-live-row" }, addButton, removeButton));
+  controls.append(obstaclesColumn, gains);
+
+  function buildObstacleRows() {
+    obstacleBox.replaceChildren();
+    obstacleRows = scene.obstacles.map((p, i) => {
+      const inputs = [0, 1, 2].map((axis) => {
+        const input = el("input", { type: "number", step: "0.001", class: `scara-live-obstacle-${i}-${"xyz"[axis]}` });
+        input.addEventListener("change", (event) => {
+          const value = Number(input.value);
+          if (input.value === "" || !Number.isFinite(value)) return;
+          const q = scene.obstacles[i].slice();
+          q[axis] = value;
+          moveObstacle(i, q, event.timeStamp, "control");
+        });
+        return input;
+      });
+      const swatch = el("span", { class: "scara-live-swatch", style: `background:${obstacleColor(i)}` });
+      const row = el("div", { class: "scara-live-row scara-live-obstacle" }, swatch, el("b", {}, `b${i + 1}`), ...inputs);
+      row.addEventListener("click", () => select(i));
+      return row;
+    });
+    obstacleBox.append(...obstacleRows);
+    syncObstacleInputs();
+    removeButton.disabled = scene.obstacles.length === 0;
+  }
+
+  function syncObstacleInputs() {
+    obstacleRows.forEach((row, i) => {
+      row.querySelectorAll("input").forEach((input, axis) => {
+        if (document.activeElement !== input) input.value = scene.obstacles[i][axis].toFixed(3);
+      });
+    });
+  }
+
+  function syncControls() {
+    for (const [k, { range, box, toRange }] of Object.entries(numberInputs)) {
+      const value = scene.settings[k];
+      if (document.activeElement !== box) box.value = Number(value.toPrecision(4));
+      if (document.activeElement !== range) range.value = toRange(value);
+    }
+    controlPoints.value = scene.settings.control_points;
+    repulsion.value = scene.settings.repulsion;
+    escape.checked = !!scene.settings.escape;
+  }
+
+  function setSetting(k, value, timeStamp) {
+    scene.settings[k] = value;
+    if (k === "rho0") placeObstacles();
+    requestRender();
+    options.onChange(structuredClone(scene), timeStamp, "control");
+  }
+
+  // -- the key -------------------------------------------------------------------------------------
+  function buildKey() {
+    const entry = (color, text, style = "") =>
+      el("span", { class: "scara-live-key-entry" },
+        el("span", { class: "scara-live-swatch", style: `background:${color};${style}` }), text);
+    key.replaceChildren(
+      entry(COLORS.startCss, "start arm"),
+      entry(COLORS.goalCss, "goal arm", "opacity:0.6"),
+      entry(COLORS.closestCss, "arm at the body's closest approach"),
+      entry(COLORS.traceCss, "path of O3"),
+      entry(COLORS.armCss, "arm where a plan that stopped short ends"),
+      ...scene.obstacles.map((_, i) => entry(obstacleColor(i), `b${i + 1}: obstacle, its ρ0 sphere (pale), stem and height cone`)),
+      entry(COLORS.thresholdCss, `clearance threshold ${fmt(threshold)} m (dashed)`),
+      entry(COLORS.rho0Css, "ρ0 (dotted)"),
+      entry(COLORS.reachCss, "reach of the arm (circle)"),
+      entry("#ffd54a", "selected obstacle glows"),
+    );
+  }
+
+  // -- the clearance curve ----------------------------------------------------------------------------
+  function drawCurve() {
+    const { ctx, width, height } = scaleCanvas(curveCanvas);
+    ctx.clearRect(0, 0, width, height);
+    const left = 52, right = 30, top = 34, bottom = 44;
+    const w = width - left - right, h = height - top - bottom;
+    ctx.font = "15px sans-serif";
+    ctx.fillStyle = "#222";
+    ctx.textAlign = "center";
+    ctx.fillText("Body clearance to each obstacle along the path (m)", left + w / 2, 18);
+    if (!last || !last.rows) return;
+    const m = last.clearance.length;
+    const n = last.rows;
+    // the scale ends at 2 rho0: beyond rho0 no obstacle acts, and the closest approaches are what matter
+    const yMax = Math.max(2 * scene.settings.rho0, 4 * threshold);
+    const xMax = Math.max(last.iterations, 1);
+    const X = (i) => left + (w * i) / Math.max(n - 1, 1);
+    const Y = (v) => top + h * (1 - Math.min(v, yMax) / yMax);  // clipped at the top
+    // axes and ticks
+    ctx.strokeStyle = "#888";
+    ctx.lineWidth = 1;
+    ctx.strokeRect(left, top, w, h);
+    ctx.fillStyle = "#333";
+    ctx.font = "13px sans-serif";
+    ctx.textAlign = "right";
+    ctx.textBaseline = "middle";
+    for (let k = 0; k <= 4; k++) {
+      const v = (yMax * k) / 4;
+      ctx.fillText(v.toFixed(2), left - 6, Y(v));
+    }
+    ctx.textAlign = "center";
+    ctx.textBaseline = "top";
+    for (let k = 0; k <= 4; k++) {
+      ctx.fillText(Math.round((xMax * k) / 4).toLocaleString("en"), left + (w * k) / 4, top + h + 6);
+    }
+    ctx.fillText("step", left + w / 2, top + h + 24);
+    // threshold and rho0
+    const hline = (v, color, dash, text) => {
+      ctx.save();
+      ctx.strokeStyle = color;
+      ctx.setLineDash(dash);
+      ctx.lineWidth = 1.5;
+      ctx.beginPath();
+      ctx.moveTo(left, Y(v));
+      ctx.lineTo(left + w, Y(v));
+      ctx.stroke();
+      ctx.restore();
+      ctx.fillStyle = color;
+      ctx.textAlign = "right";
+      ctx.textBaseline = "bottom";
+      ctx.fillText(text, left + w - 4, Y(v) - 2);
+    };
+    hline(scene.settings.rho0, COLORS.rho0Css, [2, 3], `ρ0 ${fmt(scene.settings.rho0, 2)}`);
+    hline(threshold, COLORS.thresholdCss, [6, 4], `threshold ${fmt(threshold)}`);
+    for (let j = 0; j < m; j++) {
+      ctx.strokeStyle = obstacleColor(j);
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      for (let i = 0; i < n; i++) {
+        const v = last.curve[i * m + j];
+        if (i === 0) ctx.moveTo(X(i), Y(v));
+        else ctx.lineTo(X(i), Y(v));
+      }
+      ctx.stroke();
+      ctx.fillStyle = obstacleColor(j);
+      ctx.textAlign = "left";
+      ctx.textBaseline = "top";
+      ctx.fillText(`b${j + 1}: min ${fmt(last.clearance[j], 4)} m`, left + 8, top + 6 + 18 * j);
+    }
+  }
+
+  // -- status ------------------------------------------------------------------------------------------
+  function showStatus(result) {
+    const verdict = verdictOf(result, threshold);
+    status.className = `scara-live-status scara-verdict-${verdict}`;
+    status.dataset.verdict = verdict;
+    if (verdict === "rejected") {
+      headline.textContent = `${VERDICT_TEXT.rejected}: ${result.error}`;
+      details.textContent = last ? "The scene shows the last accepted plan." : "";
+      return;
+    }
+    status.dataset.status = result.status;
+    status.dataset.iterations = String(result.iterations);
+    const steps = `${result.iterations.toLocaleString("en")} steps`;
+    const m = result.clearance.length;
+    const min = m ? Math.min(...result.clearance) : Infinity;
+    const worst = m ? result.clearance.indexOf(min) : -1;
+    let text;
+    if (verdict === "safe") {
+      text = `✓ ${VERDICT_TEXT.safe}: converged in ${steps}; ` +
+        (m ? `the body stays ${fmt(min)} m or more from every obstacle (threshold ${fmt(threshold)} m)` : "no obstacles");
+    } else if (verdict === "touching") {
+      text = `⚠ ${VERDICT_TEXT.touching}: converged in ${steps}, but the body passes ${fmt(min, 4)} m from b${worst + 1}, ` +
+        `under the ${fmt(threshold)} m threshold`;
+    } else {
+      text = `✗ ${VERDICT_TEXT.stopped}: ${STATUS_WORDS[result.status] || result.status} (${result.status}) after ${steps}` +
+        (m ? `; min body clearance ${fmt(min, 4)} m` : "");
+    }
+    headline.textContent = text;
+    const extra = [`status ${result.status}`, steps];
+    if (result.escapes) extra.push(`${result.escapes} random walk${result.escapes === 1 ? "" : "s"}`);
+    extra.push(`planned in ${(1000 * result.elapsed).toFixed(0)} ms (${options.source})`);
+    extra.push(`${result.rows} points drawn`);
+    details.textContent = extra.join(" · ") + (result.warnings && result.warnings.length ? ` · ${result.warnings[0]}` : "");
+  }
+
+  // -- rendering ---------------------------------------------------------------------------------------
+  function requestRender() {
+    if (renderQueued) return;
+    renderQueued = true;
+    requestAnimationFrame(() => {
+      renderQueued = false;
+      resize();
+      renderer.render(world, camera);
+      if (drawnRequest !== null) {
+        frames.push({ request: drawnRequest, t: performance.now() });
+        root.dataset.frames = String(frames.length);
+        drawnRequest = null;
+      }
+    });
+  }
+
+  function resize() {
+    const width = sceneBox.clientWidth || 640;
+    const height = sceneBox.clientHeight || 480;
+    if (width !== size[0] || height !== size[1]) {
+      size = [width, height];
+      renderer.setSize(width, height, true);
+      camera.aspect = width / height;
+      camera.updateProjectionMatrix();
+      drawCurve();
+    }
+  }
+  new ResizeObserver(() => { requestRender(); drawCurve(); }).observe(root);
+
+  /** Draw a plan's numbers (see the module's header for their layout). */
+  function show(result) {
+    if (result.error) {
+      showStatus(result);
+      if (result.request !== undefined) drawnRequest = result.request;
+      requestRender();
+      return;
+    }
+    last = result;
+    const n = result.rows;
+    const positions = new Float32Array(3 * n);
+    for (let i = 0; i < n; i++) {
+      const tip = bodyTip(result.body, i);
+      positions[3 * i] = tip[0];
+      positions[3 * i + 1] = tip[1];
+      positions[3 * i + 2] = tip[2];
+    }
+    traceGeometry.setAttribute("position", new THREE.BufferAttribute(positions, 3));
+    traceGeometry.computeBoundingSphere();
+    if (result.closest) closestArm.set(result.closest.body);
+    else closestArm.group.visible = false;
+    if (result.status !== "converged" && n) endArm.set(bodyRow(result.body, n - 1));
+    else endArm.group.visible = false;
+    showStatus(result);
+    drawCurve();
+    root.dataset.request = String(result.request);
+    drawnRequest = result.request;
+    requestRender();
+  }
+
+  /** Replace the scene (obstacles and settings) from outside, unless the hand is on it. */
+  function setScene(next) {
+    if (drag) return;
+    const rebuild = next.obstacles.length !== scene.obstacles.length;
+    scene = structuredClone(next);
+    if (rebuild) {
+      buildObstacles();
+      buildObstacleRows();
+      buildKey();
+    } else {
+      placeObstacles();
+      syncObstacleInputs();
+    }
+    syncControls();
+    requestRender();
+  }
+
+  buildObstacles();
+  buildObstacleRows();
+  buildKey();
+  syncControls();
+  requestRender();
+  const api = { show, setScene, frames, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
+    renderer, camera, world, obstacleScreen };
+  root.__scara = api;
+
+  /** Where obstacle i is on the screen (client pixels): for tests and benchmarks that drag it. */
+  function obstacleScreen(i, which = "ball") {
+    const v = obstacleViews[i][which].position.clone().project(camera);
+    const rect = renderer.domElement.getBoundingClientRect();
+    return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height };
+  }
+  return api;
+}
+
+/**
+ * Keep one plan in flight: while one is being planned, only the newest request waits.
+ * ``send(id, scene)`` starts a plan; call ``answered(id)`` when its numbers arrive.
+ * ``inputs`` lists every request with the time stamp of the event that made it.
+ */
+export class Coalescer {
+  constructor(send) {
+    this.send = send;
+    this.last = 0;
+    this.inFlight = null;
+    this.pending = null;
+    this.inputs = [];
+  }
+
+  request(scene, timeStamp) {
+    const id = ++this.last;
+    this.inputs.push({ request: id, t: timeStamp });
+    if (this.inFlight !== null) this.pending = { id, scene };
+    else this._start(id, scene);
+    return id;
+  }
+
+  _start(id, scene) {
+    this.inFlight = id;
+    this.send(id, scene);
+  }
+
+  answered(id) {
+    if (this.inFlight === null || id < this.inFlight) return;
+    this.inFlight = null;
+    if (this.pending) {
+      const { id: next, scene } = this.pending;
+      this.pending = null;
+      this._start(next, scene);
+    }
+  }
+}
