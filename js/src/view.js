@@ -74,7 +74,7 @@ function labelSprite(text, color) {
 }
 
 /** An arm drawn as four cylinders (column, link 1, link 2, quill) from its five body points. */
-class ArmMesh {
+export class ArmMesh {
   constructor(color, { opacity = 1, radius = 0.014 } = {}) {
     this.group = new THREE.Group();
     const material = new THREE.MeshLambertMaterial({

@@ -25,7 +25,10 @@ matplotlib explorer :func:`scara_course.widgets.obstacle_explorer` draws the sam
 
 from __future__ import annotations
 
+import html
+import json
 import math
+import shutil
 import warnings
 from pathlib import Path
 
@@ -39,7 +42,8 @@ from ..planner import plan as run_plan
 from ..scenarios import Scenario, seed_obstacles
 from ..settings import CONTROL_POINTS, REPULSIONS
 
-__all__ = ["CLEARANCE_THRESHOLD", "MAX_POINTS", "SETTING_KEYS", "LiveExplorer", "decimate_rows", "live_explorer"]
+__all__ = ["CLEARANCE_THRESHOLD", "MAX_POINTS", "SETTING_KEYS", "LiveExplorer", "decimate_rows", "live_explorer",
+           "static_html", "write_static_page"]
 
 STATIC = Path(__file__).with_name("static")
 
@@ -179,6 +183,11 @@ class LiveExplorer(anywidget.AnyWidget):
                    "arm": {"a1": arm.a1, "a2": arm.a2, "d1": arm.d1,
                            "limits": [[v if math.isfinite(v) else None for v in lim] for lim in limits]},
                    "threshold": self.threshold, "maxPoints": max_points,
+                   # what planner.mjs needs besides the controls to plan as the kernel does (static site)
+                   "epsRatio": None if scenario.eps is None else scenario.eps / scenario.alpha,
+                   "planner": {"maxIters": scenario.max_iters, "switchDistance": scenario.switch_distance,
+                               "goalPower": scenario.goal_power, "stuckWindow": scenario.stuck_window,
+                               "stuckProgress": scenario.stuck_progress, "contact": scenario.contact},
                    "controlPoints": list(CONTROL_POINTS), "repulsions": list(REPULSIONS)},
             scene={"obstacles": scenario.obstacles.tolist(), "settings": _settings_of(scenario), "request": 0},
         )
@@ -308,3 +317,60 @@ class LiveExplorer(anywidget.AnyWidget):
             "body": np.frombuffer(self.body, dtype="<f8").reshape(n, 5, 3),
             "curve": np.frombuffer(self.curve, dtype="<f8").reshape(n, m),
         }
+
+
+# -- the same explorer without a kernel ---------------------------------------------------------------
+
+#: The site's bundle: the explorer's view with planner.mjs and kinematics.mjs, as one classic script.
+SITE_BUNDLE = "scara-site.js"
+
+
+def static_html(explorer: LiveExplorer) -> str:
+    """HTML of the explorer for a page without a kernel: a ``div`` holding its start, goal and scene as JSON.
+
+    The page must load :data:`SITE_BUNDLE` (``static/scara-site.js``), which plans in the browser with
+    ``planner.mjs`` from these numbers.
+
+    Parameters
+    ----------
+    explorer : LiveExplorer
+
+    Returns
+    -------
+    str
+    """
+    if not isinstance(explorer, LiveExplorer):
+        raise InputTypeError(f"explorer must be a LiveExplorer, got {type(explorer).__name__}")
+    data = json.dumps({"setup": explorer.setup, "scene": explorer.scene}, separators=(",", ":"))
+    # "</" cannot end the script element early once escaped
+    return ('<div class="scara-live-static"><script type="application/json">'
+            + data.replace("</", "<\\/") + "</script></div>")
+
+
+def write_static_page(folder, scenario=None) -> Path:
+    """Write a page with the explorer that runs from ``file://`` with nothing fetched (``index.html`` + the bundle).
+
+    Parameters
+    ----------
+    folder : str or Path
+        Created if missing.
+    scenario : Scenario, optional
+        Default :func:`scara_course.seed_obstacles`.
+
+    Returns
+    -------
+    Path
+        The page.
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    explorer = LiveExplorer(scenario)
+    shutil.copyfile(STATIC / SITE_BUNDLE, folder / SITE_BUNDLE)
+    page = folder / "index.html"
+    title = html.escape(f"The live explorer: {explorer.scenario.name}")
+    page.write_text(
+        f'<!doctype html>\n<html lang="en"><head><meta charset="utf-8"><title>{title}</title>'
+        '<meta name="viewport" content="width=device-width, initial-scale=1"></head>\n'
+        f'<body style="margin:16px">{static_html(explorer)}\n<script src="{SITE_BUNDLE}"></script></body></html>\n',
+        encoding="utf-8")
+    return page
