@@ -18,6 +18,11 @@
   does not load). Each widget output is replaced by a still: the picture of its image widget and the
   text of its status line, as saved in the executed notebook's widget state, with a link that opens
   the notebook live on Binder.
+* **Live explorers and replays without a kernel.** The course's own front-end widgets run on the
+  site itself: a live explorer (``scara_course.views.live``) becomes the same explorer planning in the
+  browser with ``planner.mjs``, a replay (``scara_course.views.replay``) plays the numbers saved in the
+  executed notebook. Both come from ``scara-site.js`` (copied into ``_static/``, a classic script, so
+  the page works from ``file://``), added to the pages that have one.
 """
 
 from __future__ import annotations
@@ -163,6 +168,35 @@ def drop_external_stylesheets(app, doctree):
             node.replace_self(nodes.raw("", _EXTERNAL_STYLESHEET.sub("", text), format=node["format"]))
 
 
+#: anywidget's ``_anywidget_id`` of the widgets that run on the site itself, and how each becomes HTML
+LIVE_EXPLORER = "scara_course.views.live.LiveExplorer"
+REPLAY = "scara_course.views.replay.Replay"
+SITE_BUNDLE = "scara-site.js"
+
+
+def _buffers(model):
+    """A saved model's binary traits (base64), by name."""
+    return {b["path"][0]: b["data"] for b in model.get("buffers", [])
+            if b.get("encoding", "base64") == "base64" and len(b.get("path", [])) == 1}
+
+
+def front_end_html(model):
+    """HTML for a saved model of one of the course's front-end widgets, or None for any other widget."""
+    state = model.get("state", {})
+    kind = state.get("_anywidget_id")
+    if kind == LIVE_EXPLORER:
+        data = {"setup": state.get("setup", {}), "scene": state.get("scene", {})}
+        box = "scara-live-static"
+    elif kind == REPLAY:
+        buffers = _buffers(model)
+        data = {"setup": state.get("setup", {}), "body": buffers.get("body", ""), "times": buffers.get("times", "")}
+        box = "scara-replay-static"
+    else:
+        return None
+    text = json.dumps(data, separators=(",", ":")).replace("</", "<\\/")
+    return f'<div class="{box}"><script type="application/json">{text}</script></div>'
+
+
 def replace_widgets(app, doctree):
     """Each widget output of a notebook page becomes a still (see the module's docstring)."""
     from myst_nb.sphinx_ import NbMetadataCollector
@@ -180,7 +214,28 @@ def replace_widgets(app, doctree):
             continue
         view = json.loads(found.group(1))
         view = json.loads(view) if isinstance(view, str) else view
-        node.replace_self(nodes.raw("", widget_still(state, view.get("model_id", ""), live_url), format="html"))
+        model_id = view.get("model_id", "")
+        live = front_end_html(state.get(model_id, {}))
+        if live is not None:
+            env.metadata[env.docname]["scara_front_end"] = True
+        node.replace_self(nodes.raw("", live or widget_still(state, model_id, live_url), format="html"))
+
+
+def add_front_end(app, pagename, templatename, context, doctree):
+    """``scara-site.js`` on the pages that hold a live explorer or a replay."""
+    if pagename in app.env.metadata and app.env.metadata[pagename].get("scara_front_end"):
+        app.add_js_file(SITE_BUNDLE)
+
+
+def copy_front_end(app, exception):
+    """Copy the bundle into the site's ``_static/`` (from the installed package: nothing is fetched)."""
+    if exception is not None or app.builder.format != "html":
+        return
+    from sphinx.util.fileutil import copy_asset_file
+
+    from scara_course.views.live import STATIC
+
+    copy_asset_file(str(STATIC / SITE_BUNDLE), str(Path(app.outdir) / "_static"))
 
 
 class RepositoryFileLinks(SphinxPostTransform):
@@ -214,5 +269,7 @@ def setup(app):
     app.connect("html-collect-pages", landing_page)
     app.connect("html-page-context", add_launch_buttons, priority=502)
     app.connect("doctree-read", replace_widgets)
+    app.connect("html-page-context", add_front_end)
+    app.connect("build-finished", copy_front_end)
     app.connect("doctree-read", drop_external_stylesheets)
     return {"parallel_read_safe": False, "parallel_write_safe": True}

@@ -104,6 +104,12 @@ export function createReplay(root, data) {
   orbit.update();
 
   let t = data.times[0];
+  const end = data.times[n - 1];
+  function clockText(time) {
+    if (data.unit === "step") return `step ${Math.round(time).toLocaleString("en")} of ${Math.round(end).toLocaleString("en")}`;
+    if (data.unit === "u") return `u = ${time.toFixed(2)} of ${end.toFixed(2)}`;
+    return `t = ${time.toFixed(2)} s of ${end.toFixed(2)} s`;
+  }
   function setTime(time) {
     t = Math.min(Math.max(time, data.times[0]), data.times[n - 1]);
     // the sample interval holding t, and the points interpolated linearly inside it
@@ -118,7 +124,7 @@ export function createReplay(root, data) {
     arm.set(a.map((p, j) => p.map((v, k) => v + f * (b[j][k] - v))));
     traceGeometry.setDrawRange(0, lo + 1);
     if (document.activeElement !== slider) slider.value = String(Math.round((1000 * (t - data.times[0])) / (duration || 1)));
-    clock.textContent = `${data.unit === "step" ? "step" : "t ="} ${data.unit === "step" ? Math.round(t).toLocaleString("en") : t.toFixed(2) + " s"} / ${data.unit === "step" ? Math.round(data.times[n - 1]).toLocaleString("en") : data.times[n - 1].toFixed(2) + " s"}`;
+    clock.textContent = clockText(t);
     root.dataset.time = String(t);
     draw();
   }
