@@ -191,7 +191,7 @@ class LiveExplorer(anywidget.AnyWidget):
                    "controlPoints": list(CONTROL_POINTS), "repulsions": list(REPULSIONS)},
             scene={"obstacles": scenario.obstacles.tolist(), "settings": _settings_of(scenario), "request": 0},
         )
-        self.observe(self._scene_changed, names="scene")
+        self.observe(self._on_scene, names="scene")
         self.update()
 
     # -- the Python side's view of the scene ---------------------------------------------------
@@ -263,7 +263,7 @@ class LiveExplorer(anywidget.AnyWidget):
         return float(body.min()) if body.size else math.inf
 
     # -- planning --------------------------------------------------------------------------------
-    def _scene_changed(self, change) -> None:
+    def _on_scene(self, change) -> None:
         self.update()
 
     def update(self) -> None:

@@ -1,0 +1,269 @@
+"""The live explorer and the replay: the kernel's numbers, the bundles, and the front end in Chromium.
+
+* The numbers the kernel sends equal those of :func:`scara_course.plan` run here with the report's
+  values typed out (not through the explorer's own keywords): the decimated path keeps the start and
+  the end, the clearances are ``plan.clearance["body"]`` exactly, the curve is ``plan.distances``.
+* The committed bundles are what ``js/`` builds (``npm ci`` from the lock, then esbuild in memory).
+* The static page, opened from ``file://`` with every other request aborted, plans in the browser
+  with ``planner.mjs`` and shows the same status and step count as the Python explorer.
+* In Voilà, dragging an obstacle of the explorer (notebook 09's cell) with the mouse gives new paths during the drag.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import scara_course as sc
+from scara_course.errors import InputTypeError, InputValueError
+from scara_course.views.live import CLEARANCE_THRESHOLD, LiveExplorer, decimate_rows, write_static_page
+from scara_course.views.replay import replay
+
+REPO = Path(__file__).resolve().parents[1]
+REPORT_OBSTACLES = [[0.898, 0.397, 0.248], [0.58, 0.8, 0.2], [-0.58, 0.4, 0.0]]
+REPORT = {"zeta": (3.0, 2.5), "eta": (0.5, 0.5), "eta_body": 0.5, "rho0": 0.2, "alpha": 1e-4}
+
+
+def assert_sent_equals(explorer, plan):
+    """What the explorer sent is plan's numbers: rows, path, body points, curve, clearance, status."""
+    sent = explorer.sent()
+    rows = explorer.rows
+    assert rows[0] == 0 and rows[-1] == plan.iterations  # decimation keeps the start and the end
+    assert len(rows) <= explorer.max_points and np.all(np.diff(rows) > 0)
+    np.testing.assert_array_equal(sent["path"], plan.path[rows])
+    np.testing.assert_array_equal(sent["path"][0], plan.path[0])
+    np.testing.assert_array_equal(sent["path"][-1], plan.path[-1])
+    np.testing.assert_array_equal(sent["body"], plan.arm.body_points(plan.path[rows]))
+    np.testing.assert_array_equal(sent["curve"], plan.distances(rows)["body"])
+    assert explorer.result["clearance"] == plan.clearance["body"].tolist()
+    assert explorer.result["status"] == plan.status and explorer.result["iterations"] == plan.iterations
+
+
+def test_kernel_numbers_equal_sc_plan():
+    start, goal = sc.seed_obstacles().start, sc.seed_obstacles().goal
+    explorer = LiveExplorer()
+    expected = sc.plan(start, goal, REPORT_OBSTACLES, **REPORT)
+    assert expected.iterations == 34_793  # the report's number
+    assert_sent_equals(explorer, expected)
+    # the report's plan converges, but its quill passes 3.8 mm from b2: not a safe arrival
+    assert expected.clearance["body"][1] < CLEARANCE_THRESHOLD
+    assert explorer.verdict == "touching" and explorer.result["verdict"] == "touching"
+
+    moved = np.array(REPORT_OBSTACLES)
+    moved[1, 0] = 0.50
+    explorer.obstacles = moved
+    explorer.set(control_points="links", eta=0.2)
+    expected = sc.plan(start, goal, moved, **{**REPORT, "eta": (0.2, 0.2), "eta_body": 0.2},
+                       control_points="links")
+    assert_sent_equals(explorer, expected)
+    assert explorer.verdict == "safe" and min(expected.clearance["body"]) >= CLEARANCE_THRESHOLD
+
+
+def test_verdicts_stopped_and_rejected():
+    explorer = LiveExplorer()
+    explorer.set(rho0=0.4)
+    assert explorer.plan.status == "goal_in_influence" and explorer.verdict == "stopped"
+    accepted, sent = explorer.plan, explorer.path
+    explorer.obstacles = [[0.5, 0.0, 0.3]]  # on the elbow at the start
+    assert explorer.verdict == "rejected" and "start" in explorer.error
+    assert explorer.result["error"] == explorer.error
+    assert explorer.plan is accepted and explorer.path == sent  # the last accepted numbers stay
+
+
+def test_a_front_end_request_is_answered_with_its_id():
+    explorer = LiveExplorer()
+    scene = explorer.scene
+    scene = {**scene, "obstacles": [[0.898, 0.397, 0.248], [0.55, 0.8, 0.2], [-0.58, 0.4, 0.0]], "request": 7}
+    explorer.set_state({"scene": scene})  # what a message from the browser does
+    assert explorer.result["request"] == 7
+    assert explorer.plan.obstacles[1, 0] == 0.55
+
+
+def test_bad_input_is_reported_or_refused_by_name():
+    explorer = LiveExplorer()
+    explorer.set_state({"scene": {**explorer.scene, "obstacles": [[math.nan, 0.0, 0.1]], "request": 1}})
+    assert explorer.verdict == "rejected" and "obstacles" in explorer.error
+    explorer.set_state({"scene": {**explorer.scene, "obstacles": REPORT_OBSTACLES,
+                                  "settings": {**explorer.settings, "alpha": "big"}, "request": 2}})
+    assert explorer.verdict == "rejected" and "alpha" in explorer.error
+    with pytest.raises(InputValueError, match="unknown setting"):
+        explorer.set(gamma=1.0)
+    with pytest.raises(InputValueError, match="threshold"):
+        LiveExplorer(threshold=-0.1)
+    with pytest.raises(InputValueError, match="max_points"):
+        LiveExplorer(max_points=1)
+    with pytest.raises(InputTypeError, match="scenario"):
+        LiveExplorer("seed-obstacles")
+    with pytest.raises(InputValueError, match="times"):
+        replay(np.zeros((5, 3)), times=[0, 1, 1, 2, 3])
+
+
+@pytest.mark.parametrize("count, points", [(1, 2), (2, 2), (5, 400), (400, 400), (401, 400), (34_794, 400),
+                                           (10_000, 3)])
+def test_decimate_rows_keeps_start_and_end(count, points):
+    rows = decimate_rows(count, points)
+    assert rows[0] == 0 and rows[-1] == count - 1
+    assert len(rows) == min(count, points) and np.all(np.diff(rows) > 0)
+
+
+def test_replay_sends_the_body_points_of_the_plan():
+    plan = sc.seed_obstacles().plan()
+    widget = replay(plan, max_points=50)
+    sent = widget.sent()
+    assert widget.rows[0] == 0 and widget.rows[-1] == plan.iterations
+    np.testing.assert_array_equal(sent["times"], widget.rows)
+    np.testing.assert_array_equal(sent["body"], plan.arm.body_points(plan.path[widget.rows]))
+
+
+# -- the bundles ------------------------------------------------------------------------------------------
+
+
+def test_bundles_are_built_from_js_sources():
+    """``node build.mjs --check``: esbuild (from js/package-lock.json) builds each bundle in memory, equal bytes.
+
+    The bundles are committed (pip needs no Node); this keeps them honest. ``npm ci`` installs the
+    locked three.js and esbuild when ``js/node_modules`` is missing (a few seconds, from the npm registry).
+    """
+    node, npm = shutil.which("node"), shutil.which("npm")
+    if node is None or npm is None:
+        pytest.skip("Node and npm are needed to rebuild the bundles (Debian: apt-get install nodejs npm)")
+    js = REPO / "js"
+    if not (js / "node_modules" / "esbuild").exists():
+        subprocess.run([npm, "ci", "--no-audit", "--no-fund"], cwd=js, check=True, capture_output=True, timeout=300)
+    done = subprocess.run([node, "build.mjs", "--check"], cwd=js, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr + done.stdout
+
+
+# -- in Chromium -------------------------------------------------------------------------------------------
+
+browser = pytest.mark.browser
+
+
+@pytest.fixture(scope="module")
+def chromium():
+    from test_browser import CHROMIUM, CHROMIUM_ARGS
+
+    if CHROMIUM is None:
+        pytest.skip("Chromium is not installed (Debian: apt-get install chromium); the browser tests need it")
+    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'")
+    # WebGL without a GPU: SwiftShader, Chromium's software renderer
+    args = [*CHROMIUM_ARGS, "--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
+    with sync_api.sync_playwright() as pw:
+        context = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=args)
+        try:
+            yield context
+        finally:
+            context.close()
+
+
+@pytest.fixture
+def page(chromium):
+    page = chromium.new_page(viewport={"width": 1280, "height": 1100})
+    errors = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    page.errors = errors
+    try:
+        yield page
+    finally:
+        page.close()
+
+
+STATUS = ".scara-live-status[data-status]"
+
+
+def drag_obstacle(page, index, moves, dx=-3.0, dy=1.0, pause_ms=40):
+    """Press on obstacle ``index`` in the scene and move the mouse ``moves`` times; returns the page's log."""
+    at = page.evaluate(f"() => document.querySelector('.scara-live').__scara.obstacleScreen({index})")
+    page.mouse.move(at["x"], at["y"])
+    page.mouse.down()
+    for i in range(1, moves + 1):
+        page.mouse.move(at["x"] + dx * i, at["y"] + dy * i)
+        page.wait_for_timeout(pause_ms)
+
+
+LOG_JS = """() => { const a = document.querySelector('.scara-live').__scara;
+  return {frames: a.frames.length, inputs: a.inputs.length, dragging: a.dragging,
+          requests: a.frames.map(f => f.request),
+          iterations: document.querySelector('.scara-live-status').dataset.iterations}; }"""
+
+
+@browser
+@pytest.mark.timeout(120)
+def test_static_page_from_file_plans_offline_like_python(page, tmp_path):
+    index = write_static_page(tmp_path / "site")
+    outside = []
+
+    def only_files(route):
+        if route.request.url.startswith("file://"):
+            route.continue_()
+        else:
+            outside.append(route.request.url)
+            route.abort()
+
+    page.route("**/*", only_files)
+    page.goto(index.as_uri())
+    status = page.locator(STATUS)
+    status.wait_for(timeout=60_000)
+    python = LiveExplorer()
+    assert status.get_attribute("data-status") == python.plan.status == "converged"
+    assert int(status.get_attribute("data-iterations")) == python.plan.iterations == 34_793
+    assert status.get_attribute("data-verdict") == python.verdict == "touching"
+    assert "34,793 steps" in status.inner_text() and "b2" in status.inner_text()
+    # a drag replans in the page itself
+    drag_obstacle(page, 1, 12)
+    during = page.evaluate(LOG_JS)
+    page.mouse.up()
+    assert during["dragging"] and during["frames"] >= 3, during
+    assert outside == [] and page.errors == []
+
+
+#: The explorer's cell of notebook 09, alone: Voilà runs every cell before it shows the page, and 09's
+#: probes and trap would add a minute on a busy machine.
+EXPLORER_APP = """from scara_course.views.live import live_explorer
+
+explorer = live_explorer()
+explorer"""
+
+
+@pytest.fixture(scope="module")
+def voila_09(chromium, tmp_path_factory):
+    import nbformat
+    from test_browser import Server, jupyter_env, venv_tool
+
+    home = tmp_path_factory.mktemp("voila-live")
+    app = home / "explorer.ipynb"
+    notebook = nbformat.v4.new_notebook()
+    notebook.cells = [nbformat.v4.new_code_cell(EXPLORER_APP)]
+    notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    nbformat.write(notebook, app)
+    server = Server([venv_tool("voila"), str(app), "--no-browser", "--port={port}",
+                     "--Voila.ip=127.0.0.1", "--Voila.port_retries=0", "--show_tracebacks=True"],
+                    cwd=REPO, env=jupyter_env(home), log_path=home / "voila.log")
+    try:
+        yield server.start()
+    finally:
+        server.stop()
+
+
+@browser
+@pytest.mark.timeout(180)
+def test_voila_drag_gives_new_paths_during_the_drag(voila_09, page):
+    page.goto(voila_09.url + "/", wait_until="domcontentloaded", timeout=120_000)
+    status = page.locator(STATUS)
+    status.wait_for(timeout=120_000)
+    assert status.get_attribute("data-iterations") == "34793"
+    before = page.evaluate(LOG_JS)
+    drag_obstacle(page, 1, 20)
+    page.wait_for_timeout(600)  # the mouse is still down: later answers are still during the drag
+    during = page.evaluate(LOG_JS)
+    page.mouse.up()
+    assert during["dragging"], "the drag ended early"
+    new = during["requests"][before["frames"]:]
+    assert len(set(new) - {0}) >= 2, f"fewer than two new paths during the drag: {during}"
+    assert during["iterations"] != "34793"
+    assert page.errors == []
