@@ -1,14 +1,16 @@
 """End to end: the explorer in a real browser, as a student meets it.
 
-Two ways in, both driven in headless Debian Chromium through Playwright:
+Two ways in, both driven in headless Debian Chromium through Playwright, for the matplotlib explorer
+(``scara_course.widgets``, the fallback where the live explorer's front end cannot load; notebook 09
+teaches with the live one, tested in ``tests/test_live.py``), served from a small notebook that shows it:
 
-* Voilà serves ``notebooks/09_explorer.ipynb`` as a web app; the test moves an obstacle slider with
+* Voilà serves that notebook as a web app; the test moves an obstacle slider with
   the keyboard and drags the ρ0 slider with the mouse, and waits each time for the status line to
   report a new plan and for the plotted picture to change;
 * JupyterLab opens the same notebook, runs all its cells and must show the explorer's widgets
   (no "Error displaying widget"), once with ``%matplotlib inline`` and once with ipympl;
 * the Jupyter server's own Voilà route (``voila/render/...``, what Binder's ``urlpath`` opens)
-  serves the notebook as shipped.
+  serves ``notebooks/09_explorer.ipynb`` as shipped, with the live explorer.
 
 The browser is never downloaded: Playwright starts Debian's ``chromium`` by its path, and the tests
 skip (saying why) where it or Playwright is missing. Every server runs in its own process group on a
@@ -41,6 +43,13 @@ pytestmark = [pytest.mark.browser, pytest.mark.timeout(150)]
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = REPO / "notebooks"
 EXPLORER = "09_explorer.ipynb"
+#: The matplotlib explorer, alone in a notebook (written by the ``explorer_notebook`` fixture).
+FALLBACK = "explorer_fallback.ipynb"
+FALLBACK_CELLS = [
+    "%matplotlib inline",
+    "from scara_course.notebook import use_interactive_backend\n\nbackend = use_interactive_backend(verbose=False)",
+    "# NBVAL_IGNORE_OUTPUT\nfrom scara_course.widgets import obstacle_explorer\n\nexplorer = obstacle_explorer()\nexplorer",
+]
 
 #: The explorer's status line (``scara_course.widgets``) after a finished plan: class ``scara-ok``
 #: (converged) or ``scara-warn`` (stopped elsewhere), never ``scara-error`` (input rejected), and
@@ -76,6 +85,9 @@ CHROMIUM_ARGS = [
     "--disable-component-update",
     "--disable-sync",
     "--disable-dev-shm-usage",
+    # WebGL (the live explorer's three.js scene) without a GPU: Chromium's software renderer
+    "--enable-unsafe-swiftshader",
+    "--use-angle=swiftshader",
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
 ]
 
@@ -380,10 +392,14 @@ def screenshots(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def explorer_notebook():
-    path = NOTEBOOKS / EXPLORER
-    if not path.exists():
-        pytest.fail(f"{path} is missing")
+def explorer_notebook(tmp_path_factory):
+    """The matplotlib explorer's notebook (FALLBACK_CELLS), in a folder of its own."""
+    path = tmp_path_factory.mktemp("fallback") / FALLBACK
+    cells = [{"cell_type": "code", "execution_count": None, "id": f"f{i}", "metadata": {}, "outputs": [],
+              "source": source} for i, source in enumerate(FALLBACK_CELLS)]
+    kernel = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
+    path.write_text(json.dumps({"cells": cells, "metadata": {"kernelspec": kernel}, "nbformat": 4,
+                                "nbformat_minor": 5}, indent=1))
     return path
 
 
@@ -394,7 +410,7 @@ def voila_server(playwright, explorer_notebook, tmp_path_factory):
     server = Server(
         [
             venv_tool("voila"),
-            str(explorer_notebook.relative_to(REPO)),
+            str(explorer_notebook),
             "--no-browser",
             "--port={port}",
             "--Voila.ip=127.0.0.1",
@@ -452,7 +468,7 @@ def notebook_variant(source, target, backend):
 
 
 def variant_name(backend):
-    return EXPLORER.replace(".ipynb", f"_{backend}.ipynb")
+    return FALLBACK.replace(".ipynb", f"_{backend}.ipynb")
 
 
 @pytest.fixture(scope="module")
@@ -466,7 +482,7 @@ def lab_server(playwright, explorer_notebook, tmp_path_factory):
     root = home / "notebooks"
     shutil.copytree(NOTEBOOKS, root, ignore=shutil.ignore_patterns(".ipynb_checkpoints", "__pycache__"))
     for backend in BACKENDS:
-        notebook_variant(root / EXPLORER, root / variant_name(backend), backend)
+        notebook_variant(explorer_notebook, root / variant_name(backend), backend)
     env = jupyter_env(home)
     settings = Path(env["JUPYTER_CONFIG_DIR"]) / "lab" / "user-settings" / "@jupyterlab" / "apputils-extension"
     settings.mkdir(parents=True)
@@ -598,6 +614,7 @@ def test_jupyterlab_runs_the_explorer_notebook(lab_server, page, screenshots, ca
         shoot(page, screenshots, "lab-ipympl-figure.png", capsys, element=page.locator(".jupyter-matplotlib").first)
 
 
+@pytest.mark.timeout(300)
 def test_voila_route_of_the_jupyter_server_serves_the_explorer(lab_server, page, screenshots, capsys):
     """Binder's ``?urlpath=voila/render/notebooks/09_explorer.ipynb``: Voilà as an extension of the server.
 
@@ -607,11 +624,12 @@ def test_voila_route_of_the_jupyter_server_serves_the_explorer(lab_server, page,
     page.set_viewport_size({"width": 1280, "height": 1250})
     page.goto(f"{lab_server.url}/voila/render/{EXPLORER}", wait_until="domcontentloaded")
     try:
-        wait_for_plan(page, what="opening voila/render/" + EXPLORER)
-    except AssertionError:
+        # Voila runs every cell of 09 before it shows the page: a minute or more on a busy machine
+        page.locator(".scara-live-status[data-status]").wait_for(timeout=2 * WIDGET_TIMEOUT_MS)
+    except Exception:
         shoot(page, screenshots, "voila-route-failed.png", capsys)
         assert_no_widget_errors(page)
         raise
-    page.locator("img.scara-plot").first.wait_for(state="visible")
+    assert page.locator(".scara-live-status").get_attribute("data-iterations") == "34793"
     assert_no_widget_errors(page)
     shoot(page, screenshots, "voila-route.png", capsys)

@@ -151,8 +151,7 @@ def chromium():
     if CHROMIUM is None:
         pytest.skip("Chromium is not installed (Debian: apt-get install chromium); the browser tests need it")
     sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'")
-    # WebGL without a GPU: SwiftShader, Chromium's software renderer
-    args = [*CHROMIUM_ARGS, "--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
+    args = CHROMIUM_ARGS  # WebGL by SwiftShader, Chromium's software renderer
     with sync_api.sync_playwright() as pw:
         context = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=args)
         try:
