@@ -18,7 +18,7 @@ export const BUNDLES = [
 ];
 
 const common = { bundle: true, minify: true, legalComments: "eof", target: "es2020", write: false, logLevel: "warning",
-  absWorkingDir: here, charset: "utf8" };
+  absWorkingDir: here };  // non-ASCII escaped: a page without a charset still reads it
 
 const check = process.argv.includes("--check");
 let stale = [];

@@ -216,7 +216,9 @@ CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if os.access("/usr/b
 #: are also routed through the test, which blocks and records each one that is not to the site.
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--disable-dev-shm-usage", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1"]
+                 "--disable-dev-shm-usage", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+                 # WebGL for the live explorer and the replays, by SwiftShader (no GPU)
+                 "--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
 PAGE_TIMEOUT_MS = 60_000
 #: A page's HTML (embedded animations included) stays below this: a phone on a school's network loads it.
 PAGE_BUDGET_BYTES = 4_000_000
@@ -311,6 +313,8 @@ SURVEY_JS = """async () => {
         figures: Array.from(document.querySelectorAll('article .cell_output img'))
                       .filter(i => i.naturalWidth > 0).length,
         stills: Array.from(document.querySelectorAll('.scara-widget-still img')).filter(i => i.naturalWidth > 0).length,
+        live: document.querySelectorAll('.scara-live-status[data-status]').length,
+        replays: document.querySelectorAll('.scara-replay canvas').length,
         broken_images: imgs.filter(i => !(i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
         maths: maths.length,
         typeset: maths.filter(m => m.querySelector('mjx-container')).length,
@@ -389,9 +393,14 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
             survey, plots, formulas = surveys[f"{name}.html"], *figures_and_maths_in(ROOT / path)
             assert survey["figures"] >= plots, f"{name}: {survey['figures']} figures shown, {plots} cells draw one"
             assert survey["maths"] >= formulas, f"{name}: {survey['maths']} formulas on the page, {formulas} written"
-            if "obstacle_explorer(" in (ROOT / path).read_text():  # the explorer without a kernel: its still
+            code = "\n".join(c.source for c in nbformat.read(str(ROOT / path), 4).cells if c.cell_type == "code")
+            if "obstacle_explorer(" in code:  # the matplotlib explorer without a kernel: its still
                 assert survey["stills"] >= 1, f"{name}: no still of the explorer"
                 assert links.binder_url(path, voila=True) in survey["links"], f"{name}: no link to the live explorer"
+            if "live_explorer(" in code:  # the live explorer plans in the page (planner.mjs)
+                assert survey["live"] >= 1, f"{name}: the live explorer did not plan in the page"
+            if "replay(" in code:
+                assert survey["replays"] >= 1, f"{name}: no replay in the page"
             assert links.binder_url(path) in survey["links"], f"{name}: no Binder link"
             assert links.colab_url(path) in survey["links"], f"{name}: no Colab link"
         for name, survey in surveys.items():

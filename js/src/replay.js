@@ -100,8 +100,6 @@ export function createReplay(root, data) {
   world.add(new THREE.Line(traceGeometry, new THREE.LineBasicMaterial({ color: COLORS.trace })));
   const orbit = new OrbitControls(camera, renderer.domElement);
   orbit.target.set(0.0, 0.2, 0.1);
-  orbit.addEventListener("change", () => draw());
-  orbit.update();
 
   let t = data.times[0];
   const end = data.times[n - 1];
@@ -156,6 +154,8 @@ export function createReplay(root, data) {
     };
     playing.frame = requestAnimationFrame(tick);
   });
+  orbit.addEventListener("change", () => draw());
+  orbit.update();
   new ResizeObserver(() => draw()).observe(box);
   setTime(data.times[0]);
   root.__scara = { setTime, renderer };

@@ -153,10 +153,22 @@ export function createExplorer(root, options) {
   root.append(status, main, hint, key, controls);
 
   // -- three.js scene ---------------------------------------------------------------------------
-  const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: false });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-  renderer.setClearColor(0xffffff, 1);
-  sceneBox.append(renderer.domElement);
+  let renderer;
+  try {
+    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: false });
+  } catch (error) {
+    // no WebGL here: the status line, the curve and the controls still work; say what is missing
+    renderer = null;
+    sceneBox.append(el("div", { class: "scara-live-nowebgl" },
+      "This browser cannot draw the 3D scene (no WebGL). The status line, the clearance curve and the number " +
+      "boxes still work; in Jupyter, scara_course.widgets.obstacle_explorer() draws the plan as a picture."));
+  }
+  const canvas = renderer ? renderer.domElement : document.createElement("canvas");
+  if (renderer) {
+    renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    renderer.setClearColor(0xffffff, 1);
+    sceneBox.append(canvas);
+  }
   const world = new THREE.Scene();
   const camera = new THREE.PerspectiveCamera(35, 1.6, 0.05, 20);
   camera.up.set(0, 0, 1);
@@ -243,7 +255,7 @@ export function createExplorer(root, options) {
   let drag = null;
 
   function rayFrom(event) {
-    const rect = renderer.domElement.getBoundingClientRect();
+    const rect = canvas.getBoundingClientRect();
     pointer.set(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
     raycaster.setFromCamera(pointer, camera);
     return raycaster.ray;
@@ -257,7 +269,7 @@ export function createExplorer(root, options) {
     return new THREE.Plane().setFromNormalAndCoplanarPoint(toCamera.normalize(), new THREE.Vector3(...p));
   }
 
-  renderer.domElement.addEventListener("pointerdown", (event) => {
+  canvas.addEventListener("pointerdown", (event) => {
     const ray = rayFrom(event);
     const pickable = obstacleViews.flatMap((v) => [v.ball, v.handle]);
     const hit = raycaster.intersectObjects(pickable, false)[0];
@@ -271,11 +283,11 @@ export function createExplorer(root, options) {
     orbit.enabled = false;
     select(index);
     drag = { index, mode, plane, offset: new THREE.Vector3(...p).sub(at), pointerId: event.pointerId };
-    renderer.domElement.setPointerCapture(event.pointerId);
+    canvas.setPointerCapture(event.pointerId);
     root.focus({ preventScroll: true });
     event.preventDefault();
   });
-  renderer.domElement.addEventListener("pointermove", (event) => {
+  canvas.addEventListener("pointermove", (event) => {
     if (!drag || event.pointerId !== drag.pointerId) return;
     const at = new THREE.Vector3();
     if (!rayFrom(event).intersectPlane(drag.plane, at)) return;
@@ -298,10 +310,10 @@ export function createExplorer(root, options) {
     orbit.enabled = true;
     options.onChange(structuredClone(scene), event.timeStamp, "release");
   };
-  renderer.domElement.addEventListener("pointerup", endDrag);
-  renderer.domElement.addEventListener("pointercancel", endDrag);
+  canvas.addEventListener("pointerup", endDrag);
+  canvas.addEventListener("pointercancel", endDrag);
 
-  const orbit = new OrbitControls(camera, renderer.domElement);
+  const orbit = new OrbitControls(camera, canvas);
   orbit.target.set(0.0, 0.2, 0.1);
   orbit.enableDamping = false;
   orbit.addEventListener("change", () => requestRender());
@@ -589,7 +601,7 @@ export function createExplorer(root, options) {
     requestAnimationFrame(() => {
       renderQueued = false;
       resize();
-      renderer.render(world, camera);
+      if (renderer) renderer.render(world, camera);
       if (drawnRequest !== null) {
         frames.push({ request: drawnRequest, t: performance.now() });
         root.dataset.frames = String(frames.length);
@@ -603,7 +615,7 @@ export function createExplorer(root, options) {
     const height = sceneBox.clientHeight || 480;
     if (width !== size[0] || height !== size[1]) {
       size = [width, height];
-      renderer.setSize(width, height, true);
+      if (renderer) renderer.setSize(width, height, true);
       camera.aspect = width / height;
       camera.updateProjectionMatrix();
       drawCurve();
@@ -670,7 +682,7 @@ export function createExplorer(root, options) {
   /** Where obstacle i is on the screen (client pixels): for tests and benchmarks that drag it. */
   function obstacleScreen(i, which = "ball") {
     const v = obstacleViews[i][which].position.clone().project(camera);
-    const rect = renderer.domElement.getBoundingClientRect();
+    const rect = canvas.getBoundingClientRect();
     return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height };
   }
   return api;

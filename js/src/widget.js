@@ -41,7 +41,7 @@ export default {
     return () => {
       model.off("change:result", onResult);
       model.off("change:scene", onScene);
-      explorer.renderer.dispose();
+      if (explorer.renderer) explorer.renderer.dispose();
     };
   },
 };
