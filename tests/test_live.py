@@ -58,8 +58,7 @@ def test_kernel_numbers_equal_sc_plan():
     moved[1, 0] = 0.50
     explorer.obstacles = moved
     explorer.set(control_points="links", eta=0.2)
-    expected = sc.plan(start, goal, moved, **{**REPORT, "eta": (0.2, 0.2), "eta_body": 0.2},
-                       control_points="links")
+    expected = sc.plan(start, goal, moved, **{**REPORT, "eta": (0.2, 0.2), "eta_body": 0.2}, control_points="links")
     assert_sent_equals(explorer, expected)
     assert explorer.verdict == "safe" and min(expected.clearance["body"]) >= CLEARANCE_THRESHOLD
 
@@ -88,8 +87,16 @@ def test_bad_input_is_reported_or_refused_by_name():
     explorer = LiveExplorer()
     explorer.set_state({"scene": {**explorer.scene, "obstacles": [[math.nan, 0.0, 0.1]], "request": 1}})
     assert explorer.verdict == "rejected" and "obstacles" in explorer.error
-    explorer.set_state({"scene": {**explorer.scene, "obstacles": REPORT_OBSTACLES,
-                                  "settings": {**explorer.settings, "alpha": "big"}, "request": 2}})
+    explorer.set_state(
+        {
+            "scene": {
+                **explorer.scene,
+                "obstacles": REPORT_OBSTACLES,
+                "settings": {**explorer.settings, "alpha": "big"},
+                "request": 2,
+            }
+        }
+    )
     assert explorer.verdict == "rejected" and "alpha" in explorer.error
     with pytest.raises(InputValueError, match="unknown setting"):
         explorer.set(gamma=1.0)
@@ -103,8 +110,9 @@ def test_bad_input_is_reported_or_refused_by_name():
         replay(np.zeros((5, 3)), times=[0, 1, 1, 2, 3])
 
 
-@pytest.mark.parametrize("count, points", [(1, 2), (2, 2), (5, 400), (400, 400), (401, 400), (34_794, 400),
-                                           (10_000, 3)])
+@pytest.mark.parametrize(
+    "count, points", [(1, 2), (2, 2), (5, 400), (400, 400), (401, 400), (34_794, 400), (10_000, 3)]
+)
 def test_decimate_rows_keeps_start_and_end(count, points):
     rows = decimate_rows(count, points)
     assert rows[0] == 0 and rows[-1] == count - 1
@@ -150,7 +158,9 @@ def chromium():
 
     if CHROMIUM is None:
         pytest.skip("Chromium is not installed (Debian: apt-get install chromium); the browser tests need it")
-    sync_api = pytest.importorskip("playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'")
+    sync_api = pytest.importorskip(
+        "playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'"
+    )
     args = CHROMIUM_ARGS  # WebGL by SwiftShader, Chromium's software renderer
     with sync_api.sync_playwright() as pw:
         context = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=args)
@@ -240,9 +250,20 @@ def voila_09(chromium, tmp_path_factory):
     notebook.cells = [nbformat.v4.new_code_cell(EXPLORER_APP)]
     notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
     nbformat.write(notebook, app)
-    server = Server([venv_tool("voila"), str(app), "--no-browser", "--port={port}",
-                     "--Voila.ip=127.0.0.1", "--Voila.port_retries=0", "--show_tracebacks=True"],
-                    cwd=REPO, env=jupyter_env(home), log_path=home / "voila.log")
+    server = Server(
+        [
+            venv_tool("voila"),
+            str(app),
+            "--no-browser",
+            "--port={port}",
+            "--Voila.ip=127.0.0.1",
+            "--Voila.port_retries=0",
+            "--show_tracebacks=True",
+        ],
+        cwd=REPO,
+        env=jupyter_env(home),
+        log_path=home / "voila.log",
+    )
     try:
         yield server.start()
     finally:
@@ -262,7 +283,7 @@ def test_voila_drag_gives_new_paths_during_the_drag(voila_09, page):
     during = page.evaluate(LOG_JS)
     page.mouse.up()
     assert during["dragging"], "the drag ended early"
-    new = during["requests"][before["frames"]:]
+    new = during["requests"][before["frames"] :]
     assert len(set(new) - {0}) >= 2, f"fewer than two new paths during the drag: {during}"
     assert during["iterations"] != "34793"
     assert page.errors == []
@@ -275,18 +296,31 @@ def test_the_site_runs_the_explorer_and_a_replay_from_file(page, tmp_path):
     import nbformat
     from test_site import build_small_site
 
-    result = build_small_site(tmp_path, {"09_live.ipynb": [
-        nbformat.v4.new_markdown_cell("# Live"),
-        nbformat.v4.new_code_cell("from scara_course.views.live import live_explorer\nlive_explorer()"),
-        nbformat.v4.new_code_cell("import scara_course as sc\nfrom scara_course.views.replay import replay\n"
-                                  "replay(sc.seed_free().plan(), max_points=60)"),
-    ]})
+    result = build_small_site(
+        tmp_path,
+        {
+            "09_live.ipynb": [
+                nbformat.v4.new_markdown_cell("# Live"),
+                nbformat.v4.new_code_cell("from scara_course.views.live import live_explorer\nlive_explorer()"),
+                nbformat.v4.new_code_cell(
+                    "import scara_course as sc\nfrom scara_course.views.replay import replay\n"
+                    "replay(sc.seed_free().plan(), max_points=60)"
+                ),
+            ]
+        },
+    )
     assert result.returncode == 0, result.stderr[-3000:]
     html = tmp_path / "_build" / "html"
     assert (html / "_static" / "scara-site.js").is_file()
     outside = []
-    page.route("**/*", lambda route: route.continue_() if route.request.url.startswith("file://")
-               else (outside.append(route.request.url), route.abort()))
+    page.route(
+        "**/*",
+        lambda route: (
+            route.continue_()
+            if route.request.url.startswith("file://")
+            else (outside.append(route.request.url), route.abort())
+        ),
+    )
     page.goto((html / "notebooks" / "09_live.html").as_uri())
     status = page.locator(STATUS)
     status.wait_for(timeout=60_000)

@@ -675,7 +675,7 @@ export function createExplorer(root, options) {
   buildKey();
   syncControls();
   requestRender();
-  const api = { show, setScene, frames, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
+  const api = { show, setScene, frames, get last() { return last; }, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
     renderer, camera, world, obstacleScreen };
   root.__scara = api;
 

@@ -42,8 +42,16 @@ from ..planner import plan as run_plan
 from ..scenarios import Scenario, seed_obstacles
 from ..settings import CONTROL_POINTS, REPULSIONS
 
-__all__ = ["CLEARANCE_THRESHOLD", "MAX_POINTS", "SETTING_KEYS", "LiveExplorer", "decimate_rows", "live_explorer",
-           "static_html", "write_static_page"]
+__all__ = [
+    "CLEARANCE_THRESHOLD",
+    "MAX_POINTS",
+    "SETTING_KEYS",
+    "LiveExplorer",
+    "decimate_rows",
+    "live_explorer",
+    "static_html",
+    "write_static_page",
+]
 
 STATIC = Path(__file__).with_name("static")
 
@@ -177,18 +185,32 @@ class LiveExplorer(anywidget.AnyWidget):
         arm = scenario.arm
         limits = [list(map(float, lim)) for lim in (arm.theta1_limits, arm.theta2_limits, arm.d3_limits)]
         super().__init__(
-            setup={"start": scenario.start.tolist(), "goal": scenario.goal.tolist(),
-                   "startBody": arm.body_points(scenario.start).tolist(),
-                   "goalBody": arm.body_points(scenario.goal).tolist(),
-                   "arm": {"a1": arm.a1, "a2": arm.a2, "d1": arm.d1,
-                           "limits": [[v if math.isfinite(v) else None for v in lim] for lim in limits]},
-                   "threshold": self.threshold, "maxPoints": max_points,
-                   # what planner.mjs needs besides the controls to plan as the kernel does (static site)
-                   "epsRatio": None if scenario.eps is None else scenario.eps / scenario.alpha,
-                   "planner": {"maxIters": scenario.max_iters, "switchDistance": scenario.switch_distance,
-                               "goalPower": scenario.goal_power, "stuckWindow": scenario.stuck_window,
-                               "stuckProgress": scenario.stuck_progress, "contact": scenario.contact},
-                   "controlPoints": list(CONTROL_POINTS), "repulsions": list(REPULSIONS)},
+            setup={
+                "start": scenario.start.tolist(),
+                "goal": scenario.goal.tolist(),
+                "startBody": arm.body_points(scenario.start).tolist(),
+                "goalBody": arm.body_points(scenario.goal).tolist(),
+                "arm": {
+                    "a1": arm.a1,
+                    "a2": arm.a2,
+                    "d1": arm.d1,
+                    "limits": [[v if math.isfinite(v) else None for v in lim] for lim in limits],
+                },
+                "threshold": self.threshold,
+                "maxPoints": max_points,
+                # what planner.mjs needs besides the controls to plan as the kernel does (static site)
+                "epsRatio": None if scenario.eps is None else scenario.eps / scenario.alpha,
+                "planner": {
+                    "maxIters": scenario.max_iters,
+                    "switchDistance": scenario.switch_distance,
+                    "goalPower": scenario.goal_power,
+                    "stuckWindow": scenario.stuck_window,
+                    "stuckProgress": scenario.stuck_progress,
+                    "contact": scenario.contact,
+                },
+                "controlPoints": list(CONTROL_POINTS),
+                "repulsions": list(REPULSIONS),
+            },
             scene={"obstacles": scenario.obstacles.tolist(), "settings": _settings_of(scenario), "request": 0},
         )
         self.observe(self._on_scene, names="scene")
@@ -238,8 +260,12 @@ class LiveExplorer(anywidget.AnyWidget):
         eps = None if descent.eps is None else descent.eps * alpha / descent.alpha
         gains = self.scenario.gains.replace(
             zeta=(_number(s, "zeta2"), _number(s, "zeta3")),
-            eta=(_number(s, "eta"),) * 2, eta_body=_number(s, "eta"), rho0=_number(s, "rho0"),
-            control_points=s["control_points"], repulsion=s["repulsion"])
+            eta=(_number(s, "eta"),) * 2,
+            eta_body=_number(s, "eta"),
+            rho0=_number(s, "rho0"),
+            control_points=s["control_points"],
+            repulsion=s["repulsion"],
+        )
         if not isinstance(s["escape"], bool):
             raise InputTypeError(f"settings['escape'] must be True or False, got {s['escape']!r}")
         descent = descent.replace(alpha=alpha, eps=eps, escape=s["escape"])
@@ -288,13 +314,25 @@ class LiveExplorer(anywidget.AnyWidget):
         closest = int(nearest_rows[np.argmin(clearance)]) if clearance.size else None
         arm = self.scenario.arm
         result = {
-            "status": plan.status, "iterations": int(plan.iterations), "converged": bool(plan.converged),
-            "escapes": int(plan.escapes), "clearance": clearance.tolist(), "elapsed": plan.elapsed,
-            "verdict": self.verdict, "rows": len(self.rows), "request": request, "error": None,
-            "warnings": [str(w.message) for w in caught], "updates": self.updates,
-            "closest": None if closest is None else {
-                "row": closest, "q": plan.path[closest].tolist(),
-                "body": arm.body_points(plan.path[closest]).tolist()},
+            "status": plan.status,
+            "iterations": int(plan.iterations),
+            "converged": bool(plan.converged),
+            "escapes": int(plan.escapes),
+            "clearance": clearance.tolist(),
+            "elapsed": plan.elapsed,
+            "verdict": self.verdict,
+            "rows": len(self.rows),
+            "request": request,
+            "error": None,
+            "warnings": [str(w.message) for w in caught],
+            "updates": self.updates,
+            "closest": None
+            if closest is None
+            else {
+                "row": closest,
+                "q": plan.path[closest].tolist(),
+                "body": arm.body_points(plan.path[closest]).tolist(),
+            },
         }
         with self.hold_sync():
             self.path = np.ascontiguousarray(plan.path[self.rows], dtype="<f8").tobytes()
@@ -304,8 +342,13 @@ class LiveExplorer(anywidget.AnyWidget):
 
     def _reject(self, message: str, request) -> None:
         self.error = message
-        self.result = {**self.result, "error": message, "verdict": "rejected", "request": request,
-                       "updates": self.updates}
+        self.result = {
+            **self.result,
+            "error": message,
+            "verdict": "rejected",
+            "request": request,
+            "updates": self.updates,
+        }
 
     # -- decoding what was sent (for tests and notebooks) -----------------------------------------
     def sent(self) -> dict:
@@ -343,8 +386,11 @@ def static_html(explorer: LiveExplorer) -> str:
         raise InputTypeError(f"explorer must be a LiveExplorer, got {type(explorer).__name__}")
     data = json.dumps({"setup": explorer.setup, "scene": explorer.scene}, separators=(",", ":"))
     # "</" cannot end the script element early once escaped
-    return ('<div class="scara-live-static"><script type="application/json">'
-            + data.replace("</", "<\\/") + "</script></div>")
+    return (
+        '<div class="scara-live-static"><script type="application/json">'
+        + data.replace("</", "<\\/")
+        + "</script></div>"
+    )
 
 
 def write_static_page(folder, scenario=None) -> Path:
@@ -372,5 +418,6 @@ def write_static_page(folder, scenario=None) -> Path:
         f'<!doctype html>\n<html lang="en"><head><meta charset="utf-8"><title>{title}</title>'
         '<meta name="viewport" content="width=device-width, initial-scale=1"></head>\n'
         f'<body style="margin:16px">{static_html(explorer)}\n<script src="{SITE_BUNDLE}"></script></body></html>\n',
-        encoding="utf-8")
+        encoding="utf-8",
+    )
     return page

@@ -46,8 +46,17 @@ class Replay(anywidget.AnyWidget):
         return {"body": np.frombuffer(self.body, dtype="<f8").reshape(len(times), 5, 3), "times": times}
 
 
-def replay(motion, times=None, *, arm=None, title: str = "", unit: str | None = None, obstacles=None, rho0=None,
-           max_points: int = 400) -> Replay:
+def replay(
+    motion,
+    times=None,
+    *,
+    arm=None,
+    title: str = "",
+    unit: str | None = None,
+    obstacles=None,
+    rho0=None,
+    max_points: int = 400,
+) -> Replay:
     """Replay a motion: a :class:`~scara_course.Plan`, or joint configurations with their times.
 
     Parameters
@@ -83,7 +92,9 @@ def replay(motion, times=None, *, arm=None, title: str = "", unit: str | None = 
     else:
         path = validate_configuration(motion, "motion")
         if path.ndim != 2 or len(path) < 2:
-            raise InputValueError(f"motion must be a Plan or configurations of shape (N, 3) with N >= 2, got {path.shape}")
+            raise InputValueError(
+                f"motion must be a Plan or configurations of shape (N, 3) with N >= 2, got {path.shape}"
+            )
     arm = Scara() if arm is None else arm
     if isinstance(max_points, bool) or not isinstance(max_points, int) or max_points < 2:
         raise InputValueError(f"max_points must be an integer >= 2, got {max_points!r}")
@@ -99,9 +110,13 @@ def replay(motion, times=None, *, arm=None, title: str = "", unit: str | None = 
         raise InputValueError(f"unit must be one of {UNITS}, got {unit!r}")
     rows = decimate_rows(len(path), max_points)
     widget = Replay(
-        setup={"title": str(title), "unit": unit, "reach": arm.a1 + arm.a2,
-               "obstacles": [] if obstacles is None else np.asarray(obstacles, dtype=float).reshape(-1, 3).tolist(),
-               "rho0": None if rho0 is None else float(rho0)},
+        setup={
+            "title": str(title),
+            "unit": unit,
+            "reach": arm.a1 + arm.a2,
+            "obstacles": [] if obstacles is None else np.asarray(obstacles, dtype=float).reshape(-1, 3).tolist(),
+            "rho0": None if rho0 is None else float(rho0),
+        },
         body=np.ascontiguousarray(arm.body_points(path[rows]), dtype="<f8").tobytes(),
         times=np.ascontiguousarray(times[rows], dtype="<f8").tobytes(),
     )
