@@ -116,22 +116,23 @@ def test_each_notebook_has_goals_asserts_and_exercises(path):
 
 
 def test_the_explorer_notebook_shows_one_explorer_and_tests_another():
-    """07 is a voila app: one explorer on the page (browser tests select its controls by CSS class).
+    """09 is a voila app: one live explorer on the page (browser tests find it by CSS class).
 
-    The cells that drive the explorer from code use a second instance, which must never be the
-    value of a cell (it would be displayed too); the backend message means nothing to a student.
+    The cells that drive the explorer from code use other instances, which must never be the value
+    of a cell (they would be displayed too); they change the scene several times.
     """
     nb = read(ROOT / "notebooks" / f"{EXPLORER}.ipynb")
     cells = code_cells(nb)
-    instances = {m.group(1) for c in cells for m in re.finditer(r"^(\w+) = obstacle_explorer\(", c.source, re.M)}
+    made = r"^(\w+) = (?:live_explorer|LiveExplorer)\("
+    instances = {m.group(1) for c in cells for m in re.finditer(made, c.source, re.M)}
     assert len(instances) >= 2
     last_lines = [c.source.rstrip().splitlines()[-1].strip() for c in cells]
     shown = [line for line in last_lines if line in instances or re.match(r"display\(", line)]
     assert shown == ["explorer"]
     code = "\n".join(c.source for c in cells)
-    assert "use_interactive_backend(verbose=False)" in code and "print(" not in cells[0].source
-    probe = (instances - {"explorer"}).pop()
-    assert len(re.findall(rf"^\s*(with )?{probe}\.", code, flags=re.M)) >= 4  # several slider changes
+    assert "print(" not in cells[0].source
+    changes = len(re.findall(r"^\s*probe\.(obstacles = |set\()", code, flags=re.M))
+    assert "probe" in instances and changes >= 4  # several changes of the scene, each a replan
 
 
 @pytest.mark.parametrize("path", COURSE, ids=ids(COURSE))
@@ -313,23 +314,30 @@ def test_backend_helper_outside_ipython(monkeypatch):
 
 @pytest.mark.timeout(300)
 def test_explorer_notebook_passes_nbval_when_ipympl_cannot_be_imported(tmp_path):
-    """Notebook 07 under nbval, in a process whose ``import ipympl`` fails: it falls back to inline.
+    """The matplotlib explorer (the live explorer's fallback) under nbval, where ``import ipympl`` fails.
 
     A module ``ipympl.py`` that raises ImportError is put first on PYTHONPATH, so the kernel
-    (and the pytest process running nbval) finds it before the installed package. A cell appended
-    to a copy of the notebook asserts that the fallback happened and the explorer planned.
+    (and the pytest process running nbval) finds it before the installed package. The notebook is
+    the fallback's cells (as notebook 09 once had them); its last cell asserts that the backend fell
+    back to inline and the explorer planned.
     """
     blocker = tmp_path / "blocker"
     blocker.mkdir()
     (blocker / "ipympl.py").write_text('raise ImportError("ipympl blocked by the test")\n')
-    nb = read(ROOT / "notebooks" / "09_explorer.ipynb")
+    nb = nbformat.v4.new_notebook(metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
+                                                           "language": "python"}})
+    nb.cells = [nbformat.v4.new_code_cell(source) for source in (
+        "%matplotlib inline",
+        "from scara_course.notebook import use_interactive_backend\n\nbackend = use_interactive_backend(verbose=False)",
+        "# NBVAL_IGNORE_OUTPUT\nfrom scara_course.widgets import obstacle_explorer\n\nexplorer = obstacle_explorer()\n"
+        "explorer")]
     nb.cells.append(nbformat.v4.new_code_cell(
         "import matplotlib, sys\n"
         "assert backend == 'inline', backend\n"
         "assert 'inline' in matplotlib.get_backend(), matplotlib.get_backend()\n"
         "assert 'ipympl' not in sys.modules\n"
         "assert explorer.plan.converged and explorer.error is None"))
-    copy = tmp_path / "09_explorer_without_ipympl.ipynb"
+    copy = tmp_path / "explorer_without_ipympl.ipynb"
     nbformat.write(nb, str(copy))
     env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]).rstrip(
         os.pathsep))
