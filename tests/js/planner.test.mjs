@@ -1,0 +1,134 @@
+// planner.mjs on its own (node --test tests/js/planner.test.mjs; tests/test_js_planner.py runs it in CI).
+// Agreement with the Python planner is tests/test_js_planner.py's business; here: bad inputs, and
+// clearance() and decimate() against values worked out by hand.
+import assert from "node:assert/strict";
+import { test } from "node:test";
+
+import {
+  CollisionError,
+  JointLimitError,
+  PlannerInputError,
+  STATUSES,
+  clearance,
+  decimate,
+  plan,
+} from "../../scara_course/views/static/planner.mjs";
+
+const START = [0, 0.0873, 0.01];
+const GOAL = [Math.PI / 2, (2 * Math.PI) / 3, 0.3];
+const OBSTACLES = [[0.898, 0.397, 0.248], [0.58, 0.8, 0.2], [-0.58, 0.4, 0.0]];
+
+// each bad option, the argument the error must name, and a word its message must hold
+const BAD_PLANS = [
+  [{ start: undefined }, "start", "missing"],
+  [{ start: [0, 0] }, "start", "3 numbers"],
+  [{ start: "0, 0, 0" }, "start", "3 numbers"],
+  [{ start: [0, NaN, 0] }, "start[1]", "finite"],
+  [{ start: [0, null, 0] }, "start[1]", "number"],
+  [{ goal: [0, 0, "0.1"] }, "goal[2]", "number"],
+  [{ goal: [0, Infinity, 0] }, "goal[1]", "finite"],
+  [{ obstacles: [[1, 2]] }, "obstacles[0]", "[x, y, z]"],
+  [{ obstacles: [[1, 2, NaN]] }, "obstacles[0][2]", "finite"],
+  [{ obstacles: { x: 1 } }, "obstacles", "array"],
+  [{ zeta: [1, 2, 3, 4] }, "zeta", "2 (O2, O3)"],
+  [{ zeta: [1, -2] }, "zeta[1]", ">= 0"],
+  [{ eta: "high" }, "eta", "number"],
+  [{ rho0: 0 }, "rho0", "> 0"],
+  [{ obstacles: OBSTACLES, rho0: [0.2, 0.2] }, "rho0", "3 numbers"],
+  [{ obstacles: OBSTACLES, rho0: [0.2, -1, 0.2] }, "rho0[1]", "> 0"],
+  [{ alpha: 0 }, "alpha", "> 0"],
+  [{ alpha: -1e-4 }, "alpha", "> 0"],
+  [{ alpha: 1e-3, eps: 1e-4 }, "eps", "smaller than alpha"],
+  [{ maxIters: 2.5 }, "maxIters", "integer"],
+  [{ maxIters: 0 }, "maxIters", ">= 1"],
+  [{ maxIters: 1e9 }, "maxIters", "<= 10000000"],
+  [{ controlPoints: "body" }, "controlPoints", "\"origins\", \"links\""],
+  [{ repulsion: "goal_aware" }, "repulsion", "\"classic\", \"goal-aware\""],
+  [{ switchDistance: -1 }, "switchDistance", "> 0"],
+  [{ etaBody: -0.5 }, "etaBody", ">= 0"],
+  [{ goalPower: 1 }, "goalPower", "> 1"],
+  [{ stuckWindow: 1 }, "stuckWindow", ">= 2"],
+  [{ stuckProgress: 2 }, "stuckProgress", "<= 1"],
+  [{ contact: -1 }, "contact", ">= 0"],
+  [{ escape: true }, "escape", "not an option of plan()"],
+  [{ arm: { a1: 0 } }, "arm.a1", "> 0"],
+  [{ arm: { length: 1 } }, "arm.length", "not an option of arm"],
+  [{ arm: { theta1Limits: [1, -1] } }, "arm.theta1Limits", "low < high"],
+];
+
+test("every bad option throws a PlannerInputError naming it", () => {
+  for (const [bad, argument, words] of BAD_PLANS) {
+    const options = { start: START, goal: GOAL, ...bad };
+    for (const key of Object.keys(bad)) if (bad[key] === undefined) delete options[key];
+    assert.throws(() => plan(options), (error) => {
+      assert.ok(error instanceof PlannerInputError, `${argument}: ${error}`);
+      assert.equal(error.argument, argument);
+      assert.ok(error.message.includes(argument), error.message);
+      assert.ok(error.message.includes(words), `${argument}: "${error.message}" lacks "${words}"`);
+      return true;
+    }, argument);
+  }
+});
+
+test("plan() without an object of options throws", () => {
+  for (const bad of [undefined, null, 3, [START, GOAL]]) {
+    assert.throws(() => plan(bad), PlannerInputError);
+  }
+});
+
+test("a start or goal beyond the joint limits throws a JointLimitError naming it", () => {
+  assert.throws(() => plan({ start: [0, 0, 0.31], goal: GOAL }),
+    (e) => e instanceof JointLimitError && e.argument === "start" && e.message.includes("d3"));
+  assert.throws(() => plan({ start: START, goal: [2, 0, 0], arm: { theta1Limits: [-1, 1] } }),
+    (e) => e instanceof JointLimitError && e.argument === "goal" && e.message.includes("theta1"));
+});
+
+test("a start or goal with the body on an obstacle throws a CollisionError naming it and the obstacle", () => {
+  // the stretched arm (theta = 0) has its link 2 along x from 0.5 to 1 at the height d1 = 0.3
+  assert.throws(() => plan({ start: [0, 0, 0.1], goal: GOAL, obstacles: [[2, 2, 2], [0.75, 0, 0.3]] }),
+    (e) => e instanceof CollisionError && e.argument === "start" && /link 2 .* b2/.test(e.message));
+  assert.throws(() => plan({ start: START, goal: [0, 0, 0.1], obstacles: [[1, 0, 0.2]] }),
+    (e) => e instanceof CollisionError && e.argument === "goal" && e.message.includes("quill"));
+});
+
+test("plan() returns a status of Plan.status and a flat path of 3 (iterations + 1) numbers", () => {
+  const result = plan({ start: START, goal: GOAL, obstacles: OBSTACLES, maxIters: 1000 });
+  assert.ok(STATUSES.includes(result.status));
+  assert.equal(result.status, "max_iterations");
+  assert.equal(result.iterations, 1000);
+  assert.ok(result.path instanceof Float64Array);
+  assert.equal(result.path.length, 3 * 1001);
+  assert.deepEqual(Array.from(result.path.subarray(0, 3)), START);
+  // every step has length alpha (no joint limit is met on the way)
+  for (let k = 1; k <= result.iterations; k++) {
+    const d = Math.hypot(...[0, 1, 2].map((i) => result.path[3 * k + i] - result.path[3 * k - 3 + i]));
+    assert.ok(Math.abs(d - 1e-4) < 1e-12, `step ${k} has length ${d}`);
+  }
+});
+
+test("clearance() measures the body's distance by hand: the stretched arm along x", () => {
+  // theta1 = theta2 = 0: link 1 from (0, 0, 0.3) to (0.5, 0, 0.3), link 2 to (1, 0, 0.3), the quill down to z = 0.3 - d3
+  const path = Float64Array.of(0, 0, 0.2, 0, 0, 0.1);
+  const got = clearance(path, [[0.25, 0.1, 0.3], [1.0, 0.0, 0.0], [0.0, 0.0, 0.5], [1.3, 0.4, 0.15]]);
+  assert.ok(Math.abs(got[0] - 0.1) < 1e-15); // above link 1
+  assert.ok(Math.abs(got[1] - 0.1) < 1e-15); // below the quill's tip at its lowest, z = 0.1 (row 0)
+  assert.ok(Math.abs(got[2] - 0.2) < 1e-15); // above the column's top
+  assert.ok(Math.abs(got[3] - 0.5) < 1e-15); // beside the quill (0.3, 0.4 away in x, y)
+  assert.deepEqual(Array.from(clearance(path, [])), []);
+  assert.throws(() => clearance(Float64Array.of(0, 0), []), (e) => e.argument === "path");
+  assert.throws(() => clearance(path, [[0, 0]]), (e) => e.argument === "obstacles[0]");
+});
+
+test("decimate() keeps the first and last rows and n evenly spaced rows in order", () => {
+  const rows = 1001;
+  const path = new Float64Array(3 * rows).map((_, i) => Math.floor(i / 3) + (i % 3) / 10);
+  const out = decimate(path, 7);
+  assert.equal(out.length, 21);
+  const kept = Array.from({ length: 7 }, (_, i) => out[3 * i]);
+  assert.deepEqual(kept, [0, 167, 333, 500, 667, 833, 1000]);
+  for (let i = 0; i < 7; i++) assert.deepEqual([out[3 * i + 1] - kept[i], out[3 * i + 2] - kept[i]].map((v) => Math.round(v * 10)), [1, 2]);
+  assert.deepEqual(Array.from(decimate(path.subarray(0, 9), 7)), Array.from(path.subarray(0, 9)));
+  assert.throws(() => decimate(path, 1), (e) => e.argument === "n");
+  assert.throws(() => decimate(path, 2.5), (e) => e.argument === "n");
+  assert.throws(() => decimate([0, 0, NaN], 2), (e) => e.argument === "path");
+});
