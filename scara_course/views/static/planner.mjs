@@ -193,11 +193,11 @@ function plainObject(value, name) {
   return value;
 }
 
-function unknownKeys(value, known, name) {
+function unknownKeys(value, known, prefix, where) {
   for (const key of Object.keys(value)) {
     if (!known.includes(key)) {
-      throw new PlannerInputError(`${name}.${key}`, `${name} has an unknown option ${JSON.stringify(key)}; `
-        + `known: ${known.join(", ")}`);
+      const argument = prefix ? `${prefix}.${key}` : key;
+      throw new PlannerInputError(argument, `${argument} is not an option of ${where}; known: ${known.join(", ")}`);
     }
   }
 }
@@ -205,7 +205,7 @@ function unknownKeys(value, known, name) {
 /** The arm as {a1, a2, d1, limits: Float64Array(6) lo1, hi1, lo2, hi2, lo3, hi3}, checked. */
 function checkArm(value) {
   const arm = value === undefined ? {} : plainObject(value, "arm");
-  unknownKeys(arm, ARM_KEYS, "arm");
+  unknownKeys(arm, ARM_KEYS, "arm", "arm");
   const get = (key) => (arm[key] === undefined ? ARM[key] : arm[key]);
   const a1 = real(get("a1"), "arm.a1", { low: 0, lowInclusive: false });
   const a2 = real(get("a2"), "arm.a2", { low: 0, lowInclusive: false });
@@ -648,8 +648,8 @@ function descend(path, p) {
  *   message and `argument` name it.
  */
 export function plan(options) {
-  plainObject(options, "plan's argument");
-  unknownKeys(options, PLAN_KEYS, "plan's argument");
+  plainObject(options, "options");
+  unknownKeys(options, PLAN_KEYS, "", "plan()");
   const get = (key) => (options[key] === undefined ? DEFAULTS[key] : options[key]);
   if (options.start === undefined) throw new PlannerInputError("start", "start is missing: give [theta1, theta2, d3]");
   if (options.goal === undefined) throw new PlannerInputError("goal", "goal is missing: give [theta1, theta2, d3]");
