@@ -40,11 +40,12 @@ pytestmark = pytest.mark.skipif(NODE is None, reason="Node is not installed (Deb
 # the trap of test_planner: the stretched arm raises its quill beside an obstacle in its plane of symmetry
 TRAP = dict(start=[0.0, 0.0, 0.3], goal=[0.0, 0.0, 0.0], obstacles=[[1.03, 0.0, 0.15]], rho0=0.1)
 CONTACT = DescentSettings().contact
-# how far the two languages' paths may drift apart, in joint space: a plan that arrives (or runs out of
-# steps) stays within 1e-9 of Python's (measured: 8e-13 at most); one that ends stuck oscillates in
-# its well, where last-bit differences grow to about a step (measured: 5e-4 with alpha = 5e-4)
-ARRIVING_TOLERANCE = 1e-9
-STUCK_TOLERANCE = 2.0  # in steps of alpha
+# How far the two languages' paths may drift apart, in joint space. Last-bit differences of sin and
+# cos stay at the rounding level along most paths (the report's two: 0 and 2e-15 rad) but grow where
+# the descent is unstable: in a stuck plan's oscillation, or sliding past an obstacle, to at most
+# about one step (measured over the set: 0.74 alpha, in a local minimum).
+DRIFT_TOLERANCE = 1.0  # in steps of alpha
+REPORT_DRIFT_TOLERANCE = 1e-12  # rad, for the report's two plans
 
 
 def _o3(goal):
@@ -72,6 +73,7 @@ def designed_scenarios() -> list[dict]:
                 dict(TRAP, controlPoints=control_points, repulsion=repulsion, name=f"trap-{control_points}-{repulsion}")
             )
     # an obstacle 0.1 m from O3 at the goal: inside its influence (classic: the goal is no minimum)
+    under_o3 = (_o3([0.5, 0.5, 0.0]) - np.array([0.0, 0.0, 0.15])).tolist()
     near_goal = (_o3(REPORT_GOAL) + np.array([0.1, 0.0, 0.0])).tolist()
     for control_points in ("origins", "links"):
         for repulsion in ("classic", "goal-aware"):
@@ -91,7 +93,7 @@ def designed_scenarios() -> list[dict]:
         dict(report, obstacles=obstacles, maxIters=5000, name="max-iterations"),
         dict(report, obstacles=obstacles, rho0=[0.15, 0.2, 0.25], alpha=4e-4, name="rho0-per-obstacle"),
         dict(report, obstacles=obstacles, switchDistance=0.1, alpha=4e-4, name="conic-well"),
-        dict(report, obstacles=obstacles, zeta=[0.0, 3.0, 2.5], eta=[1.0, 0.5, 0.5], alpha=4e-4, name="gains-o1-o2-o3"),
+        dict(report, obstacles=obstacles, zeta=[0.0, 3.0, 2.5], eta=[1.0, 0.3, 0.7], alpha=4e-4, name="gains-o1-o2-o3"),
         dict(
             report,
             obstacles=obstacles,
@@ -133,6 +135,24 @@ def designed_scenarios() -> list[dict]:
             arm=dict(theta2Limits=[-2.4, 2.4], d3Limits=[0.0, 0.3]),
             name="limits-theta2",
         ),
+        # an obstacle under O3's way lifts the quill against its top stop: the push into it is dropped
+        dict(start=[0.0, 0.5, 0.0], goal=[1.0, 0.5, 0.0], obstacles=[under_o3], alpha=5e-4, name="quill-at-its-stop"),
+        dict(
+            start=[0.0, 0.5, 0.05],
+            goal=[1.0, 0.5, 0.2],
+            obstacles=[under_o3],
+            alpha=5e-4,
+            arm=dict(d3Limits=[0.05, 0.2]),
+            name="quill-limits",
+        ),
+        # the goal on theta1's limit: the steps that overshoot it are projected back
+        dict(
+            start=[0.0, 0.5, 0.1],
+            goal=[1.5, 0.5, 0.1],
+            alpha=5e-4,
+            arm=dict(theta1Limits=[-0.2, 1.5]),
+            name="goal-on-a-limit",
+        ),
         dict(
             start=[0.0, 1.0, 0.05],
             goal=[1.0, 0.5, 0.05],
@@ -147,13 +167,16 @@ def designed_scenarios() -> list[dict]:
 
 
 def random_scenarios(count: int, seed: int = 0) -> list[dict]:
-    """Seeded random problems: start, goal, 0-3 obstacles, control points and repulsion drawn."""
+    """Seeded random problems: start, goal, 0-3 obstacles, gains, control points, repulsion and limits drawn."""
     rng = np.random.default_rng(seed)
     arm = Scara()
     out = []
     while len(out) < count:
+        # one in three on an arm whose angles stop at +-2.6 rad: the short way across +-pi is then barred
+        limited = rng.uniform() < 1 / 3
+        reach = 2.5 if limited else math.pi
         start, goal = (
-            [rng.uniform(-math.pi, math.pi), rng.uniform(-math.pi, math.pi), rng.uniform(0.0, 0.3)] for _ in range(2)
+            [rng.uniform(-reach, reach), rng.uniform(-reach, reach), rng.uniform(0.0, 0.3)] for _ in range(2)
         )
         m = int(rng.integers(0, 4))
         radius, angle = rng.uniform(0.25, 1.0, m), rng.uniform(-math.pi, math.pi, m)
@@ -168,8 +191,14 @@ def random_scenarios(count: int, seed: int = 0) -> list[dict]:
             maxIters=12_000,
             controlPoints=str(rng.choice(["origins", "links"])),
             repulsion=str(rng.choice(["classic", "goal-aware"])),
+            zeta=rng.uniform(1.5, 4.0, 2).tolist(),
+            eta=rng.uniform(0.2, 1.0, 2).tolist(),
+            etaBody=float(rng.uniform(0.2, 1.0)),
+            goalPower=float(rng.uniform(1.5, 3.0)),
             name=f"random-{len(out)}",
         )
+        if limited:
+            options["arm"] = dict(theta1Limits=[-2.6, 2.6], theta2Limits=[-2.6, 2.6])
         if m and body_distances(arm.body_points(np.array([start, goal])), obstacles).min() <= CONTACT:
             continue  # a start or goal in collision is refused by both planners: draw again
         out.append(options)
@@ -275,19 +304,26 @@ def test_every_scenario_ends_with_the_same_status_and_step_count(pairs):
 
 
 def test_the_paths_stay_close(pairs):
-    arriving, stuck = {}, {}
+    drift = {}
     for options, py, js in pairs:
         rows = min(len(py.path), len(js["path"]))
         assert np.array_equal(js["path"][0], py.path[0])  # the start, bit for bit
-        drift = float(np.abs(js["path"][:rows] - py.path[:rows]).max())
-        if py.status in ("converged", "max_iterations"):
-            arriving[options["name"]] = drift
-        else:
-            stuck[options["name"]] = drift / py.settings["alpha"]
-    worst = max(arriving, key=arriving.get)
-    assert arriving[worst] < ARRIVING_TOLERANCE, (worst, arriving[worst])
-    worst = max(stuck, key=stuck.get)
-    assert stuck[worst] < STUCK_TOLERANCE, (worst, stuck[worst])
+        drift[options["name"]] = float(np.abs(js["path"][:rows] - py.path[:rows]).max()) / py.settings["alpha"]
+    worst = max(drift, key=drift.get)
+    assert drift[worst] < DRIFT_TOLERANCE, (worst, drift[worst])
+    alpha = DescentSettings().alpha
+    assert drift["report-free"] * alpha < REPORT_DRIFT_TOLERANCE
+    assert drift["report-obstacles"] * alpha < REPORT_DRIFT_TOLERANCE
+
+
+def test_the_javascript_paths_keep_to_the_joint_limits(pairs):
+    """The projection after each step: every row of every path within the arm's limits (no tolerance)."""
+    reached = 0
+    for options, py, js in pairs:
+        limits = py.arm.limits
+        assert np.all((js["path"] >= limits[:, 0]) & (js["path"] <= limits[:, 1])), options["name"]
+        reached += bool(np.isin(js["path"], limits[:2].ravel()).any())  # rows on an angle's limit
+    assert reached >= 2  # the set does press angles against their limits
 
 
 def test_goal_in_influence_is_detected_alike(pairs):
@@ -295,12 +331,20 @@ def test_goal_in_influence_is_detected_alike(pairs):
         assert len(js["goalInInfluence"]) == len(py.goal_in_influence), options["name"]
 
 
-def test_clearance_equals_the_python_plans_body_clearance(pairs):
+def test_clearance_is_the_body_distance_along_the_path(pairs):
+    """clearance() of Node's path equals numpy's body distances along that path (each row, 4 segments)."""
     for options, py, js in pairs:
         if options.get("obstacles"):
-            np.testing.assert_allclose(
-                js["clearance"], py.clearance["body"], rtol=0, atol=1e-9, err_msg=options["name"]
-            )
+            body = py.arm.body_points(js["path"])  # (K + 1, 5, 3)
+            expected = body_distances(body, np.asarray(options["obstacles"])).min(axis=(0, 1))
+            np.testing.assert_allclose(js["clearance"], expected, rtol=0, atol=1e-12, err_msg=options["name"])
+
+
+def test_the_report_plans_clearance_equals_pythons(pairs):
+    by_name = {o["name"]: (py, js) for o, py, js in pairs}
+    py, js = by_name["report-obstacles"]
+    np.testing.assert_allclose(js["clearance"], py.clearance["body"], rtol=0, atol=1e-12)
+    assert js["clearance"][1] < 0.004  # the quill passes 3.8 mm from b2 (the report's erratum)
 
 
 def test_defaults_equal_pythons(node_output):
