@@ -332,12 +332,18 @@ def test_goal_in_influence_is_detected_alike(pairs):
 
 
 def test_clearance_is_the_body_distance_along_the_path(pairs):
-    """clearance() of Node's path equals numpy's body distances along that path (each row, 4 segments)."""
+    """clearance() of Node's path equals numpy's body distances along that path (each row, 4 segments).
+
+    On the paths of up to 10,000 rows (numpy measures every row: the long ones would cost seconds).
+    """
+    checked = 0
     for options, py, js in pairs:
-        if options.get("obstacles"):
+        if options.get("obstacles") and len(js["path"]) <= 10_000:
+            checked += 1
             body = py.arm.body_points(js["path"])  # (K + 1, 5, 3)
             expected = body_distances(body, np.asarray(options["obstacles"])).min(axis=(0, 1))
             np.testing.assert_allclose(js["clearance"], expected, rtol=0, atol=1e-12, err_msg=options["name"])
+    assert checked >= 30
 
 
 def test_the_report_plans_clearance_equals_pythons(pairs):
