@@ -16,6 +16,10 @@
 //   result.iterations;  // 34793
 //   clearance(result.path, obstacles);  // the body's minimum distance to each obstacle
 //
+// Speed: a warm plan of the report's scenario takes about 6 ms of CPU in Node 20 (31,111 and 34,793
+// steps; benchmarks/bench_js_planner.py). The first plan of a page runs while V8 compiles the loop
+// (50 to 200 ms); a page that plans once when it loads has the fast loop by the first drag.
+//
 // What is not here: the escape walks of DescentSettings.escape (numpy's seeded generator has no
 // twin in the browser); a local minimum is reported, as the Python planner does with escape=False.
 
