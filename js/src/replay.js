@@ -99,7 +99,7 @@ export function createReplay(root, data) {
   traceGeometry.setAttribute("position", new THREE.BufferAttribute(tracePositions, 3));
   world.add(new THREE.Line(traceGeometry, new THREE.LineBasicMaterial({ color: COLORS.trace })));
   const orbit = new OrbitControls(camera, renderer.domElement);
-  orbit.target.set(0.0, 0.2, 0.1);
+  orbit.target.set(0.15, 0.3, 0.1);
 
   let t = data.times[0];
   const end = data.times[n - 1];

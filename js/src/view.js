@@ -314,7 +314,7 @@ export function createExplorer(root, options) {
   canvas.addEventListener("pointercancel", endDrag);
 
   const orbit = new OrbitControls(camera, canvas);
-  orbit.target.set(0.0, 0.2, 0.1);
+  orbit.target.set(0.15, 0.3, 0.1);
   orbit.enableDamping = false;
   orbit.addEventListener("change", () => requestRender());
   orbit.update();
@@ -552,6 +552,8 @@ export function createExplorer(root, options) {
         else ctx.lineTo(X(i), Y(v));
       }
       ctx.stroke();
+      ctx.fillStyle = "rgba(255, 255, 255, 0.85)";
+      ctx.fillRect(left + 4, top + 4 + 18 * j, 150, 18);
       ctx.fillStyle = obstacleColor(j);
       ctx.textAlign = "left";
       ctx.textBaseline = "top";
@@ -580,8 +582,8 @@ export function createExplorer(root, options) {
       text = `✓ ${VERDICT_TEXT.safe}: converged in ${steps}; ` +
         (m ? `the body stays ${fmt(min)} m or more from every obstacle (threshold ${fmt(threshold)} m)` : "no obstacles");
     } else if (verdict === "touching") {
-      text = `⚠ ${VERDICT_TEXT.touching}: converged in ${steps}, but the body passes ${fmt(min, 4)} m from b${worst + 1}, ` +
-        `under the ${fmt(threshold)} m threshold`;
+      text = `⚠ ${VERDICT_TEXT.touching}: it passes ${fmt(min, 4)} m from b${worst + 1}, ` +
+        `under the ${fmt(threshold)} m threshold (${steps})`;
     } else {
       text = `✗ ${VERDICT_TEXT.stopped}: ${STATUS_WORDS[result.status] || result.status} (${result.status}) after ${steps}` +
         (m ? `; min body clearance ${fmt(min, 4)} m` : "");
