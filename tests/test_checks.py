@@ -425,7 +425,7 @@ def test_public_functions_are_documented():
             assert set(inspect.signature(obj).parameters) <= documented, name
 
 
-# -- the library is not the student's answer (scara_course._guard) ---------------------------------
+# -- the library is not the student's answer (scara_course.course._guard) ------------------------------
 OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
 LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
     (checks.check_forward_kinematics, ARM.end_effector, {}, "scara_course.Scara.end_effector"),
@@ -555,9 +555,9 @@ def test_what_a_question_allows_is_allowed(capsys):
     assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
     for question in checks._QUESTIONS.values():
         refused = question.codes()
-        assert len(refused) == len(set(map(sc._guard._code, question.refuses))), question.exercise  # all resolve
+        assert len(refused) == len(set(map(sc.course._guard._code, question.refuses))), question.exercise  # all resolve
         for dotted in question.allows:
-            assert sc._guard._code(dotted) not in refused, (question.exercise, dotted)
+            assert sc.course._guard._code(dotted) not in refused, (question.exercise, dotted)
     capsys.readouterr()
 
 
@@ -576,7 +576,7 @@ def test_outside_a_check_nothing_is_refused():
 
     before = sys.getprofile()
     checks.check_forward_kinematics(ARM.end_effector)
-    assert sys.getprofile() is before and sc._guard._RUNNING.get() is None
+    assert sys.getprofile() is before and sc.course._guard._RUNNING.get() is None
     assert np.allclose(ARM.end_effector([0.0, 0.0, 0.0]), [1.0, 0.0, 0.3])
 
 

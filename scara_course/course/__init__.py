@@ -1,0 +1,1 @@
+"""The course machinery: checks for the exercises, carrying answers forward, grading, links."""
