@@ -14,7 +14,9 @@ import time
 import numpy as np
 
 import scara_course as sc
-from scara_course import _guard, checks
+from scara_course import checks
+from scara_course.course import _guard
+from scara_course.course.checks import _harness, _refusals
 
 sys.path.insert(0, "tests")
 import reference_answers as ref
@@ -40,7 +42,7 @@ def interleaved(named: dict, number: int) -> dict:
 
 
 def main() -> None:
-    question = checks._QUESTIONS["torque"]  # origins is allowed there: the call runs, under the hook
+    question = _refusals._QUESTIONS["torque"]  # origins is allowed there: the call runs, under the hook
 
     def origins_under_the_hook():
         _guard.call_answer(question, lambda: [ARM.origins(Q) for _ in range(100)])
@@ -77,7 +79,7 @@ def main() -> None:
         "check_forward_kinematics": lambda: checks.check_forward_kinematics(ref.forward_kinematics),
         "check_descent_step": lambda: checks.check_descent_step(ref.descent_step),
     }
-    with checks._quietly():
+    with _harness._quietly():
         for name, check in subjects.items():
             with_guard, without_guard = timed(check)
             run = interleaved({"with": with_guard, "without": without_guard}, 3)

@@ -13,6 +13,8 @@ from hypothesis import strategies as st
 import scara_course as sc
 import scara_course.navigation
 from scara_course import checks, fields
+from scara_course.course.checks import _harness, _refusals, values
+from scara_course.geometry import SEGMENTS
 
 ARM = sc.Scara()
 
@@ -240,7 +242,7 @@ def test_check_value_hints_and_bad_input(capsys):
 
 
 def test_answers_have_questions():
-    for name, answer in checks._ANSWERS.items():
+    for name, answer in values._ANSWERS.items():
         assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
         assert answer.concept, name  # a wrong answer always gets a hint that does not give it away
 
@@ -261,31 +263,41 @@ def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys
     assert without_got(low, expected * factor) == without_got(high, expected / factor)
     for result in (low, high):
         text = result.message.lower()
-        assert "not within tolerance" in text and result.hint == checks._ANSWERS["reach_outer"].concept
+        assert "not within tolerance" in text and result.hint == values._ANSWERS["reach_outer"].concept
         assert "%" not in text and "large" not in text and "small" not in text and "off by" not in text
-        assert checks._fmt(float(expected)) not in result.message.split("got:")[0]
+        assert _harness._fmt(float(expected)) not in result.message.split("got:")[0]
     capsys.readouterr()
 
 
 def test_check_value_explorer_answers(capsys):
-    """The numbers notebook 07 asks to read off the explorer: the explorer's own plans give them."""
+    """The numbers notebook 09 asks to read off the explorer, against the explorer itself and closed forms.
+
+    Nothing here asks the questions' own ``compute``: eta's answer is the slider's notch where the
+    explorer's min body clearance first drops below 0.15 m (found notch by notch once: 10^-1.95,
+    and the notch above it, 10^-1.90, still clears it; both re-measured here on the explorer), and
+    the goal's influence radius comes from the DH formulas of O2 and O3 written out by hand.
+    """
     from scara_course.widgets import obstacle_explorer
 
     explorer = obstacle_explorer(figsize=(2, 1), dpi=20)
     explorer.obstacle_sliders[1][2].value = 0.05
     assert checks.check_value("explorer_b2_low_steps", explorer.plan.iterations)
-    eta = checks._ANSWERS["explorer_eta_links_15cm"].compute()
+    above, below = 10**-1.90, 10**-1.95  # two neighbouring notches of the log slider (step 0.05)
     with explorer.hold_updates():
         explorer.obstacle_sliders[1][2].value = float(OBSTACLES[1, 2])
         explorer.control_points.value = "links"
-        explorer.eta.value = eta * 1.03
+        explorer.eta.value = above
     assert explorer.plan.min_body_clearance >= 0.15
-    explorer.eta.value = eta / 1.03
+    explorer.eta.value = below
     assert explorer.plan.min_body_clearance < 0.15
-    notch = 10**-0.05  # one notch of the log slider
-    assert checks.check_value("explorer_eta_links_15cm", eta * notch)
-    assert not checks.check_value("explorer_eta_links_15cm", eta * notch**3)
-    radius = checks._ANSWERS["explorer_rho0_goal_influence"].compute()
+    for notch in (above, below):  # reading either side of the crossing is right
+        assert checks.check_value("explorer_eta_links_15cm", notch)
+    for far in (10**-2.05, 10**-1.75):  # two notches further either way is not
+        assert not checks.check_value("explorer_eta_links_15cm", far)
+    goal = sc.seed_obstacles().goal
+    goal_points = [ref.elbow_position(goal), ref.forward_kinematics(goal)]  # O2 and O3, no scara_course inside
+    radius = min(float(np.linalg.norm(o - b)) for o in goal_points for b in OBSTACLES)
+    assert 0.2 < radius < 0.21 + 0.005  # the report's rho0 = 0.2 leaves the goal outside, one notch more not
     with explorer.hold_updates():
         explorer.control_points.value = "origins"
         explorer.eta.value = 0.5
@@ -425,6 +437,68 @@ def test_public_functions_are_documented():
             assert set(inspect.signature(obj).parameters) <= documented, name
 
 
+def test_every_public_check_is_exported_once_from_its_module():
+    """One __all__ per module, the package's assembled from them: nothing public is left out."""
+    import importlib
+    import pkgutil
+
+    found = {}
+    for info in pkgutil.iter_modules(checks.__path__):
+        module = importlib.import_module(f"{checks.__name__}.{info.name}")
+        defined = {name for name, obj in vars(module).items()
+                   if not name.startswith("_") and getattr(obj, "__module__", None) == module.__name__}
+        if info.name.startswith("_"):
+            assert not {n for n in defined if n.startswith("check_")}, info.name  # no check in a private module
+        else:
+            assert defined <= set(module.__all__) | {"annotations"}, (info.name, defined - set(module.__all__))
+        for name in module.__all__:
+            assert name not in found, (name, found.get(name), info.name)  # one home per name
+            found[name] = info.name
+            assert getattr(checks, name) is getattr(module, name)
+    assert sorted(found) == checks.__all__
+    checks_defined = {n for n in found if n.startswith("check_")}
+    assert len(checks_defined) == 17 and {"check_wave", "check_descend", "check_goal_in_influence",
+                                          "check_rho0_limit", "check_goal_aware_force"} <= checks_defined
+
+
+def test_each_checks_docstring_states_its_questions_refusals():
+    """The Notes are written in the docstrings (nothing rewrites __doc__), and equal the registry's."""
+    import textwrap
+
+    asking = {name for name in checks.__all__ if name.startswith("check_")} - {"check_value"}
+    assert set(_refusals.CHECKS) == asking
+    for name, exercise in _refusals.CHECKS.items():
+        text = textwrap.fill(_refusals._QUESTIONS[exercise].describe(), 96,
+                             initial_indent="    ", subsequent_indent="    ")
+        doc = getattr(checks, name).__doc__
+        assert doc.rstrip().endswith("    Notes\n    -----\n" + text), f"{name}'s Notes should read:\n{text}"
+        assert doc.count("Notes") == 1, name
+    assert "Refuses" not in checks.check_value.__doc__
+
+
+def test_old_module_paths_are_the_new_modules():
+    """The notebooks' names work unchanged and quietly; the private old paths warn."""
+    import importlib
+    import subprocess
+    import sys
+
+    import scara_course.checks as old_checks
+    import scara_course.student as old_student
+    from scara_course.checks import check_torque
+    from scara_course.course import checks as new_checks
+    from scara_course.course import student as new_student
+
+    assert old_checks is new_checks and old_student is new_student and check_torque is new_checks.check_torque
+    assert old_student.checks is new_checks and importlib.import_module("scara_course.checks") is new_checks
+    code = ("import warnings; warnings.simplefilter('error')\n"
+            "import scara_course.checks, scara_course.student\n"
+            "from scara_course import checks, student\n"
+            "from scara_course.checks import check_value, TRAP_START\n"
+            "try:\n    import scara_course._guard\nexcept DeprecationWarning as w:\n    print(w)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert "scara_course._guard moved to scara_course.course._guard" in out
+
+
 # -- the library is not the student's answer (scara_course.course._guard) ------------------------------
 OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
 LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
@@ -553,7 +627,7 @@ def test_what_a_question_allows_is_allowed(capsys):
 
     assert checks.check_torque(torque, obstacles=OBSTACLES)
     assert checks.check_inverse_kinematics(lambda p, elbow: sc.kinematics.wrap_angle(ik(p, elbow)))
-    for question in checks._QUESTIONS.values():
+    for question in _refusals._QUESTIONS.values():
         refused = question.codes()
         assert len(refused) == len(set(map(sc.course._guard._code, question.refuses))), question.exercise  # all resolve
         for dotted in question.allows:
@@ -888,10 +962,11 @@ def test_every_hint_a_check_can_give_is_followed_by_a_test(monkeypatch):
         seen.extend(text for text, _ in [*mistakes, *detectors])
         return checks.CheckResult(name, "correct", 0, 0, "")
 
-    monkeypatch.setattr(checks, "_run", record)
+    for module in (checks.kinematics, checks.links, checks.fields, checks.planner):
+        monkeypatch.setattr(module, "_run", record)  # each subject's module calls the harness's _run
     for check, extra, *_ in HINTS:
         check(stub, **extra)
-    for link in checks.LINKS:
+    for link in SEGMENTS:
         checks.check_link_point_jacobian(stub, link=link)
     tested = [words for *_, words, _ in HINTS]
     untested = sorted({text for text in seen if not any(words in text for words in tested)})
@@ -1028,7 +1103,10 @@ ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-f
 def _hint_texts():
     import inspect as inspect_
 
-    return inspect_.getsource(checks)
+    import pathlib as pathlib_
+
+    return "\n".join(path.read_text(encoding="utf-8")
+                     for path in sorted(pathlib_.Path(inspect_.getfile(checks)).parent.glob("*.py")))
 
 
 def test_hints_point_to_the_course_page_not_to_a_missing_errata():
@@ -1039,9 +1117,9 @@ def test_hints_point_to_the_course_page_not_to_a_missing_errata():
     assert "ERRATA" not in source.replace("_ERRATA", "")
     used = set(re.findall(r"\{_ERRATA\}#([a-z0-9-]+)", source))
     assert used and used <= ANCHORS, used - ANCHORS
-    page = Path(__file__).resolve().parents[1] / checks._ERRATA
+    page = Path(__file__).resolve().parents[1] / _harness._ERRATA
     if not page.exists():
-        pytest.skip(f"{checks._ERRATA} is written by the content team; its anchors are checked once it exists")
+        pytest.skip(f"{_harness._ERRATA} is written by the content team; its anchors are checked once it exists")
     slugs = {re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
              for line in page.read_text().splitlines() if line.startswith("#")}
     explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))

@@ -33,8 +33,9 @@ def _public_callables():
         names = getattr(module, "__all__", [n for n in vars(module) if not n.startswith("_")])
         for name in names:
             obj = getattr(module, name)
-            if getattr(obj, "__module__", None) != module.__name__:
-                continue  # re-exported from elsewhere: checked in its own module
+            home = getattr(obj, "__module__", None) or ""
+            if home != module.__name__ and not home.startswith(module.__name__ + "."):
+                continue  # re-exported from elsewhere: checked in its own module (a package's submodules are its own)
             if inspect.isfunction(inspect.unwrap(obj)):  # functools.cache hides a function
                 found.append((f"{module_name}.{name}", inspect.unwrap(obj), None))
             elif inspect.isclass(obj):

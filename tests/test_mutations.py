@@ -22,6 +22,7 @@ import reference_answers as ref
 
 import scara_course as sc
 from scara_course import checks
+from scara_course.course.checks import _harness
 
 OBSTACLES = sc.seed_obstacles().obstacles
 
@@ -255,7 +256,7 @@ def mutants(func):
 def score(exercise, func, check):
     """(killed, survivors, equivalent) over the mutants of func."""
     killed, survivors, equivalent = [], [], []
-    with checks._quietly():
+    with _harness._quietly():
         for description, mutant in mutants(func):
             with np.errstate(all="ignore"):
                 result = check(mutant)
@@ -273,7 +274,7 @@ SCORES: dict[str, tuple[int, int, int]] = {}
 
 @pytest.mark.parametrize(("exercise", "func", "check"), SUBJECTS, ids=[s[0] for s in SUBJECTS])
 def test_every_mutant_of_a_right_answer_is_rejected(exercise, func, check, capsys):
-    with checks._quietly():
+    with _harness._quietly():
         assert check(func), f"the reference answer itself fails: {exercise}"
     killed, survivors, equivalent = score(exercise, func, check)
     SCORES[exercise] = (len(killed), len(survivors), len(equivalent))

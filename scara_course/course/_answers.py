@@ -1,6 +1,6 @@
-"""Where a student's passing answers are kept: ``my_scara.py`` (see :mod:`scara_course.student`).
+"""Where a student's passing answers are kept: ``my_scara.py`` (see :mod:`scara_course.course.student`).
 
-The checks record here, and :mod:`scara_course.student` reads from here; this module imports
+The checks record here, and :mod:`scara_course.course.student` reads from here; this module imports
 neither, so the two need not import each other.
 """
 
@@ -171,7 +171,7 @@ def record(name: str, func) -> pathlib.Path | None:
     Parameters
     ----------
     name : str
-        The exercise (a key of :data:`scara_course.student.EXERCISES`, or any identifier).
+        The exercise (a key of :data:`scara_course.course.student.EXERCISES`, or any identifier).
     func : callable
         The student's function. A lambda, or a function whose source cannot be read, is
         skipped with a one-line note.

@@ -96,7 +96,7 @@ class Question:
     Attributes
     ----------
     exercise : str
-        Its name (as in :mod:`scara_course.student`).
+        Its name (as in :mod:`scara_course.course.student`).
     refuses : tuple of str
         Library functions that are the answer, as ``"module:attribute.path"``.
     advice : str

@@ -42,10 +42,12 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from ..errors import InputValueError
+from ..geometry import SEGMENTS
+from ..scenarios import seed_obstacles
 from . import checks
 from ._answers import ENV, FILENAME, _blocks, _load, path, record, saved_names
-from ..errors import InputValueError
-from ..scenarios import seed_obstacles
+from .checks._harness import _quietly
 
 __all__ = ["ENV", "EXERCISES", "FILENAME", "function", "path", "record", "saved_names"]
 
@@ -80,7 +82,7 @@ EXERCISES: dict[str, Exercise] = {
     "jacobian2": Exercise("jacobian2(q) -> J2, shape (3, 3)", "03", _check("check_jacobian", origin=2)),
     **{f"link_point_jacobian_{link}": Exercise(f"link_point_jacobian_{link}(q, s) -> J, shape (3, 3)", "03",
                                                _check("check_link_point_jacobian", link=link))
-       for link in ("column", "link1", "link2", "quill")},
+       for link in SEGMENTS},
     "attractive_force": Exercise("attractive_force(o, o_goal, zeta) -> F, shape (3,)", "04",
                                  _check("check_attractive_force")),
     "attractive_torque": Exercise("attractive_torque(q, goal) -> tau, shape (3,)", "04", _check("check_torque")),
@@ -131,7 +133,7 @@ def function(name: str, fallback: Callable, *, verbose: bool = True) -> Callable
         say(f"using the library's {name} (yours fails its check: my_scara.py does not run: "
             f"{type(exc).__name__}: {exc})")
         return fallback
-    with checks._quietly():
+    with _quietly():
         result = EXERCISES[name].check(candidate)
     if result:
         say(f"using your {name} from my_scara.py")

@@ -1,0 +1,194 @@
+"""What each exercise refuses while its answer runs (the library functions that *are* its answer).
+
+One :class:`~scara_course.course._guard.Question` per exercise, by name; :data:`CHECKS` says which
+check asks which question. Each check's docstring states its question's refusals in its Notes
+(``tests/test_checks.py`` holds the two equal).
+"""
+
+from __future__ import annotations
+
+from ...geometry import SEGMENTS
+from .._guard import Question
+
+__all__ = []
+
+# -- what each question refuses while the answer runs (see scara_course.course._guard) ----------------
+_K, _G = "scara_course.kinematics:Scara.", "scara_course._generated:"
+
+_F, _S = "scara_course.fields:", "scara_course.symbolic:"
+
+_PLANNERS = (
+    "scara_course.planner:plan",
+    "scara_course.scenarios:Scenario.plan",
+    "scara_course.batch:plan_many",
+    "scara_course._descent:descend",
+    "scara_course._descent:descend_many",
+)
+
+_TORQUES = (
+    _F + "torque",
+    _F + "Field.torque",
+    _F + "potential",
+    _F + "Field.potential",
+    _G + "origins_torque_scalar",
+    _G + "origins_torque_trig_scalar",
+)
+
+_QUESTIONS = {
+    q.exercise: q
+    for q in (
+        Question(
+            "forward_kinematics",
+            (
+                _K + "origins",
+                _K + "end_effector",
+                _K + "body_points",
+                _G + "origins_array",
+                _G + "body_points_array",
+                _G + "body_points_scalar",
+                _G + "origins_trig_scalar",
+                _G + "body_trig_scalar",
+                _S + "origin",
+                _S + "origins",
+                _S + "cumulative_transforms",
+                _S + "link_transforms",
+                _S + "wrist_top",
+                _S + "body_segments",
+                _S + "link_point",
+                "scara_course.maps:frame_transforms",
+            ),
+            "write x3, y3, z3 from the DH table yourself (cos, sin of theta1 and theta1 + theta2)",
+            ("scara_course.kinematics:wrap_angle",),
+        ),
+        Question(
+            "inverse_kinematics",
+            (_K + "ik",),
+            "write the closed form yourself: cos(theta2) from x^2 + y^2, then atan2 for the angles",
+            (
+                _K + "end_effector",
+                _K + "origins",
+                "scara_course.kinematics:wrap_angle",
+                "scara_course.kinematics:joint_difference",
+            ),
+        ),
+        Question(
+            "jacobian",
+            (
+                _K + "jacobian",
+                _K + "link_point_jacobian",
+                *(f"{_G}jacobian_{i}_array" for i in range(4)),
+                *(f"{_G}link_point_jacobian_{link}_array" for link in SEGMENTS),
+                _S + "jacobian",
+                _S + "geometric_jacobian",
+                _S + "link_point_jacobian",
+                *_TORQUES,
+            ),
+            "differentiate x, y, z of the origin by theta1, theta2, d3 yourself (one column per joint)",
+            (_K + "origins", _K + "end_effector"),
+        ),
+        Question(
+            "cycloidal",
+            ("scara_course.trajectory:cycloidal",),
+            "write q0 + (q1 - q0) (tau - sin(2 pi tau) / (2 pi)) yourself, tau = np.linspace(0, 1, n)",
+        ),
+        Question(
+            "attractive_force",
+            (_F + "attractive_force", _F + "attractive_gain", _F + "attractive_potential"),
+            "write -zeta (o - o_goal) yourself",
+        ),
+        Question(
+            "repulsive_force",
+            (_F + "repulsive_force", _F + "repulsive_magnitude", _F + "repulsive_potential", _F + "repulsive_energy"),
+            "write eta (1/rho - 1/rho0) / rho^2 times the unit vector (o - b) / rho yourself, 0 beyond rho0",
+        ),
+        Question(
+            "torque",
+            _TORQUES,
+            "write the sum of J^T F over O2 and O3 yourself",
+            (_K + "origins", _K + "jacobian", _F + "attractive_force", _F + "repulsive_force", _F + "make_field"),
+        ),
+        Question("descent_step", _PLANNERS, "write q + alpha tau / ||tau|| yourself"),
+        Question(
+            "plan_path",
+            _PLANNERS,
+            "write the loop yourself: step, clip, stop within eps of the goal",
+            (_F + "make_field", _F + "Field.torque", _K + "clip", "scara_course.kinematics:joint_difference"),
+        ),
+        Question(
+            "segment_distance",
+            ("scara_course.geometry:closest_on_segment", "scara_course.geometry:body_distances"),
+            "write s = (p - a).(b - a) / ||b - a||^2, clip it to [0, 1] and measure to a + s (b - a) yourself",
+        ),
+        Question(
+            "link_point_jacobian",
+            (
+                _K + "link_point_jacobian",
+                _K + "jacobian",
+                _S + "link_point_jacobian",
+                _S + "jacobian",
+                _S + "geometric_jacobian",
+                *(f"{_G}link_point_jacobian_{link}_array" for link in SEGMENTS),
+                *(f"{_G}jacobian_{i}_array" for i in range(4)),
+            ),
+            "differentiate the point a + s (b - a) of the link by theta1, theta2, d3 yourself",
+            (_K + "origins", _K + "body_points", _S + "link_point"),
+        ),
+        # notebooks 10 and 11
+        Question(
+            "wave",
+            ("scara_course.navigation:wave", "scara_course.navigation:wavefront"),
+            "write the breadth-first wave yourself: a queue from the goal, 0 there, +1 per step to a free node",
+        ),
+        Question(
+            "descend",
+            ("scara_course.navigation:wave", "scara_course.navigation:wavefront", "scara_course.navigation:_descend"),
+            "write the descent yourself: from the start, step to a neighbour whose wave value is one less",
+        ),
+        Question(
+            "goal_in_influence",
+            ("scara_course.planner:goal_influence", *_PLANNERS),
+            "measure the distances from O2 and O3 at the goal to every obstacle yourself",
+            (_K + "origins",),
+        ),
+        Question(
+            "rho0_limit",
+            ("scara_course.planner:goal_influence", *_PLANNERS),
+            "measure the distances from O2 and O3 at the goal to every obstacle yourself",
+            (_K + "origins",),
+        ),
+        Question(
+            "goal_aware_force",
+            (
+                _F + "_goal_aware_force",
+                _G + "goal_aware_force_scalar",
+                _G + "goal_aware_force_array",
+                _G + "goal_aware_energy_array",
+                _S + "goal_aware_force",
+                _S + "goal_aware_potential",
+                *_TORQUES,
+            ),
+            "write |e|^n F_classic - (n/2) eta (1/rho - 1/rho0)^2 |e|^(n-2) e yourself, e = o - o_goal",
+            (_F + "repulsive_force", _F + "repulsive_energy"),
+        ),
+    )
+}
+
+# the check that asks each question (its docstring's Notes state the question's refusals)
+CHECKS = {
+    "check_forward_kinematics": "forward_kinematics",
+    "check_inverse_kinematics": "inverse_kinematics",
+    "check_jacobian": "jacobian",
+    "check_cycloidal": "cycloidal",
+    "check_attractive_force": "attractive_force",
+    "check_repulsive_force": "repulsive_force",
+    "check_torque": "torque",
+    "check_descent_step": "descent_step",
+    "check_segment_distance": "segment_distance",
+    "check_link_point_jacobian": "link_point_jacobian",
+    "check_plan_path": "plan_path",
+    "check_wave": "wave",
+    "check_descend": "descend",
+    "check_goal_in_influence": "goal_in_influence",
+    "check_rho0_limit": "rho0_limit",
+    "check_goal_aware_force": "goal_aware_force",
+}
