@@ -110,6 +110,8 @@ def descent_step(q, tau, alpha):
 def segment_distance(p, a, b):
     p, a, b = (np.asarray(v, dtype=float) for v in (p, a, b))
     d = b - a
+    if not np.any(d):  # a zero-length segment (the quill at d3 = 0): its one point is the nearest
+        return float(np.linalg.norm(p - a))
     s = np.dot(p - a, d) / np.dot(d, d)
     s = min(1.0, max(0.0, s))
     return float(np.linalg.norm(p - (a + s * d)))

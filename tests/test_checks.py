@@ -229,7 +229,7 @@ def test_check_value_right_wrong_and_open(capsys):
 
 def test_check_value_hints_and_bad_input(capsys):
     nearest = checks.check_value("nearest_obstacle_body", 2)
-    assert not nearest and "quill" in nearest.hint
+    assert not nearest and "np.argmin" in nearest.hint
     assert checks.check_value("nearest_obstacle_body", 1)
     assert checks.check_value("quill_clearance_b2", sc.seed_obstacles().plan().clearance["body"][1])
     assert checks.check_value("rank_singular", 2) and not checks.check_value("rank_singular", 3)
@@ -1102,7 +1102,6 @@ ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-f
 
 def _hint_texts():
     import inspect as inspect_
-
     import pathlib as pathlib_
 
     return "\n".join(path.read_text(encoding="utf-8")

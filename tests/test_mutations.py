@@ -74,10 +74,11 @@ EQUIVALENT: dict[str, dict[str, str]] = {
     "torque_loop": {"line 12: return: transposed": _ONE_D},
     "descent_step": {"line 3: return: transposed": _ONE_D},
     "segment_distance": {
-        "line 4: np.dot(p - a, d): arguments 1 and 2 swapped": "the dot product is symmetric",
-        "line 5: min(1.0, max(0.0, s)): arguments 1 and 2 swapped": "min is symmetric in its arguments",
-        "line 5: max(0.0, s): arguments 1 and 2 swapped": "max is symmetric in its arguments",
-        "line 6: return: transposed": "np.transpose of a number is the number",
+        "line 6: np.dot(p - a, d): arguments 1 and 2 swapped": "the dot product is symmetric",
+        "line 7: min(1.0, max(0.0, s)): arguments 1 and 2 swapped": "min is symmetric in its arguments",
+        "line 7: max(0.0, s): arguments 1 and 2 swapped": "max is symmetric in its arguments",
+        "line 5: return: transposed": "np.transpose of a number is the number",
+        "line 8: return: transposed": "np.transpose of a number is the number",
     },
 }
 

@@ -23,6 +23,9 @@ name                        signature                                        not
 ``torque``                  ``torque(q, goal, obstacles) -> tau``            05, exercise 2
 ``descent_step``            ``descent_step(q, tau, alpha) -> q_next``        06, exercise 1
 ``segment_distance``        ``segment_distance(p, a, b) -> rho``, a float    08, exercise 1
+``goal_in_influence``       ``goal_in_influence(goal, obstacles, rho0)``      10, exercise 1
+``rho0_limit``              ``rho0_limit(goal, obstacles) -> float``         10, exercise 2
+``goal_aware_force``        ``goal_aware_force(o, o_goal, b, eta, ...)``     10, exercise 3
 ``plan_path``               ``plan_path(start, goal, obstacles=(), ...)``    assignment 3, question 2
 ==========================  ===============================================  =========================
 
@@ -93,6 +96,13 @@ EXERCISES: dict[str, Exercise] = {
                              _check("check_descent_step")),
     "segment_distance": Exercise("segment_distance(p, a, b) -> rho, a float", "08",
                                  _check("check_segment_distance")),
+    "goal_in_influence": Exercise(
+        "goal_in_influence(goal, obstacles, rho0) -> bool", "10", _check("check_goal_in_influence")
+    ),
+    "rho0_limit": Exercise("rho0_limit(goal, obstacles) -> float", "10", _check("check_rho0_limit")),
+    "goal_aware_force": Exercise(
+        "goal_aware_force(o, o_goal, b, eta, rho0, goal_power) -> F, shape (3,)", "10", _check("check_goal_aware_force")
+    ),
     "plan_path": Exercise("plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000) -> path",
                           "assignment 3", _check("check_plan_path")),
 }

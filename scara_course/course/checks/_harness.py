@@ -73,6 +73,9 @@ class CheckResult:
         The text the check printed.
     hint : str
         The hint for the first failure ("" if none).
+    printed : bool
+        The check printed ``message`` already: a notebook cell that ends with the check then
+        shows nothing more (``_ipython_display_``), so the verdict appears once.
     """
 
     name: str
@@ -81,12 +84,18 @@ class CheckResult:
     total: int
     message: str
     hint: str = ""
+    printed: bool = field(default=False, compare=False, repr=False)
 
     def __bool__(self) -> bool:
         return self.status == CORRECT
 
     def __repr__(self) -> str:
         return f"CheckResult({self.name!r}: {self.status}, {self.passed}/{self.total} inputs)"
+
+    def _ipython_display_(self) -> None:
+        # the message is the cell's output already; echoing the result would give the verdict twice
+        if not self.printed:
+            print(self.message or repr(self))
 
 
 @dataclass
@@ -165,6 +174,23 @@ def _arrangement_hint(arr: np.ndarray, shape: tuple[int, ...], expected: np.ndar
     return " (the right number of entries, wrongly arranged: rows are the x, y, z or the time steps)"
 
 
+def _free_symbols(value) -> list[str]:
+    """The names of the SymPy symbols left in an answer (an expression, a Matrix, an array of them)."""
+    items = [value] if hasattr(value, "free_symbols") else []
+    if not items:
+        try:
+            items = list(np.asarray(value, dtype=object).flat)
+        except Exception:  # not array-like at all: no symbols to name
+            return []
+    return sorted({str(s) for item in items for s in getattr(item, "free_symbols", ())})
+
+
+_SUBSTITUTE = (
+    "substitute numbers for them before returning (expr.subs({a1: 0.5, a2: 0.5}) for the report's lengths), "
+    "or make them arguments of sympy.lambdify"
+)
+
+
 def _as_answer(got, shape: tuple[int, ...], expected: np.ndarray | None = None) -> np.ndarray:
     """The student's return value as a float array of the expected shape, or a _AnswerError.
 
@@ -185,6 +211,9 @@ def _as_answer(got, shape: tuple[int, ...], expected: np.ndarray | None = None) 
         complex_ = _is_complex(raw)
         arr = None if complex_ else raw.astype(float)
     except Exception as exc:  # the answer is student code: any failure to convert is a finding
+        symbols = _free_symbols(got)
+        if symbols:
+            raise _AnswerError(f"your answer still contains the symbols {', '.join(symbols)}: {_SUBSTITUTE}") from None
         raise _AnswerError(
             f"your answer could not be read as numbers ({type(exc).__name__}: {exc}); expected shape {shape}"
         ) from None
@@ -271,9 +300,10 @@ def _quietly():
 
 def _report(name: str, status: str, passed: int, total: int, lines: list[str], hint: str = "") -> CheckResult:
     message = "\n".join(lines)
-    if not _QUIET.get():
+    printed = not _QUIET.get()
+    if printed:
         print(message)
-    return CheckResult(name, status, passed, total, message, hint)
+    return CheckResult(name, status, passed, total, message, hint, printed=printed)
 
 
 def _not_attempted(name: str, total: int, what: str) -> CheckResult:
@@ -299,6 +329,7 @@ def _run(
     exercise: str | bool | None = None,
     question: Question | None = None,
     directional: bool = False,
+    boolean: bool = False,
 ) -> CheckResult:
     """Call func on every case, compare, and print the verdict with a hint for the first failure.
 
@@ -311,6 +342,7 @@ def _run(
     A passing answer is saved under ``exercise`` (:func:`scara_course.course.student.record`).
     While the answer runs, the library functions ``question`` refuses refuse to run
     (:mod:`scara_course.course._guard`); calling one ends the check with its name.
+    ``boolean``: the answer is True or False (compared as 1.0 and 0.0, printed as words).
     """
     if not callable(func):
         if func is Ellipsis or func is None:
@@ -353,6 +385,8 @@ def _run(
                 if passed == 0 and first is None:
                     return _not_attempted(name, len(cases), "the function still raises NotImplementedError")
                 raise _AnswerError("your function raised NotImplementedError on this input") from None
+            except NameError as exc:
+                raise _AnswerError(_name_error(func, exc)) from None
             except Exception as exc:  # the answer is student code: any exception is a finding
                 raise _AnswerError(f"your function raised {type(exc).__name__}: {exc}") from None
             got = _as_answer(raw, shape(case) if callable(shape) else shape, case.expected)
@@ -385,7 +419,10 @@ def _run(
                 print(f"my_scara.py: {exercise} not saved ({exc.strerror or exc})")
         return result
     case, got, hint = first
-    expected_text, got_text = _fmt_pair(case.expected, got) if got is not None else (_fmt(case.expected), "")
+    if boolean:
+        expected_text, got_text = str(bool(case.expected)), "" if got is None else _fmt_truth(got)
+    else:
+        expected_text, got_text = _fmt_pair(case.expected, got) if got is not None else (_fmt(case.expected), "")
     lines = [
         f"{name}: {passed} of {total} inputs right. First failure:",
         f"  input:    {case.label}",
@@ -395,7 +432,35 @@ def _run(
         lines.append(f"  got:      {got_text}")
     if hint:
         lines.append(f"  hint:     {hint}")
+    if exercise and not _QUIET.get() and exercise in _saved_names():
+        lines.append(
+            f"  note:     my_scara.py still holds your earlier passing {exercise}: later notebooks use that one "
+            "until this answer passes"
+        )
     return _report(name, WRONG, passed, total, lines, hint)
+
+
+def _saved_names() -> list[str]:
+    try:
+        return _answers.saved_names()
+    except (OSError, UnicodeDecodeError):  # an unreadable my_scara.py: no note rather than a crash
+        return []
+
+
+def _fmt_truth(got: np.ndarray) -> str:
+    """A yes/no answer as the student wrote it: True, False, or the number it was."""
+    value = float(got)
+    return str(bool(value)) if value in (0.0, 1.0) else f"{_fmt(value)} (expected True or False)"
+
+
+def _name_error(func, exc: NameError) -> str:
+    """A NameError's reason; from code that sympy.lambdify generated it is a symbol left in the expression."""
+    text = f"your function raised NameError: {exc}"
+    frames = [tb.tb_frame.f_code.co_filename for tb in _walk(exc.__traceback__)]
+    if any(name.startswith("<lambdifygenerated") for name in frames):
+        symbol = getattr(exc, "name", None) or str(exc)
+        return f"{text} (the lambdified expression still contains the symbol {symbol}: {_SUBSTITUTE})"
+    return text
 
 
 def _own_code(func):

@@ -89,7 +89,7 @@ _QUESTIONS = {
         Question(
             "cycloidal",
             ("scara_course.trajectory:cycloidal",),
-            "write q0 + (q1 - q0) (tau - sin(2 pi tau) / (2 pi)) yourself, tau = np.linspace(0, 1, n)",
+            "write q0 + (q1 - q0) (u - sin(2 pi u) / (2 pi)) yourself, u = np.linspace(0, 1, n)",
         ),
         Question(
             "attractive_force",

@@ -260,14 +260,17 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
         label = _label_q(q) + f", goal = {_fmt(goal)}" + ("" if these is None else f", obstacles = {_fmt(these)}")
         cases.append(_Case(label, args, field_.torque(q), extra={"q": q, "goal": goal, "field": field_}))
 
-    def forces(case, *, gains=zeta, squared=False, repel=(True, True), cutoff=True):
-        """The forces on O2 and O3 for this case, with one mistake or none."""
+    def forces(case, *, gains=zeta, squared=False, repel=(True, True), cutoff=True, which=slice(None), times=1):
+        """The forces on O2 and O3 for this case, with one mistake or none.
+
+        ``which``: the obstacles the loop visits; ``times``: how often each one's force is added.
+        """
         f = case.extra["field"]
         o = arm.origins(case.extra["q"])
         out = []
         for k, i in enumerate((2, 3)):
             force = fields.attractive_force(o[i], f.goal_origins[k], gains[k])
-            for b in f.obstacles if repel[k] else ():
+            for b in [b for b in f.obstacles[which] for _ in range(times)] if repel[k] else ():
                 offset = o[i] - b
                 rho = float(np.linalg.norm(offset))
                 if rho <= rho0 or not cutoff:
@@ -309,6 +312,21 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
             (
                 "the repulsive forces are missing: add each obstacle's repulsive force on O2 and on O3",
                 lambda c: total(c, repel=(False, False)),
+            ),
+            (
+                "your loop over the obstacles leaves out the last one: loop over all of them, "
+                "for b in obstacles (range(len(obstacles)), not range(len(obstacles) - 1))",
+                lambda c: total(c, which=slice(None, -1)),
+            ),
+            (
+                "only the first obstacle repels in yours: loop over every obstacle, for b in obstacles, "
+                "and add each one's force (not obstacles[0] alone)",
+                lambda c: total(c, which=slice(0, 1)),
+            ),
+            (
+                "each obstacle's force is added once per obstacle: fields.repulsive_force(o, obstacles, ...) "
+                "already sums over all the obstacles, so call it once, outside any loop over the obstacles",
+                lambda c: total(c, times=len(c.extra["field"].obstacles)),
             ),
             (
                 "the obstacles push O2 too: add each obstacle's repulsive force on O2 (yours repels only O3)",

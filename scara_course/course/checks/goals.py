@@ -24,13 +24,19 @@ def _gnron_cases() -> list[tuple[str, np.ndarray, np.ndarray, float]]:
     o2_goal = Scara().origins(report.goal)[2]
     near_o2 = (o2_goal + np.array([0.12, -0.05, 0.0]))[None]  # 0.13 m from O2, far from O3
     above_o3 = np.array([[-0.45, 0.26, 0.25]])  # over O3 in the plane, 0.25 m above it
+    by_the_column = np.array([[0.05, 0.0, 0.35]])  # 0.07 m from O1 on the base axis, far from O2 and O3
     return [
         ("the report's scenario, rho0 = 0.2", report.goal, report.obstacles, 0.2),
         ("b3 moved to (-0.55, 0.37, 0), rho0 = 0.2", report.goal, moved, 0.2),
         ("an obstacle 0.13 m from O2 at the goal, rho0 = 0.2", report.goal, near_o2, 0.2),
         ("an obstacle above O3 (0.25 m higher), rho0 = 0.2", report.goal, above_o3, 0.2),
+        ("an obstacle by the top of the column, rho0 = 0.2", report.goal, by_the_column, 0.2),
         ("the report's scenario, rho0 = 0.3", report.goal, report.obstacles, 0.3),
     ]
+
+
+# O0 and O1 are on the base axis and never move: the field has no control point there
+_ONLY_O2_O3 = "only O2 and O3 are control points (rows 2 and 3 of origins): O0 and O1 sit still on the base axis"
 
 
 def _goal_distances(goal, obstacles, points=(2, 3), planar=False) -> np.ndarray:
@@ -72,8 +78,9 @@ def check_goal_in_influence(func) -> CheckResult:
         for label, goal, obstacles, rho0 in _gnron_cases()
     ]
 
-    def inside(case, **kw) -> float:
-        return float((_goal_distances(case.extra["goal"], case.extra["obstacles"], **kw) <= case.extra["rho0"]).any())
+    def inside(case, every=False, **kw) -> float:
+        within = _goal_distances(case.extra["goal"], case.extra["obstacles"], **kw) <= case.extra["rho0"]
+        return float(within.all() if every else within.any())
 
     mistakes = [
         ("look at O2 too: either control point inside an influence is enough", lambda case: inside(case, points=(3,))),
@@ -82,8 +89,22 @@ def check_goal_in_influence(func) -> CheckResult:
             "the distance is in 3-D: the obstacles and the origins have heights (z) too",
             lambda case: inside(case, planar=True),
         ),
+        (_ONLY_O2_O3, lambda case: inside(case, points=(0, 1, 2, 3))),
+        (
+            "one obstacle within rho0 of O2 or of O3 is enough: use any(...) over the distances, not all(...)",
+            lambda case: inside(case, every=True),
+        ),
     ]
-    return _run("goal_in_influence", func, cases, (), mistakes=mistakes, question=_QUESTIONS["goal_in_influence"])
+    return _run(
+        "goal_in_influence",
+        func,
+        cases,
+        (),
+        mistakes=mistakes,
+        question=_QUESTIONS["goal_in_influence"],
+        boolean=True,
+        exercise="goal_in_influence",
+    )
 
 
 def check_rho0_limit(func) -> CheckResult:
@@ -126,8 +147,15 @@ def check_rho0_limit(func) -> CheckResult:
             "the distance is in 3-D: the obstacles and the origins have heights (z) too",
             lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"], planar=True).min(),
         ),
+        (_ONLY_O2_O3, lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"], (0, 1, 2, 3)).min()),
+        (
+            "the nearest obstacle decides: the smallest distance, min(...), not the largest",
+            lambda case: _goal_distances(case.extra["goal"], case.extra["obstacles"]).max(),
+        ),
     ]
-    return _run("rho0_limit", func, cases, (), mistakes=mistakes, question=_QUESTIONS["rho0_limit"])
+    return _run(
+        "rho0_limit", func, cases, (), mistakes=mistakes, question=_QUESTIONS["rho0_limit"], exercise="rho0_limit"
+    )
 
 
 def _goal_aware_cases() -> list[_Case]:
@@ -249,5 +277,12 @@ def check_goal_aware_force(func) -> CheckResult:
         ("beyond the radius of influence (rho > rho0) the force is zero", outside),
     ]
     return _run(
-        "goal-aware force", func, cases, (3,), mistakes, question=_QUESTIONS["goal_aware_force"], directional=True
+        "goal-aware force",
+        func,
+        cases,
+        (3,),
+        mistakes,
+        question=_QUESTIONS["goal_aware_force"],
+        directional=True,
+        exercise="goal_aware_force",
     )

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -74,6 +75,22 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
     y3 = lambda a1, a2, d1, t1, t2, d: a1 * s(t1) + a2 * s(t1 + t2)  # noqa: E731
     z3 = lambda a1, a2, d1, t1, t2, d: d1 - d  # noqa: E731
     deg = math.degrees
+    to_degrees = "the angles are in radians: math.cos and np.cos take radians, so do not convert them to degrees"
+    to_radians = (
+        "q is in radians already: do not convert theta1 or theta2 with np.radians (or * pi / 180); "
+        "pass them to np.cos and np.sin as they are"
+    )
+
+    def converted(convert, first: bool, second: bool):  # one or both angles converted before cos and sin
+        def angles(t1, t2):
+            return (convert(t1) if first else t1), (convert(t2) if second else t2)
+
+        return variant(
+            lambda a1, a2, d1, t1, t2, d: x3(a1, a2, d1, *angles(t1, t2), d),
+            lambda a1, a2, d1, t1, t2, d: y3(a1, a2, d1, *angles(t1, t2), d),
+            z3,
+        )
+
     mistakes = [
         (
             f"the quill moves down as d3 grows: z3 = d1 - d3 (see {_ERRATA}#the-dh-table)",
@@ -101,13 +118,12 @@ def check_forward_kinematics(func, arm: Scara | None = None) -> CheckResult:
                 z3,
             ),
         ),
-        (
-            "the angles are in radians: math.cos and np.cos take radians, so do not convert them to degrees",
-            variant(
-                lambda a1, a2, d1, t1, t2, d: x3(a1, a2, d1, deg(t1), deg(t2), d),
-                lambda a1, a2, d1, t1, t2, d: y3(a1, a2, d1, deg(t1), deg(t2), d),
-                z3,
-            ),
+        (to_degrees, converted(deg, True, True)),
+        *(
+            (to_degrees if convert is deg else to_radians, converted(convert, first, second))
+            for convert in (deg, math.radians)
+            for first, second in ((True, True), (True, False), (False, True))
+            if (convert, first, second) != (deg, True, True)
         ),
         (
             "that is O2, the elbow; the exercise asks for O3, the tool point",
@@ -202,6 +218,32 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
     def other_elbow(case):
         return case.extra["arm"].ik(case.extra["p"], "up" if case.args[1] == "down" else "down")
 
+    def with_atan(case, first: bool, second: bool, theta2: bool):
+        """The closed form with plain atan(y / x) at the chosen places instead of atan2(y, x)."""
+        a1, a2, d1 = case.extra["arm"].params
+        x, y, z = case.extra["p"]
+        c2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))
+        s2 = math.sqrt(1 - c2 * c2) * (1 if case.args[1] == "down" else -1)
+
+        def angle(num, den, plain):
+            return math.atan(num / den) if plain else math.atan2(num, den)
+
+        t1 = angle(y, x, first) - angle(a2 * s2, a1 + a2 * c2, second)
+        return np.array([t1, angle(s2, c2, theta2), d1 - z])
+
+    # atan in place of atan2 somewhere else than theta1's first term alone or theta2 alone (named below)
+    atan_sites = [
+        (f, s, t)
+        for f in (False, True)
+        for s in (False, True)
+        for t in (False, True)
+        if (f, s, t) not in ((False, False, False), (True, False, False), (False, False, True))
+    ]
+    atan_everywhere = (
+        "use atan2 for every angle: atan(y / x) loses the quadrant; theta1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2), "
+        f"theta2 = atan2(s2, c2) (see {_ERRATA}#inverse-kinematics-atan2)"
+    )
+
     def degrees(case):
         q = case.expected.copy()
         return np.array([math.degrees(q[0]), math.degrees(q[1]), q[2]])
@@ -224,6 +266,7 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
             lambda c: c.extra["arm"].ik(c.extra["p"], "down"),
         ),
         ("the angles are in radians: math.atan2 gives radians, so do not convert them to degrees", degrees),
+        *((atan_everywhere, functools.partial(with_atan, first=f, second=s, theta2=t)) for f, s, t in atan_sites),
         (
             "the stroke: z3 = d1 - d3, so d3 = d1 - z (the report leaves d3 out)",
             lambda c: np.array([c.expected[0], c.expected[1], c.extra["p"][2]]),
@@ -362,8 +405,8 @@ def check_jacobian(func, origin: int = 3, arm: Scara | None = None) -> CheckResu
 def check_cycloidal(func) -> CheckResult:
     r"""Check ``func(q0, q1, n) -> q``: n samples of the cycloidal trajectory, shape (n, 3).
 
-    .. math:: q(\tau) = q_0 + (q_1 - q_0)\left(\tau - \frac{\sin 2\pi\tau}{2\pi}\right),
-              \quad \tau = 0, \tfrac{1}{n-1}, \ldots, 1.
+    .. math:: q(u) = q_0 + (q_1 - q_0)\left(u - \frac{\sin 2\pi u}{2\pi}\right),
+              \quad u = 0, \tfrac{1}{n-1}, \ldots, 1.
 
     Parameters
     ----------
@@ -388,24 +431,24 @@ def check_cycloidal(func) -> CheckResult:
 
     def profile(case, shape):
         q0, q1, n = case.args
-        tau = np.linspace(0.0, 1.0, n)[:, None]
-        return q0 + (q1 - q0) * shape(tau)
+        u = np.linspace(0.0, 1.0, n)[:, None]
+        return q0 + (q1 - q0) * shape(u)
 
     mistakes = [
         (
-            "the sine term is divided by 2 pi: s(tau) = tau - sin(2 pi tau) / (2 pi)",
+            "the sine term is divided by 2 pi: u - sin(2 pi u) / (2 pi)",
             lambda c: profile(c, lambda t: t - np.sin(2 * np.pi * t)),
         ),
         (
-            "sign of the sine term: s(tau) = tau - sin(2 pi tau) / (2 pi), which starts slowly",
+            "sign of the sine term: u - sin(2 pi u) / (2 pi), which starts slowly",
             lambda c: profile(c, lambda t: t + np.sin(2 * np.pi * t) / (2 * np.pi)),
         ),
         (
-            "that is a straight line in time (constant speed): the cycloid adds - sin(2 pi tau) / (2 pi)",
+            "that is a straight line in time (constant speed): the cycloid adds - sin(2 pi u) / (2 pi)",
             lambda c: profile(c, lambda t: t),
         ),
         (
-            "tau runs from 0 to 1 with both ends included: np.linspace(0, 1, n)",
+            "u runs from 0 to 1 with both ends included: np.linspace(0, 1, n)",
             lambda c: profile(
                 c,
                 lambda t: (

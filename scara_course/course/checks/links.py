@@ -115,15 +115,39 @@ def check_segment_distance(func) -> CheckResult:
         cases.append(
             _Case(f"p = {_fmt(p)}, a = {_fmt(a)}, b = {_fmt(b)}", (p, a, b), np.asarray(np.linalg.norm(p - nearest)))
         )
+    # a segment of zero length: the quill at d3 = 0, whose top and tip are one point
+    a = np.array([0.35, -0.2, 0.3])
+    p = np.array([0.1, 0.25, 0.45])
+    cases.append(
+        _Case(
+            f"p = {_fmt(p)}, a = b = {_fmt(a)} (a zero-length segment, like the quill at d3 = 0)",
+            (p, a, a.copy()),
+            np.asarray(np.linalg.norm(p - a)),
+            extra={
+                "on_error": "a == b here: ||b - a||^2 = 0, so guard the division "
+                "(if it is 0, the nearest point is a itself: return ||p - a||)"
+            },
+        )
+    )
+
+    def long(case):  # the mistakes below are about a segment of some length
+        p, a, b = case.args
+        if not np.any(b - a):
+            raise ValueError
+        return p, a, b - a
 
     def to_line(case):  # the perpendicular distance to the infinite line through a and b
-        p, a, b = case.args
-        d = b - a
+        p, a, d = long(case)
         return np.linalg.norm(np.cross(p - a, d)) / np.linalg.norm(d)
 
     def nearest_end(case):
-        p, a, b = case.args
-        return min(np.linalg.norm(p - a), np.linalg.norm(p - b))
+        p, a, d = long(case)
+        return min(np.linalg.norm(p - a), np.linalg.norm(p - a - d))
+
+    def over_length(case):  # s = (p - a).(b - a) / ||b - a||: a length, not a fraction of the segment
+        p, a, d = long(case)
+        s = min(1.0, max(0.0, float(np.dot(p - a, d) / np.linalg.norm(d))))
+        return np.linalg.norm(p - (a + s * d))
 
     mistakes = [
         (
@@ -134,6 +158,11 @@ def check_segment_distance(func) -> CheckResult:
         (
             "that is the squared distance: take its square root (np.linalg.norm of p minus the nearest point)",
             lambda c: c.expected**2,
+        ),
+        (
+            "s = (p - a).(b - a) / ||b - a||^2: divide by the squared length np.dot(b - a, b - a), "
+            "not by the length ||b - a||",
+            over_length,
         ),
     ]
     return _run(

@@ -32,7 +32,7 @@ class _Answer:
     question: str
     compute: Callable[[], float]
     tolerance: float = 1e-6  # absolute
-    hints: tuple[tuple[Callable[[float, float], bool], str], ...] = ()
+    hints: tuple[tuple[Callable[[float, float], bool | str], str | None], ...] = ()
     concept: str = ""
     rtol: float = 0.0  # relative tolerance, for values read off a log slider
 
@@ -81,9 +81,44 @@ def _b2_low() -> np.ndarray:
     return obstacles
 
 
+@functools.lru_cache(maxsize=8)
 def _scenario_plan(kind: str, **overrides):
-
+    """The report's plan (``kind`` "free" or "obstacles"), computed once: several questions and hints read it."""
     return (seed_free() if kind == "free" else seed_obstacles()).plan(**overrides)
+
+
+def _clearances() -> dict:
+    """The origins-only plan's clearances: per obstacle, of O2, of O3 and of the body."""
+    return _scenario_plan("obstacles").clearance
+
+
+def _other_clearance(obstacle: int | None = None) -> Callable[[float, float], str]:
+    """A hint naming what a wrong clearance is, when it is another number of the plan's (or in millimetres).
+
+    ``obstacle``: the question asks for the body's distance to that obstacle (an index), else to the nearest.
+    """
+    asked = "clearance['body'].min()" if obstacle is None else f"clearance['body'][{obstacle}]"
+
+    def hint(got: float, expected: float) -> str:
+        if abs(got - 1000 * expected) <= 0.5:
+            return "that is in millimetres: the answer is in metres (divide by 1000)"
+        found = [
+            (abs(got - value), key, what, k)
+            for key, what in (("O3", "O3"), ("O2", "O2"), ("body", "the body"))
+            for k, value in enumerate(_clearances()[key])
+            if abs(got - value) <= 5e-4 and not (key == "body" and abs(value - expected) <= 5e-4)
+        ]
+        if found:
+            _, key, what, k = min(found)  # the nearest of the plan's numbers
+            fix = (
+                "the body is more than that point: measure to its segments"
+                if key != "body"
+                else ("the body passes closer to another obstacle" if obstacle is None else "another obstacle")
+            )
+            return f"that is the distance between {what} and b{k + 1} (clearance[{key!r}][{k}]); {fix}: {asked}"
+        return ""
+
+    return hint
 
 
 def _jacobian_rank_at(theta2: float) -> float:
@@ -168,6 +203,11 @@ _ANSWERS: dict[str, _Answer] = {
         tolerance=0.5,
         hints=(
             (
+                lambda got, exp: abs(got - exp) == 1,
+                "off by one: count one step each time q changes (the start is step 0), "
+                "and test the stopping rule before each step, so the loop stops as soon as it is within eps",
+            ),
+            (
                 lambda got, exp: got >= 5000,
                 "your loop ran to its 5,000-step limit: "
                 "compare the angles modulo 2 pi in the stopping test, np.linalg.norm(joint_difference(q, goal))",
@@ -197,10 +237,27 @@ _ANSWERS: dict[str, _Answer] = {
         lambda: float(np.argmin(_scenario_plan("obstacles").clearance["body"])),
         tolerance=0.5,
         hints=(
-            (lambda got, exp: got == 2, "that is the closest one to O3; the body includes the quill"),
+            (
+                lambda got, exp: got == _clearances()["body"].argmax(),
+                "that is the obstacle the body passes farthest from: take the index of the smallest entry of "
+                "clearance['body'], np.argmin, not np.argmax",
+            ),
+            (
+                lambda got, exp: got == _clearances()["O3"].argmin(),
+                "that is the obstacle nearest to O3 (clearance['O3']); the body is more than O3: "
+                "take np.argmin(clearance['body'])",
+            ),
             (lambda got, exp: got == 3, "obstacles are numbered from 0: b1 is 0, b2 is 1, b3 is 2"),
         ),
         concept="plan.clearance['body'] has one entry per obstacle, numbered from 0",
+    ),
+    # notebook 08, exercise 2: its name says neither the obstacle nor the segment (that is the exercise)
+    "closest_body_clearance": _Answer(
+        "smallest distance between the arm's body and any obstacle along the origins-only plan (metres)",
+        lambda: float(_scenario_plan("obstacles").clearance["body"].min()),
+        tolerance=5e-4,  # the notebook prints it to the millimetre: 0.004 m (4 mm) is right
+        hints=((_other_clearance(), None),),
+        concept=f"the smallest entry of plan.clearance['body'], in metres (see {_ERRATA}#collision-free-claim)",
     ),
     "trap_free_height": _Answer(
         "lowest height of the lamp above O2's circle at which the plan converges without escape (metres)",
@@ -230,7 +287,7 @@ _ANSWERS: dict[str, _Answer] = {
         "smallest distance between b2 and the arm's body along the origins-only plan (metres)",
         lambda: float(_scenario_plan("obstacles").clearance["body"][1]),
         tolerance=2e-4,
-        hints=((lambda got, exp: got > 0.19, "that is the clearance of O2/O3; measure to the body's segments"),),
+        hints=((_other_clearance(1), None),),
         concept="the smallest distance between b2 and any segment of the body (column, links, quill) along the path "
         f"(see {_ERRATA}#collision-free-claim)",
     ),
@@ -329,7 +386,8 @@ def check_value(name: str, value) -> CheckResult:
         return _report(name, CORRECT, 1, 1, [f"{label}: correct ({_fmt(expected)})."])
     # neither the expected value nor the direction or size of the error is printed: after a few
     # tries either would give the answer away without the exercise being done
-    hint = next((text for test, text in answer.hints if test(got, expected)), "") or answer.concept
+    # a hint's test returns True (its text applies) or the text itself (a hint that names what it found)
+    hint = next((text or found for test, text in answer.hints if (found := test(got, expected))), "") or answer.concept
     how = "not within tolerance" if math.isfinite(got) else "not a finite number"
     lines = [f"{label}: not right.", f"  got:      {_fmt(got)} ({how})"]
     if hint:
