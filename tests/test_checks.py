@@ -842,6 +842,90 @@ def link2_with(s_factor=lambda s: s, a_moves=True):
 
 
 TORQUE_OBSTACLES = {"obstacles": OBSTACLES}
+
+
+# -- the student run's mistakes (issue 25): each wrong answer as written, and its fix ----------------
+def segment_unguarded(p, a, b):  # divides by ||b - a||^2 even when a == b (the quill at d3 = 0)
+    p, a, b = (np.asarray(v, dtype=float) for v in (p, a, b))
+    d = b - a
+    with np.errstate(invalid="ignore"):
+        s = np.clip(np.dot(p - a, d) / np.dot(d, d), 0.0, 1.0)
+    return float(np.linalg.norm(p - (a + s * d)))
+
+
+def segment_over_length(p, a, b):  # s = (p - a).(b - a) / ||b - a||: a length, not a fraction
+    p, a, b = (np.asarray(v, dtype=float) for v in (p, a, b))
+    d = b - a
+    if not np.any(d):
+        return float(np.linalg.norm(p - a))
+    s = min(1.0, max(0.0, np.dot(p - a, d) / np.linalg.norm(d)))
+    return float(np.linalg.norm(p - (a + s * d)))
+
+
+def ik_plain_atan(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):  # the report's tan^-1, as printed, for both angles
+    x, y, z = p
+    c2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))
+    s2 = math.sqrt(1 - c2 * c2) * (1 if elbow == "down" else -1)
+    return np.array([math.atan(y / x) - math.atan(a2 * s2 / (a1 + a2 * c2)), math.atan(s2 / c2), d1 - z])
+
+
+def fk_converting(convert, first=True, second=True):
+    def answer(q):
+        theta1, theta2, d3 = q
+        t1, t2 = (convert(theta1) if first else theta1), (convert(theta2) if second else theta2)
+        return np.array([0.5 * math.cos(t1) + 0.5 * math.cos(t1 + t2), 0.5 * math.sin(t1) + 0.5 * math.sin(t1 + t2),
+                         0.3 - d3])
+    return answer
+
+
+def torque_looping(which=slice(None), library_sum=False):
+    """05 ex. 2 with the obstacle loop written wrongly: a slice of the obstacles, or the library's sum per obstacle."""
+    def answer(q, goal, obstacles):
+        o = (ref.elbow_position(q), fk(q))
+        target = (ref.elbow_position(goal), fk(goal))
+        tau = np.zeros(3)
+        for k, jac in enumerate((ref.jacobian2(q), jacobian3(q))):
+            force = attractive(o[k], target[k], (3.0, 2.5)[k])
+            for b in np.asarray(obstacles)[which]:
+                force = force + (fields.repulsive_force(o[k], obstacles, 0.5, 0.2) if library_sum
+                                 else repulsive(o[k], b, 0.5, 0.2))
+            tau += jac.T @ force
+        return tau
+    return answer
+
+
+def goal_points(goal, every_origin=False):
+    """O2 and O3 at the goal from the DH formulas by hand (and O0 = O1, the base, if asked)."""
+    points = [ref.elbow_position(goal), fk(goal)]
+    return [np.zeros(3), np.zeros(3), *points] if every_origin else points
+
+
+def influence_with(every_origin=False, every=False):
+    def answer(goal, obstacles, rho0):
+        inside = [np.linalg.norm(o - b) <= rho0 for o in goal_points(goal, every_origin) for b in obstacles]
+        return all(inside) if every else any(inside)
+    return answer
+
+
+def rho0_limit_with(every_origin=False, largest=False):
+    def answer(goal, obstacles):
+        distances = [np.linalg.norm(o - b) for o in goal_points(goal, every_origin) for b in obstacles]
+        return max(distances) if largest else min(distances)
+    return answer
+
+
+def link2_symbolic(substitute=False, lambdified=False):
+    """03 ex. 4 with SymPy: the Jacobian of P(s) on link 2, its lengths substituted or not."""
+    import sympy as sp
+
+    from scara_course import symbolic as sym
+
+    jac = sym.link_point("link2").jacobian(sym.q)
+    if substitute:  # the hint, literally: expr.subs({a1: 0.5, a2: 0.5})
+        jac = jac.subs({sym.a1: 0.5, sym.a2: 0.5})
+    if lambdified:
+        return sp.lambdify((sym.q, sym.s), jac, "numpy")
+    return lambda q, s: jac.subs({sym.theta1: q[0], sym.theta2: q[1], sym.d3: q[2], sym.s: s})
 # (check, its keywords, the wrong answer, words of its hint, the answer with the hint followed literally)
 HINTS = [
     (checks.check_forward_kinematics, {}, fk_from(X3, Y3, lambda t1, t2, d: 0.3 + d), "z3 = d1 - d3",
@@ -942,6 +1026,31 @@ HINTS = [
      lambda q: -1 * (-fk(q))),
     (checks.check_forward_kinematics, {}, lambda q: None, "forget the `return`", fk),
     (checks.check_forward_kinematics, {}, fk(np.zeros(3)), "no parentheses after its name", fk),
+    # issue 25, the student run: 01 ex. 1 degrees, 02 ex. 1 atan, 05 ex. 2 the obstacle loop, 08 ex. 1, 03 ex. 4
+    (checks.check_forward_kinematics, {}, fk_converting(math.radians), "q is in radians already", fk),
+    (checks.check_forward_kinematics, {}, fk_converting(math.radians, second=False), "q is in radians already", fk),
+    (checks.check_forward_kinematics, {}, fk_converting(math.degrees, first=False), "do not convert them to degrees",
+     fk),
+    (checks.check_inverse_kinematics, {}, ik_plain_atan, "use atan2 for every angle", ik),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(None, -1)), "leaves out the last one",
+     torque_looping()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(0, 1)), "only the first obstacle repels",
+     torque_looping()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(library_sum=True), "call it once, outside any loop",
+     lambda q, goal, obstacles: torque_looping(slice(0, 1), library_sum=True)(q, goal, obstacles)),
+    (checks.check_segment_distance, {}, segment_unguarded, "guard the division", segment),
+    (checks.check_segment_distance, {}, segment_over_length, "not by the length ||b - a||", segment),
+    (checks.check_link_point_jacobian, {}, link2_symbolic(), "still contains the symbols a1: substitute",
+     link2_symbolic(substitute=True)),
+    (checks.check_link_point_jacobian, {}, link2_symbolic(lambdified=True), "still contains the symbols a1: substitute",
+     link2_symbolic(substitute=True, lambdified=True)),
+    # notebook 10
+    (checks.check_goal_in_influence, {}, influence_with(every_origin=True), "only O2 and O3 are control points",
+     influence_with()),
+    (checks.check_goal_in_influence, {}, influence_with(every=True), "not all(...)", influence_with()),
+    (checks.check_rho0_limit, {}, rho0_limit_with(every_origin=True), "only O2 and O3 are control points",
+     rho0_limit_with()),
+    (checks.check_rho0_limit, {}, rho0_limit_with(largest=True), "min(...), not the largest", rho0_limit_with()),
 ]
 
 

@@ -7,6 +7,7 @@ neither, so the two need not import each other.
 from __future__ import annotations
 
 import builtins
+import dis
 import inspect
 import math
 import os
@@ -59,7 +60,8 @@ def _source(func) -> str | None:
 
 
 def _global_names(code: types.CodeType) -> set[str]:
-    names = set(code.co_names)
+    """The global names code reads (not attributes: ``J.T`` and ``arm.origins(q)`` read no ``T``, no ``origins``)."""
+    names = {ins.argval for ins in dis.get_instructions(code) if ins.opname in ("LOAD_GLOBAL", "LOAD_NAME")}
     for const in code.co_consts:
         if isinstance(const, types.CodeType):
             names |= _global_names(const)
@@ -207,10 +209,49 @@ def record(name: str, func) -> pathlib.Path | None:
     return file
 
 
-def _load(file: pathlib.Path) -> dict:
-    """Run my_scara.py in a fresh namespace (so an edit is seen at once) and return it."""
+def _pieces(text: str) -> list[tuple[str | None, int, str]]:
+    """my_scara.py cut at its answers' blocks: (block name, or None between blocks; first line index; text)."""
+    pieces, position = [], 0
+    for match in _BLOCK.finditer(text):
+        if text[position : match.start()].strip():
+            pieces.append((None, text.count("\n", 0, position), text[position : match.start()]))
+        pieces.append((match["name"], text.count("\n", 0, match.start()), match[0]))
+        position = match.end()
+    if text[position:].strip():
+        pieces.append((None, text.count("\n", 0, position), text[position:]))
+    return pieces
+
+
+def _failure(exc: BaseException, file: str) -> tuple[int | None, str]:
+    """The line of my_scara.py an error comes from, and the error in one line."""
+    if isinstance(exc, SyntaxError):
+        return exc.lineno, f"{type(exc).__name__}: {exc.msg}"
+    line, tb = None, exc.__traceback__
+    while tb is not None:
+        if tb.tb_frame.f_code.co_filename == file:
+            line = tb.tb_lineno
+        tb = tb.tb_next
+    return line, f"{type(exc).__name__}: {exc}"
+
+
+def _load(file: pathlib.Path) -> tuple[dict, dict[str, str]]:
+    """Run my_scara.py in a fresh namespace (so an edit is seen at once): the namespace, and what does not run.
+
+    The file runs piece by piece (the imports, each answer's block, anything between): a piece
+    that does not run is reported under its answer's name (or as ``line N`` outside the blocks)
+    and the others still load, so one typo does not take every saved answer with it.
+    """
     namespace = {"__name__": "my_scara", "__file__": str(file), "__builtins__": builtins}
-    exec(compile(file.read_text(encoding="utf-8"), str(file), "exec"), namespace)  # the student's own file
-    return namespace
+    text, name = file.read_text(encoding="utf-8"), str(file)
+    broken = {}
+    for block, first, piece in _pieces(text):
+        try:
+            # the student's own file; padded with newlines so that errors give the file's own line numbers
+            exec(compile("\n" * first + piece, name, "exec"), namespace)
+        except Exception as exc:  # the student's file: any failure is reported, the rest still loads
+            line, what = _failure(exc, name)
+            where = f"line {line}" if line is not None else "my_scara.py"
+            broken[block or where] = f"{what} ({where})" if block else what
+    return namespace, broken
 
 

@@ -49,7 +49,7 @@ from ..errors import InputValueError
 from ..geometry import SEGMENTS
 from ..scenarios import seed_obstacles
 from . import checks
-from ._answers import ENV, FILENAME, _blocks, _load, path, record, saved_names
+from ._answers import ENV, FILENAME, _blocks, _global_names, _load, path, record, saved_names
 from .checks._harness import _quietly
 
 __all__ = ["ENV", "EXERCISES", "FILENAME", "function", "path", "record", "saved_names"]
@@ -137,17 +137,41 @@ def function(name: str, fallback: Callable, *, verbose: bool = True) -> Callable
     if not file.exists() or name not in _blocks(file.read_text(encoding="utf-8")):
         say(f"using the library's {name} (yours: not saved yet)")
         return fallback
-    try:
-        candidate = _load(file).get(name)
-    except Exception as exc:  # the student's file: any failure is a reason to fall back
-        say(f"using the library's {name} (yours fails its check: my_scara.py does not run: "
-            f"{type(exc).__name__}: {exc})")
+    namespace, broken = _load(file)
+    for where, what in broken.items():  # elsewhere in the file: said, and the rest still loads
+        if where != name:
+            part = f"your {where}" if where in EXERCISES or where in namespace else where
+            say(f"my_scara.py: {part} does not run ({what}); fix it there (the other answers still load)")
+    if name in broken:
+        say(f"using the library's {name} (yours in my_scara.py does not run: {broken[name]})")
         return fallback
+    candidate = namespace.get(name)
     with _quietly():
         result = EXERCISES[name].check(candidate)
     if result:
         say(f"using your {name} from my_scara.py")
         return candidate
-    reason = (result.hint or result.message).strip().splitlines()[0]
+    reason = _broken_dependency(name, candidate, namespace) or (result.hint or result.message).strip().splitlines()[0]
     say(f"using the library's {name} (yours fails its check: {reason})")
     return fallback
+
+
+def _broken_dependency(name: str, candidate, namespace: dict) -> str:
+    """Why a saved answer fails when the fault is another saved answer it calls (say, a broken attractive_force)."""
+    code = getattr(candidate, "__code__", None)
+    if code is None:
+        return ""
+    for other in sorted(_global_names(code)):
+        if other == name or other not in EXERCISES or not callable(namespace.get(other)):
+            continue
+        with _quietly():
+            theirs = EXERCISES[other].check(namespace[other])
+        if not theirs:
+            where = EXERCISES[other].notebook
+            where = f"notebook {where}" if where.isdigit() else where
+            why = (theirs.hint or theirs.message).strip().splitlines()[0]
+            return (
+                f"it calls your saved {other}, which fails its own check ({why}): fix {other} in my_scara.py "
+                f"or answer it again ({where})"
+            )
+    return ""

@@ -385,8 +385,6 @@ def _run(
                 if passed == 0 and first is None:
                     return _not_attempted(name, len(cases), "the function still raises NotImplementedError")
                 raise _AnswerError("your function raised NotImplementedError on this input") from None
-            except NameError as exc:
-                raise _AnswerError(_name_error(func, exc)) from None
             except Exception as exc:  # the answer is student code: any exception is a finding
                 raise _AnswerError(f"your function raised {type(exc).__name__}: {exc}") from None
             got = _as_answer(raw, shape(case) if callable(shape) else shape, case.expected)
@@ -451,16 +449,6 @@ def _fmt_truth(got: np.ndarray) -> str:
     """A yes/no answer as the student wrote it: True, False, or the number it was."""
     value = float(got)
     return str(bool(value)) if value in (0.0, 1.0) else f"{_fmt(value)} (expected True or False)"
-
-
-def _name_error(func, exc: NameError) -> str:
-    """A NameError's reason; from code that sympy.lambdify generated it is a symbol left in the expression."""
-    text = f"your function raised NameError: {exc}"
-    frames = [tb.tb_frame.f_code.co_filename for tb in _walk(exc.__traceback__)]
-    if any(name.startswith("<lambdifygenerated") for name in frames):
-        symbol = getattr(exc, "name", None) or str(exc)
-        return f"{text} (the lambdified expression still contains the symbol {symbol}: {_SUBSTITUTE})"
-    return text
 
 
 def _own_code(func):

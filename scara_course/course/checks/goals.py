@@ -24,19 +24,19 @@ def _gnron_cases() -> list[tuple[str, np.ndarray, np.ndarray, float]]:
     o2_goal = Scara().origins(report.goal)[2]
     near_o2 = (o2_goal + np.array([0.12, -0.05, 0.0]))[None]  # 0.13 m from O2, far from O3
     above_o3 = np.array([[-0.45, 0.26, 0.25]])  # over O3 in the plane, 0.25 m above it
-    by_the_column = np.array([[0.05, 0.0, 0.35]])  # 0.07 m from O1 on the base axis, far from O2 and O3
+    by_the_column = np.array([[0.05, 0.0, 0.1]])  # 0.11 m from O0 = O1 at the base, far from O2 and O3
     return [
         ("the report's scenario, rho0 = 0.2", report.goal, report.obstacles, 0.2),
         ("b3 moved to (-0.55, 0.37, 0), rho0 = 0.2", report.goal, moved, 0.2),
         ("an obstacle 0.13 m from O2 at the goal, rho0 = 0.2", report.goal, near_o2, 0.2),
         ("an obstacle above O3 (0.25 m higher), rho0 = 0.2", report.goal, above_o3, 0.2),
-        ("an obstacle by the top of the column, rho0 = 0.2", report.goal, by_the_column, 0.2),
+        ("an obstacle by the foot of the column, rho0 = 0.2", report.goal, by_the_column, 0.2),
         ("the report's scenario, rho0 = 0.3", report.goal, report.obstacles, 0.3),
     ]
 
 
-# O0 and O1 are on the base axis and never move: the field has no control point there
-_ONLY_O2_O3 = "only O2 and O3 are control points (rows 2 and 3 of origins): O0 and O1 sit still on the base axis"
+# O0 and O1 (both at the base in the DH frames) never move: the field has no control point there
+_ONLY_O2_O3 = "only O2 and O3 are control points (rows 2 and 3 of origins): O0 and O1 sit still at the base"
 
 
 def _goal_distances(goal, obstacles, points=(2, 3), planar=False) -> np.ndarray:

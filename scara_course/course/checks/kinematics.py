@@ -231,14 +231,9 @@ def check_inverse_kinematics(func, arm: Scara | None = None) -> CheckResult:
         t1 = angle(y, x, first) - angle(a2 * s2, a1 + a2 * c2, second)
         return np.array([t1, angle(s2, c2, theta2), d1 - z])
 
-    # atan in place of atan2 somewhere else than theta1's first term alone or theta2 alone (named below)
-    atan_sites = [
-        (f, s, t)
-        for f in (False, True)
-        for s in (False, True)
-        for t in (False, True)
-        if (f, s, t) not in ((False, False, False), (True, False, False), (False, False, True))
-    ]
+    # plain atan for theta1's direction and for theta2 (each alone has its own hint below); theta1's
+    # second term atan(a2 s2 / (a1 + a2 c2)) equals its atan2 wherever a1 >= a2, as on the check's arms
+    atan_sites = [(True, False, True), (True, True, True)]
     atan_everywhere = (
         "use atan2 for every angle: atan(y / x) loses the quadrant; theta1 = atan2(y, x) - atan2(a2 s2, a1 + a2 c2), "
         f"theta2 = atan2(s2, c2) (see {_ERRATA}#inverse-kinematics-atan2)"
