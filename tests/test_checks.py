@@ -1161,6 +1161,92 @@ def test_the_loop_question_sees_the_clip_and_the_wrap(capsys):
     capsys.readouterr()
 
 
+def _clearance():
+    return sc.seed_obstacles().plan().clearance  # what notebook 08 prints: the origins-only plan's
+
+
+def _loop(**kw):
+    return students_loop(checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES, **kw)
+
+
+# (question, a wrong answer as a student gave it, words of its hint, the answer with the hint followed literally)
+VALUE_HINTS = [
+    ("loop_steps_clip_wrap", lambda: _loop() + 1, "off by one", lambda: _loop()),  # 06 ex. 2: the start counted
+    ("loop_steps_clip_wrap", lambda: _loop() - 1, "off by one", lambda: _loop()),
+    ("nearest_obstacle_body", lambda: 2, "numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2", lambda: int(np.argmin(_clearance()["body"]))),
+    ("nearest_obstacle_body", lambda: 0, "nearest to O3", lambda: int(np.argmin(_clearance()["body"]))),
+    ("nearest_obstacle_body", lambda: 3, "numbered from 0", lambda: int(np.argmin(_clearance()["body"]))),
+    ("closest_body_clearance", lambda: 4, "divide by 1000", lambda: 4 / 1000),  # "4 mm", as the course says
+    ("closest_body_clearance", lambda: 1000 * _clearance()["body"].min(), "divide by 1000",
+     lambda: 1000 * _clearance()["body"].min() / 1000),
+    ("closest_body_clearance", lambda: _clearance()["O3"][1], "measure to its segments: clearance['body'].min()",
+     lambda: _clearance()["body"].min()),
+    ("closest_body_clearance", lambda: _clearance()["body"][0], "passes closer to another obstacle",
+     lambda: _clearance()["body"].min()),
+    ("quill_clearance_b2", lambda: _clearance()["O3"][1], "clearance['body'][1]", lambda: _clearance()["body"][1]),
+]
+
+
+@pytest.mark.parametrize(("name", "wrong", "words", "fixed"), VALUE_HINTS,
+                         ids=[f"{row[0]}-{row[2][:20]}" for row in VALUE_HINTS])
+def test_a_value_hint_followed_literally_makes_the_answer_pass(name, wrong, words, fixed, capsys):
+    before = checks.check_value(name, wrong())
+    assert not before and words in before.hint, before.hint
+    assert checks.check_value(name, fixed()), f"following {before.hint!r} does not make the answer pass"
+    capsys.readouterr()
+
+
+def test_notebook_08s_values_are_right_as_printed_and_the_label_gives_nothing_away(capsys):
+    """0.004 m is what notebook 08 prints (4 mm); the question's name and text say neither b2 nor the quill."""
+    right = checks.check_value("closest_body_clearance", 0.004)
+    assert right and "b2" not in right.message and "quill" not in right.message
+    assert not checks.check_value("closest_body_clearance", 0.0045 + 1e-4)  # another millimetre is not
+    for hint in (checks.check_value("closest_body_clearance", v).hint for v in (0.05, 0.19, 0.3)):
+        assert "O2/O3" not in hint and "O3" not in hint  # above 0.19 is no longer "the clearance of O2/O3"
+    capsys.readouterr()
+
+
+# answers the checks used to accept (issue 25), each now rejected, and what the message says
+ONCE_ACCEPTED = [
+    (checks.check_segment_distance, segment_unguarded, "a zero-length segment"),  # 08 ex. 1: NaN on the quill
+    (checks.check_goal_in_influence, influence_with(every_origin=True), "only O2 and O3"),  # 10 ex. 1: O0/O1
+    (checks.check_rho0_limit, rho0_limit_with(every_origin=True), "only O2 and O3"),
+]
+
+
+@pytest.mark.parametrize(("check", "answer", "words"), ONCE_ACCEPTED, ids=[row[2] for row in ONCE_ACCEPTED])
+def test_an_answer_once_accepted_is_now_rejected_by_name(check, answer, words, tmp_path, monkeypatch, capsys):
+    from scara_course import student
+
+    monkeypatch.setenv(student.ENV, str(tmp_path))
+    result = check(answer)
+    assert not result and words in result.message
+    assert not (tmp_path / "my_scara.py").exists()  # and it is not saved for later notebooks
+    capsys.readouterr()
+
+
+def test_a_check_cell_shows_its_verdict_once_and_a_yes_no_answer_as_words(capsys):
+    """Notebooks 10 and 11: a cell ending with a check printed CheckResult(...) after the message; 1. for True."""
+    from IPython.core.formatters import DisplayFormatter
+
+    result = checks.check_goal_in_influence(influence_with(every=True))
+    printed = capsys.readouterr().out
+    assert DisplayFormatter().format(result) == ({}, {})  # IPython shows nothing more than the printed line
+    assert printed.count("goal_in_influence:") == 1 and "CheckResult" not in printed
+    assert "expected: True" in printed and "got:      False" in printed and "1." not in printed
+    with _harness._quietly():
+        quiet = checks.check_goal_in_influence(influence_with())
+    formats, _ = DisplayFormatter().format(quiet)
+    assert quiet and formats == {} and capsys.readouterr().out == quiet.message + "\n"  # not printed: shown once
+
+
+def test_the_cycloids_hints_speak_of_u_as_notebook_01_does():
+    import inspect as inspect_
+
+    source = inspect_.getsource(checks.kinematics.check_cycloidal) + _refusals._QUESTIONS["cycloidal"].advice
+    assert "tau" not in source and "u - sin(2 pi u) / (2 pi)" in source
+
+
 def test_the_free_loop_count_is_exact(capsys):
     scenario = sc.seed_free()
     right = students_loop(scenario.start, scenario.goal)

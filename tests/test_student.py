@@ -55,6 +55,19 @@ def descent_step(q, tau, alpha):
 
 def wrong_step(q, tau, alpha):
     return np.asarray(q, dtype=float) + alpha * np.asarray(tau, dtype=float)
+
+
+T = np.eye(4)  # notebook 04 has a transform T and an array origins: attributes of the same names are not them
+origins = np.zeros((4, 3))
+
+
+def attractive_torque(q, goal):
+    here, there = arm.origins(q), arm.origins(goal)
+    tau = np.zeros(3)
+    for i, zeta in zip((2, 3), GAINS):
+        J = arm.jacobian(q, i)
+        tau = tau + J.T @ attractive_force(here[i], there[i], zeta)
+    return tau
 '''
 
 
@@ -127,9 +140,67 @@ def test_a_saved_answer_that_fails_now_is_not_used_and_the_reason_is_given(here,
     assert student.function("descent_step", fallback) is fallback
     out = capsys.readouterr().out
     assert out.startswith("using the library's descent_step (yours fails its check: normalise")
-    file.write_text(saved(tmp_path) + "\ndef broken(:\n")
-    assert student.function("descent_step", fallback) is fallback
-    assert "my_scara.py does not run: SyntaxError" in capsys.readouterr().out
+
+
+def test_a_syntax_error_elsewhere_in_the_file_is_named_and_the_other_answers_still_load(here, capsys):
+    tmp_path, nb = here
+    assert checks.check_descent_step(nb["descent_step"]) and checks.check_attractive_force(nb["attractive_force"])
+    file = tmp_path / "my_scara.py"
+    text = saved(tmp_path)
+    file.write_text(text + "\ndef broken(:\n")  # a typo below the answers
+    line = text.count("\n") + 2
+    capsys.readouterr()
+    mine = student.function("descent_step", nb["wrong_step"])
+    assert mine is not nb["wrong_step"] and mine.__name__ == "descent_step"
+    out = capsys.readouterr().out
+    assert f"my_scara.py: line {line} does not run (SyntaxError: " in out and "the other answers still load" in out
+    assert out.endswith("using your descent_step from my_scara.py\n")
+    # a typo inside one answer's block: that answer falls back, named with its line; the others load
+    broken = text.replace("def attractive_force(o, o_goal, zeta):", "def attractive_force(o, o_goal, zeta)")
+    file.write_text(broken)
+    line = broken[: broken.index("def attractive_force(")].count("\n") + 1
+    assert student.function("attractive_force", fields.attractive_force) is fields.attractive_force
+    out = capsys.readouterr().out
+    assert "using the library's attractive_force (yours in my_scara.py does not run: SyntaxError: " in out
+    assert f"(line {line})" in out
+    assert student.function("descent_step", nb["wrong_step"]) is not nb["wrong_step"]
+    assert "your attractive_force does not run" in capsys.readouterr().out
+
+
+def test_a_wrong_answer_after_a_passing_one_says_the_saved_one_stays_in_use(here, capsys):
+    tmp_path, nb = here
+    assert checks.check_descent_step(nb["descent_step"])
+    capsys.readouterr()
+    result = checks.check_descent_step(nb["wrong_step"])
+    assert not result
+    note = "my_scara.py still holds your earlier passing descent_step: later notebooks use that one until"
+    assert note in result.message and note in capsys.readouterr().out
+    assert "def descent_step" in saved(tmp_path) and "wrong_step" not in saved(tmp_path)
+    assert checks.check_attractive_force(lambda o, g, z: z * (np.asarray(o) - g)) is not None
+    assert "still holds" not in capsys.readouterr().out  # nothing saved for it: no note
+
+
+def test_a_saved_answer_failing_through_another_saved_answer_names_that_one(here, capsys):
+    tmp_path, nb = here
+    assert checks.check_attractive_force(nb["attractive_force"]) and checks.check_repulsive_force(nb["repulsive_force"])
+    assert checks.check_torque(nb["total_torque"], obstacles=OBSTACLES)  # notebook 05: uses the saved force
+    file = tmp_path / "my_scara.py"
+    file.write_text(saved(tmp_path).replace("return -zeta *", "return zeta *"))  # the force broken afterwards
+    capsys.readouterr()
+    assert student.function("torque", fields.torque) is fields.torque
+    out = capsys.readouterr().out
+    assert "yours fails its check: it calls your saved attractive_force, which fails its own check (sign:" in out
+    assert "fix attractive_force in my_scara.py or answer it again (notebook 04)" in out
+
+
+def test_attributes_are_not_globals_to_save(here, capsys):
+    """04 ex. 2: J.T and arm.origins(q) read no global T or origins, though the notebook has both."""
+    tmp_path, nb = here
+    assert "T" in nb and "origins" in nb
+    assert checks.check_torque(nb["attractive_torque"])
+    text, out = saved(tmp_path), capsys.readouterr().out
+    assert "not saved" not in out and "T = " not in text and "origins = " not in text
+    assert "arm = sc.Scara()" in text and "def attractive_torque(q, goal):" in text
 
 
 def test_the_quiet_recheck_prints_nothing_and_does_not_rewrite_the_file(here, capsys):
@@ -205,3 +276,29 @@ def test_an_answer_that_calls_an_unsaved_answer_brings_it_along(here, capsys):
     capsys.readouterr()
     assert student.function("torque", fields.torque) is not fields.torque
     assert capsys.readouterr().out == "using your torque from my_scara.py\n"
+
+
+def test_notebook_10s_passing_answers_are_saved_and_carried_forward(here, capsys):
+    """00 says every passing answer is saved: notebook 10's three are too."""
+    tmp_path, _ = here
+    script = tmp_path / "notebook10.py"
+    script.write_text(textwrap.dedent('''
+        import numpy as np
+        import scara_course as sc
+
+        def goal_in_influence(goal, obstacles, rho0):
+            o = sc.Scara().origins(goal)[2:]
+            return bool((np.linalg.norm(o[:, None] - np.asarray(obstacles)[None], axis=-1) <= rho0).any())
+
+        def rho0_limit(goal, obstacles):
+            o = sc.Scara().origins(goal)[2:]
+            return float(np.linalg.norm(o[:, None] - np.asarray(obstacles)[None], axis=-1).min())
+    '''))
+    nb = runpy.run_path(str(script), run_name="__main__")
+    assert checks.check_goal_in_influence(nb["goal_in_influence"]) and checks.check_rho0_limit(nb["rho0_limit"])
+    assert {"goal_in_influence", "rho0_limit"} <= set(student.saved_names())
+    capsys.readouterr()
+    mine = student.function("rho0_limit", lambda goal, obstacles: 0.0)
+    assert capsys.readouterr().out == "using your rho0_limit from my_scara.py\n"
+    assert np.isclose(mine(sc.seed_obstacles().goal, OBSTACLES), nb["rho0_limit"](sc.seed_obstacles().goal, OBSTACLES))
+    assert "goal_aware_force" in student.EXERCISES and student.EXERCISES["goal_aware_force"].notebook == "10"

@@ -239,15 +239,20 @@ _ANSWERS: dict[str, _Answer] = {
         hints=(
             (
                 lambda got, exp: got == _clearances()["body"].argmax(),
-                "that is the obstacle the body passes farthest from: take the index of the smallest entry of "
-                "clearance['body'], np.argmin, not np.argmax",
+                "obstacles are numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2 is the one the body "
+                "passes farthest from: take the index of the smallest entry, np.argmin(clearance['body']), "
+                "not np.argmax",
             ),
             (
                 lambda got, exp: got == _clearances()["O3"].argmin(),
                 "that is the obstacle nearest to O3 (clearance['O3']); the body is more than O3: "
                 "take np.argmin(clearance['body'])",
             ),
-            (lambda got, exp: got == 3, "obstacles are numbered from 0: b1 is 0, b2 is 1, b3 is 2"),
+            (
+                lambda got, exp: got == 3,
+                "obstacles are numbered from 0 (b1 is 0, b2 is 1, b3 is 2; there is no 3): "
+                "the answer is np.argmin(clearance['body'])",
+            ),
         ),
         concept="plan.clearance['body'] has one entry per obstacle, numbered from 0",
     ),
