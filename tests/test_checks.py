@@ -1173,7 +1173,8 @@ def _loop(**kw):
 VALUE_HINTS = [
     ("loop_steps_clip_wrap", lambda: _loop() + 1, "off by one", lambda: _loop()),  # 06 ex. 2: the start counted
     ("loop_steps_clip_wrap", lambda: _loop() - 1, "off by one", lambda: _loop()),
-    ("nearest_obstacle_body", lambda: 2, "numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2", lambda: int(np.argmin(_clearance()["body"]))),
+    ("nearest_obstacle_body", lambda: 2, "numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2",
+     lambda: int(np.argmin(_clearance()["body"]))),
     ("nearest_obstacle_body", lambda: 0, "nearest to O3", lambda: int(np.argmin(_clearance()["body"]))),
     ("nearest_obstacle_body", lambda: 3, "numbered from 0", lambda: int(np.argmin(_clearance()["body"]))),
     ("closest_body_clearance", lambda: 4, "divide by 1000", lambda: 4 / 1000),  # "4 mm", as the course says
