@@ -878,7 +878,7 @@ def fk_converting(convert, first=True, second=True):
     return answer
 
 
-def torque_looping(which=slice(None), library_sum=False):
+def torque_looping(which=slice(None), library_sum=False, both=False):
     """05 ex. 2 with the obstacle loop written wrongly: a slice of the obstacles, or the library's sum per obstacle."""
     def answer(q, goal, obstacles):
         o = (ref.elbow_position(q), fk(q))
@@ -889,6 +889,8 @@ def torque_looping(which=slice(None), library_sum=False):
             for b in np.asarray(obstacles)[which]:
                 force = force + (fields.repulsive_force(o[k], obstacles, 0.5, 0.2) if library_sum
                                  else repulsive(o[k], b, 0.5, 0.2))
+            if both:  # the library's sum added to the loop's
+                force = force + fields.repulsive_force(o[k], obstacles, 0.5, 0.2)
             tau += jac.T @ force
         return tau
     return answer
@@ -1037,7 +1039,8 @@ HINTS = [
     (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(0, 1)), "only the first obstacle repels",
      torque_looping()),
     (checks.check_torque, TORQUE_OBSTACLES, torque_looping(library_sum=True), "call it once, outside any loop",
-     lambda q, goal, obstacles: torque_looping(slice(0, 1), library_sum=True)(q, goal, obstacles)),
+     torque_looping(slice(0, 0), both=True)),  # no loop over the obstacles: the library's sum, once
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(both=True), "counted twice", torque_looping()),
     (checks.check_segment_distance, {}, segment_unguarded, "guard the division", segment),
     (checks.check_segment_distance, {}, segment_over_length, "not by the length ||b - a||", segment),
     (checks.check_link_point_jacobian, {}, link2_symbolic(), "still contains the symbols a1: substitute",

@@ -329,6 +329,11 @@ def check_torque(func, obstacles=None, arm: Scara | None = None) -> CheckResult:
                 lambda c: total(c, times=len(c.extra["field"].obstacles)),
             ),
             (
+                "the repulsive forces are counted twice: fields.repulsive_force(o, obstacles, ...) already is the "
+                "sum over the obstacles, so add either it or your own loop's sum, not both",
+                lambda c: total(c, times=2),
+            ),
+            (
                 "the obstacles push O2 too: add each obstacle's repulsive force on O2 (yours repels only O3)",
                 lambda c: total(c, repel=(False, True)),
             ),
