@@ -371,7 +371,9 @@ class FloatRaises:
 ], ids=["__array__-raises", "__float__-raises", "sympy-symbol"])
 def test_an_answer_that_cannot_be_converted_is_reported_not_raised(value, capsys):
     result = checks.check_forward_kinematics(lambda q: value)
-    assert not result and result.status == "wrong" and "could not be read as numbers" in result.hint
+    symbolic = isinstance(value, list) and hasattr(value[0], "free_symbols")  # a SymPy symbol left in (03 ex. 4)
+    reason = "still contains the symbols x: substitute numbers" if symbolic else "could not be read as numbers"
+    assert not result and result.status == "wrong" and reason in result.hint
     capsys.readouterr()
 
 
@@ -1229,10 +1231,13 @@ def test_an_answer_once_accepted_is_now_rejected_by_name(check, answer, words, t
     capsys.readouterr()
 
 
-def test_a_check_cell_shows_its_verdict_once_and_a_yes_no_answer_as_words(capsys):
+def test_a_check_cell_shows_its_verdict_once_and_a_yes_no_answer_as_words(tmp_path, monkeypatch, capsys):
     """Notebooks 10 and 11: a cell ending with a check printed CheckResult(...) after the message; 1. for True."""
     from IPython.core.formatters import DisplayFormatter
 
+    from scara_course import student
+
+    monkeypatch.setenv(student.ENV, str(tmp_path))  # no earlier answer saved: the message is the verdict alone
     result = checks.check_goal_in_influence(influence_with(every=True))
     printed = capsys.readouterr().out
     assert DisplayFormatter().format(result) == ({}, {})  # IPython shows nothing more than the printed line
