@@ -20,7 +20,7 @@ MOVED = {
                                              "batch", "scenarios", "navigation", "sampling", "compare", "sweeps",
                                              "_paths")},
     **{name: f"views.{name}" for name in ("plotting", "maps", "widgets")},
-    **{name: f"course.{name}" for name in ("assignments", "notebook", "links")},
+    **{name: f"course.{name}" for name in ("assignments", "notebook", "links", "_guard", "_answers")},
     "trajectory": "motion.trajectory",
 }
 

@@ -13,6 +13,8 @@ from hypothesis import strategies as st
 import scara_course as sc
 import scara_course.planning.navigation
 from scara_course import checks
+from scara_course.arm.geometry import SEGMENTS
+from scara_course.course.checks import _harness, _refusals, values
 from scara_course.planning import fields
 
 ARM = sc.Scara()
@@ -228,7 +230,7 @@ def test_check_value_right_wrong_and_open(capsys):
 
 def test_check_value_hints_and_bad_input(capsys):
     nearest = checks.check_value("nearest_obstacle_body", 2)
-    assert not nearest and "quill" in nearest.hint
+    assert not nearest and "np.argmin" in nearest.hint
     assert checks.check_value("nearest_obstacle_body", 1)
     assert checks.check_value("quill_clearance_b2", sc.seed_obstacles().plan().clearance["body"][1])
     assert checks.check_value("rank_singular", 2) and not checks.check_value("rank_singular", 3)
@@ -241,7 +243,7 @@ def test_check_value_hints_and_bad_input(capsys):
 
 
 def test_answers_have_questions():
-    for name, answer in checks._ANSWERS.items():
+    for name, answer in values._ANSWERS.items():
         assert answer.question and answer.tolerance >= 0 and answer.rtol >= 0, name
         assert answer.concept, name  # a wrong answer always gets a hint that does not give it away
 
@@ -262,31 +264,41 @@ def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys
     assert without_got(low, expected * factor) == without_got(high, expected / factor)
     for result in (low, high):
         text = result.message.lower()
-        assert "not within tolerance" in text and result.hint == checks._ANSWERS["reach_outer"].concept
+        assert "not within tolerance" in text and result.hint == values._ANSWERS["reach_outer"].concept
         assert "%" not in text and "large" not in text and "small" not in text and "off by" not in text
-        assert checks._fmt(float(expected)) not in result.message.split("got:")[0]
+        assert _harness._fmt(float(expected)) not in result.message.split("got:")[0]
     capsys.readouterr()
 
 
 def test_check_value_explorer_answers(capsys):
-    """The numbers notebook 07 asks to read off the explorer: the explorer's own plans give them."""
+    """The numbers notebook 09 asks to read off the explorer, against the explorer itself and closed forms.
+
+    Nothing here asks the questions' own ``compute``: eta's answer is the slider's notch where the
+    explorer's min body clearance first drops below 0.15 m (found notch by notch once: 10^-1.95,
+    and the notch above it, 10^-1.90, still clears it; both re-measured here on the explorer), and
+    the goal's influence radius comes from the DH formulas of O2 and O3 written out by hand.
+    """
     from scara_course.views.widgets import obstacle_explorer
 
     explorer = obstacle_explorer(figsize=(2, 1), dpi=20)
     explorer.obstacle_sliders[1][2].value = 0.05
     assert checks.check_value("explorer_b2_low_steps", explorer.plan.iterations)
-    eta = checks._ANSWERS["explorer_eta_links_15cm"].compute()
+    above, below = 10**-1.90, 10**-1.95  # two neighbouring notches of the log slider (step 0.05)
     with explorer.hold_updates():
         explorer.obstacle_sliders[1][2].value = float(OBSTACLES[1, 2])
         explorer.control_points.value = "links"
-        explorer.eta.value = eta * 1.03
+        explorer.eta.value = above
     assert explorer.plan.min_body_clearance >= 0.15
-    explorer.eta.value = eta / 1.03
+    explorer.eta.value = below
     assert explorer.plan.min_body_clearance < 0.15
-    notch = 10**-0.05  # one notch of the log slider
-    assert checks.check_value("explorer_eta_links_15cm", eta * notch)
-    assert not checks.check_value("explorer_eta_links_15cm", eta * notch**3)
-    radius = checks._ANSWERS["explorer_rho0_goal_influence"].compute()
+    for notch in (above, below):  # reading either side of the crossing is right
+        assert checks.check_value("explorer_eta_links_15cm", notch)
+    for far in (10**-2.05, 10**-1.75):  # two notches further either way is not
+        assert not checks.check_value("explorer_eta_links_15cm", far)
+    goal = sc.seed_obstacles().goal
+    goal_points = [ref.elbow_position(goal), ref.forward_kinematics(goal)]  # O2 and O3, no scara_course inside
+    radius = min(float(np.linalg.norm(o - b)) for o in goal_points for b in OBSTACLES)
+    assert 0.2 < radius < 0.21 + 0.005  # the report's rho0 = 0.2 leaves the goal outside, one notch more not
     with explorer.hold_updates():
         explorer.control_points.value = "origins"
         explorer.eta.value = 0.5
@@ -360,7 +372,9 @@ class FloatRaises:
 ], ids=["__array__-raises", "__float__-raises", "sympy-symbol"])
 def test_an_answer_that_cannot_be_converted_is_reported_not_raised(value, capsys):
     result = checks.check_forward_kinematics(lambda q: value)
-    assert not result and result.status == "wrong" and "could not be read as numbers" in result.hint
+    symbolic = isinstance(value, list) and hasattr(value[0], "free_symbols")  # a SymPy symbol left in (03 ex. 4)
+    reason = "still contains the symbols x: substitute numbers" if symbolic else "could not be read as numbers"
+    assert not result and result.status == "wrong" and reason in result.hint
     capsys.readouterr()
 
 
@@ -413,7 +427,69 @@ def test_a_wrongly_arranged_answer_is_told_its_shape(capsys):
     capsys.readouterr()
 
 
-# -- the library is not the student's answer (scara_course._guard) ---------------------------------
+def test_every_public_check_is_exported_once_from_its_module():
+    """One __all__ per module, the package's assembled from them: nothing public is left out."""
+    import importlib
+    import pkgutil
+
+    found = {}
+    for info in pkgutil.iter_modules(checks.__path__):
+        module = importlib.import_module(f"{checks.__name__}.{info.name}")
+        defined = {name for name, obj in vars(module).items()
+                   if not name.startswith("_") and getattr(obj, "__module__", None) == module.__name__}
+        if info.name.startswith("_"):
+            assert not {n for n in defined if n.startswith("check_")}, info.name  # no check in a private module
+        else:
+            assert defined <= set(module.__all__) | {"annotations"}, (info.name, defined - set(module.__all__))
+        for name in module.__all__:
+            assert name not in found, (name, found.get(name), info.name)  # one home per name
+            found[name] = info.name
+            assert getattr(checks, name) is getattr(module, name)
+    assert sorted(found) == checks.__all__
+    checks_defined = {n for n in found if n.startswith("check_")}
+    assert len(checks_defined) == 17 and {"check_wave", "check_descend", "check_goal_in_influence",
+                                          "check_rho0_limit", "check_goal_aware_force"} <= checks_defined
+
+
+def test_each_checks_docstring_states_its_questions_refusals():
+    """The Notes are written in the docstrings (nothing rewrites __doc__), and equal the registry's."""
+    import textwrap
+
+    asking = {name for name in checks.__all__ if name.startswith("check_")} - {"check_value"}
+    assert set(_refusals.CHECKS) == asking
+    for name, exercise in _refusals.CHECKS.items():
+        text = textwrap.fill(_refusals._QUESTIONS[exercise].describe(), 96,
+                             initial_indent="    ", subsequent_indent="    ")
+        doc = getattr(checks, name).__doc__
+        assert doc.rstrip().endswith("    Notes\n    -----\n" + text), f"{name}'s Notes should read:\n{text}"
+        assert doc.count("Notes") == 1, name
+    assert "Refuses" not in checks.check_value.__doc__
+
+
+def test_old_module_paths_are_the_new_modules():
+    """The notebooks' names work unchanged and quietly; the private old paths warn."""
+    import importlib
+    import subprocess
+    import sys
+
+    import scara_course.checks as old_checks
+    import scara_course.student as old_student
+    from scara_course.checks import check_torque
+    from scara_course.course import checks as new_checks
+    from scara_course.course import student as new_student
+
+    assert old_checks is new_checks and old_student is new_student and check_torque is new_checks.check_torque
+    assert old_student.checks is new_checks and importlib.import_module("scara_course.checks") is new_checks
+    code = ("import warnings; warnings.simplefilter('error')\n"
+            "import scara_course.checks, scara_course.student\n"
+            "from scara_course import checks, student\n"
+            "from scara_course.checks import check_value, TRAP_START\n"
+            "try:\n    import scara_course._guard\nexcept DeprecationWarning as w:\n    print(w)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert "scara_course._guard moved to scara_course.course._guard" in out
+
+
+# -- the library is not the student's answer (scara_course.course._guard) ------------------------------
 OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
 LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
     (checks.check_forward_kinematics, ARM.end_effector, {}, "scara_course.Scara.end_effector"),
@@ -544,11 +620,11 @@ def test_what_a_question_allows_is_allowed(capsys):
 
     assert checks.check_torque(torque, obstacles=OBSTACLES)
     assert checks.check_inverse_kinematics(lambda p, elbow: sc.arm.kinematics.wrap_angle(ik(p, elbow)))
-    for question in checks._QUESTIONS.values():
+    for question in _refusals._QUESTIONS.values():
         refused = question.codes()
-        assert len(refused) == len(set(map(sc._guard._code, question.refuses))), question.exercise  # all resolve
+        assert len(refused) == len(set(map(sc.course._guard._code, question.refuses))), question.exercise  # all resolve
         for dotted in question.allows:
-            assert sc._guard._code(dotted) not in refused, (question.exercise, dotted)
+            assert sc.course._guard._code(dotted) not in refused, (question.exercise, dotted)
     capsys.readouterr()
 
 
@@ -567,7 +643,7 @@ def test_outside_a_check_nothing_is_refused():
 
     before = sys.getprofile()
     checks.check_forward_kinematics(ARM.end_effector)
-    assert sys.getprofile() is before and sc._guard._RUNNING.get() is None
+    assert sys.getprofile() is before and sc.course._guard._RUNNING.get() is None
     assert np.allclose(ARM.end_effector([0.0, 0.0, 0.0]), [1.0, 0.0, 0.3])
 
 
@@ -759,6 +835,92 @@ def link2_with(s_factor=lambda s: s, a_moves=True):
 
 
 TORQUE_OBSTACLES = {"obstacles": OBSTACLES}
+
+
+# -- the student run's mistakes (issue 25): each wrong answer as written, and its fix ----------------
+def segment_unguarded(p, a, b):  # divides by ||b - a||^2 even when a == b (the quill at d3 = 0)
+    p, a, b = (np.asarray(v, dtype=float) for v in (p, a, b))
+    d = b - a
+    with np.errstate(invalid="ignore"):
+        s = np.clip(np.dot(p - a, d) / np.dot(d, d), 0.0, 1.0)
+    return float(np.linalg.norm(p - (a + s * d)))
+
+
+def segment_over_length(p, a, b):  # s = (p - a).(b - a) / ||b - a||: a length, not a fraction
+    p, a, b = (np.asarray(v, dtype=float) for v in (p, a, b))
+    d = b - a
+    if not np.any(d):
+        return float(np.linalg.norm(p - a))
+    s = min(1.0, max(0.0, np.dot(p - a, d) / np.linalg.norm(d)))
+    return float(np.linalg.norm(p - (a + s * d)))
+
+
+def ik_plain_atan(p, elbow="down", a1=0.5, a2=0.5, d1=0.3):  # the report's tan^-1, as printed, for both angles
+    x, y, z = p
+    c2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))
+    s2 = math.sqrt(1 - c2 * c2) * (1 if elbow == "down" else -1)
+    return np.array([math.atan(y / x) - math.atan(a2 * s2 / (a1 + a2 * c2)), math.atan(s2 / c2), d1 - z])
+
+
+def fk_converting(convert, first=True, second=True):
+    def answer(q):
+        theta1, theta2, d3 = q
+        t1, t2 = (convert(theta1) if first else theta1), (convert(theta2) if second else theta2)
+        return np.array([0.5 * math.cos(t1) + 0.5 * math.cos(t1 + t2), 0.5 * math.sin(t1) + 0.5 * math.sin(t1 + t2),
+                         0.3 - d3])
+    return answer
+
+
+def torque_looping(which=slice(None), library_sum=False, both=False):
+    """05 ex. 2 with the obstacle loop written wrongly: a slice of the obstacles, or the library's sum per obstacle."""
+    def answer(q, goal, obstacles):
+        o = (ref.elbow_position(q), fk(q))
+        target = (ref.elbow_position(goal), fk(goal))
+        tau = np.zeros(3)
+        for k, jac in enumerate((ref.jacobian2(q), jacobian3(q))):
+            force = attractive(o[k], target[k], (3.0, 2.5)[k])
+            for b in np.asarray(obstacles)[which]:
+                force = force + (fields.repulsive_force(o[k], obstacles, 0.5, 0.2) if library_sum
+                                 else repulsive(o[k], b, 0.5, 0.2))
+            if both:  # the library's sum added to the loop's
+                force = force + fields.repulsive_force(o[k], obstacles, 0.5, 0.2)
+            tau += jac.T @ force
+        return tau
+    return answer
+
+
+def goal_points(goal, every_origin=False):
+    """O2 and O3 at the goal from the DH formulas by hand (and O0 = O1, the base, if asked)."""
+    points = [ref.elbow_position(goal), fk(goal)]
+    return [np.zeros(3), np.zeros(3), *points] if every_origin else points
+
+
+def influence_with(every_origin=False, every=False):
+    def answer(goal, obstacles, rho0):
+        inside = [np.linalg.norm(o - b) <= rho0 for o in goal_points(goal, every_origin) for b in obstacles]
+        return all(inside) if every else any(inside)
+    return answer
+
+
+def rho0_limit_with(every_origin=False, largest=False):
+    def answer(goal, obstacles):
+        distances = [np.linalg.norm(o - b) for o in goal_points(goal, every_origin) for b in obstacles]
+        return max(distances) if largest else min(distances)
+    return answer
+
+
+def link2_symbolic(substitute=False, lambdified=False):
+    """03 ex. 4 with SymPy: the Jacobian of P(s) on link 2, its lengths substituted or not."""
+    import sympy as sp
+
+    from scara_course.arm import symbolic as sym
+
+    jac = sym.link_point("link2").jacobian(sym.q)
+    if substitute:  # the hint, literally: expr.subs({a1: 0.5, a2: 0.5})
+        jac = jac.subs({sym.a1: 0.5, sym.a2: 0.5})
+    if lambdified:
+        return sp.lambdify((sym.q, sym.s), jac, "numpy")
+    return lambda q, s: jac.subs({sym.theta1: q[0], sym.theta2: q[1], sym.d3: q[2], sym.s: s})
 # (check, its keywords, the wrong answer, words of its hint, the answer with the hint followed literally)
 HINTS = [
     (checks.check_forward_kinematics, {}, fk_from(X3, Y3, lambda t1, t2, d: 0.3 + d), "z3 = d1 - d3",
@@ -859,6 +1021,32 @@ HINTS = [
      lambda q: -1 * (-fk(q))),
     (checks.check_forward_kinematics, {}, lambda q: None, "forget the `return`", fk),
     (checks.check_forward_kinematics, {}, fk(np.zeros(3)), "no parentheses after its name", fk),
+    # issue 25, the student run: 01 ex. 1 degrees, 02 ex. 1 atan, 05 ex. 2 the obstacle loop, 08 ex. 1, 03 ex. 4
+    (checks.check_forward_kinematics, {}, fk_converting(math.radians), "q is in radians already", fk),
+    (checks.check_forward_kinematics, {}, fk_converting(math.radians, second=False), "q is in radians already", fk),
+    (checks.check_forward_kinematics, {}, fk_converting(math.degrees, first=False), "do not convert them to degrees",
+     fk),
+    (checks.check_inverse_kinematics, {}, ik_plain_atan, "use atan2 for every angle", ik),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(None, -1)), "leaves out the last one",
+     torque_looping()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(0, 1)), "only the first obstacle repels",
+     torque_looping()),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(library_sum=True), "call it once, outside any loop",
+     torque_looping(slice(0, 0), both=True)),  # no loop over the obstacles: the library's sum, once
+    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(both=True), "counted twice", torque_looping()),
+    (checks.check_segment_distance, {}, segment_unguarded, "guard the division", segment),
+    (checks.check_segment_distance, {}, segment_over_length, "not by the length ||b - a||", segment),
+    (checks.check_link_point_jacobian, {}, link2_symbolic(), "still contains the symbols a1: substitute",
+     link2_symbolic(substitute=True)),
+    (checks.check_link_point_jacobian, {}, link2_symbolic(lambdified=True), "still contains the symbols a1: substitute",
+     link2_symbolic(substitute=True, lambdified=True)),
+    # notebook 10
+    (checks.check_goal_in_influence, {}, influence_with(every_origin=True), "only O2 and O3 are control points",
+     influence_with()),
+    (checks.check_goal_in_influence, {}, influence_with(every=True), "not all(...)", influence_with()),
+    (checks.check_rho0_limit, {}, rho0_limit_with(every_origin=True), "only O2 and O3 are control points",
+     rho0_limit_with()),
+    (checks.check_rho0_limit, {}, rho0_limit_with(largest=True), "min(...), not the largest", rho0_limit_with()),
 ]
 
 
@@ -879,10 +1067,11 @@ def test_every_hint_a_check_can_give_is_followed_by_a_test(monkeypatch):
         seen.extend(text for text, _ in [*mistakes, *detectors])
         return checks.CheckResult(name, "correct", 0, 0, "")
 
-    monkeypatch.setattr(checks, "_run", record)
+    for module in (checks.kinematics, checks.links, checks.fields, checks.planner):
+        monkeypatch.setattr(module, "_run", record)  # each subject's module calls the harness's _run
     for check, extra, *_ in HINTS:
         check(stub, **extra)
-    for link in checks.LINKS:
+    for link in SEGMENTS:
         checks.check_link_point_jacobian(stub, link=link)
     tested = [words for *_, words, _ in HINTS]
     untested = sorted({text for text in seen if not any(words in text for words in tested)})
@@ -968,6 +1157,96 @@ def test_the_loop_question_sees_the_clip_and_the_wrap(capsys):
     capsys.readouterr()
 
 
+def _clearance():
+    return sc.seed_obstacles().plan().clearance  # what notebook 08 prints: the origins-only plan's
+
+
+def _loop(**kw):
+    return students_loop(checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES, **kw)
+
+
+# (question, a wrong answer as a student gave it, words of its hint, the answer with the hint followed literally)
+VALUE_HINTS = [
+    ("loop_steps_clip_wrap", lambda: _loop() + 1, "off by one", lambda: _loop()),  # 06 ex. 2: the start counted
+    ("loop_steps_clip_wrap", lambda: _loop() - 1, "off by one", lambda: _loop()),
+    ("nearest_obstacle_body", lambda: 2, "numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2",
+     lambda: int(np.argmin(_clearance()["body"]))),
+    ("nearest_obstacle_body", lambda: 0, "nearest to O3", lambda: int(np.argmin(_clearance()["body"]))),
+    ("nearest_obstacle_body", lambda: 3, "numbered from 0", lambda: int(np.argmin(_clearance()["body"]))),
+    ("closest_body_clearance", lambda: 4, "divide by 1000", lambda: 4 / 1000),  # "4 mm", as the course says
+    ("closest_body_clearance", lambda: 1000 * _clearance()["body"].min(), "divide by 1000",
+     lambda: 1000 * _clearance()["body"].min() / 1000),
+    ("closest_body_clearance", lambda: _clearance()["O3"][1], "measure to its segments: clearance['body'].min()",
+     lambda: _clearance()["body"].min()),
+    ("closest_body_clearance", lambda: _clearance()["body"][0], "passes closer to another obstacle",
+     lambda: _clearance()["body"].min()),
+    ("quill_clearance_b2", lambda: _clearance()["O3"][1], "clearance['body'][1]", lambda: _clearance()["body"][1]),
+]
+
+
+@pytest.mark.parametrize(("name", "wrong", "words", "fixed"), VALUE_HINTS,
+                         ids=[f"{row[0]}-{row[2][:20]}" for row in VALUE_HINTS])
+def test_a_value_hint_followed_literally_makes_the_answer_pass(name, wrong, words, fixed, capsys):
+    before = checks.check_value(name, wrong())
+    assert not before and words in before.hint, before.hint
+    assert checks.check_value(name, fixed()), f"following {before.hint!r} does not make the answer pass"
+    capsys.readouterr()
+
+
+def test_notebook_08s_values_are_right_as_printed_and_the_label_gives_nothing_away(capsys):
+    """0.004 m is what notebook 08 prints (4 mm); the question's name and text say neither b2 nor the quill."""
+    right = checks.check_value("closest_body_clearance", 0.004)
+    assert right and "b2" not in right.message and "quill" not in right.message
+    assert not checks.check_value("closest_body_clearance", 0.0045 + 1e-4)  # another millimetre is not
+    for hint in (checks.check_value("closest_body_clearance", v).hint for v in (0.05, 0.19, 0.3)):
+        assert "O2/O3" not in hint and "O3" not in hint  # above 0.19 is no longer "the clearance of O2/O3"
+    capsys.readouterr()
+
+
+# answers the checks used to accept (issue 25), each now rejected, and what the message says
+ONCE_ACCEPTED = [
+    (checks.check_segment_distance, segment_unguarded, "a zero-length segment"),  # 08 ex. 1: NaN on the quill
+    (checks.check_goal_in_influence, influence_with(every_origin=True), "only O2 and O3"),  # 10 ex. 1: O0/O1
+    (checks.check_rho0_limit, rho0_limit_with(every_origin=True), "only O2 and O3"),
+]
+
+
+@pytest.mark.parametrize(("check", "answer", "words"), ONCE_ACCEPTED, ids=[row[2] for row in ONCE_ACCEPTED])
+def test_an_answer_once_accepted_is_now_rejected_by_name(check, answer, words, tmp_path, monkeypatch, capsys):
+    from scara_course import student
+
+    monkeypatch.setenv(student.ENV, str(tmp_path))
+    result = check(answer)
+    assert not result and words in result.message
+    assert not (tmp_path / "my_scara.py").exists()  # and it is not saved for later notebooks
+    capsys.readouterr()
+
+
+def test_a_check_cell_shows_its_verdict_once_and_a_yes_no_answer_as_words(tmp_path, monkeypatch, capsys):
+    """Notebooks 10 and 11: a cell ending with a check printed CheckResult(...) after the message; 1. for True."""
+    from IPython.core.formatters import DisplayFormatter
+
+    from scara_course import student
+
+    monkeypatch.setenv(student.ENV, str(tmp_path))  # no earlier answer saved: the message is the verdict alone
+    result = checks.check_goal_in_influence(influence_with(every=True))
+    printed = capsys.readouterr().out
+    assert DisplayFormatter().format(result) == ({}, {})  # IPython shows nothing more than the printed line
+    assert printed.count("goal_in_influence:") == 1 and "CheckResult" not in printed
+    assert "expected: True" in printed and "got:      False" in printed and "1." not in printed
+    with _harness._quietly():
+        quiet = checks.check_goal_in_influence(influence_with())
+    formats, _ = DisplayFormatter().format(quiet)
+    assert quiet and formats == {} and capsys.readouterr().out == quiet.message + "\n"  # not printed: shown once
+
+
+def test_the_cycloids_hints_speak_of_u_as_notebook_01_does():
+    import inspect as inspect_
+
+    source = inspect_.getsource(checks.kinematics.check_cycloidal) + _refusals._QUESTIONS["cycloidal"].advice
+    assert "tau" not in source and "u - sin(2 pi u) / (2 pi)" in source
+
+
 def test_the_free_loop_count_is_exact(capsys):
     scenario = sc.seed_free()
     right = students_loop(scenario.start, scenario.goal)
@@ -1018,8 +1297,10 @@ ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-f
 
 def _hint_texts():
     import inspect as inspect_
+    import pathlib as pathlib_
 
-    return inspect_.getsource(checks)
+    return "\n".join(path.read_text(encoding="utf-8")
+                     for path in sorted(pathlib_.Path(inspect_.getfile(checks)).parent.glob("*.py")))
 
 
 def test_hints_point_to_the_course_page_not_to_a_missing_errata():
@@ -1030,9 +1311,9 @@ def test_hints_point_to_the_course_page_not_to_a_missing_errata():
     assert "ERRATA" not in source.replace("_ERRATA", "")
     used = set(re.findall(r"\{_ERRATA\}#([a-z0-9-]+)", source))
     assert used and used <= ANCHORS, used - ANCHORS
-    page = Path(__file__).resolve().parents[1] / checks._ERRATA
+    page = Path(__file__).resolve().parents[1] / _harness._ERRATA
     if not page.exists():
-        pytest.skip(f"{checks._ERRATA} is written by the content team; its anchors are checked once it exists")
+        pytest.skip(f"{_harness._ERRATA} is written by the content team; its anchors are checked once it exists")
     slugs = {re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
              for line in page.read_text().splitlines() if line.startswith("#")}
     explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))

@@ -22,6 +22,7 @@ import reference_answers as ref
 
 import scara_course as sc
 from scara_course import checks
+from scara_course.course.checks import _harness
 
 OBSTACLES = sc.seed_obstacles().obstacles
 
@@ -73,10 +74,11 @@ EQUIVALENT: dict[str, dict[str, str]] = {
     "torque_loop": {"line 12: return: transposed": _ONE_D},
     "descent_step": {"line 3: return: transposed": _ONE_D},
     "segment_distance": {
-        "line 4: np.dot(p - a, d): arguments 1 and 2 swapped": "the dot product is symmetric",
-        "line 5: min(1.0, max(0.0, s)): arguments 1 and 2 swapped": "min is symmetric in its arguments",
-        "line 5: max(0.0, s): arguments 1 and 2 swapped": "max is symmetric in its arguments",
-        "line 6: return: transposed": "np.transpose of a number is the number",
+        "line 6: np.dot(p - a, d): arguments 1 and 2 swapped": "the dot product is symmetric",
+        "line 7: min(1.0, max(0.0, s)): arguments 1 and 2 swapped": "min is symmetric in its arguments",
+        "line 7: max(0.0, s): arguments 1 and 2 swapped": "max is symmetric in its arguments",
+        "line 5: return: transposed": "np.transpose of a number is the number",
+        "line 8: return: transposed": "np.transpose of a number is the number",
     },
 }
 
@@ -255,7 +257,7 @@ def mutants(func):
 def score(exercise, func, check):
     """(killed, survivors, equivalent) over the mutants of func."""
     killed, survivors, equivalent = [], [], []
-    with checks._quietly():
+    with _harness._quietly():
         for description, mutant in mutants(func):
             with np.errstate(all="ignore"):
                 result = check(mutant)
@@ -273,7 +275,7 @@ SCORES: dict[str, tuple[int, int, int]] = {}
 
 @pytest.mark.parametrize(("exercise", "func", "check"), SUBJECTS, ids=[s[0] for s in SUBJECTS])
 def test_every_mutant_of_a_right_answer_is_rejected(exercise, func, check, capsys):
-    with checks._quietly():
+    with _harness._quietly():
         assert check(func), f"the reference answer itself fails: {exercise}"
     killed, survivors, equivalent = score(exercise, func, check)
     SCORES[exercise] = (len(killed), len(survivors), len(equivalent))

@@ -1,1 +1,1 @@
-"""The course machinery: checks, the library guard, carried answers, grading and links."""
+"""The course machinery: the exercise checks, the library guard, carried answers, grading and launch links."""
