@@ -322,6 +322,7 @@ def _run(
     cases: list[_Case],
     shape: tuple[int, ...] | Callable,
     mistakes: list[tuple[str, Callable]] = (),
+    *,
     accept: Callable | None = None,
     same: Callable = _close,
     detectors: list[tuple[str, Callable]] = (),
