@@ -147,7 +147,8 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, zeta=_G.zeta, eta=
     if hit:
         listed = ", ".join(map(str, hit[:10])) + (", ..." if len(hit) > 10 else "")
         warnings.warn(f"the goal of problem{'s' if len(hit) > 1 else ''} {listed} lies inside an obstacle's radius "
-                      f"of influence: it is no longer a minimum of the potential, so descent cannot arrive there "
+                      f"of influence: it is no longer a minimum of the potential, so descent arrives only if the "
+                      f"minimum, moved off the goal, stays within about eps of it "
                       f"(see Plan.goal_in_influence)", GoalInfluenceWarning, stacklevel=_caller_stacklevel())
     bar = None
     if progress is True:

@@ -133,7 +133,8 @@ class Scara:
 
         Joint 1 moves a point at most :math:`(a_1 + a_2)|\Delta	heta_1|`, joint 2 at most
         :math:`a_2|\Delta	heta_2|` and the quill :math:`|\Delta d_3|`; by Cauchy-Schwarz the sum
-        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta qVert`.
+        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta q
+Vert`.
         """
         return math.sqrt((self.a1 + self.a2) ** 2 + self.a2**2 + 1.0)
 
@@ -240,12 +241,14 @@ class Scara:
         Returns
         -------
         ndarray, shape (3,) or (N, 3)
-            theta1 wrapped to [-pi, pi).
+            theta1 wrapped to [-pi, pi). On the base axis (x = y = 0), which is reachable only when
+            ``a1 == a2``, with the elbow folded back (theta2 = pi, or -pi for ``"up"``), every theta1
+            puts O3 there: ``ik`` returns theta1 = 0, so that ``fk(ik(p)) = p`` still holds.
 
         Raises
         ------
         UnreachableError
-            The point is outside the annulus ``reach`` or on the base axis (theta1 undefined).
+            The point is outside the annulus ``reach`` (the base axis is outside it when a1 != a2).
         JointLimitError
             The height needs a quill stroke outside ``d3_limits`` (or an angle outside its limits).
         """
@@ -256,11 +259,12 @@ class Scara:
         cos2 = (r2 - self.a1**2 - self.a2**2) / (2.0 * self.a1 * self.a2)
         inner, outer = self.reach
         bad = np.abs(cos2) > 1.0 + COS_CLIP
+        # on the base axis theta1 is free (theta1 = 0 is the choice); reachable only with a1 = a2
         axis = r2 < 1e-24
-        if np.any(bad | axis):
-            k = int(np.flatnonzero(np.atleast_1d(bad | axis))[0])
+        if np.any(bad):
+            k = int(np.flatnonzero(np.atleast_1d(bad))[0])
             point = np.atleast_2d(pts)[k]
-            why = "lies on the base axis, where theta1 is undefined" if np.atleast_1d(axis)[k] else (
+            why = "lies on the base axis" if np.atleast_1d(axis)[k] else (
                 f"is at radius {math.hypot(point[0], point[1]):.10g} from the base axis")
             raise UnreachableError(
                 f"p = {point.tolist()} {why}; the reachable annulus has radii "
@@ -269,6 +273,7 @@ class Scara:
         sin2 = np.sqrt(1.0 - cos2 * cos2) * (1.0 if elbow == "down" else -1.0)
         theta2 = np.arctan2(sin2, cos2)
         theta1 = wrap_angle(np.arctan2(y, x) - np.arctan2(self.a2 * sin2, self.a1 + self.a2 * cos2))
+        theta1 = np.where(axis, 0.0, theta1)
         d3 = self.d1 - z
         # a height beyond an end of the stroke by rounding only (a float32 target) is that end
         low, high = self._lims[2]

@@ -34,8 +34,9 @@ Statuses
     Stuck away from the goal (after ``max_escapes`` walks, if escaping).
 ``"goal_in_influence"``
     Stuck, and the goal lies inside some obstacle's radius of influence: the goal is not a
-    minimum of the potential, so descent cannot arrive (a :class:`GoalInfluenceWarning` is
-    also issued when planning starts).
+    minimum of the potential (the minimum moves off it), so descent arrives only while that
+    minimum stays within about ``eps`` of the goal (a :class:`GoalInfluenceWarning` is also
+    issued when planning starts).
 ``"max_iterations"``
     ``max_iters`` steps taken without either of the above.
 """
@@ -156,7 +157,8 @@ def plan_with(start, goal, obstacles=(), *, arm=None, gains: Gains | None = None
     if influence:
         warnings.warn(
             "the goal lies inside an obstacle's radius of influence (" + "; ".join(influence)
-            + "): it is no longer a minimum of the potential, so descent cannot arrive there",
+            + "): it is no longer a minimum of the potential, so descent arrives only if the minimum, "
+            "moved off the goal, stays within about eps of it",
             GoalInfluenceWarning, stacklevel=_caller_stacklevel())
     return run([field_], settings, [start], [influence])[0]
 

@@ -218,7 +218,6 @@ def test_angles_within_two_pi_draw_no_warning():
 # --- IK: outside the annulus, on the base axis, beyond the stroke ----------------------------------------
 @pytest.mark.parametrize(("arm", "p", "why"), [
     (Scara(), [1.5, 0.2, 0.1], "radius 1.51327"),
-    (Scara(), [0.0, 0.0, 0.1], "base axis"),
     (Scara(a1=0.6, a2=0.4), [0.1, -0.1, 0.1], "radius 0.141421"),
     (Scara(a1=0.6, a2=0.4), [0.0, 0.0, 0.1], "base axis"),
 ])

@@ -158,9 +158,9 @@ def test_overshoot_up_to_cos_clip_is_clipped_beyond_it_unreachable():
 def test_unreachable_names_the_point_and_the_annulus(name):
     arm = ARMS[name]
     inner, outer = arm.reach
-    targets = [[1.2 * outer, 0.0, 0.1], [0.0, 0.0, 0.1]]
-    if inner > 0:
-        targets.append([0.5 * inner, 0.0, 0.1])
+    targets = [[1.2 * outer, 0.0, 0.1]]
+    if inner > 0:  # with a1 != a2 the base axis and a circle round it are outside the annulus
+        targets += [[0.5 * inner, 0.0, 0.1], [0.0, 0.0, 0.1]]
     for p in targets:
         with pytest.raises(UnreachableError) as info:
             arm.ik(p)
@@ -168,6 +168,24 @@ def test_unreachable_names_the_point_and_the_annulus(name):
         assert str(p) in message
         assert f"{inner:g} <= r <= {outer:g}" in message
         assert isinstance(info.value, ValueError)
+
+
+@pytest.mark.parametrize("elbow", ["down", "up"])
+@pytest.mark.parametrize("z", [0.0, 0.1, 0.3])
+def test_the_base_axis_is_reached_with_the_elbow_folded_when_a1_equals_a2(elbow, z):
+    """x = y = 0 with a1 = a2: theta2 = +-pi (link 2 folded back onto link 1), theta1 free, chosen 0."""
+    arm = Scara()
+    p = np.array([0.0, 0.0, z])
+    q = arm.ik(p, elbow)
+    assert q[0] == 0.0 and q[1] == (math.pi if elbow == "down" else -math.pi)
+    assert q[2] == pytest.approx(arm.d1 - z, abs=1e-15)
+    np.testing.assert_allclose(arm.end_effector(q), p, rtol=0, atol=1e-15)  # FK(IK(p)) = p
+    # every theta1 is as good: the folded arm puts O3 on the axis whatever theta1 is
+    for theta1 in (-2.0, 1.0, 3.0):
+        np.testing.assert_allclose(arm.end_effector([theta1, q[1], q[2]]), p, rtol=0, atol=1e-15)
+    batch = arm.ik([[0.0, 0.0, z], [0.4, 0.3, z]], elbow)  # the same choice inside a batch
+    np.testing.assert_array_equal(batch[0], q)
+    np.testing.assert_allclose(arm.end_effector(batch), [[0.0, 0.0, z], [0.4, 0.3, z]], rtol=0, atol=1e-12)
 
 
 def test_ik_batch_reports_the_first_unreachable_point():
