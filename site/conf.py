@@ -46,6 +46,8 @@ include_patterns = [
 ]
 exclude_patterns = ["_build", ".venv", "venv", "**/.ipynb_checkpoints"]
 templates_path = [str(HERE / "_templates")]
+html_static_path = [str(HERE / "_static")]
+html_css_files = ["scara.css"]  # wide equations scroll inside the column; widget stills fit it
 
 # -- MyST and notebook execution --------------------------------------------------------------------
 myst_enable_extensions = ["dollarmath", "amsmath", "colon_fence"]

@@ -15,7 +15,8 @@
   animation player asks a CDN for Font Awesome 4) loses that link: the theme's bundled Font Awesome
   draws the player's ``fa`` icons.
 * **Widget stills.** A widget needs a kernel (or a widget manager fetched from a CDN, which this site
-  does not load). Each widget output is replaced by a still: the picture of its image widget and the
+  does not load). Each widget output is replaced by a still: the picture of its image widget, or the
+  figure its output widget showed (the sliders of ``interactive_output``), the sliders' values and the
   text of its status line, as saved in the executed notebook's widget state, with a link that opens
   the notebook live on Binder.
 """
@@ -122,13 +123,32 @@ def _descendants(state, model_id):
 
 
 def _image_of(model):
-    """``(format, base64 data)`` of an ipywidgets Image model, or None."""
-    if model.get("model_name") != "ImageModel":
-        return None
-    for buffer in model.get("buffers", []):
-        if buffer.get("path") == ["value"] and buffer.get("encoding", "base64") == "base64":
-            return model["state"].get("format", "png"), buffer["data"]
+    """``(format, base64 data)`` of what a widget model shows as a picture, or None.
+
+    An ipywidgets Image model (the explorer) keeps its picture in a buffer; an Output model (the
+    sliders' ``interactive_output``) keeps the figure its callback displayed, as saved by the
+    notebook's execution, among its outputs.
+    """
+    if model.get("model_name") == "ImageModel":
+        for buffer in model.get("buffers", []):
+            if buffer.get("path") == ["value"] and buffer.get("encoding", "base64") == "base64":
+                return model["state"].get("format", "png"), buffer["data"]
+    if model.get("model_name") == "OutputModel":
+        for output in model["state"].get("outputs", []):
+            for fmt in ("png", "jpeg"):
+                data = output.get("data", {}).get(f"image/{fmt}")
+                if data:
+                    return fmt, "".join(data).replace("\n", "")
     return None
+
+
+SLIDERS = ("FloatSliderModel", "FloatLogSliderModel", "IntSliderModel")
+
+
+def _slider_readouts(models):
+    """``"description = value"`` of every slider, in the widget's order: the still's settings."""
+    return [f"{m['state'].get('description', '').strip() or 'value'} = {m['state'].get('value'):.3g}"
+            for m in models if m.get("model_name") in SLIDERS and isinstance(m["state"].get("value"), (int, float))]
 
 
 def widget_still(state, model_id, live_url):
@@ -142,8 +162,10 @@ def widget_still(state, model_id, live_url):
         fmt, data = images[0]
         parts.append(f'<img src="data:image/{html.escape(fmt)};base64,{data}" '
                      'alt="The widget as it was when this page was built">')
+    settings = _slider_readouts(models)
     caption = "An interactive widget: it needs a running kernel. " if not images else (
-        "A still of the interactive widget, as it was when this page was built. ")
+        "A still of the interactive widget, as it was when this page was built"
+        + (f" ({html.escape(', '.join(settings))})" if settings else "") + ". ")
     parts.append("<figcaption>")
     if status:
         parts.append(f'<div class="scara-widget-status">{status[0]}</div>')

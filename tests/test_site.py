@@ -8,7 +8,9 @@
 * The browser tests build the site with the README's own site line, serve ``_build/html`` on a
   loopback port and visit every page in headless Debian Chromium, with every request that is not
   to that port blocked and recorded: internal links resolve (anchors too), notebook pages have their
-  figures, typeset maths and launch links, no page shows a traceback, and nothing leaves the site.
+  figures, typeset maths and launch links, every widget a still with its picture, no page shows a traceback,
+  a table as raw Markdown, a path of the machine that built it or an equation wider than its column, and
+  nothing leaves the site.
   Screenshots of a few pages go to a temporary folder whose path is printed. A second test opens the
   built files without a server (``file://``, as from a USB stick).
 """
@@ -287,6 +289,24 @@ def notebook_pages():
     return {p.relative_to(ROOT).with_suffix("").as_posix(): p.relative_to(ROOT).as_posix() for p in COURSE}
 
 
+def widget_cells_in(path):
+    """Cells that display a widget: the sliders' ``interactive_output`` and the explorer, shown as stills."""
+    cells = nbformat.read(str(path), as_version=4).cells
+    return sum(1 for c in cells if c.cell_type == "code"
+               and ("interactive_output(" in c.source or c.source.strip().splitlines()[-1:] == ["explorer"]))
+
+
+#: Raw Markdown of a table (its rule line, ``| --- | ---: |``) in a page's text: a table printed, not rendered.
+RAW_TABLE = re.compile(r"^\s*\|(\s*:?-{3,}:?\s*\|)+\s*$", re.M)
+
+
+def build_paths():
+    """Paths of this machine that a page must not show: the repository's folder and the temporary folder."""
+    import tempfile
+
+    return [str(ROOT), tempfile.gettempdir().rstrip("/") + "/", "scara-site-student"]
+
+
 def figures_and_maths_in(path):
     """What a notebook's page must show at least: a figure per cell that calls ``plt.show()``, and a
     formula per ``$...$`` or ``$$...$$`` in its markdown (counted from the source, code spans left out)."""
@@ -311,6 +331,14 @@ SURVEY_JS = """async () => {
         figures: Array.from(document.querySelectorAll('article .cell_output img'))
                       .filter(i => i.naturalWidth > 0).length,
         stills: Array.from(document.querySelectorAll('.scara-widget-still img')).filter(i => i.naturalWidth > 0).length,
+        still_boxes: document.querySelectorAll('.scara-widget-still').length,
+        text: (document.querySelector('article') || document.body).innerText,
+        too_wide: (() => {
+            const column = (document.querySelector('article') || document.body).getBoundingClientRect();
+            return Array.from(document.querySelectorAll('article mjx-container[display="true"]'))
+                        .filter(m => m.getBoundingClientRect().right > column.right + 1)
+                        .map(m => (m.getAttribute('aria-label') || m.textContent).slice(0, 60));
+        })(),
         broken_images: imgs.filter(i => !(i.naturalWidth > 0)).map(i => i.src.slice(0, 80)),
         maths: maths.length,
         typeset: maths.filter(m => m.querySelector('mjx-container')).length,
@@ -389,6 +417,11 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
             survey, plots, formulas = surveys[f"{name}.html"], *figures_and_maths_in(ROOT / path)
             assert survey["figures"] >= plots, f"{name}: {survey['figures']} figures shown, {plots} cells draw one"
             assert survey["maths"] >= formulas, f"{name}: {survey['maths']} formulas on the page, {formulas} written"
+            widgets = widget_cells_in(ROOT / path)  # every widget without a kernel: a still with its picture
+            assert survey["stills"] >= widgets, f"{name}: {survey['stills']} stills with a picture, {widgets} widgets"
+            assert survey["still_boxes"] == survey["stills"], f"{name}: a widget's still has no picture"
+            if widgets:
+                assert links.binder_url(path, voila=True) in survey["links"], f"{name}: no link to run it live"
             if "obstacle_explorer(" in (ROOT / path).read_text():  # the explorer without a kernel: its still
                 assert survey["stills"] >= 1, f"{name}: no still of the explorer"
                 assert links.binder_url(path, voila=True) in survey["links"], f"{name}: no link to the live explorer"
@@ -401,6 +434,11 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
             assert not survey["broken_images"], f"{name}: images that do not load: {survey['broken_images']}"
             assert survey["math_errors"] == 0, f"{name}: {survey['math_errors']} MathJax errors"
             assert not survey["tracebacks"], f"{name} shows a traceback: {survey['tracebacks'][0]}"
+            raw = RAW_TABLE.search(survey["text"])
+            assert not raw, f"{name} shows a table as raw Markdown: {raw.group(0).strip()!r}"
+            shown = [p for p in build_paths() if p in survey["text"]]
+            assert not shown, f"{name} shows a path of the machine that built it: {shown}"
+            assert not survey["too_wide"], f"{name}: equations wider than the text column: {survey['too_wide']}"
             assert all(src.startswith(site_url) for src in survey["mathjax_src"]), survey["mathjax_src"]
         assert not failed, "requests the site could not answer:\n" + "\n".join(failed)
         assert not outside, "requests that left the site:\n" + "\n".join(sorted(set(outside)))
