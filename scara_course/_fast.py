@@ -96,9 +96,11 @@ def _compiled(goal_aware: bool = False):
     for name in _descent.HELPERS:
         # compiled inline into the callers (and so into their cache): no cache of their own
         namespace[name] = numba.njit(getattr(_descent, name))
-    # descend is compiled into descend_many, the one entry point, and cached with it
-    namespace["descend"] = numba.njit(_rebuild(_descent.descend, namespace, ""))
     salt = _source_hash() + ("_goal_aware" if goal_aware else "")
+    # descend is compiled into descend_many, the one entry point, and cached with it. Its name carries
+    # the variant too: two cached libraries that define one symbol name resolve to whichever loaded
+    # first, so a process that loaded the classic kernel ran the goal-aware one with classic's descend
+    namespace["descend"] = numba.njit(_rebuild(_descent.descend, namespace, "goal_aware" if goal_aware else ""))
     many, cached = _jit(numba, _rebuild(_descent.descend_many, namespace, salt), True)
     _warm_up(many, goal_aware)
     return many, cached
