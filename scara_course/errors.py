@@ -10,6 +10,7 @@ from __future__ import annotations
 __all__ = [
     "CollisionError",
     "DegreesWarning",
+    "GradingSecretError",
     "GoalInfluenceWarning",
     "InputTypeError",
     "InputValueError",
@@ -46,6 +47,10 @@ class CollisionError(InputValueError):
 
 class ScenarioError(InputValueError):
     """A scenario (a JSON file or a mapping) is malformed; the message names the field."""
+
+
+class GradingSecretError(RuntimeError):
+    """The instructor's grading secret (for hidden tests' inputs) is not set: a setup mistake, not bad input."""
 
 
 # what a caller catches to tell a user's mistake from a bug: the package's own input errors only

@@ -1,0 +1,1 @@
+"""The course machinery: checks, the guard, grading, carrying answers forward."""
