@@ -1,0 +1,105 @@
+"""Run one submitted notebook's tests in a fresh ``python`` process: the job, the process, the results."""
+
+from __future__ import annotations
+
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from dataclasses import dataclass, field
+
+from scara_course.course.grading._secret import SECRET_VARIABLE, read_secret
+from scara_course.errors import GradingSecretError
+
+TEST_ID = re.compile(r"^(?P<question>.+?)-tests(?:-.+)?$")
+ANSWER_ID = re.compile(r"^(?P<question>.+?)-answer$")
+
+
+def _nbgrader(cell) -> dict:
+    return cell.get("metadata", {}).get("nbgrader", {}) or {}
+
+
+def question_of(grade_id: str) -> str | None:
+    """``a1-q2`` for ``a1-q2-tests``, ``a1-q2-tests-edges`` or ``a1-q2-answer``; None for other ids."""
+    match = TEST_ID.match(grade_id) or ANSWER_ID.match(grade_id)
+    return match["question"] if match else None
+
+
+def build_job(source, submitted, *, timeout: float, max_output: int) -> dict:
+    """The cells the grading process runs, in the source notebook's order.
+
+    Setup cells (locked code cells that are neither answers nor tests) and test cells come from
+    the source notebook; each answer's source comes from the submission (found by grade id; a
+    missing answer is empty), its allowances from the source notebook's answer cell.
+    """
+    answers = {}
+    for cell in submitted.cells:
+        meta = _nbgrader(cell)
+        if cell.cell_type == "code" and meta.get("solution") and meta.get("grade_id"):
+            answers[meta["grade_id"]] = cell.source
+    cells = []
+    for cell in source.cells:
+        meta = _nbgrader(cell)
+        if cell.cell_type != "code" or not meta:
+            continue
+        grade_id = meta.get("grade_id", "")
+        if meta.get("solution"):
+            allow = cell.get("metadata", {}).get("scara_course", {}).get("allow", [])
+            cells.append({"kind": "answer", "id": grade_id, "source": answers.get(grade_id, ""), "allow": allow})
+        elif meta.get("grade"):
+            cells.append({"kind": "test", "id": grade_id, "source": cell.source})
+        elif meta.get("locked"):
+            cells.append({"kind": "setup", "id": grade_id, "source": cell.source})
+    return {"cells": cells, "timeout": timeout, "max_output": max_output}
+
+
+@dataclass
+class Outcome:
+    """What the grading process said about one notebook: per test cell, per answer."""
+
+    tests: dict = field(default_factory=dict)
+    answers: dict = field(default_factory=dict)
+    seconds: float = 0.0
+    stopped: str | None = None
+
+
+def run(job: dict, *, python: str = sys.executable, course_root=None, startup_timeout: float = 60,
+        extra_env: dict | None = None) -> Outcome:
+    """Run the job in a new process and read its results (cells it never finished are missing)."""
+    import time
+
+    env = {k: v for k, v in os.environ.items() if k != SECRET_VARIABLE}
+    try:
+        env[SECRET_VARIABLE] = read_secret(course_root).decode()
+    except GradingSecretError:
+        pass  # the tests that need it fail with the message saying how to set one
+    outcome = Outcome()
+    with tempfile.TemporaryDirectory(prefix="scara-grading-") as folder:
+        env.update(MPLBACKEND="Agg", SCARA_COURSE_STUDENT_DIR=folder, PYTHONDONTWRITEBYTECODE="1",
+                   **(extra_env or {}))
+        job_path, results_path = os.path.join(folder, "job.json"), os.path.join(folder, "results.jsonl")
+        with open(job_path, "w", encoding="utf-8") as handle:
+            json.dump(job, handle)
+        budget = startup_timeout + job["timeout"] * max(1, len(job["cells"]))
+        start = time.perf_counter()
+        process = subprocess.Popen([python, "-m", "scara_course.course.grading._child", job_path, results_path],
+                                   cwd=folder, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                                   stderr=subprocess.PIPE, text=True)
+        try:
+            _, stderr = process.communicate(timeout=budget)
+        except subprocess.TimeoutExpired:
+            process.kill()
+            _, stderr = process.communicate()
+            outcome.stopped = f"the grading process ran longer than {budget:g} s and was stopped"
+        outcome.seconds = time.perf_counter() - start
+        if process.returncode and outcome.stopped is None:
+            tail = stderr.strip().splitlines()[-3:]
+            outcome.stopped = f"the grading process ended with code {process.returncode}: " + " | ".join(tail)
+        if os.path.exists(results_path):
+            with open(results_path, encoding="utf-8") as handle:
+                for line in handle:
+                    record = json.loads(line)
+                    (outcome.tests if record["kind"] == "test" else outcome.answers)[record["id"]] = record
+    return outcome
