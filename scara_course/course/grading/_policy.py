@@ -45,13 +45,13 @@ BUILTIN_REASONS = {
 # names that begin with these reach frames, code objects and tracebacks of the checks
 FRAME_PREFIXES = ("gi_", "cr_", "ag_", "f_", "tb_", "co_")
 STATEMENT_REASONS = {
-    ast.ClassDef: "a class statement (an answer defines functions and values; a class could redefine "
-                  "==, bool() or how numpy reads it)",
-    ast.AsyncFunctionDef: "an async function",
-    ast.Await: "await",
-    ast.AsyncFor: "async for",
-    ast.AsyncWith: "async with",
-    ast.Match: "a match statement (its class patterns read attributes by name)",
+    ast.ClassDef: ("a class statement", "an answer defines functions and values; a class could redefine ==, "
+                   "bool() or how numpy reads it"),
+    ast.AsyncFunctionDef: ("an async function", "it runs outside the order the tests call it in"),
+    ast.Await: ("await", "it runs outside the order the tests call it in"),
+    ast.AsyncFor: ("async for", "it runs outside the order the tests call it in"),
+    ast.AsyncWith: ("async with", "it runs outside the order the tests call it in"),
+    ast.Match: ("a match statement", "its class patterns read attributes by name"),
 }
 
 
@@ -175,7 +175,7 @@ class _Checker:
         for node in ast.walk(tree):
             kind = type(node)
             if kind in STATEMENT_REASONS:
-                self.refuse(node, STATEMENT_REASONS[kind].split(" (")[0], STATEMENT_REASONS[kind])
+                self.refuse(node, *STATEMENT_REASONS[kind])
             elif isinstance(node, (ast.Import, ast.ImportFrom)):
                 self._import(node)
             elif isinstance(node, ast.Attribute):
@@ -190,8 +190,6 @@ class _Checker:
                 self._target(node, node.target)
             elif isinstance(node, ast.ExceptHandler):
                 self._handler(node)
-            elif isinstance(node, ast.Call):
-                self._format_call(node)
             elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load):
                 self._bare_library_name(node)
 
@@ -237,6 +235,8 @@ class _Checker:
             self.refuse(node, f"`.{attr}`", "it reaches frames, code objects or tracebacks")
         elif attr in _runtime.DENIED_ATTRIBUTES:
             self.refuse(node, f"`.{attr}`", _runtime.DENIED_ATTRIBUTES[attr])
+        if attr in ("format", "format_map"):
+            self._format(node)
         if isinstance(node.ctx, (ast.Store, ast.Del)):
             self.refuse(node, f"assigning {_snippet(node)}",
                         "an answer may not change attributes of objects (numpy's, the library's, the tests')")
@@ -275,16 +275,17 @@ class _Checker:
         for construct in names:
             self.refuse(node, construct, "it would also catch the grader's time limit: catch Exception or a precise error")
 
-    def _format_call(self, node: ast.Call) -> None:
-        func = node.func
-        if isinstance(func, ast.Attribute) and func.attr in ("format", "format_map"):
-            if not (isinstance(func.value, ast.Constant) and isinstance(func.value.value, str)):
-                self.refuse(node, f"`.{func.attr}(...)` on a computed string",
-                            "format fields can read attributes; use an f-string")
-                return
-            for _, field_name, _, _ in string.Formatter().parse(func.value.value):
-                if field_name and any(ch in field_name for ch in ".["):
-                    self.refuse(node, f"the format field `{{{field_name}}}`",
+    def _format(self, node: ast.Attribute) -> None:
+        # str.format reads attributes and items named in its fields ("{0.f_back}"): a literal may only
+        # have plain fields; on a computed string the run-time guard refuses .format
+        if isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
+            try:
+                fields = [name for _, name, _, _ in string.Formatter().parse(node.value.value) if name]
+            except ValueError:
+                fields = []
+            for name in fields:
+                if any(ch in name for ch in ".["):
+                    self.refuse(node, f"the format field `{{{name}}}`",
                                 "format fields may not read attributes or items; use an f-string")
 
     def _bare_library_name(self, node: ast.Name) -> None:
@@ -327,13 +328,15 @@ def check(cell: str, source: str, context: Context) -> list[Refusal]:
     checker.scopes(tree)
     unique, seen = [], set()
     for refusal in sorted(checker.refusals, key=lambda r: r.line):
-        if (refusal.line, refusal.construct) not in seen:
-            seen.add((refusal.line, refusal.construct))
+        key = (refusal.line, refusal.reason if refusal.reason.startswith(PACKAGE_PREFIX) else refusal.construct)
+        if key not in seen:
+            seen.add(key)
             unique.append(refusal)
     return unique
 
 
 # -- the rewrite ----------------------------------------------------------------------------
+PACKAGE_PREFIX = _runtime.PACKAGE + "."  # a chain a.b.c and its part a.b refused for the same library name
 ATTRIBUTE = "⟨attribute⟩"  # not an identifier: no answer can name these
 COPY = "⟨copy⟩"
 

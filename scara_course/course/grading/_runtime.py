@@ -125,7 +125,8 @@ def module_attribute_verdict(module: types.ModuleType, attr: str) -> str | None:
     if attr.startswith("_"):
         return "private attributes are not part of what you may use"
     if module.__name__.startswith("numpy") and attr in DENIED_NUMPY:
-        return f"numpy.{attr} reads or writes files, reaches C memory or changes numpy itself"
+        return (f"numpy.{attr} is outside the part of numpy an answer may use (files, C memory, masked and record "
+                "arrays, numpy's own machinery)")
     value = getattr(module, attr, None)
     if isinstance(value, types.ModuleType) and value.__name__ not in ALLOWED_MODULES:
         return f"{value.__name__} is not one of the modules an answer may use"
