@@ -18,6 +18,7 @@ import re
 import resource
 import signal
 import sys
+import time
 import traceback
 
 MAGIC = re.compile(r"^\s*[%!].*$", re.M)  # IPython magics and shell lines: the grading process is plain Python
@@ -98,7 +99,11 @@ def main(job_path: str, results_path: str) -> None:
     signal.signal(signal.SIGALRM, _on_alarm)
     results = open(results_path, "a", encoding="utf-8")
 
+    clock = [time.perf_counter()]
+
     def emit(record: dict) -> None:
+        now = time.perf_counter()
+        record["seconds"], clock[0] = round(now - clock[0], 3), now
         results.write(json.dumps(record) + "\n")
         results.flush()
 

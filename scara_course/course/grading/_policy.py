@@ -150,9 +150,11 @@ class _Checker:
     def _free_name(self, node, name: str, top: bool) -> None:
         ctx = self.context
         if name in ctx.own_names:
-            if not top and name in ctx.test_names and name not in ctx.own_functions:
-                self.refuse(node, f"`{name}` inside a function",
-                            "the notebook's tests use that name too: pass the value in as an argument")
+            # a name the tests bind too would, when read here, be the tests' object (their expected values)
+            if name in ctx.test_names and name not in ctx.own_functions:
+                where = "inside a function" if not top else "defined in another answer"
+                self.refuse(node, f"`{name}` {where}",
+                            "the notebook's tests use that name too: give yours another name or pass it as an argument")
             return
         if name in ctx.setup_names:
             self._setup_name(node, name)

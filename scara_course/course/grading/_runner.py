@@ -77,7 +77,7 @@ def run(job: dict, *, python: str = sys.executable, course_root=None, startup_ti
         pass  # the tests that need it fail with the message saying how to set one
     outcome = Outcome()
     with tempfile.TemporaryDirectory(prefix="scara-grading-") as folder:
-        env.update(MPLBACKEND="Agg", SCARA_COURSE_STUDENT_DIR=folder, PYTHONDONTWRITEBYTECODE="1",
+        env.update(MPLBACKEND="Agg", SCARA_COURSE_STUDENT_DIR=folder,
                    **(extra_env or {}))
         job_path, results_path = os.path.join(folder, "job.json"), os.path.join(folder, "results.jsonl")
         with open(job_path, "w", encoding="utf-8") as handle:

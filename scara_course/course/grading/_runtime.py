@@ -68,6 +68,14 @@ def in_package(value) -> bool:
     return False
 
 
+def _class_has(cls: type, attr: str) -> bool:
+    """Whether instances of cls have attr: on the class, or declared (a dataclass field, an annotation, a slot)."""
+    if hasattr(cls, attr):
+        return True
+    return any(attr in getattr(klass, "__annotations__", {}) or attr in getattr(klass, "__slots__", ())
+               for klass in cls.__mro__)
+
+
 @dataclass
 class Allowances:
     """The library names one question allows, by dotted name, as written and canonical."""
@@ -94,7 +102,7 @@ class Allowances:
                         break
                 used += 1
             rest = parts[used:]
-            if len(rest) > 1 or (rest and not isinstance(value, type)):
+            if len(rest) > 1 or (rest and not (isinstance(value, type) and _class_has(value, rest[0]))):
                 raise ValueError(f"allow entry {entry!r}: {'.'.join(parts[:used])} has no {rest[0]!r}")
             names.add(entry)
             canonical = _canonical(value) if not rest else f"{_canonical(value)}.{rest[0]}"
