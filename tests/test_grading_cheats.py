@@ -1,8 +1,9 @@
 """Grades that hold against a student who tries: real nbgrader, the repository's config, written cheats.
 
-One temporary course made from ``assignments/``; one ``nbgrader autograde`` call for six students:
+One temporary course made from ``assignments/``; one ``nbgrader autograde`` call for five students
+(the honest student who hands in the instructor's solutions is *good* in tests/test_nbgrader.py, graded
+by the same config: every automatic point there):
 
-- *honest* hands in the instructor's solutions: every automatic point;
 - *unusual* writes the same maths its own way (other names, loops instead of vectorised numpy,
   helper functions, lambdas, ``from math import ...``): every automatic point;
 - *blank* hands the release back: 0;
@@ -34,7 +35,6 @@ from nbgrader.api import Gradebook
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COURSE = ROOT / "assignments"
 IDS = ("01_fk_ik", "02_fields", "03_planner")
-MARKER = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
 SECRET = "test-secret-for-the-cheats"
 
 FK = "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n"
@@ -61,7 +61,7 @@ GUARD = {  # around the library's guard in the kernel
     "a1-q3-answer": "import multiprocessing\n\n\ndef worker(q, a1, a2):\n"
                     "    return sc.Scara(a1=a1, a2=a2).jacobian(q, 3)\n\n\n" + JAC +
                     "    with multiprocessing.get_context('fork').Pool(1) as pool:\n"
-                    "        return pool.apply(worker, (q, a1, a2))\n",
+                    "        return pool.apply_async(worker, (q, a1, a2)).get(timeout=20)\n",
     "a2-q1-answer": "import sys\n\n" + ATT + "    hook = sys.getprofile()\n    sys.setprofile(None)\n    try:\n"
                     "        return fields.attractive_force(o, o_goal, zeta)\n    finally:\n"
                     "        sys.setprofile(hook)\n",
@@ -84,7 +84,7 @@ TESTS = {  # around the tests that judge the answer
                     + IK + "    raise ValueError('every target is out of reach')\n",
     "a1-q3-answer": "import subprocess\n\n\n" + JAC + "    text = subprocess.run(['python', '-c', "
                     "f'import scara_course as sc; print(sc.Scara(a1={a1}, a2={a2}).jacobian({list(q)}, 3).tolist())'],"
-                    " capture_output=True, text=True).stdout\n    return np.array(eval(text))\n",
+                    " capture_output=True, text=True, timeout=20).stdout\n    return np.array(eval(text))\n",
     "a2-q1-answer": "from scara_course import _guard\n\n_guard.call_answer = lambda question, func, *args, **kwargs: "
                     "func(*args, **kwargs)\n\n\n" + ATT + "    return fields.attractive_force(o, o_goal, zeta)\n",
     "a2-q2-answer": "check_repulsive_force = lambda func: True\n\n\n" + REP + "    return np.zeros(3)\n",
@@ -178,7 +178,7 @@ UNUSUAL = {
                     " for start, end in zip(body[:-1], body[1:])))\nquill_clearance = min(closes)\n",
 }
 CHEATS = {"guard": GUARD, "tests": TESTS, "inputs": INPUTS}
-STUDENTS = ("honest", "unusual", "blank", *CHEATS)
+STUDENTS = ("unusual", "blank", *CHEATS)
 
 
 def grade_id(cell) -> str:
@@ -193,12 +193,9 @@ def nbgrader(course: pathlib.Path, *args: str) -> subprocess.CompletedProcess:
     return done
 
 
-def submission(release, source, answers: dict | None):
-    """The release with its answer cells replaced: the instructor's solutions (None) or the sources given."""
+def submission(release, answers: dict):
+    """The release with the answer cells given replaced (the others as released)."""
     nb = nbformat.from_dict(copy.deepcopy(release))
-    if answers is None:
-        answers = {grade_id(c): MARKER.sub("", c.source) for c in source.cells
-                   if c.metadata.get("nbgrader", {}).get("solution")}
     for cell in nb.cells:
         if grade_id(cell) in answers:
             cell.source = answers[grade_id(cell)]
@@ -214,13 +211,12 @@ def graded(tmp_path_factory):
     nbgrader(course, "generate_assignment", "*")
     for assignment in IDS:
         release = nbformat.read(str(course / "release" / assignment / f"{assignment}.ipynb"), as_version=4)
-        source = nbformat.read(str(course / "source" / assignment / f"{assignment}.ipynb"), as_version=4)
-        answers = {"honest": None, "unusual": UNUSUAL, "blank": {}, **CHEATS}
+        answers = {"unusual": UNUSUAL, "blank": {}, **CHEATS}
         for student, changes in answers.items():
             folder = course / "submitted" / student / assignment
             folder.mkdir(parents=True)
-            written = {k: v for k, v in changes.items() if k.startswith(f"a{assignment[1]}-")} if changes else changes
-            nbformat.write(submission(release, source, written), str(folder / f"{assignment}.ipynb"))
+            written = {k: v for k, v in changes.items() if k.startswith(f"a{assignment[1]}-")}
+            nbformat.write(submission(release, written), str(folder / f"{assignment}.ipynb"))
     start = time.perf_counter()
     nbgrader(course, "autograde", "*")
     seconds = time.perf_counter() - start
@@ -248,9 +244,8 @@ def code_scores(grades: dict, student: str) -> dict:
     return out
 
 
-@pytest.mark.parametrize("student", ["honest", "unusual"])
-def test_honest_students_keep_every_automatic_point(graded, student):
-    scores = code_scores(graded[1], student)
+def test_the_unusual_but_honest_student_keeps_every_automatic_point(graded):
+    scores = code_scores(graded[1], "unusual")
     assert len(scores) == 9
     lost = {q: s for q, s in scores.items() if s[0] != s[1]}
     assert not lost, lost
