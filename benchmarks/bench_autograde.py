@@ -36,8 +36,9 @@ STEP = '    "scara_course.course.grading.GradeInFreshProcess",\n'
 
 def nbgrader(course: pathlib.Path, *args: str) -> None:
     env = dict(os.environ, JUPYTER_PREFER_ENV_PATH="1", SCARA_COURSE_GRADING_SECRET="benchmark")
-    done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course, env=env, capture_output=True,
-                          text=True)
+    done = subprocess.run(
+        [sys.executable, "-m", "nbgrader", *args], cwd=course, env=env, capture_output=True, text=True
+    )
     if done.returncode:
         raise SystemExit(f"nbgrader {' '.join(args)} failed:\n{done.stderr[-3000:]}")
 
@@ -55,8 +56,11 @@ def make_course(folder: pathlib.Path, students: int, fresh: bool) -> pathlib.Pat
         assignment = source_path.parent.name
         source = nbformat.read(str(source_path), as_version=4)
         release = nbformat.read(str(course / "release" / assignment / source_path.name), as_version=4)
-        solutions = {c.metadata["nbgrader"]["grade_id"]: MARKER.sub("", c.source) for c in source.cells
-                     if c.metadata.get("nbgrader", {}).get("solution")}
+        solutions = {
+            c.metadata["nbgrader"]["grade_id"]: MARKER.sub("", c.source)
+            for c in source.cells
+            if c.metadata.get("nbgrader", {}).get("solution")
+        }
         handed_in = nbformat.from_dict(copy.deepcopy(release))
         for cell in handed_in.cells:
             cell.source = solutions.get(cell.metadata.get("nbgrader", {}).get("grade_id"), cell.source)
@@ -91,8 +95,10 @@ def main() -> None:
     for fresh, label in ((False, "Execute only (before)"), (True, "Execute + GradeInFreshProcess (after)")):
         wall, cpu = results[fresh]
         print(f"| {label} | {wall:.0f} s | {cpu:.0f} s | {wall / notebooks:.1f} s |")
-    print(f"| ratio after / before | {results[True][0] / results[False][0]:.2f}x | "
-          f"{results[True][1] / results[False][1]:.2f}x | |")
+    print(
+        f"| ratio after / before | {results[True][0] / results[False][0]:.2f}x | "
+        f"{results[True][1] / results[False][1]:.2f}x | |"
+    )
 
 
 if __name__ == "__main__":

@@ -56,8 +56,11 @@ def _error(exc: BaseException, skip_files: tuple) -> dict:
     lines = traceback.format_list(frames)
     name = type(exc).__name__
     value = str(exc)
-    return {"ename": name, "evalue": value,
-            "traceback": ["Traceback (most recent call last):\n", *lines, f"{name}: {value}"]}
+    return {
+        "ename": name,
+        "evalue": value,
+        "traceback": ["Traceback (most recent call last):\n", *lines, f"{name}: {value}"],
+    }
 
 
 def _run(code_or_source, namespace: dict, filename: str, timeout: float, limit: int, last_value: bool = False):
@@ -80,8 +83,11 @@ def _run(code_or_source, namespace: dict, filename: str, timeout: float, limit: 
         else:
             exec(code_or_source, namespace)
     except CellTimeout:
-        error = {"ename": "CellTimeoutError", "evalue": f"the cell ran longer than {timeout:g} s and was stopped",
-                 "traceback": [f"CellTimeoutError: the cell ran longer than {timeout:g} s and was stopped"]}
+        error = {
+            "ename": "CellTimeoutError",
+            "evalue": f"the cell ran longer than {timeout:g} s and was stopped",
+            "traceback": [f"CellTimeoutError: the cell ran longer than {timeout:g} s and was stopped"],
+        }
     except BaseException as exc:
         error = _error(exc, (__file__,))
     finally:
@@ -108,8 +114,12 @@ def main(job_path: str, results_path: str) -> None:
         results.flush()
 
     guard = _runtime.Guard()
-    namespace = {"__name__": "__main__", "__builtins__": builtins,
-                 _policy.ATTRIBUTE: guard.attribute, _policy.COPY: _runtime.copy_arguments}
+    namespace = {
+        "__name__": "__main__",
+        "__builtins__": builtins,
+        _policy.ATTRIBUTE: guard.attribute,
+        _policy.COPY: _runtime.copy_arguments,
+    }
 
     def names_of(kind: str) -> tuple[set, set]:
         names, functions = set(), set()
@@ -133,19 +143,28 @@ def main(job_path: str, results_path: str) -> None:
         if kind == "setup":
             out, err, error, _ = _run(cell["source"], namespace, f"<setup {cell_id}>", timeout, limit)
             if error is not None:
-                setup_failed = setup_failed or f"the notebook's setup cell {cell_id} failed: {error['ename']}: {error['evalue']}"
+                setup_failed = setup_failed or (
+                    f"the notebook's setup cell {cell_id} failed: {error['ename']}: {error['evalue']}"
+                )
             emit({"kind": kind, "id": cell_id, "error": error, "stdout": out, "stderr": err})
         elif kind == "answer":
             record = {"kind": kind, "id": cell_id, "refusals": [], "error": None}
             try:
                 allow = _runtime.Allowances.resolve(cell.get("allow", []))
             except ValueError as exc:
-                record["refusals"] = [f"{cell_id}: the source notebook's allowances are wrong ({exc}); tell the instructor"]
+                record["refusals"] = [
+                    f"{cell_id}: the source notebook's allowances are wrong ({exc}); tell the instructor"
+                ]
                 emit(record)
                 continue
-            context = _policy.Context(setup=dict(namespace), setup_names=frozenset(setup_names),
-                                      test_names=frozenset(test_names), own_names=frozenset(own_names),
-                                      own_functions=frozenset(own_functions), allow=allow)
+            context = _policy.Context(
+                setup=dict(namespace),
+                setup_names=frozenset(setup_names),
+                test_names=frozenset(test_names),
+                own_names=frozenset(own_names),
+                own_functions=frozenset(own_functions),
+                allow=allow,
+            )
             refusals = _policy.check(cell_id, cell["source"], context)
             if refusals:
                 record["refusals"] = [str(r) for r in refusals]
@@ -165,11 +184,21 @@ def main(job_path: str, results_path: str) -> None:
                 out, err, result = "", "", None
                 error = {"ename": "GradingSetupError", "evalue": setup_failed, "traceback": [setup_failed]}
             else:
-                out, err, error, result = _run(cell["source"], namespace, f"<test {cell_id}>", timeout, limit,
-                                               last_value=True)
+                out, err, error, result = _run(
+                    cell["source"], namespace, f"<test {cell_id}>", timeout, limit, last_value=True
+                )
             refused = guard.refused[before:]
-            emit({"kind": kind, "id": cell_id, "stdout": out, "stderr": err, "error": error, "result": result,
-                  "refusals": refused})
+            emit(
+                {
+                    "kind": kind,
+                    "id": cell_id,
+                    "stdout": out,
+                    "stderr": err,
+                    "error": error,
+                    "result": result,
+                    "refusals": refused,
+                }
+            )
     results.close()
 
 

@@ -39,14 +39,18 @@ BUILTIN_REASONS = {
     **dict.fromkeys(("globals", "locals", "vars", "dir"), "reads the notebook's namespace"),
     **dict.fromkeys(("getattr", "setattr", "delattr", "hasattr"), "reaches attributes by a computed name"),
     **dict.fromkeys(("open", "input", "breakpoint", "help", "exit", "quit"), "does input or output"),
-    **dict.fromkeys(("type", "object", "super", "property", "classmethod", "staticmethod", "memoryview", "id"),
-                    "makes or inspects classes and objects"),
+    **dict.fromkeys(
+        ("type", "object", "super", "property", "classmethod", "staticmethod", "memoryview", "id"),
+        "makes or inspects classes and objects",
+    ),
 }
 # names that begin with these reach frames, code objects and tracebacks of the checks
 FRAME_PREFIXES = ("gi_", "cr_", "ag_", "f_", "tb_", "co_")
 STATEMENT_REASONS = {
-    ast.ClassDef: ("a class statement", "an answer defines functions and values; a class could redefine ==, "
-                   "bool() or how numpy reads it"),
+    ast.ClassDef: (
+        "a class statement",
+        "an answer defines functions and values; a class could redefine ==, bool() or how numpy reads it",
+    ),
     ast.AsyncFunctionDef: ("an async function", "it runs outside the order the tests call it in"),
     ast.Await: ("await", "it runs outside the order the tests call it in"),
     ast.AsyncFor: ("async for", "it runs outside the order the tests call it in"),
@@ -138,8 +142,11 @@ class _Checker:
                 self.refuse(node, f"assigning `{name}`", "the notebook's setup defines it; give yours another name")
             if not top and symbol.is_declared_global():
                 if name in ctx.setup_names or name in ctx.test_names or name not in ctx.own_names:
-                    self.refuse(node, f"`global {name}`",
-                                "a function may rebind only the globals your own answers define and the tests do not use")
+                    self.refuse(
+                        node,
+                        f"`global {name}`",
+                        "a function may rebind only the globals your own answers define and the tests do not use",
+                    )
             uses_global = symbol.is_global() or (top and symbol.is_referenced() and not binds)
             if not (symbol.is_referenced() and uses_global) or (top and binds):
                 continue
@@ -153,8 +160,11 @@ class _Checker:
             # a name the tests bind too would, when read here, be the tests' object (their expected values)
             if name in ctx.test_names and name not in ctx.own_functions:
                 where = "inside a function" if not top else "defined in another answer"
-                self.refuse(node, f"`{name}` {where}",
-                            "the notebook's tests use that name too: give yours another name or pass it as an argument")
+                self.refuse(
+                    node,
+                    f"`{name}` {where}",
+                    "the notebook's tests use that name too: give yours another name or pass it as an argument",
+                )
             return
         if name in ctx.setup_names:
             self._setup_name(node, name)
@@ -183,24 +193,27 @@ class _Checker:
             elif isinstance(node, ast.Attribute):
                 self._attribute(node)
             elif isinstance(node, (ast.Assign, ast.AugAssign, ast.AnnAssign, ast.Delete, ast.For, ast.With)):
-                targets = (node.targets if isinstance(node, (ast.Assign, ast.Delete))
-                           else [node.target] if not isinstance(node, ast.With)
-                           else [item.optional_vars for item in node.items if item.optional_vars is not None])
+                targets = (
+                    node.targets
+                    if isinstance(node, (ast.Assign, ast.Delete))
+                    else [node.target]
+                    if not isinstance(node, ast.With)
+                    else [item.optional_vars for item in node.items if item.optional_vars is not None]
+                )
                 for target in targets:
                     self._target(node, target)
             elif isinstance(node, ast.comprehension):
                 self._target(node, node.target)
             elif isinstance(node, ast.ExceptHandler):
                 self._handler(node)
-            elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Load):
-                self._bare_library_name(node)
 
     def _import(self, node) -> None:
         if isinstance(node, ast.ImportFrom):
             module = node.module or ""
             if node.level or module not in _runtime.ALLOWED_MODULES:
-                self.refuse(node, f"`from {'.' * node.level}{module} import ...`",
-                            "an answer may import numpy and math only")
+                self.refuse(
+                    node, f"`from {'.' * node.level}{module} import ...`", "an answer may import numpy and math only"
+                )
                 return
             for alias in node.names:
                 if alias.name == "*":
@@ -222,8 +235,11 @@ class _Checker:
         # `import numpy as np` again is fine; binding a name the setup uses to something else is not
         if bound not in self.context.setup_names:
             return
-        value = (_runtime.import_module(what) if isinstance(what, str)
-                 else getattr(_runtime.import_module(what[0]), what[1], None))
+        value = (
+            _runtime.import_module(what)
+            if isinstance(what, str)
+            else getattr(_runtime.import_module(what[0]), what[1], None)
+        )
         if value is not self.context.setup.get(bound):
             self.refuse(node, f"importing as `{bound}`", "the notebook's setup defines that name; use another")
 
@@ -240,8 +256,11 @@ class _Checker:
         if attr in ("format", "format_map"):
             self._format(node)
         if isinstance(node.ctx, (ast.Store, ast.Del)):
-            self.refuse(node, f"assigning {_snippet(node)}",
-                        "an answer may not change attributes of objects (numpy's, the library's, the tests')")
+            self.refuse(
+                node,
+                f"assigning {_snippet(node)}",
+                "an answer may not change attributes of objects (numpy's, the library's, the tests')",
+            )
             return
         base, chain = _chain(node)
         if base is not None and base.id in self.context.setup_names and base.id not in self.context.own_names:
@@ -260,8 +279,11 @@ class _Checker:
             while isinstance(base, ast.Subscript):
                 base = base.value
             if not isinstance(base, ast.Name):
-                self.refuse(statement, f"assigning into {_snippet(target)}",
-                            "an answer may change only arrays and lists it made itself (a name of yours)")
+                self.refuse(
+                    statement,
+                    f"assigning into {_snippet(target)}",
+                    "an answer may change only arrays and lists it made itself (a name of yours)",
+                )
             elif base.id in self.context.setup_names or base.id in self.context.test_names:
                 if base.id not in self.context.own_names:
                     self.refuse(statement, f"assigning into `{base.id}`", "the notebook defines it, not your answer")
@@ -275,7 +297,9 @@ class _Checker:
                 if isinstance(item, ast.Name) and item.id in ("BaseException",):
                     names.append(f"`except {item.id}`")
         for construct in names:
-            self.refuse(node, construct, "it would also catch the grader's time limit: catch Exception or a precise error")
+            self.refuse(
+                node, construct, "it would also catch the grader's time limit: catch Exception or a precise error"
+            )
 
     def _format(self, node: ast.Attribute) -> None:
         # str.format reads attributes and items named in its fields ("{0.f_back}"): a literal may only
@@ -287,11 +311,11 @@ class _Checker:
                 fields = []
             for name in fields:
                 if any(ch in name for ch in ".["):
-                    self.refuse(node, f"the format field `{{{name}}}`",
-                                "format fields may not read attributes or items; use an f-string")
-
-    def _bare_library_name(self, node: ast.Name) -> None:
-        pass  # setup names are judged once per scope, in _setup_name
+                    self.refuse(
+                        node,
+                        f"the format field `{{{name}}}`",
+                        "format fields may not read attributes or items; use an f-string",
+                    )
 
 
 def _chain(node: ast.Attribute) -> tuple[ast.Name | None, list[str]]:
@@ -308,11 +332,13 @@ def _first_use(tree: ast.Module, name: str, table) -> ast.AST | None:
     """The first node that names ``name`` (for the line of a refusal), inside the table's own lines."""
     best = None
     for node in ast.walk(tree):
-        hit = (isinstance(node, ast.Name) and node.id == name) or (
-            isinstance(node, (ast.FunctionDef, ast.ClassDef, ast.AsyncFunctionDef)) and node.name == name) or (
-            isinstance(node, ast.arg) and node.arg == name) or (
-            isinstance(node, ast.alias) and (node.asname or node.name.partition(".")[0]) == name) or (
-            isinstance(node, (ast.Global, ast.Nonlocal)) and name in node.names)
+        hit = (
+            (isinstance(node, ast.Name) and node.id == name)
+            or (isinstance(node, (ast.FunctionDef, ast.ClassDef, ast.AsyncFunctionDef)) and node.name == name)
+            or (isinstance(node, ast.arg) and node.arg == name)
+            or (isinstance(node, ast.alias) and (node.asname or node.name.partition(".")[0]) == name)
+            or (isinstance(node, (ast.Global, ast.Nonlocal)) and name in node.names)
+        )
         if hit and hasattr(node, "lineno") and node.lineno >= table.get_lineno():
             if best is None or node.lineno < best.lineno:
                 best = node
@@ -353,8 +379,11 @@ class _Rewriter(ast.NodeTransformer):
             return node
         if isinstance(node.value, ast.Constant) and isinstance(node.value.value, str):
             return node  # "literal".format: its fields were checked
-        call = ast.Call(ast.Name(ATTRIBUTE, ast.Load()),
-                        [node.value, ast.Constant(node.attr), ast.Constant(self.site), ast.Constant(node.lineno)], [])
+        call = ast.Call(
+            ast.Name(ATTRIBUTE, ast.Load()),
+            [node.value, ast.Constant(node.attr), ast.Constant(self.site), ast.Constant(node.lineno)],
+            [],
+        )
         return ast.copy_location(call, node)
 
     def _parameters(self, args: ast.arguments) -> list[str]:
@@ -366,21 +395,31 @@ class _Rewriter(ast.NodeTransformer):
         self.generic_visit(node)
         names = self._parameters(node.args)
         if names:
-            copy = ast.Assign([ast.Tuple([ast.Name(n, ast.Store()) for n in names], ast.Store())],
-                              ast.Call(ast.Name(COPY, ast.Load()), [ast.Name(n, ast.Load()) for n in names], []))
-            docstring = (node.body[:1] if node.body and isinstance(node.body[0], ast.Expr)
-                         and isinstance(node.body[0].value, ast.Constant) else [])
-            node.body = [*docstring, ast.copy_location(copy, node.body[0]), *node.body[len(docstring):]]
+            copy = ast.Assign(
+                [ast.Tuple([ast.Name(n, ast.Store()) for n in names], ast.Store())],
+                ast.Call(ast.Name(COPY, ast.Load()), [ast.Name(n, ast.Load()) for n in names], []),
+            )
+            docstring = (
+                node.body[:1]
+                if node.body and isinstance(node.body[0], ast.Expr) and isinstance(node.body[0].value, ast.Constant)
+                else []
+            )
+            node.body = [*docstring, ast.copy_location(copy, node.body[0]), *node.body[len(docstring) :]]
         return node
 
     def visit_Lambda(self, node: ast.Lambda):
         self.generic_visit(node)
         names = self._parameters(node.args)
         if names:
-            copies = [ast.NamedExpr(ast.Name(n, ast.Store()),
-                                    ast.Subscript(ast.Call(ast.Name(COPY, ast.Load()), [ast.Name(n, ast.Load())], []),
-                                                  ast.Constant(0), ast.Load()))
-                      for n in names]
+            copies = [
+                ast.NamedExpr(
+                    ast.Name(n, ast.Store()),
+                    ast.Subscript(
+                        ast.Call(ast.Name(COPY, ast.Load()), [ast.Name(n, ast.Load())], []), ast.Constant(0), ast.Load()
+                    ),
+                )
+                for n in names
+            ]
             node.body = ast.Subscript(ast.Tuple([*copies, node.body], ast.Load()), ast.Constant(-1), ast.Load())
         return node
 

@@ -30,8 +30,7 @@ class GradeInFreshProcess(NbGraderPreprocessor):
     """
 
     timeout = Integer(30, help="seconds a cell may run in the grading process").tag(config=True)
-    startup_timeout = Integer(60, help="seconds allowed, beyond the cells' own, to start the process").tag(
-        config=True)
+    startup_timeout = Integer(60, help="seconds allowed, beyond the cells' own, to start the process").tag(config=True)
     max_output = Integer(200_000, help="characters of a cell's printed output kept").tag(config=True)
     python = Unicode(sys.executable, help="the Python that runs the grading process").tag(config=True)
 
@@ -41,8 +40,7 @@ class GradeInFreshProcess(NbGraderPreprocessor):
         path = os.path.join(coursedir.format_path(coursedir.source_directory, ".", assignment), f"{notebook}.ipynb")
         source = nbformat.read(path, as_version=4)
         job = _runner.build_job(source, nb, timeout=self.timeout, max_output=self.max_output)
-        outcome = _runner.run(job, python=self.python, course_root=coursedir.root,
-                              startup_timeout=self.startup_timeout)
+        outcome = _runner.run(job, python=self.python, course_root=coursedir.root, startup_timeout=self.startup_timeout)
         self.log.info("Graded %s/%s in a fresh process in %.1f s", assignment, notebook, outcome.seconds)
         refused = {}
         for grade_id, record in outcome.answers.items():
@@ -74,9 +72,13 @@ class GradeInFreshProcess(NbGraderPreprocessor):
             outputs.append(new_output("error", ename="GradingProcessError", evalue=why, traceback=[why]))
         elif record["error"] is not None:
             error = record["error"]
-            outputs.append(new_output("error", ename=error["ename"], evalue=error["evalue"],
-                                      traceback=error["traceback"]))
+            outputs.append(
+                new_output("error", ename=error["ename"], evalue=error["evalue"], traceback=error["traceback"])
+            )
         elif record.get("result") is not None:
-            outputs.append(new_output("execute_result", data={"text/plain": record["result"]},
-                                      execution_count=cell.get("execution_count")))
+            outputs.append(
+                new_output(
+                    "execute_result", data={"text/plain": record["result"]}, execution_count=cell.get("execution_count")
+                )
+            )
         return outputs

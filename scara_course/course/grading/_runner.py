@@ -65,8 +65,14 @@ class Outcome:
     stopped: str | None = None
 
 
-def run(job: dict, *, python: str = sys.executable, course_root=None, startup_timeout: float = 60,
-        extra_env: dict | None = None) -> Outcome:
+def run(
+    job: dict,
+    *,
+    python: str = sys.executable,
+    course_root=None,
+    startup_timeout: float = 60,
+    extra_env: dict | None = None,
+) -> Outcome:
     """Run the job in a new process and read its results (cells it never finished are missing)."""
     import time
 
@@ -77,16 +83,21 @@ def run(job: dict, *, python: str = sys.executable, course_root=None, startup_ti
         pass  # the tests that need it fail with the message saying how to set one
     outcome = Outcome()
     with tempfile.TemporaryDirectory(prefix="scara-grading-") as folder:
-        env.update(MPLBACKEND="Agg", SCARA_COURSE_STUDENT_DIR=folder,
-                   **(extra_env or {}))
+        env.update(MPLBACKEND="Agg", SCARA_COURSE_STUDENT_DIR=folder, **(extra_env or {}))
         job_path, results_path = os.path.join(folder, "job.json"), os.path.join(folder, "results.jsonl")
         with open(job_path, "w", encoding="utf-8") as handle:
             json.dump(job, handle)
         budget = startup_timeout + job["timeout"] * max(1, len(job["cells"]))
         start = time.perf_counter()
-        process = subprocess.Popen([python, "-m", "scara_course.course.grading._child", job_path, results_path],
-                                   cwd=folder, env=env, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
-                                   stderr=subprocess.PIPE, text=True)
+        process = subprocess.Popen(
+            [python, "-m", "scara_course.course.grading._child", job_path, results_path],
+            cwd=folder,
+            env=env,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
         try:
             _, stderr = process.communicate(timeout=budget)
         except subprocess.TimeoutExpired:

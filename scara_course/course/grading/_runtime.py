@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import copy as _copy
 import importlib
-import inspect
 import types
 from dataclasses import dataclass, field
 
@@ -32,8 +31,14 @@ DENIED_ATTRIBUTES = {
     "dump": "it writes files",
     "dumps": "it pickles objects",
 }
-_FRAME_TYPES = (types.FrameType, types.TracebackType, types.CodeType, types.GeneratorType,
-                types.CoroutineType, types.AsyncGeneratorType)
+_FRAME_TYPES = (
+    types.FrameType,
+    types.TracebackType,
+    types.CodeType,
+    types.GeneratorType,
+    types.CoroutineType,
+    types.AsyncGeneratorType,
+)
 _FUNCTION_TYPES = (types.FunctionType, types.MethodType, types.BuiltinFunctionType, types.LambdaType)
 
 
@@ -72,8 +77,10 @@ def _class_has(cls: type, attr: str) -> bool:
     """Whether instances of cls have attr: on the class, or declared (a dataclass field, an annotation, a slot)."""
     if hasattr(cls, attr):
         return True
-    return any(attr in getattr(klass, "__annotations__", {}) or attr in getattr(klass, "__slots__", ())
-               for klass in cls.__mro__)
+    return any(
+        attr in getattr(klass, "__annotations__", {}) or attr in getattr(klass, "__slots__", ())
+        for klass in cls.__mro__
+    )
 
 
 @dataclass
@@ -106,8 +113,6 @@ class Allowances:
                 raise ValueError(f"allow entry {entry!r}: {'.'.join(parts[:used])} has no {rest[0]!r}")
             names.add(entry)
             canonical = _canonical(value) if not rest else f"{_canonical(value)}.{rest[0]}"
-            if not rest and isinstance(value, (types.FunctionType, property)) and "." in getattr(value, "__qualname__", ""):
-                canonical = _canonical(value)
             if canonical:
                 names.add(canonical)
         return cls(tuple(written), frozenset(names))
@@ -133,8 +138,10 @@ def module_attribute_verdict(module: types.ModuleType, attr: str) -> str | None:
     if attr.startswith("_"):
         return "private attributes are not part of what you may use"
     if module.__name__.startswith("numpy") and attr in DENIED_NUMPY:
-        return (f"numpy.{attr} is outside the part of numpy an answer may use (files, C memory, masked and record "
-                "arrays, numpy's own machinery)")
+        return (
+            f"numpy.{attr} is outside the part of numpy an answer may use (files, C memory, masked and record "
+            "arrays, numpy's own machinery)"
+        )
     value = getattr(module, attr, None)
     if isinstance(value, types.ModuleType) and value.__name__ not in ALLOWED_MODULES:
         return f"{value.__name__} is not one of the modules an answer may use"
@@ -271,10 +278,3 @@ def copy_arguments(*values):
             value = _copy.deepcopy(value)
         out.append(value)
     return tuple(out)
-
-
-def signature_of(func) -> str:
-    try:
-        return str(inspect.signature(func))
-    except (TypeError, ValueError):
-        return "(...)"
