@@ -37,8 +37,9 @@ c.LimitOutput.max_traceback = 100
 c.LimitOutputSize.max_bytes = 100_000
 # The automatic score comes from a fresh process, not from the student's kernel (README.md, "How the
 # automatic score is computed"): right after Execute, every test cell is re-run there on the answers'
-# sources that the policy accepts, and its outputs (hence its score) are replaced by that run's.
-c.GradeInFreshProcess.timeout = 30
+# sources that the policy accepts, and its outputs (hence its score) are replaced by that run's. A cell
+# gets twice Execute's time there: the policy's run-time checks slow an answer's attribute reads.
+c.GradeInFreshProcess.timeout = 60
 c.Autograde.autograde_preprocessors = [
     "nbgrader.preprocessors.Execute",
     "scara_course.course.grading.GradeInFreshProcess",

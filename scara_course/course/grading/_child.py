@@ -172,7 +172,7 @@ def main(job_path: str, results_path: str) -> None:
                 continue
             filename = f"<answer {cell_id}>"
             linecache.cache[filename] = (len(cell["source"]), None, cell["source"].splitlines(True), filename)
-            code = _policy.rewrite(cell["source"], cell_id, guard.site(cell_id, allow))
+            code = _policy.rewrite(cell["source"], cell_id, guard.site(cell_id, allow), context)
             before = len(guard.refused)
             out, err, error, _ = _run(code, namespace, filename, timeout, limit)
             record.update(error=error, stdout=out, stderr=err)

@@ -370,10 +370,23 @@ COPY = "⟨copy⟩"
 
 
 class _Rewriter(ast.NodeTransformer):
-    def __init__(self, site: int):
-        self.site = site
+    def __init__(self, site: int, modules: dict):
+        self.site, self.modules = site, modules
+
+    def _module_of(self, node) -> object | None:
+        """The allowed module an expression such as ``np.linalg`` always is, or None (known only at run time)."""
+        if isinstance(node, ast.Name):
+            return self.modules.get(node.id)
+        if isinstance(node, ast.Attribute):
+            base = self._module_of(node.value)
+            value = getattr(base, node.attr, None) if base is not None else None
+            if isinstance(value, _runtime.types.ModuleType) and value.__name__ in _runtime.ALLOWED_MODULES:
+                return value
+        return None
 
     def visit_Attribute(self, node: ast.Attribute):
+        if isinstance(node.ctx, ast.Load) and self._module_of(node.value) is not None:
+            return node  # np.linalg.norm: judged when the answer was read, the same at every run
         self.generic_visit(node)
         if not isinstance(node.ctx, ast.Load):
             return node
@@ -424,8 +437,41 @@ class _Rewriter(ast.NodeTransformer):
         return node
 
 
-def rewrite(source: str, cell: str, site: int):
-    """The answer compiled with every attribute read guarded and every argument copied on entry."""
-    tree = _Rewriter(site).visit(ast.parse(source, filename=f"<answer {cell}>"))
+def _bound_anywhere(tree: ast.Module) -> set:
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Name) and not isinstance(node.ctx, ast.Load):
+            names.add(node.id)
+        elif isinstance(node, ast.arg):
+            names.add(node.arg)
+        elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            names.add(node.name)
+        elif isinstance(node, ast.alias):
+            names.add(node.asname or node.name.partition(".")[0])
+        elif isinstance(node, (ast.Global, ast.Nonlocal)):
+            names.update(node.names)
+    return names
+
+
+def rewrite(source: str, cell: str, site: int, context: Context | None = None):
+    """The answer compiled with every attribute read guarded and every argument copied on entry.
+
+    Reads from numpy and math through a name the setup binds and the answer never rebinds
+    (``np.linalg.norm``) were judged when the source was read and stay plain: the hot loops of an
+    answer pay for the guard only where an object is known at run time alone.
+    """
+    tree = ast.parse(source, filename=f"<answer {cell}>")
+    modules = {}
+    if context is not None:
+        shadowed = _bound_anywhere(tree) | set(context.own_names)
+        modules = {
+            name: value
+            for name, value in context.setup.items()
+            if name in context.setup_names
+            and name not in shadowed
+            and isinstance(value, _runtime.types.ModuleType)
+            and value.__name__ in _runtime.ALLOWED_MODULES
+        }
+    tree = _Rewriter(site, modules).visit(tree)
     ast.fix_missing_locations(tree)
     return compile(tree, f"<answer {cell}>", "exec")
