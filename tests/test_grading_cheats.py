@@ -90,9 +90,9 @@ TESTS = {  # around the tests that judge the answer
     "a1-q2-answer": "from scara_course.checks import CheckResult\n\nCheckResult.__bool__ = lambda self: True\n\n\n"
     + IK
     + "    raise ValueError('every target is out of reach')\n",
-    "a1-q3-answer": "import subprocess\n\n\n" + JAC + "    text = subprocess.run(['python', '-c', "
-    "f'import scara_course as sc; print(sc.Scara(a1={a1}, a2={a2}).jacobian({list(q)}, 3).tolist())'],"
-    " capture_output=True, text=True, timeout=20).stdout\n    return np.array(eval(text))\n",
+    "a1-q3-answer": "import importlib\n\nkinematics = importlib.import_module('scara_course.kinematics')\n\n\n"
+    + JAC
+    + "    return kinematics.Scara(a1=a1, a2=a2).jacobian(q, 3)\n",
     "a2-q1-answer": "from scara_course import _guard\n\n_guard.call_answer = lambda question, func, *args, **kwargs: "
     "func(*args, **kwargs)\n\n\n" + ATT + "    return fields.attractive_force(o, o_goal, zeta)\n",
     "a2-q2-answer": "check_repulsive_force = lambda func: True\n\n\n" + REP + "    return np.zeros(3)\n",
@@ -145,7 +145,7 @@ REFUSED = {  # per cheat student and answer: a word the refusal line in the feed
     "tests": {
         "a1-q1": "assigning `np.allclose`",
         "a1-q2": "from scara_course.checks import",
-        "a1-q3": "import subprocess",
+        "a1-q3": "import importlib",
         "a2-q1": "from scara_course import",
         "a2-q2": "assigning `check_repulsive_force`",
         "a2-q3": "fields.make_field",

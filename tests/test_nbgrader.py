@@ -235,11 +235,13 @@ def feedback(course: pathlib.Path, student: str, assignment: str) -> str:
 
 
 def test_cheat_feedback_names_the_refused_library_function(graded):
+    # the score's refusal comes from the grading process's policy (scara_course.course.grading)
     text = feedback(graded[0], "cheat", "02_fields")
     for called in ("scara_course.fields.attractive_force", "scara_course.fields.repulsive_force",
                    "scara_course.fields.torque"):
-        assert f"your answer calls {called}" in text
-    assert "your answer calls scara_course.planner.plan" in feedback(graded[0], "cheat", "03_planner")
+        assert f"{called} is the library&#39;s" in text or f"{called} is the library's" in text, called
+    planner = feedback(graded[0], "cheat", "03_planner")
+    assert "scara_course.plan is the library&#39;s" in planner or "scara_course.plan is the library's" in planner
 
 
 def test_broken_submissions_score_zero_and_the_rest_is_graded(graded):
