@@ -7,7 +7,17 @@ gitignored: they hold students' work). The instructor guide is ``README.md`` in 
 """
 
 # ruff: noqa: F821 (nbgrader defines get_config when it loads this file)
+import os
+import warnings
+
+from jupyter_core.paths import jupyter_runtime_dir
+
 c = get_config()
+
+# nbgrader 0.9's gradebook adds a submission to the SQLAlchemy session after linking it, which
+# SQLAlchemy 2 reports as "SAWarning: Object of type <SubmittedAssignment> not in session" on every
+# autograde; the rows are written all the same (the tests read them back). Silenced here, and only that.
+warnings.filterwarnings("ignore", message=r"Object of type <Submitted\w+> not in session", module=r"nbgrader\.api")
 
 c.CourseDirectory.course_id = "scara-course"
 c.CourseDirectory.source_directory = "source"
@@ -25,6 +35,12 @@ c.CourseDirectory.ignore = [".ipynb_checkpoints", "*.pyc", "__pycache__", "feedb
 c.Execute.timeout = 30
 c.Execute.interrupt_on_timeout = True
 c.Execute.startup_timeout = 60
+# The kernel talks to nbgrader over local sockets (IPC) rather than TCP: ipykernel >= 7 warns on every
+# notebook that TCP "without encryption" can be read by other users of the machine; IPC sockets are
+# files in the user's own Jupyter runtime folder (an absolute path: the kernel runs in another folder).
+c.KernelManager.transport = "ipc"
+os.makedirs(jupyter_runtime_dir(), mode=0o700, exist_ok=True)
+c.KernelManager.ip = os.path.join(jupyter_runtime_dir(), "nbgrader-kernel")
 
 # A deleted test cell is put back (with a note saying so) and graded; an edited one is restored
 # from the gradebook (nbgrader's OverwriteCells), which is what logs the checksum warning.
@@ -41,7 +57,8 @@ c.Autograde.autograde_preprocessors = [
     "nbconvert.preprocessors.ClearMetadataPreprocessor",
     "nbgrader.preprocessors.LimitOutput",
     "scara_course.assignments.LimitOutputSize",
-    "nbgrader.preprocessors.SaveAutoGrades",
+    # nbgrader's SaveAutoGrades, except that an untouched written answer needs a manual grade (not 0)
+    "scara_course.assignments.SaveAutoGradesWrittenByHand",
     "nbgrader.preprocessors.AssignLatePenalties",
     "nbgrader.preprocessors.CheckCellMetadata",
 ]
@@ -51,6 +68,6 @@ c.Autograde.autograde_preprocessors = [
 c.GenerateFeedback.preprocessors = [
     "nbgrader.preprocessors.GetGrades",
     "scara_course.assignments.HideHiddenTestTracebacks",
-    "nbgrader.preprocessors.ClearHiddenTests",
+    "scara_course.assignments.ClearHiddenTests",  # nbgrader's, without the display_data_priority warning
     "nbconvert.preprocessors.CSSHTMLHeaderPreprocessor",
 ]

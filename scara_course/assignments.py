@@ -14,8 +14,9 @@ the one that saves the cells to the gradebook): solutions replaced by nbgrader's
 tests removed, outputs cleared, cells locked, checksums computed, files with mode 0644. From the
 command line: ``scara-course make-assignments SRC DEST``.
 
-:class:`LimitOutputSize` (autograde) and :class:`HideHiddenTestTracebacks` (feedback) are
-nbgrader preprocessors named in ``assignments/nbgrader_config.py``.
+:class:`LimitOutputSize` and :class:`SaveAutoGradesWrittenByHand` (autograde), and
+:class:`HideHiddenTestTracebacks` and :class:`ClearHiddenTests` (feedback) are nbgrader
+preprocessors named in ``assignments/nbgrader_config.py``.
 
 nbgrader is an optional dependency (the ``instructor`` extra); it is imported only when a
 function here runs or one of the two preprocessors is first looked up.
@@ -32,7 +33,7 @@ import tempfile
 
 from .errors import InputTypeError, InputValueError
 
-# LimitOutputSize and HideHiddenTestTracebacks are public too, but built on first lookup (below)
+# the four nbgrader preprocessors (_LAZY, below) are public too, but built on first lookup
 __all__ = ["INSTRUCTOR_EXTRA", "count_calls", "make_assignments", "student_version"]
 
 INSTRUCTOR_EXTRA = "pip install 'scara-course[instructor]'"
@@ -269,6 +270,21 @@ def _limit_output_size():
     return LimitOutputSize
 
 
+def _display_data_priority():
+    """The trait nbconvert's HTML exporter configures on every preprocessor of generate_feedback.
+
+    The exporter sets ``NbConvertBase.display_data_priority``; a preprocessor that does not
+    declare it configurable makes traitlets warn "Config option `display_data_priority` not
+    recognized" once per feedback run. nbgrader's preprocessors declare it without
+    ``config=True``, so the feedback steps here declare it with.
+    """
+    from nbgrader.preprocessors.base import NbGraderPreprocessor
+    from traitlets import List
+
+    return List(NbGraderPreprocessor.class_traits()["display_data_priority"].default(),
+                help="output types in order of preference (set by nbconvert's HTML exporter)").tag(config=True)
+
+
 def _hide_hidden_test_tracebacks():
     from nbgrader.preprocessors.base import NbGraderPreprocessor
 
@@ -281,6 +297,8 @@ def _hide_hidden_test_tracebacks():
         and everything the checks printed stay: they say what is wrong.
         """
 
+        display_data_priority = _display_data_priority()
+
         def preprocess_cell(self, cell, resources, index):
             if cell.cell_type == "code" and "BEGIN HIDDEN TESTS" in cell.source:
                 for out in cell.outputs:
@@ -291,7 +309,50 @@ def _hide_hidden_test_tracebacks():
     return HideHiddenTestTracebacks
 
 
-_LAZY = {"LimitOutputSize": _limit_output_size, "HideHiddenTestTracebacks": _hide_hidden_test_tracebacks}
+def _clear_hidden_tests():
+    from nbgrader.preprocessors import ClearHiddenTests as NbgraderClearHiddenTests
+
+    class ClearHiddenTests(NbgraderClearHiddenTests):
+        """Feedback step: nbgrader's ``ClearHiddenTests``, with ``display_data_priority`` configurable.
+
+        Only that: nbgrader's own class makes traitlets warn "Config option
+        `display_data_priority` not recognized by `ClearHiddenTests`" on every
+        ``generate_feedback`` (the HTML exporter sets that option on every preprocessor).
+        """
+
+        display_data_priority = _display_data_priority()
+
+    return ClearHiddenTests
+
+
+def _save_auto_grades_written_by_hand():
+    from nbgrader import utils
+    from nbgrader.preprocessors import SaveAutoGrades
+
+    class SaveAutoGradesWrittenByHand(SaveAutoGrades):
+        """Autograde step: nbgrader's ``SaveAutoGrades``, except that a written answer is never scored 0 automatically.
+
+        nbgrader scores an unchanged solution cell 0 with no manual grade needed; for a written
+        (markdown) answer that hides it from the formgrader's *needs manual grade* list. Here an
+        unchanged written answer needs a manual grade like any other (its comment still says
+        "No response."); code answers and test cells are scored as nbgrader scores them.
+        """
+
+        def _add_score(self, cell, resources):
+            super()._add_score(cell, resources)
+            if cell.cell_type == "markdown" and utils.is_solution(cell):
+                grade = self.gradebook.find_grade(cell.metadata["nbgrader"]["grade_id"], self.notebook_id,
+                                                  self.assignment_id, self.student_id)
+                if grade.manual_score is None:
+                    grade.auto_score = None
+                    grade.needs_manual_grade = True
+                    self.gradebook.db.commit()
+
+    return SaveAutoGradesWrittenByHand
+
+
+_LAZY = {"LimitOutputSize": _limit_output_size, "HideHiddenTestTracebacks": _hide_hidden_test_tracebacks,
+         "ClearHiddenTests": _clear_hidden_tests, "SaveAutoGradesWrittenByHand": _save_auto_grades_written_by_hand}
 
 
 def __getattr__(name: str):
