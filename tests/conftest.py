@@ -10,6 +10,14 @@ import pytest
 from scara_course import seed_free, seed_obstacles
 
 
+def pytest_configure(config):
+    """A grading secret for the test run (the hidden tests draw their inputs from it), unless one is set.
+
+    Set in the environment, so that nbval's kernels (started by this process) see it too.
+    """
+    os.environ.setdefault("SCARA_COURSE_GRADING_SECRET", "scara-course test suite: not a real secret")
+
+
 @pytest.fixture(scope="session")
 def free_plan():
     """The report's obstacle-free run (section 4.1)."""

@@ -101,14 +101,17 @@ def test_check_cells_and_stubs_are_in_place(path, students):
         if m.get("grade") and before.cell_type == "code":  # a test cell: its visible part is kept verbatim
             visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", before.source, flags=re.S)
             assert after.source.strip() == visible.strip()
-            assert "check_" in after.source or "assert" in after.source
+            hidden_only = after.source.startswith("# hidden: ") and "\n" not in after.source.strip()
+            assert "check_" in after.source or "assert" in after.source.lower() or hidden_only, after.source
         elif m.get("solution"):
             stub = "raise NotImplementedError()" if before.cell_type == "code" else "YOUR ANSWER HERE"
             assert stub in after.source
         else:
             assert after.source == before.source
     checks = [c for c in student.cells if meta(c).get("grade") and "check_" in c.source]
-    assert len(checks) >= 2
+    # 04's questions (stuck test, walk, floating points) and the capstone have no check in the course's
+    # notebooks: their test cells assert against the library's own numbers instead
+    assert len(checks) >= (0 if path.stem in ("04_minima", "06_capstone") else 2)
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
@@ -125,9 +128,12 @@ def test_student_versions_are_clean_and_fail_their_tests(path, students, capsys)
             exec(compile(cell.source, path.name, "exec"), namespace)
         except (AssertionError, NotImplementedError, NameError):
             failed += meta(cell).get("grade", False)
-    tests = sum(1 for c in student.cells if c.cell_type == "code" and meta(c).get("grade"))
+    # every test cell with visible tests fails; one whose tests are all hidden is a comment in the release
+    tests = sum(1 for c in student.cells if c.cell_type == "code" and meta(c).get("grade")
+                and not c.source.startswith("# hidden: "))
     assert failed == tests
-    assert "not attempted yet" in capsys.readouterr().out
+    if path.stem not in ("04_minima", "06_capstone"):  # the two without a course check (see above)
+        assert "not attempted yet" in capsys.readouterr().out
 
 
 def test_errors_name_the_argument(tmp_path):
@@ -257,57 +263,100 @@ def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
     assert len(step.preprocess_cell(visible, {}, 0)[0].outputs[0].traceback) == 3  # nothing to hide
 
 
-# answers that pass the visible tests but not the hidden ones: what the hidden tests are for
+# answers right everywhere but one edge case: that test cell fails (with its hidden tests), every other
+# test cell of the question passes, so the student loses that cell's share only
 OVERFITTED = {
-    # only the outer edge of the annulus is checked: the course arm (a1 = a2) has no inner hole
-    ("01_fk_ik", "a1-q2"): "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-                           "    x, y, z = p\n"
-                           "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
-                           "        raise ValueError('outside the annulus')\n"
-                           "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
-                           "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
-                           "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
-                           "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])",
-    ("02_fields", "a2-q3"): "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-                            "    course = sc.Scara()\n"  # not the notebook's `arm`
-                            "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
-                            "    for k, i in enumerate((2, 3)):\n"
-                            "        force = attractive_force(here[i], there[i], zeta[k])\n"
-                            "        for b in obstacles:\n"
-                            "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
-                            "        total = total + course.jacobian(q, i).T @ force\n"
-                            "    return total",
+    # no ValueError inside the inner edge of the annulus: the course arm (a1 = a2) has no hole
+    ("01_fk_ik", "a1-q2-tests-inner-edge"): "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
+                                            "    x, y, z = p\n"
+                                            "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
+                                            "        raise ValueError('outside the annulus')\n"
+                                            "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
+                                            "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
+                                            "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
+                                            "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])",
+    # the report's arm built inside the answer instead of the notebook's `arm`
+    ("02_fields", "a2-q3-tests-other-arm"): "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
+                                            "    course = sc.Scara()\n"
+                                            "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
+                                            "    for k, i in enumerate((2, 3)):\n"
+                                            "        force = attractive_force(here[i], there[i], zeta[k])\n"
+                                            "        for b in obstacles:\n"
+                                            "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
+                                            "        total = total + course.jacobian(q, i).T @ force\n"
+                                            "    return total",
     # a do-while loop: always one step, even with max_iters = 0 or at the goal already
-    ("03_planner", "a3-q2"): "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
-                             "    eps = 2 * alpha if eps is None else eps\n"
-                             "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
-                             "    field = fields.make_field(goal, obstacles)\n"
-                             "    path = [np.asarray(start, dtype=float)]\n"
-                             "    while True:\n"
-                             "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
-                             "        near = np.linalg.norm(joint_difference(path[-1], goal)) < eps\n"
-                             "        if len(path) > max_iters or near:\n"
-                             "            return np.array(path)",
+    ("03_planner", "a3-q2-tests-edges"): "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
+                                         "    eps = 2 * alpha if eps is None else eps\n"
+                                         "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
+                                         "    field = fields.make_field(goal, obstacles)\n"
+                                         "    path = [np.asarray(start, dtype=float)]\n"
+                                         "    while True:\n"
+                                         "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
+                                         "        near = np.linalg.norm(joint_difference(path[-1], goal)) < eps\n"
+                                         "        if len(path) > max_iters or near:\n"
+                                         "            return np.array(path)",
+    # the angles compared without the wrap: a full turn of theta1 counts as progress
+    ("04_minima", "a4-q1-tests-edges"): "def is_stuck(path, window, progress, alpha):\n"
+                                        "    path = np.asarray(path, dtype=float)\n"
+                                        "    if len(path) < window + 1:\n        return False\n"
+                                        "    return bool(np.linalg.norm(path[-1] - path[-1 - window]) < progress * window * alpha)",
+    # s = (b - a) . (p - a) / |b - a|^2 with no guard: 0 / 0 on the quill at d3 = 0
+    ("04_minima", "a4-q3-tests-edges"): "def floating_torque(q, obstacles, eta_body=0.5, rho0=0.2):\n"
+                                        "    body, total = arm.body_points(q), np.zeros(3)\n"
+                                        "    for j, segment in enumerate(('column', 'link1', 'link2', 'quill')):\n"
+                                        "        a, d = body[j], body[j + 1] - body[j]\n"
+                                        "        for b in np.asarray(obstacles, dtype=float).reshape(-1, 3):\n"
+                                        "            with np.errstate(all='ignore'):\n"
+                                        "                s = float(np.clip((b - a) @ d / (d @ d), 0.0, 1.0))\n"
+                                        "            offset = a + s * d - b\n"
+                                        "            rho = np.linalg.norm(offset)\n"
+                                        "            if not rho > rho0:\n"
+                                        "                force = eta_body * (1 / rho - 1 / rho0) / rho**3 * offset\n"
+                                        "                total = total + arm.link_point_jacobian(q, segment, s).T @ force\n"
+                                        "    return total",
+    # the goal itself not special-cased: 0 ** (n - 2) * 0 is fine for n = 2, but e / |e| is 0 / 0
+    ("05_search", "a5-q1-tests-edges"): "def goal_aware_force(o, o_goal, b, eta, rho0, goal_power):\n"
+                                        "    o, o_goal, b = (np.asarray(v, dtype=float) for v in (o, o_goal, b))\n"
+                                        "    offset, e = o - b, o - o_goal\n"
+                                        "    rho, length = np.linalg.norm(offset), np.linalg.norm(e)\n"
+                                        "    if rho >= rho0:\n        return np.zeros(3)\n"
+                                        "    bracket = 1 / rho - 1 / rho0\n"
+                                        "    classic = eta * bracket / rho**3 * offset\n"
+                                        "    with np.errstate(all='ignore'):\n"
+                                        "        pull = goal_power / 2 * eta * bracket**2 * length**(goal_power - 1) * e / length\n"
+                                        "    return length**goal_power * classic - pull",
 }
 
 
-@pytest.mark.parametrize("where", sorted(OVERFITTED), ids=["-".join(k) for k in sorted(OVERFITTED)])
-def test_hidden_tests_catch_what_the_visible_ones_let_through(where):
-    assignment, question = where
+def _cells(assignment):
     nb = nbformat.read(str(SOURCE / assignment / f"{assignment}.ipynb"), as_version=4)
+    return [c for c in nb.cells if c.cell_type == "code"]
+
+
+@pytest.mark.parametrize("where", sorted(OVERFITTED), ids=[k[1] for k in sorted(OVERFITTED)])
+def test_one_missed_edge_case_fails_only_its_test_cell(where, monkeypatch, tmp_path):
+    assignment, missed = where
+    question = missed.split("-tests")[0]
     namespace: dict = {}
-    for cell in nb.cells:
-        if cell.cell_type != "code":
-            continue
+    results = {}
+    for cell in _cells(assignment):
         gid = meta(cell)["grade_id"]
-        if gid == f"{question}-answer":
-            exec(compile(OVERFITTED[where], gid, "exec"), namespace)
-        elif gid == f"{question}-tests":
-            visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", cell.source, flags=re.S)
-            exec(compile(visible, gid, "exec"), namespace)  # the visible tests pass...
-            with pytest.raises(AssertionError):
-                exec(compile(cell.source, gid, "exec"), namespace)  # ...the hidden ones do not
-            return
-        else:
-            exec(compile(cell.source, gid, "exec"), namespace)
-    raise AssertionError(f"no test cell {question}-tests")
+        if gid.endswith("-work"):
+            continue
+        source = OVERFITTED[where] if gid == f"{question}-answer" else cell.source
+        if not gid.startswith(f"{question}-tests"):
+            exec(compile(MARKERS_RE.sub("", source), gid, "exec"), namespace)
+            continue
+        visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", source, flags=re.S)
+        exec(compile(visible, gid, "exec"), namespace)  # every visible test passes...
+        try:
+            exec(compile(source, gid, "exec"), namespace)
+            results[gid] = True
+        except Exception:  # an AssertionError, or the library refusing a NaN: nbgrader scores the cell 0 either way
+            results[gid] = False
+    assert results.pop(missed) is False, f"{missed} should catch the missed edge case"
+    assert results and all(results.values()), results  # ...and the question's other test cells all pass
+
+
+MARKERS_RE = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
