@@ -315,16 +315,15 @@ OVERFITTED = {
                                         "                force = eta_body * (1 / rho - 1 / rho0) / rho**3 * offset\n"
                                         "                total = total + arm.link_point_jacobian(q, segment, s).T @ force\n"
                                         "    return total",
-    # the goal itself not special-cased: 0 ** (n - 2) * 0 is fine for n = 2, but e / |e| is 0 / 0
+    # the goal itself not special-cased: |e|^(n - 2) e is 0 at e = 0 for n = 2 (0 ** 0 = 1), NaN for n < 2
     ("05_search", "a5-q1-tests-edges"): "def goal_aware_force(o, o_goal, b, eta, rho0, goal_power):\n"
                                         "    o, o_goal, b = (np.asarray(v, dtype=float) for v in (o, o_goal, b))\n"
                                         "    offset, e = o - b, o - o_goal\n"
                                         "    rho, length = np.linalg.norm(offset), np.linalg.norm(e)\n"
-                                        "    if rho >= rho0:\n        return np.zeros(3)\n"
+                                        "    if rho > rho0:\n        return np.zeros(3)\n"
                                         "    bracket = 1 / rho - 1 / rho0\n"
                                         "    classic = eta * bracket / rho**3 * offset\n"
-                                        "    with np.errstate(all='ignore'):\n"
-                                        "        pull = goal_power / 2 * eta * bracket**2 * length**(goal_power - 1) * e / length\n"
+                                        "    pull = goal_power / 2 * eta * bracket**2 * length**(goal_power - 2) * e\n"
                                         "    return length**goal_power * classic - pull",
 }
 
