@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import pathlib
 import re
 import sys
@@ -359,3 +360,44 @@ def test_one_missed_edge_case_fails_only_its_test_cell(where, monkeypatch, tmp_p
 
 
 MARKERS_RE = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
+
+
+# -- the written questions' answers are nowhere in the public material ----------------------------
+GUIDE = ROOT / "assignments" / "README.md"
+PUBLIC = [ROOT / "README.md", *sorted((ROOT / "notebooks").glob("*.ipynb")), *sorted((ROOT / "notebooks").glob("*.md")),
+          *sorted(p for p in (ROOT / "site").rglob("*") if p.is_file() and p.suffix in (".py", ".md", ".html", ".txt",
+                                                                                        ".rst", ".css", ".js"))]
+
+
+def rubric_key_facts() -> dict[str, list[str]]:
+    """{rubric title: its key facts}: the backticked items of each rubric's "Key facts:" line in the guide."""
+    facts, title = {}, None
+    for line in GUIDE.read_text(encoding="utf-8").splitlines():
+        if line.startswith("**") and "points)**" in line:
+            title = line.strip("*").split("**")[0]
+        elif line.startswith("- Key facts:"):
+            facts[title] = re.findall(r"`([^`]+)`", line)
+    return facts
+
+
+def test_every_rubric_names_key_facts():
+    facts = rubric_key_facts()
+    assert len(facts) == 6, sorted(facts)  # one written question per assignment (the capstone's parts together)
+    assert all(len(items) >= 2 for items in facts.values()), facts
+
+
+def test_no_rubric_key_fact_is_in_the_public_material():
+    assert (ROOT / "notebooks" / "report_and_errata.md") in PUBLIC and len(PUBLIC) > 15
+    texts = {path: path.read_text(encoding="utf-8") for path in PUBLIC}
+    for title, items in rubric_key_facts().items():
+        for fact in items:
+            found = [path.relative_to(ROOT).as_posix() for path, text in texts.items() if fact in text]
+            assert not found, f"{title}: the key fact {fact!r} is public, in {found}"
+
+
+def test_each_key_fact_is_in_its_reference_answer():
+    """A key fact is a number the reference answer computes: it is in the source notebook, so the grep can fail."""
+    sources = "\n".join(p.read_text(encoding="utf-8") for p in NOTEBOOKS)
+    for title, items in rubric_key_facts().items():
+        for fact in items:
+            assert json.dumps(fact)[1:-1] in sources or fact in sources, (title, fact)
