@@ -211,8 +211,11 @@ def test_the_workflow_prints_no_unexplained_warning(graded):
     autograde, feedback_log = graded[3], graded[4]
     for text in (autograde, feedback_log):
         assert "without encryption" not in text and "SAWarning" not in text and "not recognized by" not in text
-    warnings_left = [line for line in autograde.splitlines() if "WARNING" in line and "checksum" not in line]
-    assert not warnings_left, warnings_left[:3]  # the checksum warning is nbgrader's, explained in the guide
+    # the guide explains the two left: the checksum of a cell with hidden tests, and the deleted test cell put back
+    explained = ("Attribute 'checksum' for cell", "Missing grade cell a1-q1-tests-report-arm encountered")
+    warnings_left = [line for line in autograde.splitlines()
+                     if "WARNING" in line and not any(text in line for text in explained)]
+    assert not warnings_left, warnings_left[:3]
 
 
 def code_grades(grades: dict) -> dict:
