@@ -150,7 +150,8 @@ def submission(release, source, changes: dict | None = None, *, solved: bool = T
     """
     nb = nbformat.from_dict(copy.deepcopy(release))
     solutions = {grade_id(c): MARKER.sub("", c.source) for c in source.cells
-                 if c.metadata.get("nbgrader", {}).get("solution") and not grade_id(c).endswith("-work")} if solved else {}
+                 if c.metadata.get("nbgrader", {}).get("solution") and not grade_id(c).endswith("-work")}
+    solutions = solutions if solved else {}
     changes = {**solutions, **(changes or {})}
     nb.cells = [c for c in nb.cells if changes.get(grade_id(c), "") is not None]
     for cell in nb.cells:
@@ -294,7 +295,9 @@ def test_every_question_is_split_over_test_cells_by_property(graded):
         for name in code_grades(grades):
             questions.setdefault(name.split("-tests")[0], []).append(name)
         for question, cells in questions.items():
-            if not (assignment == "06_capstone" or question.endswith("q4") and assignment in ("04_minima", "05_search")):
+            value_question = assignment == "06_capstone" or (question.endswith("q4") and assignment in ("04_minima",
+                                                                                                      "05_search"))
+            if not value_question:
                 assert len(cells) >= 2, (question, cells)  # each function question: at least two shares
 
 
