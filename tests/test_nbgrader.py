@@ -268,7 +268,7 @@ def test_the_guide_states_the_split_of_the_points(graded):
         row = f"| `{assignment}` |"
         line = next(line for line in table.splitlines() if line.startswith(row))
         assert line.endswith(f"| {automatic:g} | {written:g} | {automatic + written:g} |"), line
-    assert f"| all six | | {POINTS['automatic']} | {POINTS['written']} | {sum(POINTS.values())} |" in table
+    assert f"| all six | | | {POINTS['automatic']} | {POINTS['written']} | {sum(POINTS.values())} |" in table
 
 
 def test_blank_gets_nothing_and_its_written_answers_wait_for_a_grader(graded):
