@@ -13,7 +13,7 @@ SETUP = """
 import math
 import numpy as np
 import scara_course as sc
-from scara_course import fields
+from scara_course.planning import fields
 from scara_course.checks import check_forward_kinematics as check_fk
 arm = sc.Scara()
 """
@@ -139,7 +139,7 @@ def test_a_listed_library_name_is_allowed_and_only_it():
     source = "def f(q):\n    return arm.origins(q)[3] + 0 * arm.jacobian(q, 3)[0]\n"
     assert refusals(source, ["scara_course.Scara.origins", "scara_course.Scara.jacobian"]) == []
     assert any("`arm.jacobian`" in r for r in refusals(source, ["scara_course.Scara.origins"]))
-    assert refusals("x = fields.make_field([0, 0, 0])", ["scara_course.fields.make_field"]) == []
+    assert refusals("x = fields.make_field([0, 0, 0])", ["scara_course.planning.fields.make_field"]) == []
 
 
 def test_an_allowance_that_names_nothing_is_an_error():
@@ -180,7 +180,7 @@ def test_what_is_known_only_at_run_time_is_judged_then():
         "def h(text):\n    return text.format(1)\n\n"
         "def k(func):\n    return func.keywords\n"
     )
-    namespace, guard = run(source, ["scara_course.fields.make_field", "scara_course.fields.Field.torque"])
+    namespace, guard = run(source, ["scara_course.planning.fields.make_field", "scara_course.planning.fields.Field.torque"])
     goal = np.array([0.5, 0.5, 0.1])
     assert namespace["f"](goal).shape == (3,)
     with pytest.raises(_runtime.AnswerRefused, match=r"line 6: `\.potential`.*Field\.potential is the library's"):
