@@ -17,8 +17,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _generated as gen
+from .arm import dynamics as _dynamics
 from ._validation import _as_real_array, validate_choice, validate_configuration, validate_scalar, validate_vectors
-from .errors import InputValueError, JointLimitError, UnreachableError
+from .errors import InputTypeError, InputValueError, JointLimitError, UnreachableError
 
 __all__ = ["REVOLUTE", "Scara", "joint_difference", "wrap_angle"]
 
@@ -89,6 +90,9 @@ class Scara:
         Revolute joint limits in radians; default free, ``(-inf, inf)``.
     d3_limits : (float, float), optional
         Quill stroke; default ``(0, d1)``: retracted at the top, at most down to the floor.
+    link_parameters : LinkParameters, optional
+        Masses and inertias for the dynamics (:class:`scara_course.arm.dynamics.LinkParameters`,
+        whose docstring says where the default set comes from).
     """
 
     a1: float = 0.5
@@ -97,6 +101,7 @@ class Scara:
     theta1_limits: tuple[float, float] | None = None
     theta2_limits: tuple[float, float] | None = None
     d3_limits: tuple[float, float] | None = None
+    link_parameters: _dynamics.LinkParameters = field(default_factory=_dynamics.LinkParameters)
     _lims: np.ndarray = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -110,6 +115,10 @@ class Scara:
         object.__setattr__(self, "theta2_limits", t2)
         object.__setattr__(self, "d3_limits", d3)
         object.__setattr__(self, "_lims", np.array([t1, t2, d3], dtype=float))
+        if not isinstance(self.link_parameters, _dynamics.LinkParameters):
+            raise InputTypeError(
+                f"link_parameters must be a LinkParameters, got {type(self.link_parameters).__name__}"
+            )
 
     # -- geometry -------------------------------------------------------------------------
     @property
@@ -133,7 +142,8 @@ class Scara:
 
         Joint 1 moves a point at most :math:`(a_1 + a_2)|\Delta	heta_1|`, joint 2 at most
         :math:`a_2|\Delta	heta_2|` and the quill :math:`|\Delta d_3|`; by Cauchy-Schwarz the sum
-        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta qVert`.
+        is at most :math:`\sqrt{(a_1 + a_2)^2 + a_2^2 + 1}\,\lVert\Delta q
+Vert`.
         """
         return math.sqrt((self.a1 + self.a2) ** 2 + self.a2**2 + 1.0)
 
@@ -329,6 +339,75 @@ class Scara:
         q : array_like, shape (3,) or (N, 3)
         """
         return np.clip(validate_vectors(q, "q"), self._lims[:, 0], self._lims[:, 1])
+
+    # -- dynamics (generated from scara_course.arm.symbolic_dynamics) ------------------------
+    def mass_matrix(self, q) -> np.ndarray:
+        r"""Joint-space inertia :math:`M(q)`, symmetric positive definite.
+
+        Parameters
+        ----------
+        q : array_like, shape (3,) or (N, 3)
+
+        Returns
+        -------
+        ndarray, shape (3, 3) or (N, 3, 3)
+        """
+        return _dynamics.mass_matrix(self, q)
+
+    def coriolis_matrix(self, q, qd) -> np.ndarray:
+        r"""Coriolis and centrifugal matrix :math:`C(q, \dot q)` (Christoffel form: :math:`\dot M - 2C` is skew).
+
+        Parameters
+        ----------
+        q, qd : array_like, shape (3,) or (N, 3)
+            Configuration(s) and joint velocities.
+
+        Returns
+        -------
+        ndarray, shape (3, 3) or (N, 3, 3)
+        """
+        return _dynamics.coriolis_matrix(self, q, qd)
+
+    def gravity(self, q) -> np.ndarray:
+        r"""Gravity's joint forces :math:`g(q) = \partial V/\partial q` (only the quill's is not zero).
+
+        Parameters
+        ----------
+        q : array_like, shape (3,) or (N, 3)
+
+        Returns
+        -------
+        ndarray, shape (3,) or (N, 3)
+        """
+        return _dynamics.gravity(self, q)
+
+    def inverse_dynamics(self, q, qd, qdd) -> np.ndarray:
+        r"""Joint torques and quill force :math:`\tau = M\ddot q + C\dot q + g` (N m, N m, N).
+
+        Parameters
+        ----------
+        q, qd, qdd : array_like, shape (3,) or (N, 3)
+            Configuration(s), joint velocities and accelerations.
+
+        Returns
+        -------
+        ndarray, shape (3,) or (N, 3)
+        """
+        return _dynamics.inverse_dynamics(self, q, qd, qdd)
+
+    def forward_dynamics(self, q, qd, tau) -> np.ndarray:
+        r"""Joint accelerations :math:`\ddot q = M^{-1}(\tau - C\dot q - g)`.
+
+        Parameters
+        ----------
+        q, qd, tau : array_like, shape (3,) or (N, 3)
+            Configuration(s), joint velocities and applied joint torques/force.
+
+        Returns
+        -------
+        ndarray, shape (3,) or (N, 3)
+        """
+        return _dynamics.forward_dynamics(self, q, qd, tau)
 
     # -- serialisation ---------------------------------------------------------------------
     def to_dict(self) -> dict:

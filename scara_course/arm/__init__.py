@@ -1,0 +1,1 @@
+"""The arm: symbolic derivations, generated numeric code, kinematics and dynamics."""

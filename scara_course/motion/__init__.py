@@ -1,0 +1,1 @@
+"""From path to motion: time parameterisation, tracking control, simulation."""

@@ -1,0 +1,87 @@
+"""The SymPy-derived dynamics and kinematics against MuJoCo, an independent engine (the sim extra).
+
+MuJoCo builds M by composite rigid bodies and the inverse dynamics by recursive Newton-Euler from
+the MJCF of :func:`scara_course.motion.simulation.mjcf`, which shares no formula with the
+derivation. 1,000 seeded configurations, velocities and accelerations, for two parameter sets.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+mujoco = pytest.importorskip("mujoco", reason="the sim extra (MuJoCo) is not installed")
+
+from scara_course import Scara  # noqa: E402
+from scara_course.arm.dynamics import LinkParameters  # noqa: E402
+from scara_course.motion.simulation import mujoco_model  # noqa: E402
+
+N = 1000
+RTOL = 1e-9
+ARMS = {
+    "default": Scara(),
+    "other": Scara(a1=0.4, a2=0.3, d1=0.25, link_parameters=LinkParameters(7.0, 5.0, 2.0, 0.3, 0.7, 0.11, 0.07, 0.004, 9.7)),
+}
+
+
+def _samples(seed):
+    rng = np.random.default_rng(seed)
+    q = np.column_stack([rng.uniform(-math.pi, math.pi, (N, 2)), rng.uniform(0.0, 0.25, N)])
+    return q, rng.normal(0.0, 2.0, (N, 3)), rng.normal(0.0, 5.0, (N, 3))
+
+
+def _relative(a, b):
+    return np.linalg.norm(a - b) / max(np.linalg.norm(b), 1e-300)
+
+
+@pytest.fixture(scope="module", params=list(ARMS))
+def engine(request):
+    arm = ARMS[request.param]
+    model, data = mujoco_model(arm)
+    q, qd, qdd = _samples(0 if request.param == "default" else 1)
+    rows = {"M": [], "tau": [], "xpos": [], "jac2": [], "jac3": []}
+    quill, link2 = model.body("quill").id, model.body("link2").id
+    for k in range(N):
+        data.qpos[:], data.qvel[:], data.qacc[:] = q[k], qd[k], qdd[k]
+        mujoco.mj_inverse(model, data)
+        M = np.zeros((3, 3))
+        mujoco.mj_fullM(model, data, M)
+        rows["M"].append(M)
+        rows["tau"].append(data.qfrc_inverse.copy())
+        rows["xpos"].append(data.xpos[[link2, quill]].copy())
+        for name, body in (("jac2", link2), ("jac3", quill)):
+            jacp = np.zeros((3, 3))
+            mujoco.mj_jacBody(model, data, jacp, None, body)
+            rows[name].append(jacp)
+    return arm, (q, qd, qdd), {k: np.array(v) for k, v in rows.items()}
+
+
+def test_mass_matrix_equals_mj_fullM(engine):
+    arm, (q, _, _), mj = engine
+    ours = arm.mass_matrix(q)
+    worst = max(_relative(ours[k], mj["M"][k]) for k in range(N))
+    assert worst < RTOL, worst
+
+
+def test_inverse_dynamics_equals_mj_inverse(engine):
+    arm, (q, qd, qdd), mj = engine
+    ours = arm.inverse_dynamics(q, qd, qdd)
+    worst = max(_relative(ours[k], mj["tau"][k]) for k in range(N))
+    assert worst < RTOL, worst
+    # the velocity terms are exercised: without them the two disagree grossly
+    no_coriolis = ours - (arm.coriolis_matrix(q, qd) @ qd[..., None])[..., 0]
+    assert max(_relative(no_coriolis[k], mj["tau"][k]) for k in range(N)) > 1e-2
+
+
+def test_forward_kinematics_and_jacobians_equal_mujocos(engine):
+    arm, (q, _, _), mj = engine
+    origins = arm.origins(q)
+    for k in range(N):
+        assert _relative(origins[k, 2], mj["xpos"][k, 0]) < RTOL
+        assert _relative(origins[k, 3], mj["xpos"][k, 1]) < RTOL
+    for i, name in ((2, "jac2"), (3, "jac3")):
+        ours = arm.jacobian(q, i)
+        worst = max(_relative(ours[k], mj[name][k]) for k in range(N))
+        assert worst < RTOL, (name, worst)
