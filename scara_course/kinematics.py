@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _generated as gen
-from .arm import dynamics as _dynamics
 from ._validation import _as_real_array, validate_choice, validate_configuration, validate_scalar, validate_vectors
+from .arm import dynamics as _dynamics
 from .errors import InputTypeError, InputValueError, JointLimitError, UnreachableError
 
 __all__ = ["REVOLUTE", "Scara", "joint_difference", "wrap_angle"]

@@ -32,7 +32,11 @@ def test_mass_matrix_is_the_textbooks_two_link_form():
     m1, m2, m3, c1, c2, I1, I2, I3, _ = dyn.DYNAMIC_PARAMETERS
     a1, a2, t2 = dyn.sym.a1, dyn.sym.a2, dyn.sym.theta2
     lc1, lc2 = c1 * a1, c2 * a2
-    m11 = m1 * lc1**2 + m2 * (a1**2 + lc2**2 + 2 * a1 * lc2 * sp.cos(t2)) + m3 * (a1**2 + a2**2 + 2 * a1 * a2 * sp.cos(t2))
+    m11 = (
+        m1 * lc1**2
+        + m2 * (a1**2 + lc2**2 + 2 * a1 * lc2 * sp.cos(t2))
+        + m3 * (a1**2 + a2**2 + 2 * a1 * a2 * sp.cos(t2))
+    )
     m11 += I1 + I2 + I3
     m12 = m2 * (lc2**2 + a1 * lc2 * sp.cos(t2)) + m3 * (a2**2 + a1 * a2 * sp.cos(t2)) + I2 + I3
     m22 = m2 * lc2**2 + m3 * a2**2 + I2 + I3
@@ -108,9 +112,9 @@ def test_energy_is_conserved_in_free_motion(arm):
 def test_bad_link_parameters_and_shapes_are_named():
     with pytest.raises(InputTypeError, match="link_parameters"):
         Scara(link_parameters=(1, 2, 3))
-    with pytest.raises(InputValueError, match="link_parameters.m2"):
+    with pytest.raises(InputValueError, match=r"link_parameters\.m2"):
         LinkParameters(m2=0.0)
-    with pytest.raises(InputValueError, match="link_parameters.c1"):
+    with pytest.raises(InputValueError, match=r"link_parameters\.c1"):
         LinkParameters(c1=1.5)
     with pytest.raises(InputValueError, match="qd"):
         Scara().inverse_dynamics(Q, QD[:5], QD)

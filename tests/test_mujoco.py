@@ -22,7 +22,9 @@ N = 1000
 RTOL = 1e-9
 ARMS = {
     "default": Scara(),
-    "other": Scara(a1=0.4, a2=0.3, d1=0.25, link_parameters=LinkParameters(7.0, 5.0, 2.0, 0.3, 0.7, 0.11, 0.07, 0.004, 9.7)),
+    "other": Scara(
+        a1=0.4, a2=0.3, d1=0.25, link_parameters=LinkParameters(7.0, 5.0, 2.0, 0.3, 0.7, 0.11, 0.07, 0.004, 9.7)
+    ),
 }
 
 

@@ -63,7 +63,9 @@ class LinkParameters:
             object.__setattr__(self, name, value)
         for name in ("c1", "c2"):
             if getattr(self, name) > 1.0:
-                raise InputValueError(f"link_parameters.{name} is a fraction of the link, in [0, 1]; got {getattr(self, name):g}")
+                raise InputValueError(
+                    f"link_parameters.{name} is a fraction of the link, in [0, 1]; got {getattr(self, name):g}"
+                )
 
     @property
     def values(self) -> tuple[float, ...]:

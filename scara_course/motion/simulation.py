@@ -44,8 +44,7 @@ def mjcf(scara) -> str:
         # dynamics; they are set equal to izz to satisfy MuJoCo's triangle inequality A + B >= C
         izz = max(izz, 1e-9)
         return (
-            f'<inertial pos="{pos[0]!r} {pos[1]!r} {pos[2]!r}" mass="{mass!r}" '
-            f'diaginertia="{izz!r} {izz!r} {izz!r}"/>'
+            f'<inertial pos="{pos[0]!r} {pos[1]!r} {pos[2]!r}" mass="{mass!r}" diaginertia="{izz!r} {izz!r} {izz!r}"/>'
         )
 
     return f"""<mujoco model="scara">
