@@ -7,9 +7,11 @@ The pieces, in the order the data flows:
 * :mod:`scara_course.fields` - attractive and repulsive potentials, forces, joint torques;
 * :mod:`scara_course.planner` - :func:`plan`, normalised gradient descent with escape;
 * :mod:`scara_course.scenarios` - the report's scenarios and JSON files;
+* :mod:`scara_course.arm.dynamics`, :mod:`scara_course.motion` - dynamics, timing, tracking;
 * :mod:`scara_course.plotting`, :mod:`scara_course.widgets` - pictures and the explorer.
 """
 
+from .arm.dynamics import LinkParameters
 from .errors import (
     CollisionError,
     DegreesWarning,
@@ -22,6 +24,7 @@ from .errors import (
     UnreachableError,
 )
 from .kinematics import Scara
+from .motion.timing import Trajectory, time_parameterize, timed_plan
 from .planner import Plan, plan
 from .scenarios import Scenario, seed_free, seed_obstacles
 
@@ -33,14 +36,18 @@ __all__ = [
     "InputValueError",
     "JointLimitError",
     "LibraryAnswerError",
+    "LinkParameters",
     "Plan",
     "Scara",
     "Scenario",
     "ScenarioError",
+    "Trajectory",
     "UnreachableError",
     "plan",
     "seed_free",
     "seed_obstacles",
+    "time_parameterize",
+    "timed_plan",
 ]
 
 __version__ = "0.1.0"
