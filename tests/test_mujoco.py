@@ -87,3 +87,23 @@ def test_forward_kinematics_and_jacobians_equal_mujocos(engine):
         ours = arm.jacobian(q, i)
         worst = max(_relative(ours[k], mj[name][k]) for k in range(N))
         assert worst < RTOL, (name, worst)
+
+
+def test_mujoco_replay_of_the_computed_torques_follows_the_plan(obstacle_plan):
+    # the torques computed-torque control applied, played open loop in MuJoCo's own integrator
+    pytest.importorskip("toppra", reason="the motion extra (toppra) is not installed")
+    from scara_course import timed_plan
+    from scara_course.motion.control import track
+
+    trajectory = timed_plan(obstacle_plan, (3.0, 4.0, 1.0), (10.0, 15.0, 5.0))
+    run = track(obstacle_plan.arm, trajectory, (150.0, 60.0, 60.0))
+    model, data = mujoco_model(obstacle_plan.arm)
+    data.qpos[:] = run.q[0]
+    tool = []
+    for tau in run.tau:
+        mujoco.mj_forward(model, data)
+        tool.append(data.xpos[model.body("quill").id].copy())
+        data.qfrc_applied[:] = tau
+        mujoco.mj_step(model, data)
+    error = np.linalg.norm(np.array(tool) - obstacle_plan.arm.end_effector(run.q_desired), axis=1)
+    assert error.max() < 1e-3, error.max()

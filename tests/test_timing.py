@@ -6,6 +6,7 @@ code); the limits are checked at 1 kHz on a grid offset from any the module used
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -82,7 +83,7 @@ def test_shortcut_segments_keep_the_clearance(obstacle_plan):
     required = 0.5 * obstacle_plan.min_body_clearance
     corners = shortcut(arm, obstacle_plan.path, obstacles, required)
     assert 2 <= len(corners) < len(obstacle_plan.path) // 100
-    for a, b in zip(corners[:-1], corners[1:]):
+    for a, b in itertools.pairwise(corners):
         q = a + np.linspace(0.0, 1.0, 4001)[:, None] * (b - a)
         step = np.linalg.norm(b - a) / 4000 * arm.speed_bound
         assert _clearance(arm, q, obstacles).min() - step / 2 >= required

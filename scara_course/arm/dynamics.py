@@ -118,3 +118,16 @@ def forward_dynamics(scara, q, qd, tau) -> np.ndarray:
     _, tau = _pair(q, tau, ("q", "tau"))
     bias = inverse_dynamics(scara, q, qd, np.zeros_like(q))
     return np.linalg.solve(mass_matrix(scara, q), (tau - bias)[..., None])[..., 0]
+
+
+def _unchecked(scara):
+    """(M, bias) functions of one configuration for a simulation's inner loop: no input checks."""
+    params = _parameters(scara)
+
+    def mass(q):
+        return gen.mass_matrix_array(q[0], q[1], q[2], *params)
+
+    def bias(q, qd):
+        return gen.inverse_dynamics_array(q[0], q[1], q[2], qd[0], qd[1], qd[2], 0.0, 0.0, 0.0, *params)
+
+    return mass, bias
