@@ -1929,3 +1929,7 @@ def check_goal_aware_force(func) -> CheckResult:
 
 
 _document_refusals()
+
+# the motion checks (notebooks 12, 13; issue 27) live in their own module
+from .course.checks_motion import check_computed_torque, check_cycloid_segment_time  # noqa: E402
+__all__ += ["check_computed_torque", "check_cycloid_segment_time"]

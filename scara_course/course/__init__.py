@@ -1,0 +1,1 @@
+"""The course machinery: checks, grading, carrying answers forward."""
