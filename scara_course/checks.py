@@ -1931,5 +1931,10 @@ def check_goal_aware_force(func) -> CheckResult:
 _document_refusals()
 
 # the motion checks (notebooks 12, 13; issue 27) live in their own module
-from .course.checks_motion import check_computed_torque, check_cycloid_segment_time  # noqa: E402
-__all__ += ["check_computed_torque", "check_cycloid_segment_time"]
+from .course.checks_motion import (  # noqa: E402
+    check_computed_torque,
+    check_cycloid_duration,
+    check_cycloid_segment_time,
+    check_holding_force,
+)
+__all__ += ["check_computed_torque", "check_cycloid_duration", "check_cycloid_segment_time", "check_holding_force"]

@@ -3,6 +3,7 @@ and the library function that is the answer is refused by name."""
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
@@ -77,3 +78,49 @@ def test_the_library_is_refused_by_name(capsys):
     assert via_library(dq, np.array([3.0, 4.0, 1.0]), np.array([10.0, 15.0, 5.0])) == pytest.approx(
         segment_time(dq, np.array([3.0, 4.0, 1.0]), np.array([10.0, 15.0, 5.0]))
     )
+
+
+def cycloid_duration(waypoints, v_max, a_max):
+    return sum(segment_time(b - a, v_max, a_max) for a, b in itertools.pairwise(waypoints))
+
+
+def holding_force(p):
+    return -p.m3 * p.g0
+
+
+@pytest.mark.parametrize(
+    ("mutant", "hint"),
+    [
+        (lambda w, v, a: max(segment_time(w[k + 1] - w[k], v, a) for k in range(len(w) - 1)), "sum, not the longest"),
+        (lambda w, v, a: segment_time(w[-1] - w[0], v, a), "K - 1 segments"),
+        (lambda w, v, a: cycloid_duration(w, v, a) / (len(w) - 1), ""),
+    ],
+)
+def test_cycloid_duration_mutants_fail_with_their_hint(mutant, hint, capsys):
+    assert checks.check_cycloid_duration(cycloid_duration)
+    capsys.readouterr()
+    assert not checks.check_cycloid_duration(mutant)
+    assert hint in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("mutant", "hint"),
+    [
+        (lambda p: p.m3 * p.g0, "along -d3"),
+        (lambda p: -(p.m1 + p.m2 + p.m3) * p.g0, "not the links' weight"),
+        (lambda p: -p.m3, "m3 times g0"),
+        (lambda p: -p.m3 * 9.81, ""),  # g0 differs between the inputs
+    ],
+)
+def test_holding_force_mutants_fail_with_their_hint(mutant, hint, capsys):
+    assert checks.check_holding_force(holding_force)
+    capsys.readouterr()
+    assert not checks.check_holding_force(mutant)
+    assert hint in capsys.readouterr().out
+
+
+def test_holding_force_refuses_the_library_by_name(capsys):
+    from scara_course import Scara
+
+    assert not checks.check_holding_force(lambda p: Scara(link_parameters=p).gravity([0.0, 0.0, 0.0])[2])
+    assert "gravity" in capsys.readouterr().out

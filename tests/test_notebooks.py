@@ -26,7 +26,7 @@ ALL = COURSE + SOLUTIONS + ASSIGNMENTS
 START = "00_start_here"  # the map of the course: no exercises, no figures
 EXPECTED = [START, "01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
             "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer",
-            "10_goal_aware_repulsion", "11_navigation_and_sampling"]
+            "10_goal_aware_repulsion", "11_navigation_and_sampling", "12_timing", "13_dynamics_and_control"]
 IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
 # (use_interactive_backend prints which backend it chose, unless verbose=False)

@@ -195,3 +195,94 @@ def check_computed_torque(func) -> CheckResult:
         question=QUESTIONS["computed_torque"],
         names=("tau1", "tau2", "f3"),
     )
+
+
+QUESTIONS["cycloid_duration"] = Question(
+    "cycloid_duration",
+    ("scara_course.motion.timing:cycloid_timing",),
+    "add your segment time over consecutive waypoints yourself",
+)
+QUESTIONS["holding_force"] = Question(
+    "holding_force",
+    (
+        "scara_course.kinematics:Scara.gravity",
+        "scara_course.kinematics:Scara.inverse_dynamics",
+        "scara_course.arm.dynamics:gravity",
+        "scara_course.arm.dynamics:inverse_dynamics",
+    ),
+    "write the quill's weight from m3 and g0 yourself",
+)
+
+
+def check_cycloid_duration(func) -> CheckResult:
+    """Check ``func(waypoints, v_max, a_max) -> T``: the per-segment cycloid's total time through waypoints.
+
+    Parameters
+    ----------
+    func : callable
+        waypoints has shape (K, 3); v_max, a_max shape (3,); returns one number.
+
+    Returns
+    -------
+    CheckResult
+    """
+    rng = np.random.default_rng(12)
+    v = np.array([3.0, 4.0, 1.0])
+    a = np.array([10.0, 15.0, 5.0])
+    cases = []
+    for k in (2, 3, 5, 8):
+        w = np.cumsum(rng.normal(0.0, 0.8, (k, 3)) * [1.0, 1.0, 0.1], axis=0)
+        total = sum(_segment_time(w[i + 1] - w[i], v, a) for i in range(k - 1))
+        cases.append(_Case(f"{k} waypoints {_fmt(w, 3)}", (w, v, a), np.array(total)))
+    mistakes = [
+        (
+            "add the segments' times (the arm stops at each waypoint): sum, not the longest one",
+            lambda c: np.array(
+                max(
+                    _segment_time(b - a_, c.args[1], c.args[2])
+                    for a_, b in zip(c.args[0][:-1], c.args[0][1:], strict=True)
+                )
+            ),
+        ),
+        (
+            "one segment per pair of consecutive waypoints: K waypoints make K - 1 segments",
+            lambda c: np.array(_segment_time(c.args[0][-1] - c.args[0][0], c.args[1], c.args[2])),
+        ),
+    ]
+    return _run("cycloid duration", func, cases, (), mistakes, question=QUESTIONS["cycloid_duration"])
+
+
+def check_holding_force(func) -> CheckResult:
+    """Check ``func(link_parameters) -> f``: the quill motor's force (N, along d3, down positive) at rest.
+
+    Parameters
+    ----------
+    func : callable
+        Takes a :class:`~scara_course.arm.dynamics.LinkParameters`; returns one number.
+
+    Returns
+    -------
+    CheckResult
+    """
+    from ..arm.dynamics import LinkParameters
+
+    sets = [LinkParameters(), LinkParameters(m1=7.0, m2=4.0, m3=1.5, g0=9.7), LinkParameters(m3=5.0, g0=1.62)]
+    cases = [
+        _Case(f"LinkParameters(m1={p.m1:g}, m2={p.m2:g}, m3={p.m3:g}, g0={p.g0:g})", (p,), np.array(-p.m3 * p.g0))
+        for p in sets
+    ]
+    mistakes = [
+        (
+            "d3 points down and gravity pulls the quill down: holding it up takes a force along -d3 (negative)",
+            lambda c: np.array(c.args[0].m3 * c.args[0].g0),
+        ),
+        (
+            "only the quill moves along d3: its motor holds m3 g0, not the links' weight",
+            lambda c: np.array(-(c.args[0].m1 + c.args[0].m2 + c.args[0].m3) * c.args[0].g0),
+        ),
+        ("a force is a mass times an acceleration: m3 times g0", lambda c: np.array(-c.args[0].m3)),
+    ]
+    return _run("holding force", func, cases, (), mistakes, question=QUESTIONS["holding_force"])
+
+
+__all__ += ["check_cycloid_duration", "check_holding_force"]
