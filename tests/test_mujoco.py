@@ -107,3 +107,17 @@ def test_mujoco_replay_of_the_computed_torques_follows_the_plan(obstacle_plan):
         mujoco.mj_step(model, data)
     error = np.linalg.norm(np.array(tool) - obstacle_plan.arm.end_effector(run.q_desired), axis=1)
     assert error.max() < 1e-3, error.max()
+
+
+def test_replay_renders_the_arm_where_it_is():
+    from scara_course.motion.simulation import replay
+
+    q = np.array([[0.0, 0.0, 0.0], [1.5, 1.0, 0.2], [0.0, 0.0, 0.0]])
+    try:
+        frames = replay(Scara(), q, width=160, height=120)
+    except Exception as exc:  # no OpenGL context on this machine (MUJOCO_GL=egl or osmesa needs a driver)
+        pytest.skip(f"MuJoCo cannot render here: {type(exc).__name__}: {exc}")
+    assert frames.shape == (3, 120, 160, 3)
+    assert frames[0].max() > 0  # the arm is drawn, not a black frame
+    assert np.abs(frames[0].astype(int) - frames[1]).max() > 0  # a different pose, a different picture
+    np.testing.assert_array_equal(frames[0], frames[2])  # the same pose, the same picture

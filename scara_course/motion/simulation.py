@@ -51,7 +51,10 @@ def mjcf(scara) -> str:
   <compiler angle="radian" autolimits="true"/>
   <option gravity="0 0 {-p.g0!r}" timestep="0.001" integrator="RK4"/>
   <default><geom contype="0" conaffinity="0"/></default>
+  <visual><global offwidth="1280" offheight="960"/></visual>
   <worldbody>
+    <light pos="0 0 3" dir="0 0 -1" directional="true"/>
+    <camera name="overview" pos="0.4 -2.2 1.6" xyaxes="1 0 0 0 0.6 0.8"/>
     <body name="link1" pos="0 0 0">
       <joint name="theta1" type="hinge" axis="0 0 1"/>
       {inertial((p.c1 * a1, 0.0, d1), p.m1, p.I1)}
@@ -96,6 +99,11 @@ def replay(scara, q_samples, *, width: int = 480, height: int = 360, every: int 
         Image size in pixels.
     every : int
         Render every ``every``-th configuration.
+
+    Notes
+    -----
+    Needs an OpenGL context; on a headless machine set ``MUJOCO_GL=egl`` (or ``osmesa``) in the
+    environment before MuJoCo is first imported.
     """
     mujoco = _require_mujoco()
     q_samples = validate_configuration(q_samples, "q_samples")
@@ -105,6 +113,6 @@ def replay(scara, q_samples, *, width: int = 480, height: int = 360, every: int 
         for q in np.atleast_2d(q_samples)[::every]:
             data.qpos[:] = q
             mujoco.mj_forward(model, data)
-            renderer.update_scene(data)
+            renderer.update_scene(data, camera="overview")
             frames.append(renderer.render().copy())
     return np.array(frames)
