@@ -447,7 +447,7 @@ def test_every_public_check_is_exported_once_from_its_module():
             assert getattr(checks, name) is getattr(module, name)
     assert sorted(found) == checks.__all__
     checks_defined = {n for n in found if n.startswith("check_")}
-    assert len(checks_defined) == 17 and {"check_wave", "check_descend", "check_goal_in_influence",
+    assert len(checks_defined) == 21 and {"check_wave", "check_descend", "check_goal_in_influence",
                                           "check_rho0_limit", "check_goal_aware_force"} <= checks_defined
 
 

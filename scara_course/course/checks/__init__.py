@@ -50,19 +50,20 @@ package).
   inputs several checks share;
 * :mod:`.kinematics` (notebooks 01-03), :mod:`.links` (the body's segments, 03 and 08),
   :mod:`.fields` (04, 05), :mod:`.planner` (06, assignment 3), :mod:`.goals` (10),
-  :mod:`.navigation` (11);
+  :mod:`.navigation` (11), :mod:`.motion` (12, 13);
 * :mod:`.values` - the value questions, :func:`check_value`; :mod:`.scenarios` - the exercises'
   own scenarios (``LOOP_*``, ``TRAP_*``).
 """
 
 from __future__ import annotations
 
-from . import _harness, fields, goals, kinematics, links, navigation, planner, scenarios, values
+from . import _harness, fields, goals, kinematics, links, motion, navigation, planner, scenarios, values
 from ._harness import *  # noqa: F403
 from .fields import *  # noqa: F403
 from .goals import *  # noqa: F403
 from .kinematics import *  # noqa: F403
 from .links import *  # noqa: F403
+from .motion import *  # noqa: F403
 from .navigation import *  # noqa: F403
 from .planner import *  # noqa: F403
 from .scenarios import *  # noqa: F403
@@ -76,6 +77,7 @@ __all__ = sorted(
         *goals.__all__,
         *kinematics.__all__,
         *links.__all__,
+        *motion.__all__,
         *navigation.__all__,
         *planner.__all__,
         *scenarios.__all__,

@@ -170,6 +170,35 @@ _QUESTIONS = {
             "write |e|^n F_classic - (n/2) eta (1/rho - 1/rho0)^2 |e|^(n-2) e yourself, e = o - o_goal",
             (_F + "repulsive_force", _F + "repulsive_energy"),
         ),
+        Question(
+            "cycloid_segment_time",
+            ("scara_course.motion.timing:cycloid_timing",),
+            "write max over the joints of max(2 |dq| / v_max, sqrt(2 pi |dq| / a_max)) yourself",
+        ),
+        Question(
+            "cycloid_duration",
+            ("scara_course.motion.timing:cycloid_timing",),
+            "add your segment time over consecutive waypoints yourself",
+        ),
+        Question(
+            "computed_torque",
+            (
+                "scara_course.motion.control:track",
+                _K + "inverse_dynamics",
+                "scara_course.arm.dynamics:inverse_dynamics",
+            ),
+            "write M (qdd_ref + kd edot + kp e) + h yourself",
+        ),
+        Question(
+            "holding_force",
+            (
+                _K + "gravity",
+                _K + "inverse_dynamics",
+                "scara_course.arm.dynamics:gravity",
+                "scara_course.arm.dynamics:inverse_dynamics",
+            ),
+            "write the quill's weight from m3 and g0 yourself",
+        ),
     )
 }
 
@@ -191,4 +220,8 @@ CHECKS = {
     "check_goal_in_influence": "goal_in_influence",
     "check_rho0_limit": "rho0_limit",
     "check_goal_aware_force": "goal_aware_force",
+    "check_cycloid_segment_time": "cycloid_segment_time",
+    "check_cycloid_duration": "cycloid_duration",
+    "check_computed_torque": "computed_torque",
+    "check_holding_force": "holding_force",
 }
