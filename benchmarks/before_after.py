@@ -27,8 +27,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 def export(revision: str, folder: pathlib.Path) -> None:
     """The revision's scara_course, as folder/scara_before (its imports are relative)."""
-    archive = subprocess.run(["git", "-C", str(ROOT), "archive", revision, "scara_course"], check=True,
-                             capture_output=True).stdout
+    archive = subprocess.run(
+        ["git", "-C", str(ROOT), "archive", revision, "scara_course"], check=True, capture_output=True
+    ).stdout
     subprocess.run(["tar", "-x", "-C", str(folder)], input=archive, check=True)
     shutil.move(folder / "scara_course", folder / "scara_before")
 
@@ -78,14 +79,20 @@ def main() -> int:
                 repeats = args.repeats if backend == "numba" else max(3, args.repeats // 3)
                 t_old, t_new, (p_old, p_new) = alternate(
                     lambda s=a, b=backend, k=keywords: s.plan(backend=b, **k),
-                    lambda s=b, b=backend, k=keywords: s.plan(backend=b, **k), repeats)
+                    lambda s=b, b=backend, k=keywords: s.plan(backend=b, **k),
+                    repeats,
+                )
                 same = p_old.path.shape == p_new.path.shape and (p_old.path == p_new.path).all()
                 label = f"{name}{' (links)' if keywords else ''}, {backend}, {p_new.iterations:,} steps"
-                print(f"| {label}{'' if same else ' (PATHS DIFFER)'} | {1000 * t_old:.2f} ms | {1000 * t_new:.2f} ms "
-                      f"| {t_new / t_old:.2f} |")
+                print(
+                    f"| {label}{'' if same else ' (PATHS DIFFER)'} | {1000 * t_old:.2f} ms | {1000 * t_new:.2f} ms "
+                    f"| {t_new / t_old:.2f} |"
+                )
         t_old, t_new, _ = alternate(explorer_updates(old), explorer_updates(new), args.repeats)
-        print(f"| explorer, one slider change{', numba' if numba else ''} | {1000 * t_old:.1f} ms | "
-              f"{1000 * t_new:.1f} ms | {t_new / t_old:.2f} |")
+        print(
+            f"| explorer, one slider change{', numba' if numba else ''} | {1000 * t_old:.1f} ms | "
+            f"{1000 * t_new:.1f} ms | {t_new / t_old:.2f} |"
+        )
     return 0
 
 

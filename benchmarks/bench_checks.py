@@ -53,8 +53,10 @@ def main() -> None:
     calls = interleaved({"plain": origins_plain, "hook": origins_under_the_hook}, 20)
     print("| measurement | median | ratio |\n|---|---:|---:|")
     print(f"| Scara.origins, outside a check | {calls['plain'] / 100 * 1e6:.2f} us | |")
-    print(f"| Scara.origins, inside an answer (the hook installed) | {calls['hook'] / 100 * 1e6:.2f} us "
-          f"| {calls['hook'] / calls['plain']:.2f} |")
+    print(
+        f"| Scara.origins, inside an answer (the hook installed) | {calls['hook'] / 100 * 1e6:.2f} us "
+        f"| {calls['hook'] / calls['plain']:.2f} |"
+    )
 
     obstacles = sc.seed_obstacles().obstacles
     guarded = _guard.call_answer
@@ -72,6 +74,7 @@ def main() -> None:
                 check()
             finally:
                 _guard.call_answer = guarded
+
         return with_guard, without_guard
 
     subjects = {
@@ -83,8 +86,10 @@ def main() -> None:
         for name, check in subjects.items():
             with_guard, without_guard = timed(check)
             run = interleaved({"with": with_guard, "without": without_guard}, 3)
-            print(f"| {name}, a hand-written answer, guard on | {run['with'] * 1e3:.1f} ms "
-                  f"| {run['with'] / run['without']:.2f} of guard off ({run['without'] * 1e3:.1f} ms) |")
+            print(
+                f"| {name}, a hand-written answer, guard on | {run['with'] * 1e3:.1f} ms "
+                f"| {run['with'] / run['without']:.2f} of guard off ({run['without'] * 1e3:.1f} ms) |"
+            )
 
     scene = sc.seed_obstacles()
     plans = interleaved({"plan": lambda: scene.plan(backend="python")}, 1)

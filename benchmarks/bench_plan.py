@@ -90,9 +90,27 @@ def _numpy_repulsive(point, obstacles, gain, rho0):
     return force
 
 
-def numpy_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-               alpha=1e-4, eps=2e-4, max_iters=200_000, window=200, progress=0.1, links=False, eta_body=0.5,
-               lower=(-np.inf, -np.inf, 0.0), upper=(np.inf, np.inf, 0.3)):
+def numpy_plan(
+    start,
+    goal,
+    obstacles,
+    *,
+    a1=0.5,
+    a2=0.5,
+    d1=0.3,
+    zeta=(3.0, 2.5),
+    eta=(0.5, 0.5),
+    rho0=0.2,
+    alpha=1e-4,
+    eps=2e-4,
+    max_iters=200_000,
+    window=200,
+    progress=0.1,
+    links=False,
+    eta_body=0.5,
+    lower=(-np.inf, -np.inf, 0.0),
+    upper=(np.inf, np.inf, 0.3),
+):
     """Normalised gradient descent with numpy arrays each step: DH transforms, geometric Jacobians.
 
     Returns the path, shape (K + 1, 3).
@@ -102,8 +120,9 @@ def numpy_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5
 
     def dh(a, twist, d, theta):  # modified DH: Rx(twist) Dx(a) Rz(theta) Dz(d)
         ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(twist), np.sin(twist)
-        return np.array([[ct, -st, 0.0, a], [st * ca, ct * ca, -sa, -sa * d], [st * sa, ct * sa, ca, ca * d],
-                         [0.0, 0.0, 0.0, 1.0]])
+        return np.array(
+            [[ct, -st, 0.0, a], [st * ca, ct * ca, -sa, -sa * d], [st * sa, ct * sa, ca, ca * d], [0.0, 0.0, 0.0, 1.0]]
+        )
 
     def frames(q):
         t1 = dh(0.0, 0.0, 0.0, q[0])
@@ -159,24 +178,43 @@ def numpy_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5
     return np.array(path)
 
 
-def numpy_plan_closed_form(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5), eta=(0.5, 0.5),
-                           rho0=0.2, alpha=1e-4, eps=2e-4, max_iters=200_000, window=200, progress=0.1,
-                           lower=(-np.inf, -np.inf, 0.0), upper=(np.inf, np.inf, 0.3)):
+def numpy_plan_closed_form(
+    start,
+    goal,
+    obstacles,
+    *,
+    a1=0.5,
+    a2=0.5,
+    d1=0.3,
+    zeta=(3.0, 2.5),
+    eta=(0.5, 0.5),
+    rho0=0.2,
+    alpha=1e-4,
+    eps=2e-4,
+    max_iters=200_000,
+    window=200,
+    progress=0.1,
+    lower=(-np.inf, -np.inf, 0.0),
+    upper=(np.inf, np.inf, 0.3),
+):
     """The same descent (origins only) with the report's closed-form O2, O3, J2, J3 typed as arrays."""
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
     lower, upper = np.array(lower), np.array(upper)
 
     def origins(q):
         t1, t2, d3 = q
-        return (np.array([a1 * np.cos(t1), a1 * np.sin(t1), d1]),
-                np.array([a1 * np.cos(t1) + a2 * np.cos(t1 + t2), a1 * np.sin(t1) + a2 * np.sin(t1 + t2), d1 - d3]))
+        return (
+            np.array([a1 * np.cos(t1), a1 * np.sin(t1), d1]),
+            np.array([a1 * np.cos(t1) + a2 * np.cos(t1 + t2), a1 * np.sin(t1) + a2 * np.sin(t1 + t2), d1 - d3]),
+        )
 
     def jacobians(q):
         t1, t2, _ = q
         s1, c1, s12, c12 = np.sin(t1), np.cos(t1), np.sin(t1 + t2), np.cos(t1 + t2)
-        return (np.array([[-a1 * s1, 0.0, 0.0], [a1 * c1, 0.0, 0.0], [0.0, 0.0, 0.0]]),
-                np.array([[-a1 * s1 - a2 * s12, -a2 * s12, 0.0], [a1 * c1 + a2 * c12, a2 * c12, 0.0],
-                          [0.0, 0.0, -1.0]]))
+        return (
+            np.array([[-a1 * s1, 0.0, 0.0], [a1 * c1, 0.0, 0.0], [0.0, 0.0, 0.0]]),
+            np.array([[-a1 * s1 - a2 * s12, -a2 * s12, 0.0], [a1 * c1 + a2 * c12, a2 * c12, 0.0], [0.0, 0.0, -1.0]]),
+        )
 
     q = np.array(start, dtype=float)
     goal = np.array(goal, dtype=float)
@@ -197,13 +235,31 @@ def numpy_plan_closed_form(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, ze
     return np.array(path)
 
 
-def rtb_plan(start, goal, obstacles, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2,
-             alpha=1e-4, eps=2e-4, max_iters=200_000, window=200, progress=0.1):
+def rtb_plan(
+    start,
+    goal,
+    obstacles,
+    *,
+    a1=0.5,
+    a2=0.5,
+    d1=0.3,
+    zeta=(3.0, 2.5),
+    eta=(0.5, 0.5),
+    rho0=0.2,
+    alpha=1e-4,
+    eps=2e-4,
+    max_iters=200_000,
+    window=200,
+    progress=0.1,
+):
     """The same descent (origins only) with roboticstoolbox-python's DHRobot fkine_all / jacob0."""
     import roboticstoolbox as rtb
 
-    links = [rtb.RevoluteMDH(a=0.0, alpha=0.0, d=0.0), rtb.RevoluteMDH(a=a1, alpha=0.0, d=d1),
-             rtb.PrismaticMDH(a=a2, alpha=np.pi, theta=0.0, qlim=[0.0, d1])]
+    links = [
+        rtb.RevoluteMDH(a=0.0, alpha=0.0, d=0.0),
+        rtb.RevoluteMDH(a=a1, alpha=0.0, d=d1),
+        rtb.PrismaticMDH(a=a2, alpha=np.pi, theta=0.0, qlim=[0.0, d1]),
+    ]
     robot, upper_arm = rtb.DHRobot(links), rtb.DHRobot(links[:2])
     obstacles = np.asarray(obstacles, dtype=float).reshape(-1, 3)
 
@@ -266,8 +322,14 @@ def fresh_process(code: str, repeats: int, env=None) -> list[dict]:
     """Run code in new interpreters; each prints one JSON object."""
     out = []
     for _ in range(repeats):
-        done = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
-                              cwd=ROOT, env={**os.environ, **(env or {})}, check=False)
+        done = subprocess.run(
+            [sys.executable, "-c", textwrap.dedent(code)],
+            capture_output=True,
+            text=True,
+            cwd=ROOT,
+            env={**os.environ, **(env or {})},
+            check=False,
+        )
         if done.returncode:
             raise RuntimeError(f"subprocess failed:\n{done.stderr}")
         out.append(json.loads(done.stdout.strip().splitlines()[-1]))
@@ -329,8 +391,13 @@ def machine() -> dict:
                 break
     except OSError:
         pass
-    info = {"CPU": cpu, "cores": str(os.cpu_count()), "OS": platform.platform(),
-            "Python": platform.python_version(), "numpy": np.__version__}
+    info = {
+        "CPU": cpu,
+        "cores": str(os.cpu_count()),
+        "OS": platform.platform(),
+        "Python": platform.python_version(),
+        "numpy": np.__version__,
+    }
     try:
         import numba
 
@@ -343,9 +410,11 @@ def machine() -> dict:
 def single_plans(table: Table, repeats: int, numba: bool) -> dict:
     """plan() against the numpy baselines on the report's scenarios; returns the pure-Python medians."""
     out = {}
-    cases = [("seed_obstacles (origins)", seed_obstacles(), {}),
-             ("seed_free", seed_free(), {}),
-             ('seed_obstacles, control_points="links"', seed_obstacles(), {"control_points": "links"})]
+    cases = [
+        ("seed_obstacles (origins)", seed_obstacles(), {}),
+        ("seed_free", seed_free(), {}),
+        ('seed_obstacles, control_points="links"', seed_obstacles(), {"control_points": "links"}),
+    ]
     try:
         import roboticstoolbox  # noqa: F401
 
@@ -373,35 +442,58 @@ def single_plans(table: Table, repeats: int, numba: bool) -> dict:
         steps = results["python"].iterations
         main = title.startswith("seed_obstacles (")
         table.section(f"{title}: {steps:,} steps")
-        table.add(f"numpy baseline (DH transforms, geometric Jacobians), {len(results['numpy']) - 1:,} steps",
-                  ms(medians["numpy"]))
+        table.add(
+            f"numpy baseline (DH transforms, geometric Jacobians), {len(results['numpy']) - 1:,} steps",
+            ms(medians["numpy"]),
+        )
         if "closed" in medians:
-            table.add(f"numpy with the closed-form origins and Jacobians (information), "
-                      f"{len(results['closed']) - 1:,} steps", ms(medians["closed"]),
-                      f"{medians['closed'] / medians['python']:.1f}x slower than plan()")
+            table.add(
+                f"numpy with the closed-form origins and Jacobians (information), {len(results['closed']) - 1:,} steps",
+                ms(medians["closed"]),
+                f"{medians['closed'] / medians['python']:.1f}x slower than plan()",
+            )
         if not links:
             if have_rtb:
-                table.add("roboticstoolbox-python DHRobot (fkine_all, jacob0)", ms(medians["rtb"]),
-                          f"{medians['rtb'] / medians['python']:.0f}x slower than plan()")
+                table.add(
+                    "roboticstoolbox-python DHRobot (fkine_all, jacob0)",
+                    ms(medians["rtb"]),
+                    f"{medians['rtb'] / medians['python']:.0f}x slower than plan()",
+                )
             else:
                 table.add("roboticstoolbox-python DHRobot", "n/a (not installed)")
         ratio = medians["numpy"] / medians["python"]
-        table.add("plan(), pure Python, warm", f"{ms(medians['python'])} ({per_step(medians['python'], steps)})",
-                  f"{ratio:.0f}x faster than numpy", ">= 25x" if main else "", ratio >= 25 if main else None)
+        table.add(
+            "plan(), pure Python, warm",
+            f"{ms(medians['python'])} ({per_step(medians['python'], steps)})",
+            f"{ratio:.0f}x faster than numpy",
+            ">= 25x" if main else "",
+            ratio >= 25 if main else None,
+        )
         if "limit" in medians:
             limit_steps = len(results["limit"]) // 3 - 1
             ratio = medians["python"] / medians["limit"]
-            table.add(f"hand-written scalar loop, pure Python (the limit), {limit_steps:,} steps",
-                      ms(medians["limit"]), f"plan() takes {ratio:.2f}x", "<= 1.3x", ratio <= 1.3)
+            table.add(
+                f"hand-written scalar loop, pure Python (the limit), {limit_steps:,} steps",
+                ms(medians["limit"]),
+                f"plan() takes {ratio:.2f}x",
+                "<= 1.3x",
+                ratio <= 1.3,
+            )
         if numba:
             speedup = medians["python"] / medians["numba"]
             # no target on this ratio any more: the pure-Python loop got faster (plain floats instead of
             # numpy scalars), the compiled one did not get slower (benchmarks/before_after.py)
-            table.add("plan(), numba, warm", f"{ms(medians['numba'])} ({per_step(medians['numba'], steps)})",
-                      f"{speedup:.0f}x faster than pure Python")
+            table.add(
+                "plan(), numba, warm",
+                f"{ms(medians['numba'])} ({per_step(medians['numba'], steps)})",
+                f"{speedup:.0f}x faster than pure Python",
+            )
             if "limit_numba" in medians:
-                table.add("hand-written scalar loop, numba (the compiled limit; information)",
-                          ms(medians["limit_numba"]), f"plan() takes {medians['numba'] / medians['limit_numba']:.2f}x")
+                table.add(
+                    "hand-written scalar loop, numba (the compiled limit; information)",
+                    ms(medians["limit_numba"]),
+                    f"plan() takes {medians['numba'] / medians['limit_numba']:.2f}x",
+                )
         out[title] = (medians, steps, results.get("fresh"))
     # the link-aware planner per step against the origins-only one
     (origins, n_origins, _), (links, n_links, _) = out[cases[0][0]], out[cases[2][0]]
@@ -415,23 +507,36 @@ def first_calls(table: Table, repeats: int, medians: dict, fresh: dict, numba: b
     table.section("first call in a fresh process (seed_obstacles)")
     table.add("import scara_course", ms(fresh["import"]))
     ratio = medians["numpy"] / medians["fresh"]
-    table.add("plan(), pure Python, first call", ms(medians["fresh"]), f"{ratio:.0f}x faster than numpy", ">= 25x",
-              ratio >= 25)
-    table.add("plan(), pure Python, first call / second call in that process",
-              f"{fresh['first'] / fresh['second']:.2f}")
+    table.add(
+        "plan(), pure Python, first call",
+        ms(medians["fresh"]),
+        f"{ratio:.0f}x faster than numpy",
+        ">= 25x",
+        ratio >= 25,
+    )
+    table.add(
+        "plan(), pure Python, first call / second call in that process", f"{fresh['first'] / fresh['second']:.2f}"
+    )
     if not numba:
         return
-    with_cache = statistics.median(r["first"] for r in fresh_process(
-        FIRST_CALL.format(clock=clock.__name__, backend="numba"), repeats))
+    with_cache = statistics.median(
+        r["first"] for r in fresh_process(FIRST_CALL.format(clock=clock.__name__, backend="numba"), repeats)
+    )
     cold = []
     for _ in range(max(1, repeats // 2)):
         with tempfile.TemporaryDirectory() as cache:  # an empty cache: the kernel compiles
-            cold += fresh_process(FIRST_CALL.format(clock=clock.__name__, backend="numba"), 1,
-                                  env={"NUMBA_CACHE_DIR": cache})
+            cold += fresh_process(
+                FIRST_CALL.format(clock=clock.__name__, backend="numba"), 1, env={"NUMBA_CACHE_DIR": cache}
+            )
     compile_first = statistics.median(r["first"] for r in cold)
     table.add("plan(), numba, first call, empty cache (compiles the kernel)", ms(compile_first))
-    table.add("plan(), numba, first call, cache on disk (imports numba, loads the kernel)", ms(with_cache),
-              f"{with_cache / compile_first:.2f} of compiling", "<= 0.25", with_cache <= 0.25 * compile_first)
+    table.add(
+        "plan(), numba, first call, cache on disk (imports numba, loads the kernel)",
+        ms(with_cache),
+        f"{with_cache / compile_first:.2f} of compiling",
+        "<= 0.25",
+        with_cache <= 0.25 * compile_first,
+    )
 
 
 def batches(table: Table, problems: int, repeats: int, numba: bool):
@@ -461,31 +566,42 @@ def batches(table: Table, problems: int, repeats: int, numba: bool):
         return plan_many(scenario.start, scenario.goal, chosen, max_iters=max_iters, backend=backend)
 
     warnings.simplefilter("ignore")
-    contenders = {"single python": lambda: singles("python"),
-                  "many python": lambda: many("python", sample)}
+    contenders = {"single python": lambda: singles("python"), "many python": lambda: many("python", sample)}
     if numba:
         contenders["single numba"] = lambda: singles("numba")
         contenders["many numba"] = lambda: many("numba", sets)
     medians, results = interleaved(contenders, repeats)
     steps = {name: sum(p.iterations for p in r) for name, r in results.items()}
     base = medians["single python"] / steps["single python"]
-    table.add(f"plan(), pure Python, one problem at a time ({len(sample)} problems)",
-              per_step(medians["single python"], steps["single python"]))
+    table.add(
+        f"plan(), pure Python, one problem at a time ({len(sample)} problems)",
+        per_step(medians["single python"], steps["single python"]),
+    )
     rel = medians["many python"] / steps["many python"] / base
-    table.add(f"plan_many(), pure Python ({len(sample)} problems)", per_step(medians["many python"],
-              steps["many python"]), f"{rel:.2f} of single pure Python")
+    table.add(
+        f"plan_many(), pure Python ({len(sample)} problems)",
+        per_step(medians["many python"], steps["many python"]),
+        f"{rel:.2f} of single pure Python",
+    )
     if numba:
         rel = medians["single numba"] / steps["single numba"] / base
-        table.add(f"plan(), numba, one problem at a time ({len(sample)} problems)",
-                  per_step(medians["single numba"], steps["single numba"]), f"{rel:.3f} of single pure Python")
+        table.add(
+            f"plan(), numba, one problem at a time ({len(sample)} problems)",
+            per_step(medians["single numba"], steps["single numba"]),
+            f"{rel:.3f} of single pure Python",
+        )
         rel = medians["many numba"] / steps["many numba"] / base
         statuses = {}
         for p in results["many numba"]:
             statuses[p.status] = statuses.get(p.status, 0) + 1
         mix = ", ".join(f"{n} {s}" for s, n in sorted(statuses.items()))
-        table.add(f"plan_many(), numba, {problems:,} problems ({steps['many numba']:,} steps: {mix})",
-                  f"{per_step(medians['many numba'], steps['many numba'])} ({ms(medians['many numba'])} in all)",
-                  f"{rel:.3f} of single pure Python", "<= 0.15", rel <= 0.15)
+        table.add(
+            f"plan_many(), numba, {problems:,} problems ({steps['many numba']:,} steps: {mix})",
+            f"{per_step(medians['many numba'], steps['many numba'])} ({ms(medians['many numba'])} in all)",
+            f"{rel:.3f} of single pure Python",
+            "<= 0.15",
+            rel <= 0.15,
+        )
     else:
         table.add("plan_many(), numba", "n/a (numba not installed)")
     warnings.resetwarnings()
@@ -533,9 +649,14 @@ def explorer(table: Table, repeats: int, numba: bool):
             planning.append(app.plan.elapsed)
         median = statistics.median(spent)
         spread = f"{ms(min(spent))} to {ms(max(spent))}"
-        table.add(f"replan and redraw, {label} (planning alone: {ms(statistics.median(planning))} wall; "
-                  f"{len(spent)} updates, {spread})", ms(median), "", "<= 60 ms" if target else "",
-                  median <= 0.060 if target else None)
+        table.add(
+            f"replan and redraw, {label} (planning alone: {ms(statistics.median(planning))} wall; "
+            f"{len(spent)} updates, {spread})",
+            ms(median),
+            "",
+            "<= 60 ms" if target else "",
+            median <= 0.060 if target else None,
+        )
 
     if numba:
         run("numba", True)
@@ -579,34 +700,37 @@ def main() -> int:
     potentials(table, args.repeats)
 
     info = machine()
-    text = "\n".join([
-        "## Performance",
-        "",
-        "To measure it yourself, from a clone of the repository:",
-        "",
-        "```bash",
-        "pip install -e '.[fast]'          # numba for the compiled loop (optional: without it those rows say n/a)",
-        "python benchmarks/bench_plan.py   # a few minutes; --quick for a one-repeat run",
-        "```",
-        "",
-        f"Measured by `python benchmarks/bench_plan.py{' ' + ' '.join(sys.argv[1:]) if sys.argv[1:] else ''}` "
-        f"({args.repeats} interleaved repeat{'s' if args.repeats != 1 else ''}, medians of "
-        f"{'CPU' if args.clock == 'cpu' else 'wall-clock'} time) on {time.strftime('%Y-%m-%d')}, "
-        f"in {time.perf_counter() - began:.0f} s:",
-        "",
-        table.markdown(),
-        "",
-        "Machine: " + "; ".join(f"{k} {v}" for k, v in info.items()) + ".",
-        "",
-        "The numpy baseline is the plain per-step numpy implementation of the same maths in "
-        "`benchmarks/bench_plan.py` (DH transforms multiplied each step, geometric Jacobians, `np.linalg.norm`); "
-        "it takes the same number of steps as plan(). The leaner numpy variant with the report's closed-form "
-        "origins and Jacobians is listed for information. plan() runs the descent loop of "
-        "`scara_course/planning/_descent.py` in pure Python, or the same source compiled by numba (the `fast` extra); "
-        "both give identical paths (tested). CPU time is used because it is what a shared machine does not "
-        "inflate; `--clock wall` measures wall-clock time instead.",
-        "",
-    ])
+    text = "\n".join(
+        [
+            "## Performance",
+            "",
+            "To measure it yourself, from a clone of the repository:",
+            "",
+            "```bash",
+            "pip install -e '.[fast]'          # numba for the compiled loop (optional: without it those rows say n/a)",
+            "python benchmarks/bench_plan.py   # a few minutes; --quick for a one-repeat run",
+            "```",
+            "",
+            f"Measured by `python benchmarks/bench_plan.py{' ' + ' '.join(sys.argv[1:]) if sys.argv[1:] else ''}` "
+            f"({args.repeats} interleaved repeat{'s' if args.repeats != 1 else ''}, medians of "
+            f"{'CPU' if args.clock == 'cpu' else 'wall-clock'} time) on {time.strftime('%Y-%m-%d')}, "
+            f"in {time.perf_counter() - began:.0f} s:",
+            "",
+            table.markdown(),
+            "",
+            "Machine: " + "; ".join(f"{k} {v}" for k, v in info.items()) + ".",
+            "",
+            "The numpy baseline is the plain per-step numpy implementation of the same maths in "
+            "`benchmarks/bench_plan.py` (DH transforms multiplied each step, geometric Jacobians, `np.linalg.norm`); "
+            "it takes the same number of steps as plan(). The leaner numpy variant with the report's closed-form "
+            "origins and Jacobians is listed for information. plan() runs the descent loop of "
+            "`scara_course/planning/_descent.py` in pure Python, or the same source compiled by numba "
+            "(the `fast` extra); "
+            "both give identical paths (tested). CPU time is used because it is what a shared machine does not "
+            "inflate; `--clock wall` measures wall-clock time instead.",
+            "",
+        ]
+    )
     print(text)
     args.output.parent.mkdir(parents=True, exist_ok=True)
     args.output.write_text(text, encoding="utf-8")

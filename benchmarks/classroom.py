@@ -104,13 +104,19 @@ def wait_for(predicate, timeout: float, what: str, interval: float = 0.25):
         if value:
             return value
         time.sleep(interval)
-    raise ClassroomError(f"timed out after {timeout:.0f} s waiting for {what}"
-                         + (f" (last error: {last})" if last else ""))
+    raise ClassroomError(
+        f"timed out after {timeout:.0f} s waiting for {what}" + (f" (last error: {last})" if last else "")
+    )
 
 
 def run_git(*args, cwd=None) -> str:
-    done = subprocess.run(["git", "-c", "user.name=instructor", "-c", "user.email=instructor@127.0.0.1", *args],
-                          cwd=cwd, capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        ["git", "-c", "user.name=instructor", "-c", "user.email=instructor@127.0.0.1", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     if done.returncode:
         raise ClassroomError(f"git {' '.join(args)} failed: {done.stderr.strip()}")
     return done.stdout
@@ -205,8 +211,11 @@ class Hub:
         self.password = secrets.token_urlsafe(12)
         self.proc: subprocess.Popen | None = None
         self.starts = 0
-        git_rewrite = {"GIT_CONFIG_COUNT": "1", "GIT_CONFIG_KEY_0": f"url.{bare.as_uri()}.insteadOf",
-                       "GIT_CONFIG_VALUE_0": repository_url()}
+        git_rewrite = {
+            "GIT_CONFIG_COUNT": "1",
+            "GIT_CONFIG_KEY_0": f"url.{bare.as_uri()}.insteadOf",
+            "GIT_CONFIG_VALUE_0": repository_url(),
+        }
         self.config = workdir / "jupyterhub_config_test.py"
         self.config.write_text(f"""\
 c = get_config()  # noqa
@@ -224,15 +233,29 @@ c.JupyterHub.load_roles.append({{"name": "admin", "services": ["classroom-benchm
 """)
 
     def start(self) -> float:
-        env = dict(os.environ, **{MARKER: self.run_id, "SCARA_HUB_MODE": "trial", "SCARA_HUB_PORT": str(self.port),
-                                  "SCARA_HUB_STATE": str(self.state), "SCARA_HUB_PASSWORD": self.password})
+        env = dict(
+            os.environ,
+            **{
+                MARKER: self.run_id,
+                "SCARA_HUB_MODE": "trial",
+                "SCARA_HUB_PORT": str(self.port),
+                "SCARA_HUB_STATE": str(self.state),
+                "SCARA_HUB_PASSWORD": self.password,
+            },
+        )
         env.pop("SCARA_HUB_USERS", None)
         env.pop("SCARA_HUB_IP", None)
         self.starts += 1
         log = open(self.workdir / f"hub-{self.starts}.log", "wb")
         t0 = time.perf_counter()
-        self.proc = subprocess.Popen([sys.executable, "-m", "jupyterhub", "-f", str(self.config)], cwd=self.state,
-                                     env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "jupyterhub", "-f", str(self.config)],
+            cwd=self.state,
+            env=env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
         log.close()
 
         def up():
@@ -277,8 +300,9 @@ c.JupyterHub.load_roles.append({{"name": "admin", "services": ["classroom-benchm
 
     def stop_server(self, name: str) -> None:
         self.checked("DELETE", f"/users/{name}/server")
-        wait_for(lambda: "" not in self.checked("GET", f"/users/{name}").json()["servers"], 60,
-                 f"{name}'s server to stop")
+        wait_for(
+            lambda: "" not in self.checked("GET", f"/users/{name}").json()["servers"], 60, f"{name}'s server to stop"
+        )
 
 
 class Student:
@@ -287,8 +311,9 @@ class Student:
     def __init__(self, hub: Hub, name: str):
         self.hub, self.name = hub, name
         self.base = f"{hub.url}/user/{name}"
-        self.token = hub.checked("POST", f"/users/{name}/tokens",
-                                 json={"note": "classroom benchmark", "expires_in": 7200}).json()["token"]
+        self.token = hub.checked(
+            "POST", f"/users/{name}/tokens", json={"note": "classroom benchmark", "expires_in": 7200}
+        ).json()["token"]
         self.session = requests.Session()
 
     @property
@@ -317,8 +342,9 @@ class Student:
         query = dict(urllib.parse.parse_qsl(parsed.query))
         # what nbgitpuller's page script sends to its API (static/js/gitsync.js): repo, branch, targetpath
         target = query.get("targetpath", query["repo"].rstrip("/").split("/")[-1])
-        pull = self.pull({"repo": query["repo"], "branch": query.get("branch"), "targetpath": target},
-                         session=self.session)
+        pull = self.pull(
+            {"repo": query["repo"], "branch": query.get("branch"), "targetpath": target}, session=self.session
+        )
         opened = self.session.get(f"{self.hub.url}/user/{self.name}/{query['urlpath']}", timeout=(HTTP_TIMEOUT, 240))
         if opened.status_code != 200:
             raise ClassroomError(f"{self.name}: {query['urlpath']} answered {opened.status_code}")
@@ -330,8 +356,11 @@ class Student:
 
         t0 = time.perf_counter()
         with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=chromium(), headless=True,
-                                         args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"])
+            browser = pw.chromium.launch(
+                executable_path=chromium(),
+                headless=True,
+                args=["--no-sandbox", "--disable-gpu", "--disable-background-networking"],
+            )
             try:
                 page = browser.new_page()
                 page.set_default_timeout(180_000)
@@ -356,8 +385,13 @@ class Student:
         params = {k: v for k, v in params.items() if v is not None}
         t0 = time.perf_counter()
         getter = session.get if session is not None else requests.get
-        with getter(f"{self.base}/git-pull/api", params=params, headers=None if session else self.headers,
-                    stream=True, timeout=(HTTP_TIMEOUT, 180)) as response:
+        with getter(
+            f"{self.base}/git-pull/api",
+            params=params,
+            headers=None if session else self.headers,
+            stream=True,
+            timeout=(HTTP_TIMEOUT, 180),
+        ) as response:
             if response.status_code != 200:
                 raise ClassroomError(f"{self.name}: git-pull/api answered {response.status_code}")
             phase, last = None, None
@@ -378,9 +412,12 @@ class Student:
         return response.json()
 
     def save_notebook(self, path: str, notebook: dict) -> None:
-        response = requests.put(f"{self.base}/api/contents/{urllib.parse.quote(path)}", headers=self.headers,
-                                json={"type": "notebook", "format": "json", "content": notebook},
-                                timeout=HTTP_TIMEOUT)
+        response = requests.put(
+            f"{self.base}/api/contents/{urllib.parse.quote(path)}",
+            headers=self.headers,
+            json={"type": "notebook", "format": "json", "content": notebook},
+            timeout=HTTP_TIMEOUT,
+        )
         if response.status_code not in (200, 201):
             raise ClassroomError(f"{self.name}: saving {path}: {response.status_code} {response.text[:200]}")
 
@@ -398,8 +435,9 @@ class Student:
         result = {}
         with PeakRss(self.server_process()) as rss:
             t0 = time.perf_counter()
-            kernel = requests.post(f"{self.base}/api/kernels", headers=self.headers, timeout=120,
-                                   json={"name": "python3", "path": folder})
+            kernel = requests.post(
+                f"{self.base}/api/kernels", headers=self.headers, timeout=120, json={"name": "python3", "path": folder}
+            )
             kernel.raise_for_status()
             kernel_id = kernel.json()["id"]
             # JupyterHub 5+ refuses a ?token= websocket: the token goes in the Authorization header
@@ -424,8 +462,10 @@ class Student:
                 reply = client.execute(EXPLORER_UPDATE, timeout=120)
                 if reply["status"] != "ok":
                     errors = [o for o in reply["outputs"] if o.get("output_type") == "error"]
-                    raise ClassroomError(f"{self.name}: the explorer update failed: "
-                                         + (f"{errors[0]['ename']}: {errors[0]['evalue']}" if errors else ""))
+                    raise ClassroomError(
+                        f"{self.name}: the explorer update failed: "
+                        + (f"{errors[0]['ename']}: {errors[0]['evalue']}" if errors else "")
+                    )
                 text = "".join(o.get("text", "") for o in reply["outputs"] if o.get("name") == "stdout")
                 result["explorer_update_s"] = json.loads(text.strip().splitlines()[-1])["explorer_update_s"]
             finally:
@@ -448,15 +488,31 @@ class KernelChannel:
 
         self.session = uuid.uuid4().hex
         self.ws = websocket.create_connection(
-            f"ws{base_url[4:]}/api/kernels/{kernel_id}/channels?session_id={self.session}", timeout=HTTP_TIMEOUT,
-            header=[f"{key}: {value}" for key, value in (headers or {}).items()])
+            f"ws{base_url[4:]}/api/kernels/{kernel_id}/channels?session_id={self.session}",
+            timeout=HTTP_TIMEOUT,
+            header=[f"{key}: {value}" for key, value in (headers or {}).items()],
+        )
 
     def send(self, msg_type: str, content: dict) -> str:
         msg_id = uuid.uuid4().hex
-        self.ws.send(json.dumps({"header": {"msg_id": msg_id, "msg_type": msg_type, "username": "student",
-                                            "session": self.session, "date": datetime.datetime.now().isoformat(),
-                                            "version": "5.3"},
-                                 "parent_header": {}, "metadata": {}, "content": content, "channel": "shell"}))
+        self.ws.send(
+            json.dumps(
+                {
+                    "header": {
+                        "msg_id": msg_id,
+                        "msg_type": msg_type,
+                        "username": "student",
+                        "session": self.session,
+                        "date": datetime.datetime.now().isoformat(),
+                        "version": "5.3",
+                    },
+                    "parent_header": {},
+                    "metadata": {},
+                    "content": content,
+                    "channel": "shell",
+                }
+            )
+        )
         return msg_id
 
     def _messages(self, msg_id: str, timeout: float):
@@ -475,8 +531,8 @@ class KernelChannel:
         if isinstance(frame, str):
             return json.loads(frame)
         count = int.from_bytes(frame[:4], "big")
-        offsets = [int.from_bytes(frame[4 + 4 * i:8 + 4 * i], "big") for i in range(count)]
-        return json.loads(frame[offsets[0]:offsets[1] if count > 1 else len(frame)].decode("utf-8"))
+        offsets = [int.from_bytes(frame[4 + 4 * i : 8 + 4 * i], "big") for i in range(count)]
+        return json.loads(frame[offsets[0] : offsets[1] if count > 1 else len(frame)].decode("utf-8"))
 
     def kernel_info(self, timeout: float = HTTP_TIMEOUT) -> dict:
         msg_id = self.send("kernel_info_request", {})
@@ -484,8 +540,17 @@ class KernelChannel:
 
     def execute(self, code: str, timeout: float) -> dict:
         """Run code: ``{"status": "ok" | "error" | ..., "outputs": [nbformat-like outputs]}``."""
-        msg_id = self.send("execute_request", {"code": code, "silent": False, "store_history": True,
-                                               "user_expressions": {}, "allow_stdin": False, "stop_on_error": True})
+        msg_id = self.send(
+            "execute_request",
+            {
+                "code": code,
+                "silent": False,
+                "store_history": True,
+                "user_expressions": {},
+                "allow_stdin": False,
+                "stop_on_error": True,
+            },
+        )
         outputs, status, idle = [], None, False
         for message in self._messages(msg_id, timeout):
             kind, content = message["header"]["msg_type"], message["content"]
@@ -562,16 +627,33 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
     env = dict(os.environ, **{MARKER: run_id})
     log = open(workdir / "voila.log", "wb")
     # the documented command (deploy/README.md), with a short cull timeout so that the probe is quick
-    proc = subprocess.Popen([sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1",
-                             f"--Voila.config_file_paths={DEPLOY / 'jupyter'}",
-                             f"--MappingKernelManager.cull_idle_timeout={VOILA_CULL_S}",
-                             "--MappingKernelManager.cull_interval=2", str(ROOT / EXPLORER)],
-                            cwd=ROOT, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "voila",
+            "--no-browser",
+            f"--port={port}",
+            "--Voila.ip=127.0.0.1",
+            f"--Voila.config_file_paths={DEPLOY / 'jupyter'}",
+            f"--MappingKernelManager.cull_idle_timeout={VOILA_CULL_S}",
+            "--MappingKernelManager.cull_interval=2",
+            str(ROOT / EXPLORER),
+        ],
+        cwd=ROOT,
+        env=env,
+        stdout=log,
+        stderr=subprocess.STDOUT,
+        start_new_session=True,
+    )
     log.close()
     results = []
     try:
-        wait_for(lambda: proc.poll() is None and requests.get(f"{url}/voila/static/index.js", timeout=5).status_code
-                 < 500, 60, "Voila to answer")
+        wait_for(
+            lambda: proc.poll() is None and requests.get(f"{url}/voila/static/index.js", timeout=5).status_code < 500,
+            60,
+            "Voila to answer",
+        )
         server = psutil.Process(proc.pid)
         for n in sessions:
             with ThreadPoolExecutor(n) as pool:
@@ -588,18 +670,27 @@ def probe_voila(workdir: pathlib.Path, run_id: str, sessions: tuple[int, ...]) -
                     ws.close()
             closed = time.perf_counter()
             try:
-                wait_for(lambda kernels=kernels: not server.children()
-                         and all(voila_kernel_freed(url, k) for k in kernels),
-                         VOILA_CULL_S + 60, f"Voila to free the kernels of {n} closed sessions")
+                wait_for(
+                    lambda kernels=kernels: not server.children() and all(voila_kernel_freed(url, k) for k in kernels),
+                    VOILA_CULL_S + 60,
+                    f"Voila to free the kernels of {n} closed sessions",
+                )
                 freed_s = time.perf_counter() - closed
             except ClassroomError as exc:
                 failures.append(str(exc))
                 freed_s = None
-            results.append({"sessions": n, "time_to_render_s": [round(t, 2) for t, _, _, _ in rendered],
-                            "failed": len(failures), "failures": failures, "kernels_while_open": kernels_running,
-                            "rss_per_kernel_mib": round(kernel_rss),
-                            "kernels_after_close": len(server.children()),
-                            "freed_s": None if freed_s is None else round(freed_s, 1)})
+            results.append(
+                {
+                    "sessions": n,
+                    "time_to_render_s": [round(t, 2) for t, _, _, _ in rendered],
+                    "failed": len(failures),
+                    "failures": failures,
+                    "kernels_while_open": kernels_running,
+                    "rss_per_kernel_mib": round(kernel_rss),
+                    "kernels_after_close": len(server.children()),
+                    "freed_s": None if freed_s is None else round(freed_s, 1),
+                }
+            )
     finally:
         stop_process(proc, 20)
     return results
@@ -610,14 +701,34 @@ def edit_mark(name: str, run_id: str) -> str:
     return f"My own notes ({name}, run {run_id}): alpha against eps, tried 0.002."
 
 
-def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, log, browser: bool = False,
-        run_id: str | None = None) -> dict:
+def run(
+    students: int,
+    voila_sessions: tuple[int, ...],
+    workdir: pathlib.Path,
+    log,
+    browser: bool = False,
+    run_id: str | None = None,
+) -> dict:
     run_id = run_id or uuid.uuid4().hex
     names = [f"student-{i + 1}" for i in range(students)]
-    report = {"students": students, "run_id": run_id, "errors": 0, "error_messages": [], "server_start_s": [],
-              "kernel_start_s": [], "notebook_s": [], "explorer_update_s": [], "peak_rss_mib": [], "pull_s": [],
-              "persisted": False, "pull_keeps_edits": False, "news_prompt_off": False, "voila": [],
-              "leftover": [], "hub_start_s": []}
+    report = {
+        "students": students,
+        "run_id": run_id,
+        "errors": 0,
+        "error_messages": [],
+        "server_start_s": [],
+        "kernel_start_s": [],
+        "notebook_s": [],
+        "explorer_update_s": [],
+        "peak_rss_mib": [],
+        "pull_s": [],
+        "persisted": False,
+        "pull_keeps_edits": False,
+        "news_prompt_off": False,
+        "voila": [],
+        "leftover": [],
+        "hub_start_s": [],
+    }
     t_all = time.perf_counter()
     current = [None, t_all]
 
@@ -644,9 +755,15 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
             report["server_start_s"] = [round(t, 2) for t in pool.map(lambda s: hub.start_server(s.name), class_)]
 
         # the link exactly as the command prints it, for the course's real repository URL
-        link = subprocess.run([sys.executable, "-m", "scara_course.cli", "link", hub.url, "--notebook", NOTEBOOK],
-                              capture_output=True, text=True, timeout=60, check=True, cwd=ROOT,
-                              env=dict(os.environ, PYTHONPATH=str(ROOT))).stdout.strip()
+        link = subprocess.run(
+            [sys.executable, "-m", "scara_course.cli", "link", hub.url, "--notebook", NOTEBOOK],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=True,
+            cwd=ROOT,
+            env=dict(os.environ, PYTHONPATH=str(ROOT)),
+        ).stdout.strip()
         report["link"] = link
         phase("link: log in, pull, open")
 
@@ -668,8 +785,9 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         course = opened[0]["target"] if opened else clicked["target"]
         settings = class_[0].get("/lab/api/settings/@jupyterlab/apputils-extension:notification").json()
         properties = settings["schema"]["properties"]
-        report["news_prompt_off"] = (properties["fetchNews"]["default"] == "false"
-                                     and properties["checkForUpdates"]["default"] is False)
+        report["news_prompt_off"] = (
+            properties["fetchNews"]["default"] == "false" and properties["checkForUpdates"]["default"] is False
+        )
 
         phase(f"{NOTEBOOK} and an explorer update")
         with ThreadPoolExecutor(students) as pool:
@@ -679,9 +797,15 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
 
         # the explorer's link: Voila inside the student's own server on the hub
         phase("the explorer's link: Voila on the hub")
-        voila_link = subprocess.run([sys.executable, "-m", "scara_course.cli", "link", hub.url, "--to", "voila"],
-                                    capture_output=True, text=True, timeout=60, check=True, cwd=ROOT,
-                                    env=dict(os.environ, PYTHONPATH=str(ROOT))).stdout.strip()
+        voila_link = subprocess.run(
+            [sys.executable, "-m", "scara_course.cli", "link", hub.url, "--to", "voila"],
+            capture_output=True,
+            text=True,
+            timeout=60,
+            check=True,
+            cwd=ROOT,
+            env=dict(os.environ, PYTHONPATH=str(ROOT)),
+        ).stdout.strip()
         t0 = time.perf_counter()
         voila = class_[0].follow_link(voila_link)
         report["hub_voila_s"] = round(time.perf_counter() - t0, 2)
@@ -693,8 +817,14 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         path = f"{course}/{NOTEBOOK}"
         for student in class_:
             notebook = student.contents(path)["content"]
-            notebook["cells"].append({"id": uuid.uuid4().hex[:8], "cell_type": "markdown", "metadata": {},
-                                      "source": edit_mark(student.name, run_id)})
+            notebook["cells"].append(
+                {
+                    "id": uuid.uuid4().hex[:8],
+                    "cell_type": "markdown",
+                    "metadata": {},
+                    "source": edit_mark(student.name, run_id),
+                }
+            )
             student.save_notebook(path, notebook)
 
         def has_edit(student) -> bool:
@@ -727,8 +857,10 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         after_hub_restart = all(has_edit(s) for s in class_)
         report["persisted"] = after_server_restart and after_hub_restart
         if not report["persisted"]:
-            report["error_messages"].append(f"edits lost: after the server restart {after_server_restart}, "
-                                            f"after the hub restart {after_hub_restart}")
+            report["error_messages"].append(
+                f"edits lost: after the server restart {after_server_restart}, "
+                f"after the hub restart {after_hub_restart}"
+            )
 
         phase("pull again")
         query = dict(urllib.parse.parse_qsl(urllib.parse.urlsplit(link).query))
@@ -738,8 +870,9 @@ def run(students: int, voila_sessions: tuple[int, ...], workdir: pathlib.Path, l
         kept = all(has_edit(s) for s in class_)
         report["pull_keeps_edits"] = kept and arrived
         if not report["pull_keeps_edits"]:
-            report["error_messages"].append(f"the second pull: edits kept {kept}, the instructor's change arrived "
-                                            f"{arrived}")
+            report["error_messages"].append(
+                f"the second pull: edits kept {kept}, the instructor's change arrived {arrived}"
+            )
     except Exception as exc:
         report["error_messages"].append(f"{type(exc).__name__}: {exc}")
     finally:
@@ -769,26 +902,30 @@ def table(report: dict) -> str:
     def span(values, unit=""):
         return f"{min(values):g}–{max(values):g}{unit}" if values else "–"
 
-    lines = [f"students: {report['students']}, errors: {report['errors']}, wall {report['wall_s']} s",
-             f"  hub start (first, after restart): {', '.join(f'{t:g} s' for t in report['hub_start_s'])}",
-             f"  server start, all at once:  {span(report['server_start_s'], ' s')}",
-             f"  nbgitpuller pull via the link: {span(report['pull_s'], ' s')}",
-             f"  the link in Chromium, to the notebook open in JupyterLab: {report.get('browser_link_s', '–')} s "
-             f"(news prompts: {report.get('browser_news_prompts', '–')})",
-             f"  kernel start:               {span(report['kernel_start_s'], ' s')}",
-             f"  {NOTEBOOK}:  {span(report['notebook_s'], ' s')}",
-             f"  explorer update:            {span(report['explorer_update_s'], ' s')}",
-             f"  the explorer's link, Voila on the hub: {report.get('hub_voila_s', '–')} s",
-             f"  peak RSS, server + kernel:  {span(report['peak_rss_mib'], ' MiB')}",
-             f"  persisted: {report['persisted']}, pull keeps edits: {report['pull_keeps_edits']}, "
-             f"news prompt off: {report['news_prompt_off']}"]
+    lines = [
+        f"students: {report['students']}, errors: {report['errors']}, wall {report['wall_s']} s",
+        f"  hub start (first, after restart): {', '.join(f'{t:g} s' for t in report['hub_start_s'])}",
+        f"  server start, all at once:  {span(report['server_start_s'], ' s')}",
+        f"  nbgitpuller pull via the link: {span(report['pull_s'], ' s')}",
+        f"  the link in Chromium, to the notebook open in JupyterLab: {report.get('browser_link_s', '–')} s "
+        f"(news prompts: {report.get('browser_news_prompts', '–')})",
+        f"  kernel start:               {span(report['kernel_start_s'], ' s')}",
+        f"  {NOTEBOOK}:  {span(report['notebook_s'], ' s')}",
+        f"  explorer update:            {span(report['explorer_update_s'], ' s')}",
+        f"  the explorer's link, Voila on the hub: {report.get('hub_voila_s', '–')} s",
+        f"  peak RSS, server + kernel:  {span(report['peak_rss_mib'], ' MiB')}",
+        f"  persisted: {report['persisted']}, pull keeps edits: {report['pull_keeps_edits']}, "
+        f"news prompt off: {report['news_prompt_off']}",
+    ]
     for probe in report["voila"]:
         times = probe["time_to_render_s"]
-        lines.append(f"  Voila, {probe['sessions']} at once: render {span(times, ' s')} (median "
-                     f"{statistics.median(times):g} s), failed {probe['failed']}, kernels while open "
-                     f"{probe['kernels_while_open']} ({probe['rss_per_kernel_mib']} MiB each), after close "
-                     f"{probe['kernels_after_close']} "
-                     f"(freed in {probe['freed_s']} s)")
+        lines.append(
+            f"  Voila, {probe['sessions']} at once: render {span(times, ' s')} (median "
+            f"{statistics.median(times):g} s), failed {probe['failed']}, kernels while open "
+            f"{probe['kernels_while_open']} ({probe['rss_per_kernel_mib']} MiB each), after close "
+            f"{probe['kernels_after_close']} "
+            f"(freed in {probe['freed_s']} s)"
+        )
     lines += [f"  error: {m}" for m in report["error_messages"]]
     lines.append(f"  left running afterwards: {report['leftover'] or 'nothing'}")
     return "\n".join(lines)
@@ -807,14 +944,26 @@ def parse_sessions(text: str) -> tuple[int, ...]:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--students", type=int, default=4, help=f"students at once, 1..{MAX_STUDENTS} (default 4)")
-    parser.add_argument("--voila", type=parse_sessions, default=VOILA_SESSIONS, metavar="N,N,...",
-                        help="Voila sessions per probe (default 1,4,8; '' for none)")
-    parser.add_argument("--browser", action="store_true",
-                        help="the first student follows the link in headless Chromium (Debian's chromium)")
+    parser.add_argument(
+        "--voila",
+        type=parse_sessions,
+        default=VOILA_SESSIONS,
+        metavar="N,N,...",
+        help="Voila sessions per probe (default 1,4,8; '' for none)",
+    )
+    parser.add_argument(
+        "--browser",
+        action="store_true",
+        help="the first student follows the link in headless Chromium (Debian's chromium)",
+    )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--keep", action="store_true", help="keep the working folder (logs, homes) and print it")
-    parser.add_argument("--run-id", default=None, help="the marker value every process of the run carries "
-                        f"in {MARKER} (default: random), so that a caller can find them")
+    parser.add_argument(
+        "--run-id",
+        default=None,
+        help="the marker value every process of the run carries "
+        f"in {MARKER} (default: random), so that a caller can find them",
+    )
     args = parser.parse_args(argv)
     if not 1 <= args.students <= MAX_STUDENTS:
         parser.error(f"--students must be 1..{MAX_STUDENTS}, got {args.students}")

@@ -14,20 +14,52 @@ import math
 
 def _arguments(start, goal, obstacles, rho0, a1, a2, d1, zeta, eta, alpha, eps, max_iters, window, progress, lims):
     scalars = (float(start[0]), float(start[1]), float(start[2]), float(goal[0]), float(goal[1]), float(goal[2]))
-    constants = (a1, a2, d1, zeta[0], zeta[1], eta[0], eta[1], alpha, eps, max_iters, window,
-                 progress * window * alpha, lims[0], lims[1], float(rho0))
+    constants = (
+        a1,
+        a2,
+        d1,
+        zeta[0],
+        zeta[1],
+        eta[0],
+        eta[1],
+        alpha,
+        eps,
+        max_iters,
+        window,
+        progress * window * alpha,
+        lims[0],
+        lims[1],
+        float(rho0),
+    )
     columns = [[float(o[c]) for o in obstacles] for c in range(3)]
     return scalars, columns, constants
 
 
-def limit_plan(start, goal, obstacles, rho0, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5), eta=(0.5, 0.5),
-               alpha=1e-4, eps=2e-4, max_iters=200_000, window=200, progress=0.1, lims=(0.0, 0.3)):
+def limit_plan(
+    start,
+    goal,
+    obstacles,
+    rho0,
+    *,
+    a1=0.5,
+    a2=0.5,
+    d1=0.3,
+    zeta=(3.0, 2.5),
+    eta=(0.5, 0.5),
+    alpha=1e-4,
+    eps=2e-4,
+    max_iters=200_000,
+    window=200,
+    progress=0.1,
+    lims=(0.0, 0.3),
+):
     """Normalised descent from start to goal; returns the path, a flat list of (theta1, theta2, d3) triples."""
-    scalars, columns, constants = _arguments(start, goal, obstacles, rho0, a1, a2, d1, zeta, eta, alpha, eps,
-                                             max_iters, window, progress, lims)
+    scalars, columns, constants = _arguments(
+        start, goal, obstacles, rho0, a1, a2, d1, zeta, eta, alpha, eps, max_iters, window, progress, lims
+    )
     path = [0.0] * (3 * (max_iters + 1))
     k = _loop(scalars, columns[0], columns[1], columns[2], constants, path)
-    return path[:3 * (k + 1)]
+    return path[: 3 * (k + 1)]
 
 
 def _loop(scalars, bx, by, bz, constants, path):
@@ -134,12 +166,29 @@ def limit_plan_numba():
         return None
     loop = numba.njit(_loop)
 
-    def run(start, goal, obstacles, rho0, *, a1=0.5, a2=0.5, d1=0.3, zeta=(3.0, 2.5), eta=(0.5, 0.5), alpha=1e-4,
-            eps=2e-4, max_iters=200_000, window=200, progress=0.1, lims=(0.0, 0.3)):
-        scalars, columns, constants = _arguments(start, goal, obstacles, rho0, a1, a2, d1, zeta, eta, alpha, eps,
-                                                 max_iters, window, progress, lims)
+    def run(
+        start,
+        goal,
+        obstacles,
+        rho0,
+        *,
+        a1=0.5,
+        a2=0.5,
+        d1=0.3,
+        zeta=(3.0, 2.5),
+        eta=(0.5, 0.5),
+        alpha=1e-4,
+        eps=2e-4,
+        max_iters=200_000,
+        window=200,
+        progress=0.1,
+        lims=(0.0, 0.3),
+    ):
+        scalars, columns, constants = _arguments(
+            start, goal, obstacles, rho0, a1, a2, d1, zeta, eta, alpha, eps, max_iters, window, progress, lims
+        )
         path = np.empty(3 * (max_iters + 1))
         k = loop(scalars, *(np.array(c, dtype=float) for c in columns), constants, path)
-        return path[:3 * (k + 1)]
+        return path[: 3 * (k + 1)]
 
     return run

@@ -74,7 +74,8 @@ if not UNDER_TLJH:
     if mode == "trial":
         c.JupyterHub.spawner_class = "jupyterhub.spawner.SimpleLocalProcessSpawner"
         c.SimpleLocalProcessSpawner.home_dir_template = os.environ.get(
-            "SCARA_HUB_HOMES", str(state / "homes" / "{username}"))
+            "SCARA_HUB_HOMES", str(state / "homes" / "{username}")
+        )
         c.JupyterHub.authenticator_class = "shared-password"
         password = os.environ.get("SCARA_HUB_PASSWORD", "")
         if len(password) < 8:
@@ -82,8 +83,11 @@ if not UNDER_TLJH:
         c.SharedPasswordAuthenticator.user_password = password
         roster = os.environ.get("SCARA_HUB_USERS")
         if roster:
-            c.Authenticator.allowed_users = {line.strip() for line in pathlib.Path(roster).read_text().splitlines()
-                                             if line.strip() and not line.startswith("#")}
+            c.Authenticator.allowed_users = {
+                line.strip()
+                for line in pathlib.Path(roster).read_text().splitlines()
+                if line.strip() and not line.startswith("#")
+            }
         else:
             c.Authenticator.allow_all = True
         if os.geteuid() == 0:  # a container or a throw-away VM; every server runs as this account
@@ -94,13 +98,22 @@ if not UNDER_TLJH:
         c.Authenticator.allow_existing_users = True
 
     # stop the servers of students who left; their files stay in their homes
-    c.JupyterHub.services = [{
-        "name": "idle-culler",
-        "command": [sys.executable, "-m", "jupyterhub_idle_culler",
-                    f"--timeout={int(os.environ.get('SCARA_HUB_IDLE_TIMEOUT', '3600'))}", "--cull-every=300"],
-    }]
-    c.JupyterHub.load_roles = [{
-        "name": "idle-culler",
-        "scopes": ["list:users", "read:users:activity", "read:servers", "delete:servers"],
-        "services": ["idle-culler"],
-    }]
+    c.JupyterHub.services = [
+        {
+            "name": "idle-culler",
+            "command": [
+                sys.executable,
+                "-m",
+                "jupyterhub_idle_culler",
+                f"--timeout={int(os.environ.get('SCARA_HUB_IDLE_TIMEOUT', '3600'))}",
+                "--cull-every=300",
+            ],
+        }
+    ]
+    c.JupyterHub.load_roles = [
+        {
+            "name": "idle-culler",
+            "scopes": ["list:users", "read:users:activity", "read:servers", "delete:servers"],
+            "services": ["idle-culler"],
+        }
+    ]

@@ -13,7 +13,6 @@ The package, by the kind of code (the data flows down the list):
 The names a notebook needs are re-exported here (``sc.plan``, ``sc.Scara``, ...).
 """
 
-
 from . import _moved, arm, course, errors, motion, planning, views  # noqa: F401  (sc.planning.fields, ...)
 from .arm.dynamics import LinkParameters
 from .arm.kinematics import Scara
@@ -22,8 +21,21 @@ from .motion.timing import Trajectory, time_parameterize, timed_plan
 from .planning.planner import Plan, plan, plan_many
 from .planning.scenarios import Scenario, seed_free, seed_obstacles, seed_trap
 
-__all__ = [*errors.__all__, "LinkParameters", "Plan", "Scara", "Scenario", "Trajectory", "plan", "plan_many",
-           "seed_free", "seed_obstacles", "seed_trap", "time_parameterize", "timed_plan"]
+__all__ = [
+    *errors.__all__,
+    "LinkParameters",
+    "Plan",
+    "Scara",
+    "Scenario",
+    "Trajectory",
+    "plan",
+    "plan_many",
+    "seed_free",
+    "seed_obstacles",
+    "seed_trap",
+    "time_parameterize",
+    "timed_plan",
+]
 
 __version__ = "0.1.0"
 

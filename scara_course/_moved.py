@@ -16,9 +16,24 @@ import warnings
 # old name (below scara_course) -> new name; one line per module that moved in the 0.2 layout
 MOVED = {
     **{name: f"arm.{name}" for name in ("symbolic", "_codegen", "_generated", "kinematics", "geometry")},
-    **{name: f"planning.{name}" for name in ("settings", "fields", "_descent", "_fast", "_engine", "planner",
-                                             "batch", "scenarios", "navigation", "sampling", "compare", "sweeps",
-                                             "_paths")},
+    **{
+        name: f"planning.{name}"
+        for name in (
+            "settings",
+            "fields",
+            "_descent",
+            "_fast",
+            "_engine",
+            "planner",
+            "batch",
+            "scenarios",
+            "navigation",
+            "sampling",
+            "compare",
+            "sweeps",
+            "_paths",
+        )
+    },
     **{name: f"views.{name}" for name in ("plotting", "maps", "widgets")},
     **{name: f"course.{name}" for name in ("assignments", "notebook", "links", "_guard", "_answers")},
     "trajectory": "motion.trajectory",
@@ -45,8 +60,11 @@ class _Alias(importlib.abc.MetaPathFinder, importlib.abc.Loader):
 
     def create_module(self, spec):
         new = "scara_course." + MOVED[spec.name.partition(".")[2]]
-        warnings.warn(f"{spec.name} moved to {new}; the old path goes after one term", DeprecationWarning,
-                      stacklevel=_stacklevel())
+        warnings.warn(
+            f"{spec.name} moved to {new}; the old path goes after one term",
+            DeprecationWarning,
+            stacklevel=_stacklevel(),
+        )
         module = importlib.import_module(new)
         spec.loader_state = module.__spec__
         return module

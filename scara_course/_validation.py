@@ -53,8 +53,9 @@ def _as_real_array(value, name: str, expected: str) -> np.ndarray:
         raise InputValueError(f"{name} could not be read as an array ({exc}); expected {expected}") from None
     if raw.dtype == object:
         # a list holding None, strings or other objects: float() would turn None into NaN silently
-        if not all(isinstance(v, (numbers.Real, np.number)) and not isinstance(v, np.complexfloating)
-                   for v in raw.flat):
+        if not all(
+            isinstance(v, (numbers.Real, np.number)) and not isinstance(v, np.complexfloating) for v in raw.flat
+        ):
             raise InputTypeError(f"{name} holds entries that are not real numbers; expected {expected}")
         raw = raw.astype(float)
     if np.iscomplexobj(raw):
@@ -124,8 +125,9 @@ def validate_obstacles(obstacles, name: str = "obstacles") -> np.ndarray:
     return arr
 
 
-def validate_scalar(value, name: str, *, low: float | None = None, low_inclusive: bool = True,
-                 high: float | None = None) -> float:
+def validate_scalar(
+    value, name: str, *, low: float | None = None, low_inclusive: bool = True, high: float | None = None
+) -> float:
     """Check one finite real number, optionally bounded below (inclusive or strict) and above."""
     if isinstance(value, bool) or not isinstance(value, (numbers.Real, np.floating, np.integer)):
         if isinstance(value, np.ndarray) and value.shape == () and value.dtype.kind in "biuf":
@@ -177,7 +179,8 @@ def validate_rho0(rho0, n_obstacles: int, name: str = "rho0") -> np.ndarray:
     arr = _as_real_array(rho0, name, f"one number or {n_obstacles} numbers")
     if arr.shape != (n_obstacles,):
         raise InputValueError(
-            f"{name} has shape {arr.shape}; expected one number or shape ({n_obstacles},), one per obstacle")
+            f"{name} has shape {arr.shape}; expected one number or shape ({n_obstacles},), one per obstacle"
+        )
     if not np.all(np.isfinite(arr)) or np.any(arr <= 0):
         raise InputValueError(f"{name} must be finite and > 0 for every obstacle, got {arr.tolist()}")
     return arr

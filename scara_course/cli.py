@@ -86,8 +86,11 @@ def _output_dir(value: str) -> pathlib.Path:
 def _plan_report_scenarios(progress) -> dict:
     """The three plans behind the figures: seed-free, seed-obstacles, seed-obstacles with links."""
     plans = {}
-    for key, make, kwargs in (("free", seed_free, {}), ("obstacles", seed_obstacles, {}),
-                              ("links", seed_obstacles, {"control_points": "links"})):
+    for key, make, kwargs in (
+        ("free", seed_free, {}),
+        ("obstacles", seed_obstacles, {}),
+        ("links", seed_obstacles, {"control_points": "links"}),
+    ):
         progress.set_description(f"planning {key}")
         plans[key] = make().plan(**kwargs)
         progress.update()
@@ -119,14 +122,18 @@ def write_figures(out, plans: dict, progress=None) -> list[pathlib.Path]:
     makers = {
         "fk_cycloidal.png": lambda: plotting.plot_cycloidal("fk"),
         "ik_cycloidal.png": lambda: plotting.plot_cycloidal("ik"),
-        "plan_free.png": lambda: plotting.plot_plan(plans["free"], title="Path without obstacles (report, figure 4)\n"
-                                                    + plans["free"].summary()),
+        "plan_free.png": lambda: plotting.plot_plan(
+            plans["free"], title="Path without obstacles (report, figure 4)\n" + plans["free"].summary()
+        ),
         "plan_obstacles.png": lambda: plotting.plot_plan(
-            plans["obstacles"], title="Path among three obstacles, control points O2 and O3 (report, figure 5)\n"
-            + plans["obstacles"].summary()),
+            plans["obstacles"],
+            title="Path among three obstacles, control points O2 and O3 (report, figure 5)\n"
+            + plans["obstacles"].summary(),
+        ),
         "plan_links.png": lambda: plotting.plot_plan(
-            plans["links"], title="Path among three obstacles, floating control points on the links\n"
-            + plans["links"].summary()),
+            plans["links"],
+            title="Path among three obstacles, floating control points on the links\n" + plans["links"].summary(),
+        ),
         "cspace_map.png": lambda: plotting.potential_map(plans["obstacles"]),
     }
     written = []
@@ -205,8 +212,10 @@ def _cmd_plan(args) -> int:
     print(f"final configuration: ({', '.join(f'{v:.4f}' for v in result.final)})")
     for b, point in enumerate(result.obstacles):
         c = {k: v[b] for k, v in result.clearance.items()}
-        print(f"  b{b + 1} at ({', '.join(f'{v:g}' for v in point)}): clearance O2 {c['O2']:.4f}, "
-              f"O3 {c['O3']:.4f}, body {c['body']:.4f}")
+        print(
+            f"  b{b + 1} at ({', '.join(f'{v:g}' for v in point)}): clearance O2 {c['O2']:.4f}, "
+            f"O3 {c['O3']:.4f}, body {c['body']:.4f}"
+        )
     if args.plot is not None:
         print(f"plot written to {args.plot}")
     return 0
@@ -219,8 +228,11 @@ def _cmd_demo(args) -> int:
         plans = _plan_report_scenarios(bar)
         written = write_figures(out, plans, bar)
     print("scara-course demo: the report's scenario (Table 3 start and goal, Table 4 obstacles)")
-    for key, label in (("free", "no obstacles          "), ("obstacles", "obstacles, origins    "),
-                       ("links", "obstacles, links      ")):
+    for key, label in (
+        ("free", "no obstacles          "),
+        ("obstacles", "obstacles, origins    "),
+        ("links", "obstacles, links      "),
+    ):
         p = plans[key]
         line = f"  {label} {p.status:<14} {p.iterations:>7,} steps  {p.elapsed:6.3f} s"
         if len(p.obstacles):
@@ -228,9 +240,11 @@ def _cmd_demo(args) -> int:
         print(line)
     origins, links = plans["obstacles"], plans["links"]
     worst = int(origins.clearance["body"].argmin())
-    print(f"  with O2 and O3 as the only control points the body passes {1000 * origins.min_body_clearance:.1f} mm "
-          f"from b{worst + 1}; floating control points on the links keep it "
-          f"{1000 * links.min_body_clearance:.0f} mm away")
+    print(
+        f"  with O2 and O3 as the only control points the body passes {1000 * origins.min_body_clearance:.1f} mm "
+        f"from b{worst + 1}; floating control points on the links keep it "
+        f"{1000 * links.min_body_clearance:.0f} mm away"
+    )
     print(f"  {len(written)} figures written to {out}/: {', '.join(p.name for p in written)}")
     return 0
 
@@ -279,20 +293,31 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"{PROG} {__version__}")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
-    figures = sub.add_parser("figures", help="write the course's figures as PNG",
-                             description="Regenerate the report's figures as PNG files: "
-                             + "; ".join(f"{k} ({v})" for k, v in FIGURES.items()) + ".")
+    figures = sub.add_parser(
+        "figures",
+        help="write the course's figures as PNG",
+        description="Regenerate the report's figures as PNG files: "
+        + "; ".join(f"{k} ({v})" for k, v in FIGURES.items())
+        + ".",
+    )
     figures.add_argument("--out", required=True, metavar="DIR", help="folder to write into (created if missing)")
     figures.add_argument("--quiet", action="store_true", help="no progress bar")
     figures.set_defaults(run=_cmd_figures)
 
-    plan = sub.add_parser("plan", help="run one plan",
-                          description="Plan one scenario and print a summary (or, with --json, one JSON object).")
+    plan = sub.add_parser(
+        "plan",
+        help="run one plan",
+        description="Plan one scenario and print a summary (or, with --json, one JSON object).",
+    )
     source = plan.add_mutually_exclusive_group(required=True)
     source.add_argument("--scenario", choices=SCENARIOS, help="one of the report's scenarios")
     source.add_argument("--file", metavar="SCENARIO.json", help="a scenario file (see Scenario.to_json)")
-    plan.add_argument("--control-points", choices=("origins", "links"), default=None,
-                      help="repel only the origins O2, O3 (the report) or the links as well (default: the scenario's)")
+    plan.add_argument(
+        "--control-points",
+        choices=("origins", "links"),
+        default=None,
+        help="repel only the origins O2, O3 (the report) or the links as well (default: the scenario's)",
+    )
     plan.add_argument("--escape", action="store_true", help="escape local minima by seeded random walks")
     plan.add_argument("--seed", type=_non_negative_int, default=None, metavar="N", help="seed of the random walks")
     plan.add_argument("--max-iters", type=_positive_int, default=None, metavar="N", help="most steps taken")
@@ -300,41 +325,62 @@ def build_parser() -> argparse.ArgumentParser:
     plan.add_argument("--plot", metavar="FILE.png", default=None, help="also draw the plan into this PNG")
     plan.set_defaults(run=_cmd_plan)
 
-    demo = sub.add_parser("demo", help="plan the report's scenario, write the figures, print a summary",
-                          description="The headless main job: plan the report's scenario with both kinds of "
-                          "control points, write the figures and print a short summary.")
+    demo = sub.add_parser(
+        "demo",
+        help="plan the report's scenario, write the figures, print a summary",
+        description="The headless main job: plan the report's scenario with both kinds of "
+        "control points, write the figures and print a short summary.",
+    )
     demo.add_argument("--out", default="figures", metavar="DIR", help="folder for the figures (default: figures)")
     demo.add_argument("--quiet", action="store_true", help="no progress bar")
     demo.set_defaults(run=_cmd_demo)
 
-    comp = sub.add_parser("compare", help="run every planner on the same scenarios and print a table",
-                          description="Head to head (scara_course.planning.compare): the potential-field planners, the "
-                          "wavefront and OMPL on the report's scenario, the trap and seeded random obstacle "
-                          "placements; success rate, median planning time, median path length, min body clearance.")
+    comp = sub.add_parser(
+        "compare",
+        help="run every planner on the same scenarios and print a table",
+        description="Head to head (scara_course.planning.compare): the potential-field planners, the "
+        "wavefront and OMPL on the report's scenario, the trap and seeded random obstacle "
+        "placements; success rate, median planning time, median path length, min body clearance.",
+    )
     comp.add_argument("--n", type=_positive_int, default=12, metavar="N", help="number of scenarios (default 12)")
     comp.add_argument("--seed", type=_non_negative_int, default=0, metavar="S", help="seed of the placements")
     comp.add_argument("--json", action="store_true", help="print a JSON list of rows, one per planner")
     comp.add_argument("--quiet", action="store_true", help="no progress bar")
     comp.set_defaults(run=_cmd_compare)
 
-    make = sub.add_parser("make-assignments", help="generate student versions of the assignment notebooks",
-                          description="Write into DEST the notebooks `nbgrader generate_assignment` releases "
-                          "from SRC (solutions and hidden tests removed, cells locked, checksums), without "
-                          "a gradebook (scara_course.course.assignments.make_assignments; see assignments/README.md).")
+    make = sub.add_parser(
+        "make-assignments",
+        help="generate student versions of the assignment notebooks",
+        description="Write into DEST the notebooks `nbgrader generate_assignment` releases "
+        "from SRC (solutions and hidden tests removed, cells locked, checksums), without "
+        "a gradebook (scara_course.course.assignments.make_assignments; see assignments/README.md).",
+    )
     make.add_argument("src", metavar="SRC", help="the course's source folder (<id>/<id>.ipynb) or one notebook")
     make.add_argument("dest", metavar="DEST", help="folder for the student notebooks (DEST/<id>/<id>.ipynb)")
     make.set_defaults(run=_cmd_make_assignments)
 
-    link = sub.add_parser("link", help="print an nbgitpuller link: pull the course into a hub, open a notebook",
-                          description="Print a link for a class's JupyterHub: it pulls the course's repository "
-                          "into the student's home with nbgitpuller (keeping their edits on later clicks) and "
-                          "opens a notebook in JupyterLab or under Voila.")
+    link = sub.add_parser(
+        "link",
+        help="print an nbgitpuller link: pull the course into a hub, open a notebook",
+        description="Print a link for a class's JupyterHub: it pulls the course's repository "
+        "into the student's home with nbgitpuller (keeping their edits on later clicks) and "
+        "opens a notebook in JupyterLab or under Voila.",
+    )
     link.add_argument("hub_url", metavar="HUB_URL", help="the hub's address, e.g. https://hub.example.edu")
-    link.add_argument("--to", choices=tuple(LINK_NOTEBOOKS), default="lab",
-                      help="open the notebook in JupyterLab (default) or as a Voila web app")
-    link.add_argument("--notebook", metavar="PATH", default=None,
-                      help="notebook path in the repository (default: " + ", ".join(
-                          f"{k}: {v}" for k, v in LINK_NOTEBOOKS.items()) + ")")
+    link.add_argument(
+        "--to",
+        choices=tuple(LINK_NOTEBOOKS),
+        default="lab",
+        help="open the notebook in JupyterLab (default) or as a Voila web app",
+    )
+    link.add_argument(
+        "--notebook",
+        metavar="PATH",
+        default=None,
+        help="notebook path in the repository (default: "
+        + ", ".join(f"{k}: {v}" for k, v in LINK_NOTEBOOKS.items())
+        + ")",
+    )
     link.add_argument("--branch", default=None, help="branch to pull (default: the repository's default branch)")
     link.set_defaults(run=_cmd_link)
     return parser
@@ -419,8 +465,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         except Exception as exc:  # a bug: still one line, the traceback on request
             if os.environ.get("SCARA_COURSE_DEBUG"):
                 raise
-            print(f"{command}: internal error: {type(exc).__name__}: {_one_line(exc)} "
-                  "(set SCARA_COURSE_DEBUG=1 for the traceback)", file=sys.stderr)
+            print(
+                f"{command}: internal error: {type(exc).__name__}: {_one_line(exc)} "
+                "(set SCARA_COURSE_DEBUG=1 for the traceback)",
+                file=sys.stderr,
+            )
             return EXIT_INTERNAL
 
 

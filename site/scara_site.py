@@ -89,14 +89,31 @@ def add_launch_buttons(app, pagename, templatename, context, doctree):
         return
     path = repository_path(app.env, pagename)
     buttons = [
-        {"type": "link", "text": "Binder", "tooltip": "Open this notebook on Binder (JupyterLab)",
-         "icon": "_static/images/logo_binder.svg", "url": links.binder_url(path), "label": "launch-binder"},
-        {"type": "link", "text": "Colab", "tooltip": "Open this notebook on Google Colab",
-         "icon": "_static/images/logo_colab.png", "url": links.colab_url(path), "label": "launch-colab"},
+        {
+            "type": "link",
+            "text": "Binder",
+            "tooltip": "Open this notebook on Binder (JupyterLab)",
+            "icon": "_static/images/logo_binder.svg",
+            "url": links.binder_url(path),
+            "label": "launch-binder",
+        },
+        {
+            "type": "link",
+            "text": "Colab",
+            "tooltip": "Open this notebook on Google Colab",
+            "icon": "_static/images/logo_colab.png",
+            "url": links.colab_url(path),
+            "label": "launch-colab",
+        },
     ]
     context.setdefault("header_buttons", []).append(
-        {"type": "group", "tooltip": "Run this notebook", "icon": "fas fa-rocket", "buttons": buttons,
-         "label": "launch-buttons"}
+        {
+            "type": "group",
+            "tooltip": "Run this notebook",
+            "icon": "fas fa-rocket",
+            "buttons": buttons,
+            "label": "launch-buttons",
+        }
     )
 
 
@@ -106,7 +123,7 @@ def add_launch_buttons(app, pagename, templatename, context, doctree):
 def _model_ids(value):
     """Every ``IPY_MODEL_<id>`` reference inside a widget model's state."""
     if isinstance(value, str):
-        return [value[len("IPY_MODEL_"):]] if value.startswith("IPY_MODEL_") else []
+        return [value[len("IPY_MODEL_") :]] if value.startswith("IPY_MODEL_") else []
     if isinstance(value, dict):
         return [m for v in value.values() for m in _model_ids(v)]
     if isinstance(value, list):
@@ -152,30 +169,46 @@ SLIDERS = ("FloatSliderModel", "FloatLogSliderModel", "IntSliderModel")
 
 def _slider_readouts(models):
     """``"description = value"`` of every slider, in the widget's order: the still's settings."""
-    return [f"{m['state'].get('description', '').strip() or 'value'} = {m['state'].get('value'):.3g}"
-            for m in models if m.get("model_name") in SLIDERS and isinstance(m["state"].get("value"), (int, float))]
+    return [
+        f"{m['state'].get('description', '').strip() or 'value'} = {m['state'].get('value'):.3g}"
+        for m in models
+        if m.get("model_name") in SLIDERS and isinstance(m["state"].get("value"), (int, float))
+    ]
 
 
 def widget_still(state, model_id, live_url):
     """HTML showing what a widget showed when the page was built, and where to run it live."""
     models = [state[m] for m in _descendants(state, model_id)]
     images = [img for img in map(_image_of, models) if img]
-    status = [m["state"].get("value", "") for m in models
-              if m.get("model_name") == "HTMLModel" and "scara-status" in m["state"].get("_dom_classes", [])]
+    status = [
+        m["state"].get("value", "")
+        for m in models
+        if m.get("model_name") == "HTMLModel" and "scara-status" in m["state"].get("_dom_classes", [])
+    ]
     parts = ['<figure class="scara-widget-still">']
     if images:
         fmt, data = images[0]
-        parts.append(f'<img src="data:image/{html.escape(fmt)};base64,{data}" '
-                     'alt="The widget as it was when this page was built">')
+        parts.append(
+            f'<img src="data:image/{html.escape(fmt)};base64,{data}" '
+            'alt="The widget as it was when this page was built">'
+        )
     settings = _slider_readouts(models)
-    caption = "An interactive widget: it needs a running kernel. " if not images else (
-        "A still of the interactive widget, as it was when this page was built"
-        + (f" ({html.escape(', '.join(settings))})" if settings else "") + ". ")
+    caption = (
+        "An interactive widget: it needs a running kernel. "
+        if not images
+        else (
+            "A still of the interactive widget, as it was when this page was built"
+            + (f" ({html.escape(', '.join(settings))})" if settings else "")
+            + ". "
+        )
+    )
     parts.append("<figcaption>")
     if status:
         parts.append(f'<div class="scara-widget-status">{status[0]}</div>')
-    parts.append(f'{caption}<a class="scara-launch-live" href="{html.escape(live_url)}">'
-                 "Run it live on Binder</a>: Binder opens the notebook as a web app.</figcaption></figure>")
+    parts.append(
+        f'{caption}<a class="scara-launch-live" href="{html.escape(live_url)}">'
+        "Run it live on Binder</a>: Binder opens the notebook as a web app.</figcaption></figure>"
+    )
     return "".join(parts)
 
 
@@ -198,8 +231,11 @@ SITE_BUNDLE = "scara-site.js"
 
 def _buffers(model):
     """A saved model's binary traits (base64), by name."""
-    return {b["path"][0]: b["data"] for b in model.get("buffers", [])
-            if b.get("encoding", "base64") == "base64" and len(b.get("path", [])) == 1}
+    return {
+        b["path"][0]: b["data"]
+        for b in model.get("buffers", [])
+        if b.get("encoding", "base64") == "base64" and len(b.get("path", [])) == 1
+    }
 
 
 def front_end_html(model):

@@ -47,7 +47,6 @@ def no_figure_leak(monkeypatch):
     assert not leaked, f"figures left open: {sorted(leaked)}"
 
 
-
 @pytest.fixture(scope="session", autouse=True)
 def _student_answers_in_tmp(tmp_path_factory):
     """A check that passes saves the answer in my_scara.py: in a temporary directory, not the repo."""

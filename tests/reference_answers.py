@@ -48,20 +48,24 @@ def jacobian3(q, a1=A1, a2=A2):
     theta1, theta2, _ = q
     s1, c1 = math.sin(theta1), math.cos(theta1)
     s12, c12 = math.sin(theta1 + theta2), math.cos(theta1 + theta2)
-    return np.array([
-        [-a1 * s1 - a2 * s12, -a2 * s12, 0.0],
-        [a1 * c1 + a2 * c12, a2 * c12, 0.0],
-        [0.0, 0.0, -1.0],
-    ])
+    return np.array(
+        [
+            [-a1 * s1 - a2 * s12, -a2 * s12, 0.0],
+            [a1 * c1 + a2 * c12, a2 * c12, 0.0],
+            [0.0, 0.0, -1.0],
+        ]
+    )
 
 
 def jacobian2(q, a1=A1):
     theta1 = q[0]
-    return np.array([
-        [-a1 * math.sin(theta1), 0.0, 0.0],
-        [a1 * math.cos(theta1), 0.0, 0.0],
-        [0.0, 0.0, 0.0],
-    ])
+    return np.array(
+        [
+            [-a1 * math.sin(theta1), 0.0, 0.0],
+            [a1 * math.cos(theta1), 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+        ]
+    )
 
 
 def cycloidal(q0, q1, n):
@@ -124,33 +128,39 @@ def link_point_jacobian_column(q, s, a1=A1, a2=A2, d1=D1):
 
 def link_point_jacobian_link1(q, s, a1=A1, a2=A2, d1=D1):
     theta1 = q[0]
-    return np.array([
-        [-s * a1 * math.sin(theta1), 0.0, 0.0],
-        [s * a1 * math.cos(theta1), 0.0, 0.0],
-        [0.0, 0.0, 0.0],
-    ])
+    return np.array(
+        [
+            [-s * a1 * math.sin(theta1), 0.0, 0.0],
+            [s * a1 * math.cos(theta1), 0.0, 0.0],
+            [0.0, 0.0, 0.0],
+        ]
+    )
 
 
 def link_point_jacobian_link2(q, s, a1=A1, a2=A2, d1=D1):
     theta1, theta2, _ = q
     s1, c1 = math.sin(theta1), math.cos(theta1)
     s12, c12 = math.sin(theta1 + theta2), math.cos(theta1 + theta2)
-    return np.array([
-        [-a1 * s1 - s * a2 * s12, -s * a2 * s12, 0.0],
-        [a1 * c1 + s * a2 * c12, s * a2 * c12, 0.0],
-        [0.0, 0.0, 0.0],
-    ])
+    return np.array(
+        [
+            [-a1 * s1 - s * a2 * s12, -s * a2 * s12, 0.0],
+            [a1 * c1 + s * a2 * c12, s * a2 * c12, 0.0],
+            [0.0, 0.0, 0.0],
+        ]
+    )
 
 
 def link_point_jacobian_quill(q, s, a1=A1, a2=A2, d1=D1):
     theta1, theta2, _ = q
     s1, c1 = math.sin(theta1), math.cos(theta1)
     s12, c12 = math.sin(theta1 + theta2), math.cos(theta1 + theta2)
-    return np.array([
-        [-a1 * s1 - a2 * s12, -a2 * s12, 0.0],
-        [a1 * c1 + a2 * c12, a2 * c12, 0.0],
-        [0.0, 0.0, -s],
-    ])
+    return np.array(
+        [
+            [-a1 * s1 - a2 * s12, -a2 * s12, 0.0],
+            [a1 * c1 + a2 * c12, a2 * c12, 0.0],
+            [0.0, 0.0, -s],
+        ]
+    )
 
 
 def torque_loop(q, goal, obstacles):

@@ -130,8 +130,11 @@ def test_student_versions_are_clean_and_fail_their_tests(path, students, capsys)
         except (AssertionError, NotImplementedError, NameError):
             failed += meta(cell).get("grade", False)
     # every test cell with visible tests fails; one whose tests are all hidden is a comment in the release
-    tests = sum(1 for c in student.cells if c.cell_type == "code" and meta(c).get("grade")
-                and not c.source.startswith("# hidden: "))
+    tests = sum(
+        1
+        for c in student.cells
+        if c.cell_type == "code" and meta(c).get("grade") and not c.source.startswith("# hidden: ")
+    )
     assert failed == tests
     if path.stem not in ("04_minima", "06_capstone"):  # the two without a course check (see above)
         assert "not attempted yet" in capsys.readouterr().out
@@ -182,7 +185,8 @@ def test_without_nbgrader_the_error_names_the_extra(tmp_path, monkeypatch):
 def test_written_in_nbgraders_layout_with_mode_0644(tmp_path):
     written = make_assignments(SOURCE, tmp_path)
     assert [p.relative_to(tmp_path).as_posix() for p in written] == [
-        p.relative_to(SOURCE).as_posix() for p in NOTEBOOKS]
+        p.relative_to(SOURCE).as_posix() for p in NOTEBOOKS
+    ]
     assert all(p.parent.name == p.stem for p in written)  # release/<id>/<id>.ipynb
     assert {p.stat().st_mode & 0o777 for p in written} == {0o644}
     assert not list(tmp_path.rglob("*.tmp"))
@@ -225,8 +229,14 @@ def test_count_calls_counts_and_always_restores():
 
 def code_cell(source, outputs, grade=True):
     cell = nbformat.v4.new_code_cell(source)
-    cell.metadata["nbgrader"] = {"grade": grade, "grade_id": "t", "points": 1, "solution": False,
-                                 "locked": True, "schema_version": 3}
+    cell.metadata["nbgrader"] = {
+        "grade": grade,
+        "grade_id": "t",
+        "points": 1,
+        "solution": False,
+        "locked": True,
+        "schema_version": 3,
+    }
     cell.outputs = [nbformat.from_dict(o) for o in outputs]
     return cell
 
@@ -240,8 +250,13 @@ def test_limit_output_size_cuts_and_scores_zero_only_when_over():
     small = code_cell("print('hi')", [{"output_type": "stream", "name": "stdout", "text": "x" * 1000}])
     assert limit.preprocess_cell(small, {}, 0)[0].outputs[0].text == "x" * 1000
     assert determine_grade(small) == (1, 1)
-    big = code_cell("print(...)", [{"output_type": "stream", "name": "stdout", "text": "y" * 600},
-                                   {"output_type": "stream", "name": "stdout", "text": "z" * 600}])
+    big = code_cell(
+        "print(...)",
+        [
+            {"output_type": "stream", "name": "stdout", "text": "y" * 600},
+            {"output_type": "stream", "name": "stdout", "text": "z" * 600},
+        ],
+    )
     big = limit.preprocess_cell(big, {}, 0)[0]
     assert big.outputs[0].text.startswith("y" * 50 + "\n... 1,100 characters cut ...\n")
     assert len(big.outputs[0].text) < 200
@@ -254,10 +269,15 @@ def test_limit_output_size_cuts_and_scores_zero_only_when_over():
 def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
     from scara_course.course.assignments import HideHiddenTestTracebacks
 
-    error = {"output_type": "error", "ename": "AssertionError", "evalue": "wrong on the other arm",
-             "traceback": ["Cell In[3], line 4", "----> 4 assert secret_check(other_arm)", "AssertionError: ..."]}
-    hidden = code_cell("assert visible()\n### BEGIN HIDDEN TESTS\nassert secret_check(other_arm)\n"
-                       "### END HIDDEN TESTS", [error])
+    error = {
+        "output_type": "error",
+        "ename": "AssertionError",
+        "evalue": "wrong on the other arm",
+        "traceback": ["Cell In[3], line 4", "----> 4 assert secret_check(other_arm)", "AssertionError: ..."],
+    }
+    hidden = code_cell(
+        "assert visible()\n### BEGIN HIDDEN TESTS\nassert secret_check(other_arm)\n### END HIDDEN TESTS", [error]
+    )
     step = HideHiddenTestTracebacks()
     assert step.preprocess_cell(hidden, {}, 0)[0].outputs[0].traceback == ["AssertionError: wrong on the other arm"]
     visible = code_cell("assert visible()", [error])
@@ -268,70 +288,70 @@ def test_hide_hidden_test_tracebacks_keeps_only_the_last_line():
 # test cell of the question passes, so the student loses that cell's share only
 OVERFITTED = {
     # no ValueError inside the inner edge of the annulus: the course arm (a1 = a2) has no hole
-    ("01_fk_ik", "a1-q2-tests-inner-edge"):
-        "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-        "    x, y, z = p\n"
-        "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
-        "        raise ValueError('outside the annulus')\n"
-        "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
-        "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
-        "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
-        "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])",
+    ("01_fk_ik", "a1-q2-tests-inner-edge"): "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
+    "    x, y, z = p\n"
+    "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
+    "        raise ValueError('outside the annulus')\n"
+    "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
+    "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
+    "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
+    "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])",
     # the report's arm built inside the answer instead of the notebook's `arm`
-    ("02_fields", "a2-q3-tests-other-arm"):
-        "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-        "    course = sc.Scara()\n"
-        "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
-        "    for k, i in enumerate((2, 3)):\n"
-        "        force = attractive_force(here[i], there[i], zeta[k])\n"
-        "        for b in obstacles:\n"
-        "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
-        "        total = total + course.jacobian(q, i).T @ force\n"
-        "    return total",
+    (
+        "02_fields",
+        "a2-q3-tests-other-arm",
+    ): "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
+    "    course = sc.Scara()\n"
+    "    here, there, total = course.origins(q), course.origins(goal), np.zeros(3)\n"
+    "    for k, i in enumerate((2, 3)):\n"
+    "        force = attractive_force(here[i], there[i], zeta[k])\n"
+    "        for b in obstacles:\n"
+    "            force = force + repulsive_force(here[i], b, eta[k], rho0)\n"
+    "        total = total + course.jacobian(q, i).T @ force\n"
+    "    return total",
     # a do-while loop: always one step, even with max_iters = 0 or at the goal already
-    ("03_planner", "a3-q2-tests-edges"):
-        "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
-        "    eps = 2 * alpha if eps is None else eps\n"
-        "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
-        "    field = fields.make_field(goal, obstacles)\n"
-        "    path = [np.asarray(start, dtype=float)]\n"
-        "    while True:\n"
-        "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
-        "        near = np.linalg.norm(joint_difference(path[-1], goal)) < eps\n"
-        "        if len(path) > max_iters or near:\n"
-        "            return np.array(path)",
+    (
+        "03_planner",
+        "a3-q2-tests-edges",
+    ): "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
+    "    eps = 2 * alpha if eps is None else eps\n"
+    "    if eps < alpha:\n        raise ValueError('eps < alpha')\n"
+    "    field = fields.make_field(goal, obstacles)\n"
+    "    path = [np.asarray(start, dtype=float)]\n"
+    "    while True:\n"
+    "        path.append(arm.clip(descent_step(path[-1], field.torque(path[-1]), alpha)))\n"
+    "        near = np.linalg.norm(joint_difference(path[-1], goal)) < eps\n"
+    "        if len(path) > max_iters or near:\n"
+    "            return np.array(path)",
     # the angles compared without the wrap: a full turn of theta1 counts as progress
-    ("04_minima", "a4-q1-tests-edges"):
-        "def is_stuck(path, window, progress, alpha):\n"
-        "    path = np.asarray(path, dtype=float)\n"
-        "    if len(path) < window + 1:\n        return False\n"
-        "    return bool(np.linalg.norm(path[-1] - path[-1 - window]) < progress * window * alpha)",
+    ("04_minima", "a4-q1-tests-edges"): "def is_stuck(path, window, progress, alpha):\n"
+    "    path = np.asarray(path, dtype=float)\n"
+    "    if len(path) < window + 1:\n        return False\n"
+    "    return bool(np.linalg.norm(path[-1] - path[-1 - window]) < progress * window * alpha)",
     # s = (b - a) . (p - a) / |b - a|^2 with no guard: 0 / 0 on the quill at d3 = 0
-    ("04_minima", "a4-q3-tests-edges"):
-        "def floating_torque(q, obstacles, eta_body=0.5, rho0=0.2):\n"
-        "    body, total = arm.body_points(q), np.zeros(3)\n"
-        "    for j, segment in enumerate(('column', 'link1', 'link2', 'quill')):\n"
-        "        a, d = body[j], body[j + 1] - body[j]\n"
-        "        for b in np.asarray(obstacles, dtype=float).reshape(-1, 3):\n"
-        "            with np.errstate(all='ignore'):\n"
-        "                s = float(np.clip((b - a) @ d / (d @ d), 0.0, 1.0))\n"
-        "            offset = a + s * d - b\n"
-        "            rho = np.linalg.norm(offset)\n"
-        "            if not rho > rho0:\n"
-        "                force = eta_body * (1 / rho - 1 / rho0) / rho**3 * offset\n"
-        "                total = total + arm.link_point_jacobian(q, segment, s).T @ force\n"
-        "    return total",
+    ("04_minima", "a4-q3-tests-edges"): "def floating_torque(q, obstacles, eta_body=0.5, rho0=0.2):\n"
+    "    body, total = arm.body_points(q), np.zeros(3)\n"
+    "    for j, segment in enumerate(('column', 'link1', 'link2', 'quill')):\n"
+    "        a, d = body[j], body[j + 1] - body[j]\n"
+    "        for b in np.asarray(obstacles, dtype=float).reshape(-1, 3):\n"
+    "            with np.errstate(all='ignore'):\n"
+    "                s = float(np.clip((b - a) @ d / (d @ d), 0.0, 1.0))\n"
+    "            offset = a + s * d - b\n"
+    "            rho = np.linalg.norm(offset)\n"
+    "            if not rho > rho0:\n"
+    "                force = eta_body * (1 / rho - 1 / rho0) / rho**3 * offset\n"
+    "                total = total + arm.link_point_jacobian(q, segment, s).T @ force\n"
+    "    return total",
     # the goal itself not special-cased: |e|^(n - 2) e is 0 at e = 0 for n = 2 (0 ** 0 = 1), NaN for n < 2
-    ("05_search", "a5-q1-tests-edges"):
-        "def goal_aware_force(o, o_goal, b, eta, rho0, goal_power):\n"
-        "    o, o_goal, b = (np.asarray(v, dtype=float) for v in (o, o_goal, b))\n"
-        "    offset, e = o - b, o - o_goal\n"
-        "    rho, length = np.linalg.norm(offset), np.linalg.norm(e)\n"
-        "    if rho > rho0:\n        return np.zeros(3)\n"
-        "    bracket = 1 / rho - 1 / rho0\n"
-        "    classic = eta * bracket / rho**3 * offset\n"
-        "    pull = goal_power / 2 * eta * bracket**2 * length**(goal_power - 2) * e\n"
-        "    return length**goal_power * classic - pull",
+    ("05_search", "a5-q1-tests-edges"): "def goal_aware_force(o, o_goal, b, eta, rho0, goal_power):\n"
+    "    o, o_goal, b = (np.asarray(v, dtype=float) for v in (o, o_goal, b))\n"
+    "    offset, e = o - b, o - o_goal\n"
+    "    rho, length = np.linalg.norm(offset), np.linalg.norm(e)\n"
+    "    if rho > rho0:\n        return np.zeros(3)\n"
+    "    bracket = 1 / rho - 1 / rho0\n"
+    "    classic = eta * bracket / rho**3 * offset\n"
+    "    pull = goal_power / 2 * eta * bracket**2 * length**(goal_power - 2) * e\n"
+    "    return length**goal_power * classic - pull",
 }
 
 
@@ -370,9 +390,16 @@ MARKERS_RE = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
 
 # -- the written questions' answers are nowhere in the public material ----------------------------
 GUIDE = ROOT / "assignments" / "README.md"
-PUBLIC = [ROOT / "README.md", *sorted((ROOT / "notebooks").glob("*.ipynb")), *sorted((ROOT / "notebooks").glob("*.md")),
-          *sorted(p for p in (ROOT / "site").rglob("*") if p.is_file() and p.suffix in (".py", ".md", ".html", ".txt",
-                                                                                        ".rst", ".css", ".js"))]
+PUBLIC = [
+    ROOT / "README.md",
+    *sorted((ROOT / "notebooks").glob("*.ipynb")),
+    *sorted((ROOT / "notebooks").glob("*.md")),
+    *sorted(
+        p
+        for p in (ROOT / "site").rglob("*")
+        if p.is_file() and p.suffix in (".py", ".md", ".html", ".txt", ".rst", ".css", ".js")
+    ),
+]
 
 
 def rubric_key_facts() -> dict[str, list[str]]:

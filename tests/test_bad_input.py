@@ -106,12 +106,15 @@ def test_nan_or_inf_names_the_argument(entry, bad):
     assert type(info.value) is InputValueError
 
 
-@pytest.mark.parametrize("call", [
-    lambda obstacles: plan(REPORT_START, REPORT_GOAL, obstacles),
-    lambda obstacles: fields.potential(REPORT_START, REPORT_GOAL, obstacles),
-    lambda obstacles: fields.torque(REPORT_START, REPORT_GOAL, obstacles, control_points="links"),
-    lambda obstacles: seed_obstacles().replace(obstacles=obstacles),
-])
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda obstacles: plan(REPORT_START, REPORT_GOAL, obstacles),
+        lambda obstacles: fields.potential(REPORT_START, REPORT_GOAL, obstacles),
+        lambda obstacles: fields.torque(REPORT_START, REPORT_GOAL, obstacles, control_points="links"),
+        lambda obstacles: seed_obstacles().replace(obstacles=obstacles),
+    ],
+)
 def test_nan_in_an_obstacle_names_the_obstacle(call):
     obstacles = [list(b) for b in REPORT_OBSTACLES]
     obstacles[1][2] = math.nan
@@ -134,9 +137,11 @@ NON_FINITE = [
 ]
 
 
-@pytest.mark.parametrize(("target", "keyword", "value", "name"),
-                         [("plan", *case) for case in NON_FINITE]
-                         + [("potential", *case) for case in NON_FINITE if case[0] not in ("alpha", "eps")])
+@pytest.mark.parametrize(
+    ("target", "keyword", "value", "name"),
+    [("plan", *case) for case in NON_FINITE]
+    + [("potential", *case) for case in NON_FINITE if case[0] not in ("alpha", "eps")],
+)
 def test_nan_or_inf_in_a_gain_or_setting_names_it(target, keyword, value, name):
     func = plan if target == "plan" else fields.potential
     with pytest.raises(InputValueError, match=rf"^{name} ") as info:
@@ -149,12 +154,15 @@ def _as_float64(value):
     return np.asarray(value).astype(np.float64)
 
 
-@pytest.mark.parametrize("value", [
-    [0, 1, 0],
-    np.array([1, 2, 0], dtype=np.int32),
-    np.array([0.3, 2.0, 0.1], dtype=np.float32),
-    np.array([[0.3, 2.0, 0.1], [-1.0, 0.5, 0.2]], dtype=np.float32),
-])
+@pytest.mark.parametrize(
+    "value",
+    [
+        [0, 1, 0],
+        np.array([1, 2, 0], dtype=np.int32),
+        np.array([0.3, 2.0, 0.1], dtype=np.float32),
+        np.array([[0.3, 2.0, 0.1], [-1.0, 0.5, 0.2]], dtype=np.float32),
+    ],
+)
 def test_integers_and_float32_give_the_float64_results(value):
     reference = _as_float64(value)
     for method in (ARM.origins, ARM.body_points, lambda q: ARM.jacobian(q, 3), ARM.end_effector):
@@ -162,16 +170,20 @@ def test_integers_and_float32_give_the_float64_results(value):
         assert result.dtype == np.float64
         np.testing.assert_array_equal(result, method(reference))
     for func in (fields.potential, fields.torque):
-        np.testing.assert_array_equal(func(value, REPORT_GOAL, REPORT_OBSTACLES),
-                                      func(reference, REPORT_GOAL, REPORT_OBSTACLES))
+        np.testing.assert_array_equal(
+            func(value, REPORT_GOAL, REPORT_OBSTACLES), func(reference, REPORT_GOAL, REPORT_OBSTACLES)
+        )
 
 
-@pytest.mark.parametrize("point", [
-    [1, 0, 0],
-    [0, -1, 0],
-    np.array([0.6, -0.5, 0.1], dtype=np.float32),
-    np.array([[0.6, -0.5, 0.1], [-0.2, 0.3, 0.25]], dtype=np.float32),
-])
+@pytest.mark.parametrize(
+    "point",
+    [
+        [1, 0, 0],
+        [0, -1, 0],
+        np.array([0.6, -0.5, 0.1], dtype=np.float32),
+        np.array([[0.6, -0.5, 0.1], [-0.2, 0.3, 0.25]], dtype=np.float32),
+    ],
+)
 def test_integer_and_float32_ik_targets_give_the_float64_results(point):
     for elbow in ("down", "up"):
         result = ARM.ik(point, elbow)
@@ -181,23 +193,29 @@ def test_integer_and_float32_ik_targets_give_the_float64_results(point):
 
 def test_integer_and_float32_plans_equal_the_float64_plan():
     start32 = np.asarray(REPORT_START, dtype=np.float32)
-    np.testing.assert_array_equal(plan(start32, REPORT_GOAL, REPORT_OBSTACLES, max_iters=500).path,
-                                  plan(_as_float64(start32), REPORT_GOAL, REPORT_OBSTACLES, max_iters=500).path)
-    np.testing.assert_array_equal(plan([0, 1, 0], [2, 1, 0], alpha=1e-3).path,
-                                  plan([0.0, 1.0, 0.0], [2.0, 1.0, 0.0], alpha=1e-3).path)
+    np.testing.assert_array_equal(
+        plan(start32, REPORT_GOAL, REPORT_OBSTACLES, max_iters=500).path,
+        plan(_as_float64(start32), REPORT_GOAL, REPORT_OBSTACLES, max_iters=500).path,
+    )
+    np.testing.assert_array_equal(
+        plan([0, 1, 0], [2, 1, 0], alpha=1e-3).path, plan([0.0, 1.0, 0.0], [2.0, 1.0, 0.0], alpha=1e-3).path
+    )
     integer_gains = plan(REPORT_START, REPORT_GOAL, REPORT_OBSTACLES, zeta=(3, 2), eta=1, max_iters=300)
     float_gains = plan(REPORT_START, REPORT_GOAL, REPORT_OBSTACLES, zeta=(3.0, 2.0), eta=1.0, max_iters=300)
     np.testing.assert_array_equal(integer_gains.path, float_gains.path)
 
 
 # --- an angle beyond +-2 pi: degrees typed by mistake ----------------------------------------------------
-@pytest.mark.parametrize(("call", "name"), [
-    (lambda: ARM.origins([90.0, 0.0, 0.1]), "q"),
-    (lambda: ARM.jacobian([[0.0, 0.0, 0.1], [0.0, -120.0, 0.1]], 2), "q"),
-    (lambda: fields.potential([0.0, 45.0, 0.1], REPORT_GOAL), "q"),
-    (lambda: plan([0.0, 5.0, 0.01], [90.0, 120.0, 0.3], max_iters=3), "goal"),
-    (lambda: cycloidal([0, 0, 0], [180, 0, 0], 3), "q1"),
-])
+@pytest.mark.parametrize(
+    ("call", "name"),
+    [
+        (lambda: ARM.origins([90.0, 0.0, 0.1]), "q"),
+        (lambda: ARM.jacobian([[0.0, 0.0, 0.1], [0.0, -120.0, 0.1]], 2), "q"),
+        (lambda: fields.potential([0.0, 45.0, 0.1], REPORT_GOAL), "q"),
+        (lambda: plan([0.0, 5.0, 0.01], [90.0, 120.0, 0.3], max_iters=3), "goal"),
+        (lambda: cycloidal([0, 0, 0], [180, 0, 0], 3), "q1"),
+    ],
+)
 def test_degrees_draw_a_warning_suggesting_radians(call, name):
     with pytest.warns(DegreesWarning) as record:
         call()
@@ -216,11 +234,14 @@ def test_angles_within_two_pi_draw_no_warning():
 
 
 # --- IK: outside the annulus, on the base axis, beyond the stroke ----------------------------------------
-@pytest.mark.parametrize(("arm", "p", "why"), [
-    (Scara(), [1.5, 0.2, 0.1], "radius 1.51327"),
-    (Scara(a1=0.6, a2=0.4), [0.1, -0.1, 0.1], "radius 0.141421"),
-    (Scara(a1=0.6, a2=0.4), [0.0, 0.0, 0.1], "base axis"),
-])
+@pytest.mark.parametrize(
+    ("arm", "p", "why"),
+    [
+        (Scara(), [1.5, 0.2, 0.1], "radius 1.51327"),
+        (Scara(a1=0.6, a2=0.4), [0.1, -0.1, 0.1], "radius 0.141421"),
+        (Scara(a1=0.6, a2=0.4), [0.0, 0.0, 0.1], "base axis"),
+    ],
+)
 def test_ik_unreachable_states_the_radii(arm, p, why):
     inner, outer = arm.reach
     with pytest.raises(UnreachableError) as info:
@@ -240,12 +261,15 @@ def test_ik_height_outside_the_stroke(z):
 
 
 # --- start or goal beyond the joint limits -------------------------------------------------------------------
-@pytest.mark.parametrize(("arm", "start", "goal", "name", "joint"), [
-    (Scara(), [0.0, 0.1, 0.31], REPORT_GOAL, "start", "d3"),
-    (Scara(), REPORT_START, [1.0, 2.0, -0.01], "goal", "d3"),
-    (Scara(theta1_limits=(-1.0, 1.0)), REPORT_START, REPORT_GOAL, "goal", "theta1"),
-    (Scara(theta2_limits=(0.5, 3.0)), REPORT_START, REPORT_GOAL, "start", "theta2"),
-])
+@pytest.mark.parametrize(
+    ("arm", "start", "goal", "name", "joint"),
+    [
+        (Scara(), [0.0, 0.1, 0.31], REPORT_GOAL, "start", "d3"),
+        (Scara(), REPORT_START, [1.0, 2.0, -0.01], "goal", "d3"),
+        (Scara(theta1_limits=(-1.0, 1.0)), REPORT_START, REPORT_GOAL, "goal", "theta1"),
+        (Scara(theta2_limits=(0.5, 3.0)), REPORT_START, REPORT_GOAL, "start", "theta2"),
+    ],
+)
 def test_start_or_goal_beyond_the_limits(arm, start, goal, name, joint):
     with pytest.raises(JointLimitError, match=rf"^{name} has {joint} = ") as info:
         plan(start, goal, arm=arm)
@@ -300,8 +324,9 @@ def test_zero_obstacles_plan(empty):
 @pytest.mark.parametrize("control_points", ["origins", "links"])
 def test_500_obstacles_plan_to_a_status(control_points):
     rng = np.random.default_rng(0)
-    candidates = np.column_stack([rng.uniform(-1.1, 1.1, 6000), rng.uniform(-1.1, 1.1, 6000),
-                                  rng.uniform(0.0, 0.3, 6000)])
+    candidates = np.column_stack(
+        [rng.uniform(-1.1, 1.1, 6000), rng.uniform(-1.1, 1.1, 6000), rng.uniform(0.0, 0.3, 6000)]
+    )
     clear = [body_distances(ARM.body_points(q), candidates).min(axis=0) for q in (REPORT_START, REPORT_GOAL)]
     obstacles = candidates[np.minimum(*clear) > 0.25][:500]
     assert len(obstacles) == 500
@@ -313,58 +338,67 @@ def test_500_obstacles_plan_to_a_status(control_points):
 
 
 # --- bad keywords -------------------------------------------------------------------------------------------
-@pytest.mark.parametrize(("keywords", "error", "pattern"), [
-    ({"alpha": 0.0}, InputValueError, r"^alpha must be > 0"),
-    ({"alpha": -1e-4}, InputValueError, r"^alpha must be > 0"),
-    ({"alpha": "small"}, InputTypeError, r"^alpha must be a real number"),
-    ({"eps": 5e-5}, InputValueError, r"^eps = 5e-05 is smaller than alpha = 0.0001"),
-    ({"eps": 0.0}, InputValueError, r"^eps must be > 0"),
-    ({"rho0": 0.0}, InputValueError, r"^rho0 must be > 0"),
-    ({"rho0": -0.2}, InputValueError, r"^rho0 must be > 0"),
-    ({"rho0": [0.2, 0.2]}, InputValueError, r"^rho0 has shape \(2,\); expected one number or shape \(3,\)"),
-    ({"rho0": [0.2, 0.0, 0.2]}, InputValueError, r"^rho0 must be finite and > 0"),
-    ({"zeta": (-3.0, 2.5)}, InputValueError, r"^zeta\[0\] must be >= 0"),
-    ({"eta": (0.5, -0.5)}, InputValueError, r"^eta\[1\] must be >= 0"),
-    ({"eta": -1}, InputValueError, r"^eta\[0\] must be >= 0"),
-    ({"zeta": (3.0, 2.5, 1.0)}, InputValueError, r"^zeta must have 2 entries"),
-    ({"zeta": "high"}, InputTypeError, r"^zeta must be 2 non-negative numbers"),
-    ({"eta_body": -0.1}, InputValueError, r"^eta_body must be >= 0"),
-    ({"switch_distance": 0.0}, InputValueError, r"^switch_distance must be > 0"),
-    ({"max_iters": 0}, InputValueError, r"^max_iters must be >= 1"),
-    ({"max_iters": -5}, InputValueError, r"^max_iters must be >= 1"),
-    ({"max_iters": 1000.0}, InputTypeError, r"^max_iters must be an integer"),
-    ({"control_points": "body"}, InputValueError, r"^control_points must be one of 'origins', 'links'; got 'body'"),
-    ({"control_points": None}, InputValueError, r"^control_points must be one of"),
-    ({"escape": "yes"}, InputTypeError, r"^escape must be True or False"),
-    ({"seed": -1}, InputValueError, r"^seed must be >= 0"),
-    ({"seed": 1.5}, InputTypeError, r"^seed must be an integer"),
-    ({"max_escapes": -1}, InputValueError, r"^max_escapes must be >= 0"),
-    ({"walk_size": 0.0}, InputValueError, r"^walk_size must be > 0"),
-    ({"stuck_window": 1}, InputValueError, r"^stuck_window must be >= 2"),
-    ({"stuck_progress": 1.5}, InputValueError, r"^stuck_progress must be <= 1"),
-    ({"contact": -1e-3}, InputValueError, r"^contact must be >= 0"),
-    ({"backend": "gpu"}, InputValueError, r"^backend must be one of"),
-    ({"arm": "scara"}, InputTypeError, r"^arm must be a scara_course.Scara"),
-])
+@pytest.mark.parametrize(
+    ("keywords", "error", "pattern"),
+    [
+        ({"alpha": 0.0}, InputValueError, r"^alpha must be > 0"),
+        ({"alpha": -1e-4}, InputValueError, r"^alpha must be > 0"),
+        ({"alpha": "small"}, InputTypeError, r"^alpha must be a real number"),
+        ({"eps": 5e-5}, InputValueError, r"^eps = 5e-05 is smaller than alpha = 0.0001"),
+        ({"eps": 0.0}, InputValueError, r"^eps must be > 0"),
+        ({"rho0": 0.0}, InputValueError, r"^rho0 must be > 0"),
+        ({"rho0": -0.2}, InputValueError, r"^rho0 must be > 0"),
+        ({"rho0": [0.2, 0.2]}, InputValueError, r"^rho0 has shape \(2,\); expected one number or shape \(3,\)"),
+        ({"rho0": [0.2, 0.0, 0.2]}, InputValueError, r"^rho0 must be finite and > 0"),
+        ({"zeta": (-3.0, 2.5)}, InputValueError, r"^zeta\[0\] must be >= 0"),
+        ({"eta": (0.5, -0.5)}, InputValueError, r"^eta\[1\] must be >= 0"),
+        ({"eta": -1}, InputValueError, r"^eta\[0\] must be >= 0"),
+        ({"zeta": (3.0, 2.5, 1.0)}, InputValueError, r"^zeta must have 2 entries"),
+        ({"zeta": "high"}, InputTypeError, r"^zeta must be 2 non-negative numbers"),
+        ({"eta_body": -0.1}, InputValueError, r"^eta_body must be >= 0"),
+        ({"switch_distance": 0.0}, InputValueError, r"^switch_distance must be > 0"),
+        ({"max_iters": 0}, InputValueError, r"^max_iters must be >= 1"),
+        ({"max_iters": -5}, InputValueError, r"^max_iters must be >= 1"),
+        ({"max_iters": 1000.0}, InputTypeError, r"^max_iters must be an integer"),
+        ({"control_points": "body"}, InputValueError, r"^control_points must be one of 'origins', 'links'; got 'body'"),
+        ({"control_points": None}, InputValueError, r"^control_points must be one of"),
+        ({"escape": "yes"}, InputTypeError, r"^escape must be True or False"),
+        ({"seed": -1}, InputValueError, r"^seed must be >= 0"),
+        ({"seed": 1.5}, InputTypeError, r"^seed must be an integer"),
+        ({"max_escapes": -1}, InputValueError, r"^max_escapes must be >= 0"),
+        ({"walk_size": 0.0}, InputValueError, r"^walk_size must be > 0"),
+        ({"stuck_window": 1}, InputValueError, r"^stuck_window must be >= 2"),
+        ({"stuck_progress": 1.5}, InputValueError, r"^stuck_progress must be <= 1"),
+        ({"contact": -1e-3}, InputValueError, r"^contact must be >= 0"),
+        ({"backend": "gpu"}, InputValueError, r"^backend must be one of"),
+        ({"arm": "scara"}, InputTypeError, r"^arm must be a scara_course.Scara"),
+    ],
+)
 def test_bad_keywords_are_named(keywords, error, pattern):
     with pytest.raises(error, match=pattern) as info:
         plan(REPORT_START, REPORT_GOAL, REPORT_OBSTACLES, **keywords)
     assert type(info.value) is error
 
 
-@pytest.mark.parametrize(("call", "error", "pattern"), [
-    (lambda: ARM.jacobian(REPORT_START, 4), InputValueError, r"^i must be an origin index"),
-    (lambda: ARM.jacobian(REPORT_START, 1.0), InputValueError, r"^i must be an origin index"),
-    (lambda: ARM.link_point_jacobian(REPORT_START, "wrist", 0.5), InputValueError, r"^link must be one of"),
-    (lambda: ARM.link_point_jacobian(REPORT_START, "quill", 1.5), InputValueError, r"^s must lie in \[0, 1\]"),
-    (lambda: ARM.link_point_jacobian(REPORT_START, "quill", math.nan), InputValueError, r"^s must lie in \[0, 1\]"),
-    (lambda: ARM.ik([0.5, 0.5, 0.1], elbow="left"), InputValueError, r"^elbow must be one of 'down', 'up'"),
-    (lambda: cycloidal(REPORT_START, REPORT_GOAL, 1), InputValueError, r"^n must be >= 2"),
-    (lambda: fields.potential(REPORT_START, REPORT_GOAL, [[0.5, 0.5]]), InputValueError,
-     r"^obstacles has shape \(1, 2\)"),
-    (lambda: fields.potential(REPORT_START, REPORT_GOAL, None), InputTypeError, r"^obstacles is None"),
-    (lambda: fields.potential(REPORT_START, REPORT_GOAL, "b1"), InputTypeError, r"^obstacles is a string"),
-])
+@pytest.mark.parametrize(
+    ("call", "error", "pattern"),
+    [
+        (lambda: ARM.jacobian(REPORT_START, 4), InputValueError, r"^i must be an origin index"),
+        (lambda: ARM.jacobian(REPORT_START, 1.0), InputValueError, r"^i must be an origin index"),
+        (lambda: ARM.link_point_jacobian(REPORT_START, "wrist", 0.5), InputValueError, r"^link must be one of"),
+        (lambda: ARM.link_point_jacobian(REPORT_START, "quill", 1.5), InputValueError, r"^s must lie in \[0, 1\]"),
+        (lambda: ARM.link_point_jacobian(REPORT_START, "quill", math.nan), InputValueError, r"^s must lie in \[0, 1\]"),
+        (lambda: ARM.ik([0.5, 0.5, 0.1], elbow="left"), InputValueError, r"^elbow must be one of 'down', 'up'"),
+        (lambda: cycloidal(REPORT_START, REPORT_GOAL, 1), InputValueError, r"^n must be >= 2"),
+        (
+            lambda: fields.potential(REPORT_START, REPORT_GOAL, [[0.5, 0.5]]),
+            InputValueError,
+            r"^obstacles has shape \(1, 2\)",
+        ),
+        (lambda: fields.potential(REPORT_START, REPORT_GOAL, None), InputTypeError, r"^obstacles is None"),
+        (lambda: fields.potential(REPORT_START, REPORT_GOAL, "b1"), InputTypeError, r"^obstacles is a string"),
+    ],
+)
 def test_other_bad_arguments_are_named(call, error, pattern):
     with pytest.raises(error, match=pattern) as info:
         call()
@@ -409,13 +443,16 @@ def test_tiny_alpha_does_not_overflow_the_compiled_loop():
     assert result.status in ("converged", "max_iterations")
 
 
-@pytest.mark.parametrize(("call", "error", "words"), [
-    (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", "a"), InputTypeError, "s is a string"),
-    (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", [0.1, 0.2]), InputValueError, "s has shape (2,)"),
-    (lambda: ARM.clip(None), InputTypeError, "q is None"),
-    (lambda: ARM.within_limits("abc"), InputTypeError, "q is a string"),
-    (lambda: ARM.validate_limits(np.zeros((3, 1))), InputValueError, "has shape (3, 1)"),
-])
+@pytest.mark.parametrize(
+    ("call", "error", "words"),
+    [
+        (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", "a"), InputTypeError, "s is a string"),
+        (lambda: ARM.link_point_jacobian([0, 0, 0], "quill", [0.1, 0.2]), InputValueError, "s has shape (2,)"),
+        (lambda: ARM.clip(None), InputTypeError, "q is None"),
+        (lambda: ARM.within_limits("abc"), InputTypeError, "q is a string"),
+        (lambda: ARM.validate_limits(np.zeros((3, 1))), InputValueError, "has shape (3, 1)"),
+    ],
+)
 def test_small_entry_points_check_their_input(call, error, words):
     with pytest.raises(error) as info:
         call()

@@ -93,8 +93,7 @@ def test_a_batch_larger_than_a_group_keeps_every_problem_in_its_place():
     from scara_course.planning import _engine as batch
 
     rng = np.random.default_rng(11)
-    starts = REPORT.start + np.column_stack([rng.uniform(-0.3, 0.3, (batch.GROUP + 9, 2)),
-                                             np.zeros(batch.GROUP + 9)])
+    starts = REPORT.start + np.column_stack([rng.uniform(-0.3, 0.3, (batch.GROUP + 9, 2)), np.zeros(batch.GROUP + 9)])
     results = plan_many(starts, REPORT.goal, None, max_iters=300)
     assert len(results) == batch.GROUP + 9
     for i in (0, batch.GROUP - 1, batch.GROUP, batch.GROUP + 8):
@@ -118,8 +117,7 @@ def test_an_empty_batch_is_an_empty_list():
 
 def test_progress_reports_every_problem():
     seen = []
-    plan_many(REPORT.start, REPORT.goal, [REPORT.obstacles] * 3, max_iters=50, progress=seen.append,
-              backend="python")
+    plan_many(REPORT.start, REPORT.goal, [REPORT.obstacles] * 3, max_iters=50, progress=seen.append, backend="python")
     assert sum(seen) == 3
 
 

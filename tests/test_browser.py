@@ -47,8 +47,10 @@ EXPLORER = "09_explorer.ipynb"
 FALLBACK = "explorer_fallback.ipynb"
 FALLBACK_CELLS = [
     "%matplotlib inline",
-    "from scara_course.course.notebook import use_interactive_backend\n\nbackend = use_interactive_backend(verbose=False)",
-    "# NBVAL_IGNORE_OUTPUT\nfrom scara_course.views.widgets import obstacle_explorer\n\nexplorer = obstacle_explorer()\nexplorer",
+    "from scara_course.course.notebook import use_interactive_backend\n\n"
+    "backend = use_interactive_backend(verbose=False)",
+    "# NBVAL_IGNORE_OUTPUT\nfrom scara_course.views.widgets import obstacle_explorer\n\n"
+    "explorer = obstacle_explorer()\nexplorer",
 ]
 
 #: The explorer's status line (``scara_course.views.widgets``) after a finished plan: class ``scara-ok``
@@ -395,11 +397,14 @@ def screenshots(tmp_path_factory):
 def explorer_notebook(tmp_path_factory):
     """The matplotlib explorer's notebook (FALLBACK_CELLS), in a folder of its own."""
     path = tmp_path_factory.mktemp("fallback") / FALLBACK
-    cells = [{"cell_type": "code", "execution_count": None, "id": f"f{i}", "metadata": {}, "outputs": [],
-              "source": source} for i, source in enumerate(FALLBACK_CELLS)]
+    cells = [
+        {"cell_type": "code", "execution_count": None, "id": f"f{i}", "metadata": {}, "outputs": [], "source": source}
+        for i, source in enumerate(FALLBACK_CELLS)
+    ]
     kernel = {"display_name": "Python 3 (ipykernel)", "language": "python", "name": "python3"}
-    path.write_text(json.dumps({"cells": cells, "metadata": {"kernelspec": kernel}, "nbformat": 4,
-                                "nbformat_minor": 5}, indent=1))
+    path.write_text(
+        json.dumps({"cells": cells, "metadata": {"kernelspec": kernel}, "nbformat": 4, "nbformat_minor": 5}, indent=1)
+    )
     return path
 
 
@@ -451,8 +456,11 @@ def notebook_variant(source, target, backend):
     """
     notebook = json.loads(source.read_text())
     magic = f"%matplotlib {BACKENDS[backend]}"
-    chooser = [cell for cell in notebook["cells"]
-               if cell["cell_type"] == "code" and "use_interactive_backend" in "".join(cell["source"])]
+    chooser = [
+        cell
+        for cell in notebook["cells"]
+        if cell["cell_type"] == "code" and "use_interactive_backend" in "".join(cell["source"])
+    ]
     if not chooser:
         raise AssertionError(f"{source.name} has no use_interactive_backend cell to choose the backend in")
     for cell in notebook["cells"]:  # the first cell's %matplotlib inline (the install cell keeps the rest)

@@ -67,14 +67,18 @@ def test_a_stub_is_not_attempted(check, answer, extra, capsys):
 
 
 @pytest.mark.parametrize(("check", "answer", "extra"), RIGHT, ids=IDS)
-@pytest.mark.parametrize("bad", [
-    lambda *a: None,
-    lambda *a: "forty-two",
-    lambda *a: np.full(7, 1.0),
-    lambda *a: [math.nan] * 3,
-    lambda *a: 1 / 0,
-    lambda *a: {"x": 1},
-], ids=["None", "string", "shape", "nan", "raises", "dict"])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        lambda *a: None,
+        lambda *a: "forty-two",
+        lambda *a: np.full(7, 1.0),
+        lambda *a: [math.nan] * 3,
+        lambda *a: 1 / 0,
+        lambda *a: {"x": 1},
+    ],
+    ids=["None", "string", "shape", "nan", "raises", "dict"],
+)
 def test_a_broken_answer_is_reported_not_raised(check, answer, extra, bad, capsys):
     result = check(bad, *extra)
     assert not result and result.status == "wrong" and result.passed == 0
@@ -89,8 +93,16 @@ def test_a_value_instead_of_a_function_is_explained(capsys):
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(value=st.one_of(st.none(), st.text(max_size=5), st.floats(), st.integers(),
-                 st.lists(st.floats(allow_nan=True), max_size=6), st.booleans()))
+@given(
+    value=st.one_of(
+        st.none(),
+        st.text(max_size=5),
+        st.floats(),
+        st.integers(),
+        st.lists(st.floats(allow_nan=True), max_size=6),
+        st.booleans(),
+    )
+)
 def test_any_return_value_gives_a_verdict(value, capsys):
     result = checks.check_forward_kinematics(lambda q: value)
     assert isinstance(result, checks.CheckResult) and result.status == "wrong"
@@ -154,8 +166,9 @@ def repulsive_no_cutoff(o, b, eta, rho0):
 
 
 def torque_jf(q, goal):
-    return (ref.jacobian2(q) @ attractive(ref.elbow_position(q), ref.elbow_position(goal), 3.0)
-            + jacobian3(q) @ attractive(fk(q), fk(goal), 2.5))
+    return ref.jacobian2(q) @ attractive(ref.elbow_position(q), ref.elbow_position(goal), 3.0) + jacobian3(
+        q
+    ) @ attractive(fk(q), fk(goal), 2.5)
 
 
 def step_uphill(q, tau, alpha):
@@ -258,8 +271,10 @@ def without_got(result, got):
 def test_check_value_says_neither_direction_nor_size_of_the_error(factor, capsys):
     """Too small and too large by any amount: the same words, no expected value, no percentage."""
     expected = sc.Scara().reach[1]
-    low, high = checks.check_value("reach_outer", expected * factor), checks.check_value("reach_outer",
-                                                                                         expected / factor)
+    low, high = (
+        checks.check_value("reach_outer", expected * factor),
+        checks.check_value("reach_outer", expected / factor),
+    )
     assert not low and not high
     assert without_got(low, expected * factor) == without_got(high, expected / factor)
     for result in (low, high):
@@ -331,12 +346,16 @@ def test_an_answer_that_changes_its_inputs_in_place_is_judged_on_its_result(caps
 
 
 # -- (c) complex results are refused, without a ComplexWarning ------------------------------------
-@pytest.mark.parametrize("answer", [
-    lambda q: fk(q).astype(complex),
-    lambda q: fk(q) + 1e-3j,
-    lambda q: [complex(x, 1.0) for x in fk(q)],
-    lambda q: [__import__("sympy").I, 0, 0],
-], ids=["complex-dtype", "imaginary-part", "python-complex", "sympy-I"])
+@pytest.mark.parametrize(
+    "answer",
+    [
+        lambda q: fk(q).astype(complex),
+        lambda q: fk(q) + 1e-3j,
+        lambda q: [complex(x, 1.0) for x in fk(q)],
+        lambda q: [__import__("sympy").I, 0, 0],
+    ],
+    ids=["complex-dtype", "imaginary-part", "python-complex", "sympy-I"],
+)
 def test_a_complex_answer_is_refused_clearly(answer, capsys):
     import warnings
 
@@ -365,11 +384,15 @@ class FloatRaises:
         raise ZeroDivisionError("float of nothing")
 
 
-@pytest.mark.parametrize("value", [
-    ArrayRaises(),
-    [FloatRaises()] * 3,
-    [__import__("sympy").Symbol("x"), 0, 0],
-], ids=["__array__-raises", "__float__-raises", "sympy-symbol"])
+@pytest.mark.parametrize(
+    "value",
+    [
+        ArrayRaises(),
+        [FloatRaises()] * 3,
+        [__import__("sympy").Symbol("x"), 0, 0],
+    ],
+    ids=["__array__-raises", "__float__-raises", "sympy-symbol"],
+)
 def test_an_answer_that_cannot_be_converted_is_reported_not_raised(value, capsys):
     result = checks.check_forward_kinematics(lambda q: value)
     symbolic = isinstance(value, list) and hasattr(value[0], "free_symbols")  # a SymPy symbol left in (03 ex. 4)
@@ -380,12 +403,16 @@ def test_an_answer_that_cannot_be_converted_is_reported_not_raised(value, capsys
 
 # -- (e) expected and got never print alike -----------------------------------------------------
 def printed(result, key):
-    return next(line.split(":", 1)[1].strip() for line in result.message.splitlines()
-                if line.strip().startswith(key + ":"))
+    return next(
+        line.split(":", 1)[1].strip() for line in result.message.splitlines() if line.strip().startswith(key + ":")
+    )
 
 
-@pytest.mark.parametrize("answer", [step_uphill, step_unnormalised, lambda q, tau, alpha: np.asarray(q) + 1e-5],
-                         ids=["uphill", "unnormalised", "tiny-offset"])
+@pytest.mark.parametrize(
+    "answer",
+    [step_uphill, step_unnormalised, lambda q, tau, alpha: np.asarray(q) + 1e-5],
+    ids=["uphill", "unnormalised", "tiny-offset"],
+)
 def test_a_descent_step_failure_prints_expected_and_got_differently(answer, capsys):
     result = checks.check_descent_step(answer)
     assert not result
@@ -435,8 +462,11 @@ def test_every_public_check_is_exported_once_from_its_module():
     found = {}
     for info in pkgutil.iter_modules(checks.__path__):
         module = importlib.import_module(f"{checks.__name__}.{info.name}")
-        defined = {name for name, obj in vars(module).items()
-                   if not name.startswith("_") and getattr(obj, "__module__", None) == module.__name__}
+        defined = {
+            name
+            for name, obj in vars(module).items()
+            if not name.startswith("_") and getattr(obj, "__module__", None) == module.__name__
+        }
         if info.name.startswith("_"):
             assert not {n for n in defined if n.startswith("check_")}, info.name  # no check in a private module
         else:
@@ -447,8 +477,11 @@ def test_every_public_check_is_exported_once_from_its_module():
             assert getattr(checks, name) is getattr(module, name)
     assert sorted(found) == checks.__all__
     checks_defined = {n for n in found if n.startswith("check_")}
-    assert len(checks_defined) == 21 and {"check_wave", "check_descend", "check_goal_in_influence",
-                                          "check_rho0_limit", "check_goal_aware_force"} <= checks_defined
+    assert (
+        len(checks_defined) == 21
+        and {"check_wave", "check_descend", "check_goal_in_influence", "check_rho0_limit", "check_goal_aware_force"}
+        <= checks_defined
+    )
 
 
 def test_each_checks_docstring_states_its_questions_refusals():
@@ -458,8 +491,9 @@ def test_each_checks_docstring_states_its_questions_refusals():
     asking = {name for name in checks.__all__ if name.startswith("check_")} - {"check_value"}
     assert set(_refusals.CHECKS) == asking
     for name, exercise in _refusals.CHECKS.items():
-        text = textwrap.fill(_refusals._QUESTIONS[exercise].describe(), 96,
-                             initial_indent="    ", subsequent_indent="    ")
+        text = textwrap.fill(
+            _refusals._QUESTIONS[exercise].describe(), 96, initial_indent="    ", subsequent_indent="    "
+        )
         doc = getattr(checks, name).__doc__
         assert doc.rstrip().endswith("    Notes\n    -----\n" + text), f"{name}'s Notes should read:\n{text}"
         assert doc.count("Notes") == 1, name
@@ -480,11 +514,13 @@ def test_old_module_paths_are_the_new_modules():
 
     assert old_checks is new_checks and old_student is new_student and check_torque is new_checks.check_torque
     assert old_student.checks is new_checks and importlib.import_module("scara_course.checks") is new_checks
-    code = ("import warnings; warnings.simplefilter('error')\n"
-            "import scara_course.checks, scara_course.student\n"
-            "from scara_course import checks, student\n"
-            "from scara_course.checks import check_value, TRAP_START\n"
-            "try:\n    import scara_course._guard\nexcept DeprecationWarning as w:\n    print(w)\n")
+    code = (
+        "import warnings; warnings.simplefilter('error')\n"
+        "import scara_course.checks, scara_course.student\n"
+        "from scara_course import checks, student\n"
+        "from scara_course.checks import check_value, TRAP_START\n"
+        "try:\n    import scara_course._guard\nexcept DeprecationWarning as w:\n    print(w)\n"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert "scara_course._guard moved to scara_course.course._guard" in out
 
@@ -493,8 +529,12 @@ def test_old_module_paths_are_the_new_modules():
 OTHER = sc.Scara(a1=0.7, a2=0.4, d1=0.5)
 LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the check must say)
     (checks.check_forward_kinematics, ARM.end_effector, {}, "scara_course.Scara.end_effector"),
-    (checks.check_forward_kinematics, lambda q: sc.Scara(a1=0.5, a2=0.5, d1=0.3).end_effector(q), {},
-     "scara_course.Scara.end_effector"),
+    (
+        checks.check_forward_kinematics,
+        lambda q: sc.Scara(a1=0.5, a2=0.5, d1=0.3).end_effector(q),
+        {},
+        "scara_course.Scara.end_effector",
+    ),
     (checks.check_forward_kinematics, lambda q: ARM.origins(q)[3], {}, "scara_course.Scara.origins"),
     (checks.check_forward_kinematics, lambda q: ARM.body_points(q)[4], {}, "scara_course.Scara.body_points"),
     (checks.check_forward_kinematics, OTHER.end_effector, {"arm": OTHER}, "scara_course.Scara.end_effector"),
@@ -502,48 +542,109 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
     (checks.check_inverse_kinematics, lambda p, elbow: sc.Scara().ik(p, elbow=elbow), {}, "scara_course.Scara.ik"),
     (checks.check_jacobian, lambda q: ARM.jacobian(q, 3), {}, "scara_course.Scara.jacobian"),
     (checks.check_jacobian, lambda q: ARM.jacobian(q, 2), {"origin": 2}, "scara_course.Scara.jacobian"),
-    (checks.check_jacobian, lambda q: ARM.link_point_jacobian(q, "quill", 1.0), {},
-     "scara_course.Scara.link_point_jacobian"),
+    (
+        checks.check_jacobian,
+        lambda q: ARM.link_point_jacobian(q, "quill", 1.0),
+        {},
+        "scara_course.Scara.link_point_jacobian",
+    ),
     (checks.check_cycloidal, sc.motion.trajectory.cycloidal, {}, "scara_course.motion.trajectory.cycloidal"),
     (checks.check_attractive_force, fields.attractive_force, {}, "scara_course.planning.fields.attractive_force"),
-    (checks.check_attractive_force, lambda o, g, z: -z * (fields.attractive_potential(o, g, 2.0) * 0 + (o - g)) * 1, {},
-     "scara_course.planning.fields.attractive_potential"),
-    (checks.check_repulsive_force, lambda o, b, eta, rho0: fields.repulsive_force(o, [b], eta, rho0), {},
-     "scara_course.planning.fields.repulsive_force"),
+    (
+        checks.check_attractive_force,
+        lambda o, g, z: -z * (fields.attractive_potential(o, g, 2.0) * 0 + (o - g)) * 1,
+        {},
+        "scara_course.planning.fields.attractive_potential",
+    ),
+    (
+        checks.check_repulsive_force,
+        lambda o, b, eta, rho0: fields.repulsive_force(o, [b], eta, rho0),
+        {},
+        "scara_course.planning.fields.repulsive_force",
+    ),
     (checks.check_torque, lambda q, goal: fields.torque(q, goal, []), {}, "scara_course.planning.fields.torque"),
     (checks.check_torque, fields.torque, {"obstacles": OBSTACLES}, "scara_course.planning.fields.torque"),
-    (checks.check_torque, lambda q, goal, obstacles: fields.make_field(goal, obstacles).torque(q),
-     {"obstacles": OBSTACLES}, "scara_course.planning.fields.Field.torque"),
-    (checks.check_descent_step, lambda q, tau, alpha: sc.plan(q, q + tau, alpha=alpha, max_iters=1).path[1], {},
-     "scara_course.planning.planner.plan"),
-    (checks.check_segment_distance,
-     lambda p, a, b: float(np.linalg.norm(p - sc.arm.geometry.closest_on_segment(p, a, b)[1])), {},
-     "scara_course.arm.geometry.closest_on_segment"),
-    (checks.check_segment_distance, lambda p, a, b: float(sc.arm.geometry.body_distances([a, b], [p]).min()), {},
-     "scara_course.arm.geometry.body_distances"),
-    (checks.check_plan_path, lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: sc.plan(
-        start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path, {},
-     "scara_course.planning.planner.plan"),
+    (
+        checks.check_torque,
+        lambda q, goal, obstacles: fields.make_field(goal, obstacles).torque(q),
+        {"obstacles": OBSTACLES},
+        "scara_course.planning.fields.Field.torque",
+    ),
+    (
+        checks.check_descent_step,
+        lambda q, tau, alpha: sc.plan(q, q + tau, alpha=alpha, max_iters=1).path[1],
+        {},
+        "scara_course.planning.planner.plan",
+    ),
+    (
+        checks.check_segment_distance,
+        lambda p, a, b: float(np.linalg.norm(p - sc.arm.geometry.closest_on_segment(p, a, b)[1])),
+        {},
+        "scara_course.arm.geometry.closest_on_segment",
+    ),
+    (
+        checks.check_segment_distance,
+        lambda p, a, b: float(sc.arm.geometry.body_distances([a, b], [p]).min()),
+        {},
+        "scara_course.arm.geometry.body_distances",
+    ),
+    (
+        checks.check_plan_path,
+        lambda start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000: (
+            sc.plan(start, goal, obstacles, alpha=alpha, eps=eps, max_iters=max_iters).path
+        ),
+        {},
+        "scara_course.planning.planner.plan",
+    ),
     # notebooks 10 and 11
-    (checks.check_wave, lambda free, goal: sc.planning.navigation.wave(free, goal), {},
-     "scara_course.planning.navigation.wave"),
-    (checks.check_descend, lambda steps, start: (sc.planning.navigation.wave(steps >= 0, start), [start])[1], {},
-     "scara_course.planning.navigation.wave"),
-    (checks.check_goal_in_influence, lambda goal, obstacles, rho0: bool(sc.planning.planner.goal_influence(
-        fields.make_field(goal, obstacles, rho0=rho0))), {}, "scara_course.planning.planner.goal_influence"),
-    (checks.check_rho0_limit, lambda goal, obstacles: 0.2 if sc.planning.planner.goal_influence(
-        fields.make_field(goal, obstacles)) else 1.0, {}, "scara_course.planning.planner.goal_influence"),
-    (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: fields._goal_aware_force(
-        o, o_goal, b[None], eta, rho0, n), {}, "scara_course.planning.fields._goal_aware_force"),
-    (checks.check_goal_aware_force, lambda o, o_goal, b, eta, rho0, n: np.array(
-        sc.arm._generated.goal_aware_force_scalar(*(o - b), *(o - o_goal), eta, rho0, n)), {},
-     "scara_course.arm._generated.goal_aware_force_scalar"),
+    (
+        checks.check_wave,
+        lambda free, goal: sc.planning.navigation.wave(free, goal),
+        {},
+        "scara_course.planning.navigation.wave",
+    ),
+    (
+        checks.check_descend,
+        lambda steps, start: (sc.planning.navigation.wave(steps >= 0, start), [start])[1],
+        {},
+        "scara_course.planning.navigation.wave",
+    ),
+    (
+        checks.check_goal_in_influence,
+        lambda goal, obstacles, rho0: bool(
+            sc.planning.planner.goal_influence(fields.make_field(goal, obstacles, rho0=rho0))
+        ),
+        {},
+        "scara_course.planning.planner.goal_influence",
+    ),
+    (
+        checks.check_rho0_limit,
+        lambda goal, obstacles: 0.2 if sc.planning.planner.goal_influence(fields.make_field(goal, obstacles)) else 1.0,
+        {},
+        "scara_course.planning.planner.goal_influence",
+    ),
+    (
+        checks.check_goal_aware_force,
+        lambda o, o_goal, b, eta, rho0, n: fields._goal_aware_force(o, o_goal, b[None], eta, rho0, n),
+        {},
+        "scara_course.planning.fields._goal_aware_force",
+    ),
+    (
+        checks.check_goal_aware_force,
+        lambda o, o_goal, b, eta, rho0, n: np.array(
+            sc.arm._generated.goal_aware_force_scalar(*(o - b), *(o - o_goal), eta, rho0, n)
+        ),
+        {},
+        "scara_course.arm._generated.goal_aware_force_scalar",
+    ),
 ]
 
 
-@pytest.mark.parametrize(("check", "answer", "extra", "name"), LIBRARY_ANSWERS,
-                         ids=[f"{c.__name__}-{n.rsplit('.', 1)[1]}-{k}"
-                              for k, (c, _, _, n) in enumerate(LIBRARY_ANSWERS)])
+@pytest.mark.parametrize(
+    ("check", "answer", "extra", "name"),
+    LIBRARY_ANSWERS,
+    ids=[f"{c.__name__}-{n.rsplit('.', 1)[1]}-{k}" for k, (c, _, _, n) in enumerate(LIBRARY_ANSWERS)],
+)
 def test_the_library_as_the_answer_is_refused_by_name(check, answer, extra, name, capsys):
     result = check(answer, **extra)
     assert not result and result.status == "calls the library" and result.passed == 0
@@ -554,10 +655,13 @@ def test_the_library_as_the_answer_is_refused_by_name(check, answer, extra, name
 def test_every_check_refuses_the_library_function_itself():
     covered = {check for check, *_ in LIBRARY_ANSWERS}
     assert covered == {getattr(checks, name) for name in checks.__all__ if name.startswith("check_")} - {
-        checks.check_value, checks.check_link_point_jacobian}
+        checks.check_value,
+        checks.check_link_point_jacobian,
+    }
     for link in ("link1", "quill"):
-        result = checks.check_link_point_jacobian(lambda q, s, link=link: ARM.link_point_jacobian(q, link, s),
-                                                  link=link)
+        result = checks.check_link_point_jacobian(
+            lambda q, s, link=link: ARM.link_point_jacobian(q, link, s), link=link
+        )
         assert result.status == "calls the library" and "scara_course.Scara.link_point_jacobian" in result.hint
 
 
@@ -609,12 +713,14 @@ def test_an_answer_that_catches_the_refusal_or_removes_the_guard_is_still_refuse
 
 def test_what_a_question_allows_is_allowed(capsys):
     """The torque question allows the arm's origins and Jacobians and the library's forces."""
+
     def torque(q, goal, obstacles):
         here, there = ARM.origins(q), ARM.origins(goal)
         tau = np.zeros(3)
         for i, zeta in ((2, 3.0), (3, 2.5)):
-            force = fields.attractive_force(here[i], there[i], zeta) + fields.repulsive_force(here[i], obstacles,
-                                                                                              0.5, 0.2)
+            force = fields.attractive_force(here[i], there[i], zeta) + fields.repulsive_force(
+                here[i], obstacles, 0.5, 0.2
+            )
             tau += ARM.jacobian(q, i).T @ force
         return tau
 
@@ -630,6 +736,7 @@ def test_what_a_question_allows_is_allowed(capsys):
 
 def test_the_library_calling_itself_is_never_refused():
     """Scara.end_effector calls Scara.origins; fields.torque calls the Jacobians: allowed inside."""
+
     def ik_checked_by_fk(p, elbow):  # the IK question allows FK; end_effector calls origins internally
         q = ik(p, elbow)
         assert np.allclose(ARM.end_effector(q), p)
@@ -649,6 +756,7 @@ def test_outside_a_check_nothing_is_refused():
 
 def test_a_check_inside_an_answer_guards_its_own_question_only(capsys):
     """student.function inside an answer runs another check; the outer question holds after it."""
+
     def descent_step(q, tau, alpha):
         checks.check_attractive_force(fields.attractive_force)  # refused in there, not here
         return step(q, tau, alpha)
@@ -666,8 +774,14 @@ def test_the_planner_loop_does_not_go_through_the_public_functions():
     """The guard costs nothing outside checks; and plan() calls no public per-step function either."""
     import sys
 
-    watched = {fields.torque.__code__, fields.Field.torque.__code__, sc.Scara.jacobian.__code__,
-               sc.Scara.origins.__code__, fields.attractive_force.__code__, fields.repulsive_force.__code__}
+    watched = {
+        fields.torque.__code__,
+        fields.Field.torque.__code__,
+        sc.Scara.jacobian.__code__,
+        sc.Scara.origins.__code__,
+        fields.attractive_force.__code__,
+        fields.repulsive_force.__code__,
+    }
     counts = []
     for max_iters in (10, 2000):
         calls = [0]
@@ -786,6 +900,7 @@ def cycloid_with(shape, samples=lambda n: np.linspace(0.0, 1.0, n)):
     def answer(q0, q1, n):
         tau = samples(n)
         return np.asarray(q0) + np.outer(shape(tau), np.asarray(q1) - np.asarray(q0))
+
     return answer
 
 
@@ -800,11 +915,11 @@ def rep_with(bracket_power=1, rho_power=2, unit=True, cutoff=True):
         if cutoff and rho > rho0:
             return np.zeros(3)
         return eta * (1 / rho - 1 / rho0) ** bracket_power / rho**rho_power * (offset / rho if unit else offset)
+
     return answer
 
 
-def torque_with(jacobians=("2", "3"), transpose=True, gains=(3.0, 2.5), repel=(True, True), squared=False,
-                cutoff=True):
+def torque_with(jacobians=("2", "3"), transpose=True, gains=(3.0, 2.5), repel=(True, True), squared=False, cutoff=True):
     def answer(q, goal, obstacles=()):
         o = {"2": ref.elbow_position(q), "3": fk(q)}
         target = {"2": ref.elbow_position(goal), "3": fk(goal)}
@@ -818,6 +933,7 @@ def torque_with(jacobians=("2", "3"), transpose=True, gains=(3.0, 2.5), repel=(T
                 force = force + rep_with(2 if squared else 1, cutoff=cutoff)(o[origin], b, 0.5, 0.2)
             tau += jac[through].T @ force if transpose else jac[through] @ force
         return tau
+
     return answer
 
 
@@ -831,6 +947,7 @@ def link2_with(s_factor=lambda s: s, a_moves=True):
         a = np.array([[-0.5 * _s(t1), 0, 0], [0.5 * _c(t1), 0, 0], [0, 0, 0]]) if a_moves else np.zeros((3, 3))
         b_minus_a = np.array([[-0.5 * _s(t1 + t2)] * 2 + [0], [0.5 * _c(t1 + t2)] * 2 + [0], [0, 0, 0]])
         return a + s_factor(s) * b_minus_a
+
     return answer
 
 
@@ -866,13 +983,16 @@ def fk_converting(convert, first=True, second=True):
     def answer(q):
         theta1, theta2, d3 = q
         t1, t2 = (convert(theta1) if first else theta1), (convert(theta2) if second else theta2)
-        return np.array([0.5 * math.cos(t1) + 0.5 * math.cos(t1 + t2), 0.5 * math.sin(t1) + 0.5 * math.sin(t1 + t2),
-                         0.3 - d3])
+        return np.array(
+            [0.5 * math.cos(t1) + 0.5 * math.cos(t1 + t2), 0.5 * math.sin(t1) + 0.5 * math.sin(t1 + t2), 0.3 - d3]
+        )
+
     return answer
 
 
 def torque_looping(which=slice(None), library_sum=False, both=False):
     """05 ex. 2 with the obstacle loop written wrongly: a slice of the obstacles, or the library's sum per obstacle."""
+
     def answer(q, goal, obstacles):
         o = (ref.elbow_position(q), fk(q))
         target = (ref.elbow_position(goal), fk(goal))
@@ -880,12 +1000,14 @@ def torque_looping(which=slice(None), library_sum=False, both=False):
         for k, jac in enumerate((ref.jacobian2(q), jacobian3(q))):
             force = attractive(o[k], target[k], (3.0, 2.5)[k])
             for b in np.asarray(obstacles)[which]:
-                force = force + (fields.repulsive_force(o[k], obstacles, 0.5, 0.2) if library_sum
-                                 else repulsive(o[k], b, 0.5, 0.2))
+                force = force + (
+                    fields.repulsive_force(o[k], obstacles, 0.5, 0.2) if library_sum else repulsive(o[k], b, 0.5, 0.2)
+                )
             if both:  # the library's sum added to the loop's
                 force = force + fields.repulsive_force(o[k], obstacles, 0.5, 0.2)
             tau += jac.T @ force
         return tau
+
     return answer
 
 
@@ -899,6 +1021,7 @@ def influence_with(every_origin=False, every=False):
     def answer(goal, obstacles, rho0):
         inside = [np.linalg.norm(o - b) <= rho0 for o in goal_points(goal, every_origin) for b in obstacles]
         return all(inside) if every else any(inside)
+
     return answer
 
 
@@ -906,6 +1029,7 @@ def rho0_limit_with(every_origin=False, largest=False):
     def answer(goal, obstacles):
         distances = [np.linalg.norm(o - b) for o in goal_points(goal, every_origin) for b in obstacles]
         return max(distances) if largest else min(distances)
+
     return answer
 
 
@@ -921,18 +1045,39 @@ def link2_symbolic(substitute=False, lambdified=False):
     if lambdified:
         return sp.lambdify((sym.q, sym.s), jac, "numpy")
     return lambda q, s: jac.subs({sym.theta1: q[0], sym.theta2: q[1], sym.d3: q[2], sym.s: s})
+
+
 # (check, its keywords, the wrong answer, words of its hint, the answer with the hint followed literally)
 HINTS = [
-    (checks.check_forward_kinematics, {}, fk_from(X3, Y3, lambda t1, t2, d: 0.3 + d), "z3 = d1 - d3",
-     fk_from(X3, Y3, Z3)),
-    (checks.check_forward_kinematics, {}, fk_from(lambda t1, t2, d: 0.5 * _c(t1) + 0.5 * _c(t2),
-                                                  lambda t1, t2, d: 0.5 * _s(t1) + 0.5 * _s(t2), Z3),
-     "theta1 + theta2, not theta2", fk_from(X3, Y3, Z3)),
-    (checks.check_forward_kinematics, {}, fk_from(X3, lambda t1, t2, d: 0.5 * _s(t1) + 0.5 + _s(t1 + t2), Z3),
-     "#t03-typo", fk_from(X3, Y3, Z3)),
+    (
+        checks.check_forward_kinematics,
+        {},
+        fk_from(X3, Y3, lambda t1, t2, d: 0.3 + d),
+        "z3 = d1 - d3",
+        fk_from(X3, Y3, Z3),
+    ),
+    (
+        checks.check_forward_kinematics,
+        {},
+        fk_from(lambda t1, t2, d: 0.5 * _c(t1) + 0.5 * _c(t2), lambda t1, t2, d: 0.5 * _s(t1) + 0.5 * _s(t2), Z3),
+        "theta1 + theta2, not theta2",
+        fk_from(X3, Y3, Z3),
+    ),
+    (
+        checks.check_forward_kinematics,
+        {},
+        fk_from(X3, lambda t1, t2, d: 0.5 * _s(t1) + 0.5 + _s(t1 + t2), Z3),
+        "#t03-typo",
+        fk_from(X3, Y3, Z3),
+    ),
     (checks.check_forward_kinematics, {}, fk_from(Y3, X3, Z3), "yours are swapped", fk_from(X3, Y3, Z3)),
-    (checks.check_forward_kinematics, {}, lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a2, a1, d1), "a1 and a2 are swapped",
-     lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a1, a2, d1)),
+    (
+        checks.check_forward_kinematics,
+        {},
+        lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a2, a1, d1),
+        "a1 and a2 are swapped",
+        lambda q, a1=0.5, a2=0.5, d1=0.3: fk(q, a1, a2, d1),
+    ),
     (checks.check_forward_kinematics, {}, fk_degrees, "do not convert them to degrees", fk),
     (checks.check_forward_kinematics, {}, ref.elbow_position, "that is O2", fk),
     (checks.check_forward_kinematics, {}, fk_ignoring_arm, "ignores its a1, a2, d1", fk),
@@ -946,36 +1091,96 @@ HINTS = [
     (checks.check_inverse_kinematics, {}, ik_ignoring_arm, "ignores its a1, a2, d1", ik),
     (checks.check_inverse_kinematics, {}, ik_unclipped, "clip it to [-1, 1] before the square root", ik),
     (checks.check_jacobian, {}, j3_stroke_up, "row z, column d3 is -1", jacobian3),
-    (checks.check_jacobian, {}, lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T, "(use .T)",
-     lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T),
+    (
+        checks.check_jacobian,
+        {},
+        lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T,
+        "(use .T)",
+        lambda q, a1=0.5, a2=0.5: jacobian3(q, a1, a2).T.T,
+    ),
     (checks.check_jacobian, {}, j3_link1_only, "column theta1 has a1 and a2 terms", jacobian3),
     (checks.check_jacobian, {}, j3_columns_swapped, "columns theta1 and theta2 are swapped", jacobian3),
     (checks.check_jacobian, {}, j3_ignoring_arm, "ignores its a1, a2", jacobian3),
-    (checks.check_jacobian, {}, lambda q: jacobian3(q).ravel(), "np.reshape(..., (3, 3))",
-     lambda q: np.reshape(jacobian3(q).ravel(), (3, 3))),
-    (checks.check_jacobian, {}, lambda q: jacobian3(q).T.ravel(), "np.reshape(..., (3, 3)).T",
-     lambda q: np.reshape(jacobian3(q).T.ravel(), (3, 3)).T),
-    (checks.check_cycloidal, {}, cycloid_with(lambda t: t - np.sin(2 * np.pi * t)), "divided by 2 pi",
-     cycloid_with(right_shape)),
-    (checks.check_cycloidal, {}, cycloid_with(lambda t: t + np.sin(2 * np.pi * t) / (2 * np.pi)),
-     "sign of the sine term", cycloid_with(right_shape)),
+    (
+        checks.check_jacobian,
+        {},
+        lambda q: jacobian3(q).ravel(),
+        "np.reshape(..., (3, 3))",
+        lambda q: np.reshape(jacobian3(q).ravel(), (3, 3)),
+    ),
+    (
+        checks.check_jacobian,
+        {},
+        lambda q: jacobian3(q).T.ravel(),
+        "np.reshape(..., (3, 3)).T",
+        lambda q: np.reshape(jacobian3(q).T.ravel(), (3, 3)).T,
+    ),
+    (
+        checks.check_cycloidal,
+        {},
+        cycloid_with(lambda t: t - np.sin(2 * np.pi * t)),
+        "divided by 2 pi",
+        cycloid_with(right_shape),
+    ),
+    (
+        checks.check_cycloidal,
+        {},
+        cycloid_with(lambda t: t + np.sin(2 * np.pi * t) / (2 * np.pi)),
+        "sign of the sine term",
+        cycloid_with(right_shape),
+    ),
     (checks.check_cycloidal, {}, cycloid_with(lambda t: t), "straight line in time", cycloid_with(right_shape)),
-    (checks.check_cycloidal, {}, cycloid_with(right_shape, lambda n: np.linspace(0, 1, n + 1)[:-1]),
-     "np.linspace(0, 1, n)", cycloid_with(right_shape, lambda n: np.linspace(0, 1, n))),
-    (checks.check_cycloidal, {}, lambda q0, q1, n: ref.cycloidal(q0, q1, n).T, "return its transpose, .T",
-     lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T),
-    (checks.check_attractive_force, {}, lambda o, g, z: z * (np.asarray(o) - g), "#attractive-force-sign",
-     lambda o, g, z: -z * (np.asarray(o) - g)),
-    (checks.check_attractive_force, {}, lambda o, g, z: -(np.asarray(o) - g), "zeta is missing",
-     lambda o, g, z: -z * (np.asarray(o) - g)),
-    (checks.check_attractive_force, {}, lambda o, g, z: -0.5 * z * (np.asarray(o) - g), "no 1/2",
-     lambda o, g, z: -z * (np.asarray(o) - g)),
-    (checks.check_attractive_force, {}, lambda o, g, z: -z**2 * (np.asarray(o) - g), "zeta appears once",
-     lambda o, g, z: -z * (np.asarray(o) - g)),
+    (
+        checks.check_cycloidal,
+        {},
+        cycloid_with(right_shape, lambda n: np.linspace(0, 1, n + 1)[:-1]),
+        "np.linspace(0, 1, n)",
+        cycloid_with(right_shape, lambda n: np.linspace(0, 1, n)),
+    ),
+    (
+        checks.check_cycloidal,
+        {},
+        lambda q0, q1, n: ref.cycloidal(q0, q1, n).T,
+        "return its transpose, .T",
+        lambda q0, q1, n: ref.cycloidal(q0, q1, n).T.T,
+    ),
+    (
+        checks.check_attractive_force,
+        {},
+        lambda o, g, z: z * (np.asarray(o) - g),
+        "#attractive-force-sign",
+        lambda o, g, z: -z * (np.asarray(o) - g),
+    ),
+    (
+        checks.check_attractive_force,
+        {},
+        lambda o, g, z: -(np.asarray(o) - g),
+        "zeta is missing",
+        lambda o, g, z: -z * (np.asarray(o) - g),
+    ),
+    (
+        checks.check_attractive_force,
+        {},
+        lambda o, g, z: -0.5 * z * (np.asarray(o) - g),
+        "no 1/2",
+        lambda o, g, z: -z * (np.asarray(o) - g),
+    ),
+    (
+        checks.check_attractive_force,
+        {},
+        lambda o, g, z: -(z**2) * (np.asarray(o) - g),
+        "zeta appears once",
+        lambda o, g, z: -z * (np.asarray(o) - g),
+    ),
     (checks.check_repulsive_force, {}, rep_with(bracket_power=2), "#repulsive-force-square", rep_with()),
     (checks.check_repulsive_force, {}, rep_with(rho_power=1), "a factor 1/rho is missing", rep_with()),
-    (checks.check_repulsive_force, {}, lambda *a: -rep_with()(*a), "grad rho = (o - b)/rho points away",
-     lambda *a: rep_with()(*a)),
+    (
+        checks.check_repulsive_force,
+        {},
+        lambda *a: -rep_with()(*a),
+        "grad rho = (o - b)/rho points away",
+        lambda *a: rep_with()(*a),
+    ),
     (checks.check_repulsive_force, {}, rep_with(cutoff=False), "the force is zero", rep_with()),
     (checks.check_repulsive_force, {}, rep_with(unit=False), "a factor 1/rho is missing", rep_with()),
     (checks.check_torque, {}, torque_with(transpose=False), "J^T F, not J F", torque_with()),
@@ -984,74 +1189,184 @@ HINTS = [
     (checks.check_torque, {}, torque_with((None, "3")), "only the O3 term", torque_with()),
     (checks.check_torque, {}, torque_with(("3", "2")), "J2 and J3 are swapped", torque_with()),
     (checks.check_torque, {}, torque_with(gains=(2.5, 3.0)), "the gains are swapped", torque_with()),
-    (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(False, False)), "repulsive forces are missing",
-     torque_with()),
+    (
+        checks.check_torque,
+        TORQUE_OBSTACLES,
+        torque_with(repel=(False, False)),
+        "repulsive forces are missing",
+        torque_with(),
+    ),
     (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(False, True)), "push O2 too", torque_with()),
     (checks.check_torque, TORQUE_OBSTACLES, torque_with(repel=(True, False)), "push O3 too", torque_with()),
     (checks.check_torque, TORQUE_OBSTACLES, torque_with(squared=True), "squared the bracket", torque_with()),
-    (checks.check_torque, TORQUE_OBSTACLES, torque_with(cutoff=False), "an obstacle's force is zero",
-     torque_with()),
-    (checks.check_descent_step, {}, step_with(lambda t: -1 / np.linalg.norm(t)), "step along +tau",
-     step_with(lambda t: 1 / np.linalg.norm(t))),
-    (checks.check_descent_step, {}, step_with(lambda t: 1.0), "divide tau by its norm, so",
-     step_with(lambda t: 1 / np.linalg.norm(t))),
-    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.linalg.norm(t) ** 2), "not by its square",
-     step_with(lambda t: 1 / np.linalg.norm(t))),
-    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.abs(t).sum()), "not the sum of |tau_i|",
-     step_with(lambda t: 1 / np.linalg.norm(t))),
-    (checks.check_descent_step, {}, step_with(lambda t: 1 / np.abs(t).max()), "not the largest |tau_i|",
-     step_with(lambda t: 1 / np.linalg.norm(t))),
-    (checks.check_descent_step, {}, lambda q, tau, alpha: alpha * np.asarray(tau) / np.linalg.norm(tau),
-     "add it to q", lambda q, tau, alpha: q + alpha * np.asarray(tau) / np.linalg.norm(tau)),
-    (checks.check_descent_step, {}, step_with(lambda t: 2 / np.linalg.norm(t)), "its length is not alpha",
-     step_with(lambda t: 1 / np.linalg.norm(t))),
+    (checks.check_torque, TORQUE_OBSTACLES, torque_with(cutoff=False), "an obstacle's force is zero", torque_with()),
+    (
+        checks.check_descent_step,
+        {},
+        step_with(lambda t: -1 / np.linalg.norm(t)),
+        "step along +tau",
+        step_with(lambda t: 1 / np.linalg.norm(t)),
+    ),
+    (
+        checks.check_descent_step,
+        {},
+        step_with(lambda t: 1.0),
+        "divide tau by its norm, so",
+        step_with(lambda t: 1 / np.linalg.norm(t)),
+    ),
+    (
+        checks.check_descent_step,
+        {},
+        step_with(lambda t: 1 / np.linalg.norm(t) ** 2),
+        "not by its square",
+        step_with(lambda t: 1 / np.linalg.norm(t)),
+    ),
+    (
+        checks.check_descent_step,
+        {},
+        step_with(lambda t: 1 / np.abs(t).sum()),
+        "not the sum of |tau_i|",
+        step_with(lambda t: 1 / np.linalg.norm(t)),
+    ),
+    (
+        checks.check_descent_step,
+        {},
+        step_with(lambda t: 1 / np.abs(t).max()),
+        "not the largest |tau_i|",
+        step_with(lambda t: 1 / np.linalg.norm(t)),
+    ),
+    (
+        checks.check_descent_step,
+        {},
+        lambda q, tau, alpha: alpha * np.asarray(tau) / np.linalg.norm(tau),
+        "add it to q",
+        lambda q, tau, alpha: q + alpha * np.asarray(tau) / np.linalg.norm(tau),
+    ),
+    (
+        checks.check_descent_step,
+        {},
+        step_with(lambda t: 2 / np.linalg.norm(t)),
+        "its length is not alpha",
+        step_with(lambda t: 1 / np.linalg.norm(t)),
+    ),
     (checks.check_segment_distance, {}, segment_to_line, "clip s to [0, 1]", segment),
-    (checks.check_segment_distance, {}, lambda p, a, b: min(np.linalg.norm(p - a), np.linalg.norm(p - b)),
-     "foot of the perpendicular", segment),
-    (checks.check_segment_distance, {}, lambda p, a, b: segment(p, a, b) ** 2, "take its square root",
-     lambda p, a, b: math.sqrt(segment(p, a, b) ** 2)),
-    (checks.check_link_point_jacobian, {}, lambda q, s: link2_with()(q, s).T, "transposed",
-     lambda q, s: link2_with()(q, s).T.T),
+    (
+        checks.check_segment_distance,
+        {},
+        lambda p, a, b: min(np.linalg.norm(p - a), np.linalg.norm(p - b)),
+        "foot of the perpendicular",
+        segment,
+    ),
+    (
+        checks.check_segment_distance,
+        {},
+        lambda p, a, b: segment(p, a, b) ** 2,
+        "take its square root",
+        lambda p, a, b: math.sqrt(segment(p, a, b) ** 2),
+    ),
+    (
+        checks.check_link_point_jacobian,
+        {},
+        lambda q, s: link2_with()(q, s).T,
+        "transposed",
+        lambda q, s: link2_with()(q, s).T.T,
+    ),
     (checks.check_link_point_jacobian, {}, link2_with(lambda s: 1.0), "s is missing", link2_with()),
-    (checks.check_link_point_jacobian, {}, lambda q, s: s * link2_with()(q, 1.0), "the first end A moves too",
-     link2_with()),
-    (checks.check_inverse_kinematics, {}, lambda p, elbow="down", a1=0.5, a2=0.5, d1=0.3: ik(
-        p, {"down": "up", "up": "down"}[elbow], a1, a2, d1), "wrong elbow", ik),
-    (checks.check_forward_kinematics, {}, lambda q: -fk(q), "the negative of the expected one",
-     lambda q: -1 * (-fk(q))),
+    (
+        checks.check_link_point_jacobian,
+        {},
+        lambda q, s: s * link2_with()(q, 1.0),
+        "the first end A moves too",
+        link2_with(),
+    ),
+    (
+        checks.check_inverse_kinematics,
+        {},
+        lambda p, elbow="down", a1=0.5, a2=0.5, d1=0.3: ik(p, {"down": "up", "up": "down"}[elbow], a1, a2, d1),
+        "wrong elbow",
+        ik,
+    ),
+    (
+        checks.check_forward_kinematics,
+        {},
+        lambda q: -fk(q),
+        "the negative of the expected one",
+        lambda q: -1 * (-fk(q)),
+    ),
     (checks.check_forward_kinematics, {}, lambda q: None, "forget the `return`", fk),
     (checks.check_forward_kinematics, {}, fk(np.zeros(3)), "no parentheses after its name", fk),
     # issue 25, the student run: 01 ex. 1 degrees, 02 ex. 1 atan, 05 ex. 2 the obstacle loop, 08 ex. 1, 03 ex. 4
     (checks.check_forward_kinematics, {}, fk_converting(math.radians), "q is in radians already", fk),
     (checks.check_forward_kinematics, {}, fk_converting(math.radians, second=False), "q is in radians already", fk),
-    (checks.check_forward_kinematics, {}, fk_converting(math.degrees, first=False), "do not convert them to degrees",
-     fk),
+    (
+        checks.check_forward_kinematics,
+        {},
+        fk_converting(math.degrees, first=False),
+        "do not convert them to degrees",
+        fk,
+    ),
     (checks.check_inverse_kinematics, {}, ik_plain_atan, "use atan2 for every angle", ik),
-    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(None, -1)), "leaves out the last one",
-     torque_looping()),
-    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(slice(0, 1)), "only the first obstacle repels",
-     torque_looping()),
-    (checks.check_torque, TORQUE_OBSTACLES, torque_looping(library_sum=True), "call it once, outside any loop",
-     torque_looping(slice(0, 0), both=True)),  # no loop over the obstacles: the library's sum, once
+    (
+        checks.check_torque,
+        TORQUE_OBSTACLES,
+        torque_looping(slice(None, -1)),
+        "leaves out the last one",
+        torque_looping(),
+    ),
+    (
+        checks.check_torque,
+        TORQUE_OBSTACLES,
+        torque_looping(slice(0, 1)),
+        "only the first obstacle repels",
+        torque_looping(),
+    ),
+    (
+        checks.check_torque,
+        TORQUE_OBSTACLES,
+        torque_looping(library_sum=True),
+        "call it once, outside any loop",
+        torque_looping(slice(0, 0), both=True),
+    ),  # no loop over the obstacles: the library's sum, once
     (checks.check_torque, TORQUE_OBSTACLES, torque_looping(both=True), "counted twice", torque_looping()),
     (checks.check_segment_distance, {}, segment_unguarded, "guard the division", segment),
     (checks.check_segment_distance, {}, segment_over_length, "not by the length ||b - a||", segment),
-    (checks.check_link_point_jacobian, {}, link2_symbolic(), "still contains the symbols a1: substitute",
-     link2_symbolic(substitute=True)),
-    (checks.check_link_point_jacobian, {}, link2_symbolic(lambdified=True), "still contains the symbols a1: substitute",
-     link2_symbolic(substitute=True, lambdified=True)),
+    (
+        checks.check_link_point_jacobian,
+        {},
+        link2_symbolic(),
+        "still contains the symbols a1: substitute",
+        link2_symbolic(substitute=True),
+    ),
+    (
+        checks.check_link_point_jacobian,
+        {},
+        link2_symbolic(lambdified=True),
+        "still contains the symbols a1: substitute",
+        link2_symbolic(substitute=True, lambdified=True),
+    ),
     # notebook 10
-    (checks.check_goal_in_influence, {}, influence_with(every_origin=True), "only O2 and O3 are control points",
-     influence_with()),
+    (
+        checks.check_goal_in_influence,
+        {},
+        influence_with(every_origin=True),
+        "only O2 and O3 are control points",
+        influence_with(),
+    ),
     (checks.check_goal_in_influence, {}, influence_with(every=True), "not all(...)", influence_with()),
-    (checks.check_rho0_limit, {}, rho0_limit_with(every_origin=True), "only O2 and O3 are control points",
-     rho0_limit_with()),
+    (
+        checks.check_rho0_limit,
+        {},
+        rho0_limit_with(every_origin=True),
+        "only O2 and O3 are control points",
+        rho0_limit_with(),
+    ),
     (checks.check_rho0_limit, {}, rho0_limit_with(largest=True), "min(...), not the largest", rho0_limit_with()),
 ]
 
 
-@pytest.mark.parametrize(("check", "extra", "wrong", "words", "fixed"), HINTS,
-                         ids=[f"{h[0].__name__}-{h[3][:24]}" for h in HINTS])
+@pytest.mark.parametrize(
+    ("check", "extra", "wrong", "words", "fixed"), HINTS, ids=[f"{h[0].__name__}-{h[3][:24]}" for h in HINTS]
+)
 def test_a_named_hint_followed_literally_makes_the_answer_pass(check, extra, wrong, words, fixed, capsys):
     before = check(wrong, **extra)
     assert not before and words in before.hint, before.hint
@@ -1080,14 +1395,17 @@ def test_every_hint_a_check_can_give_is_followed_by_a_test(monkeypatch):
 
 def test_no_hint_says_one_times(capsys):
     """The issue's three: a forward-difference Jacobian, a step over ||tau||^2, a step with the L1 norm."""
+
     def forward_difference(q):
         h = 1e-4
         return np.column_stack([(fk(q + h * e) - fk(q)) / h for e in np.eye(3)])
 
-    for result in (checks.check_jacobian(forward_difference),
-                   checks.check_descent_step(step_with(lambda t: 1 / np.linalg.norm(t) ** 2)),
-                   checks.check_descent_step(step_with(lambda t: 1 / np.abs(t).sum())),
-                   checks.check_torque(lambda q, goal: 1.0001 * torque_attractive(q, goal))):
+    for result in (
+        checks.check_jacobian(forward_difference),
+        checks.check_descent_step(step_with(lambda t: 1 / np.linalg.norm(t) ** 2)),
+        checks.check_descent_step(step_with(lambda t: 1 / np.abs(t).sum())),
+        checks.check_torque(lambda q, goal: 1.0001 * torque_attractive(q, goal)),
+    ):
         assert not result and "1 times" not in result.message and result.hint
     assert "% longer than the expected one" in result.hint
     capsys.readouterr()
@@ -1169,23 +1487,40 @@ def _loop(**kw):
 VALUE_HINTS = [
     ("loop_steps_clip_wrap", lambda: _loop() + 1, "off by one", lambda: _loop()),  # 06 ex. 2: the start counted
     ("loop_steps_clip_wrap", lambda: _loop() - 1, "off by one", lambda: _loop()),
-    ("nearest_obstacle_body", lambda: 2, "numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2",
-     lambda: int(np.argmin(_clearance()["body"]))),
+    (
+        "nearest_obstacle_body",
+        lambda: 2,
+        "numbered from 0 (b1 is 0, b2 is 1, b3 is 2), and obstacle 2",
+        lambda: int(np.argmin(_clearance()["body"])),
+    ),
     ("nearest_obstacle_body", lambda: 0, "nearest to O3", lambda: int(np.argmin(_clearance()["body"]))),
     ("nearest_obstacle_body", lambda: 3, "numbered from 0", lambda: int(np.argmin(_clearance()["body"]))),
     ("closest_body_clearance", lambda: 4, "divide by 1000", lambda: 4 / 1000),  # "4 mm", as the course says
-    ("closest_body_clearance", lambda: 1000 * _clearance()["body"].min(), "divide by 1000",
-     lambda: 1000 * _clearance()["body"].min() / 1000),
-    ("closest_body_clearance", lambda: _clearance()["O3"][1], "measure to its segments: clearance['body'].min()",
-     lambda: _clearance()["body"].min()),
-    ("closest_body_clearance", lambda: _clearance()["body"][0], "passes closer to another obstacle",
-     lambda: _clearance()["body"].min()),
+    (
+        "closest_body_clearance",
+        lambda: 1000 * _clearance()["body"].min(),
+        "divide by 1000",
+        lambda: 1000 * _clearance()["body"].min() / 1000,
+    ),
+    (
+        "closest_body_clearance",
+        lambda: _clearance()["O3"][1],
+        "measure to its segments: clearance['body'].min()",
+        lambda: _clearance()["body"].min(),
+    ),
+    (
+        "closest_body_clearance",
+        lambda: _clearance()["body"][0],
+        "passes closer to another obstacle",
+        lambda: _clearance()["body"].min(),
+    ),
     ("quill_clearance_b2", lambda: _clearance()["O3"][1], "clearance['body'][1]", lambda: _clearance()["body"][1]),
 ]
 
 
-@pytest.mark.parametrize(("name", "wrong", "words", "fixed"), VALUE_HINTS,
-                         ids=[f"{row[0]}-{row[2][:20]}" for row in VALUE_HINTS])
+@pytest.mark.parametrize(
+    ("name", "wrong", "words", "fixed"), VALUE_HINTS, ids=[f"{row[0]}-{row[2][:20]}" for row in VALUE_HINTS]
+)
 def test_a_value_hint_followed_literally_makes_the_answer_pass(name, wrong, words, fixed, capsys):
     before = checks.check_value(name, wrong())
     assert not before and words in before.hint, before.hint
@@ -1291,16 +1626,26 @@ def test_the_planning_loop_check(capsys):
 
 
 # -- hints point to the course's own page on the report -------------------------------------------------
-ANCHORS = {"the-dh-table", "t03-typo", "inverse-kinematics-atan2", "attractive-force-sign", "repulsive-force-square",
-           "notation", "stopping-rule", "three-joints-r-r-p", "collision-free-claim"}
+ANCHORS = {
+    "the-dh-table",
+    "t03-typo",
+    "inverse-kinematics-atan2",
+    "attractive-force-sign",
+    "repulsive-force-square",
+    "notation",
+    "stopping-rule",
+    "three-joints-r-r-p",
+    "collision-free-claim",
+}
 
 
 def _hint_texts():
     import inspect as inspect_
     import pathlib as pathlib_
 
-    return "\n".join(path.read_text(encoding="utf-8")
-                     for path in sorted(pathlib_.Path(inspect_.getfile(checks)).parent.glob("*.py")))
+    return "\n".join(
+        path.read_text(encoding="utf-8") for path in sorted(pathlib_.Path(inspect_.getfile(checks)).parent.glob("*.py"))
+    )
 
 
 def test_hints_point_to_the_course_page_not_to_a_missing_errata():
@@ -1314,8 +1659,11 @@ def test_hints_point_to_the_course_page_not_to_a_missing_errata():
     page = Path(__file__).resolve().parents[1] / _harness._ERRATA
     if not page.exists():
         pytest.skip(f"{_harness._ERRATA} is written by the content team; its anchors are checked once it exists")
-    slugs = {re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
-             for line in page.read_text().splitlines() if line.startswith("#")}
+    slugs = {
+        re.sub(r"[^a-z0-9 -]", "", line.lstrip("#").strip().lower()).replace(" ", "-")
+        for line in page.read_text().splitlines()
+        if line.startswith("#")
+    }
     explicit = set(re.findall(r'id="([a-z0-9-]+)"', page.read_text()))
     assert used <= slugs | explicit, f"anchors the page lacks: {sorted(used - slugs - explicit)}"
 

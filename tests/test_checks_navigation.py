@@ -46,13 +46,16 @@ def test_a_right_wave_passes(capsys):
     assert "correct on all 3 inputs" in capsys.readouterr().out
 
 
-@pytest.mark.parametrize(("mutant", "hint"), [
-    (lambda f, g: wave_answer(f, g, moves=FOUR), "8 nodes"),
-    (lambda f, g: wave_answer(f, g, through_blocked=True), "only pass through free nodes"),
-    (lambda f, g: wave_answer(f, g, goal_value=1), "0 steps away"),
-    (lambda f, g: wave_answer(f, g, unreached=0), "must be -1"),
-    (lambda f, g: wave_answer(f, g, unreached=99), "must be -1"),
-])
+@pytest.mark.parametrize(
+    ("mutant", "hint"),
+    [
+        (lambda f, g: wave_answer(f, g, moves=FOUR), "8 nodes"),
+        (lambda f, g: wave_answer(f, g, through_blocked=True), "only pass through free nodes"),
+        (lambda f, g: wave_answer(f, g, goal_value=1), "0 steps away"),
+        (lambda f, g: wave_answer(f, g, unreached=0), "must be -1"),
+        (lambda f, g: wave_answer(f, g, unreached=99), "must be -1"),
+    ],
+)
 def test_each_wave_mistake_is_rejected_with_its_hint(mutant, hint, capsys):
     result = check_wave(mutant)
     assert not result and hint in result.hint
@@ -70,11 +73,16 @@ def test_any_right_descent_passes(first, capsys):
     assert check_descend(lambda s, st: descend_answer(s, st, first=first))
 
 
-@pytest.mark.parametrize(("mutant", "hint"), [
-    (lambda s, st: descend_answer(s, st, backwards=True), "start at the start"),
-    (lambda s, st: descend_answer(s, st)[::2] + [descend_answer(s, st)[-1]] * (len(descend_answer(s, st)) // 2),
-     "8 nodes around"),
-])
+@pytest.mark.parametrize(
+    ("mutant", "hint"),
+    [
+        (lambda s, st: descend_answer(s, st, backwards=True), "start at the start"),
+        (
+            lambda s, st: descend_answer(s, st)[::2] + [descend_answer(s, st)[-1]] * (len(descend_answer(s, st)) // 2),
+            "8 nodes around",
+        ),
+    ],
+)
 def test_each_descent_mistake_is_rejected_with_its_hint(mutant, hint, capsys):
     result = check_descend(mutant)
     assert not result and hint in result.hint
@@ -89,12 +97,15 @@ def origin_distances(goal, obstacles, points=(2, 3), planar=False):
     return np.linalg.norm(gap[..., :2] if planar else gap, axis=-1)
 
 
-@pytest.mark.parametrize(("kwargs", "hint"), [
-    ({}, None),
-    ({"points": (3,)}, "look at O2 too"),
-    ({"points": (2,)}, "look at O3 too"),
-    ({"planar": True}, "in 3-D"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "hint"),
+    [
+        ({}, None),
+        ({"points": (3,)}, "look at O2 too"),
+        ({"points": (2,)}, "look at O3 too"),
+        ({"planar": True}, "in 3-D"),
+    ],
+)
 def test_goal_in_influence_answer_and_mistakes(kwargs, hint, capsys):
     from scara_course.checks import check_goal_in_influence
 
@@ -104,12 +115,15 @@ def test_goal_in_influence_answer_and_mistakes(kwargs, hint, capsys):
         assert hint in result.hint
 
 
-@pytest.mark.parametrize(("kwargs", "hint"), [
-    ({}, None),
-    ({"points": (3,)}, "look at O2 too"),
-    ({"points": (2,)}, "look at O3 too"),
-    ({"planar": True}, "in 3-D"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "hint"),
+    [
+        ({}, None),
+        ({"points": (3,)}, "look at O2 too"),
+        ({"points": (2,)}, "look at O3 too"),
+        ({"planar": True}, "in 3-D"),
+    ],
+)
 def test_rho0_limit_answer_and_mistakes(kwargs, hint, capsys):
     from scara_course.checks import check_rho0_limit
 
@@ -137,16 +151,19 @@ def goal_aware_answer(o, o_goal, b, eta, rho0, n, mistake=None):
     return length**n * classic - {"sign": -1.0, "no 1/2": 2.0}.get(mistake, 1.0) * pull
 
 
-@pytest.mark.parametrize(("mistake", "hint"), [
-    (None, None),
-    ("no goal term", "moves with o too"),
-    ("sign", "sign of the second term"),
-    ("|e|^(n-1)", "not n |e|^(n-1) e"),
-    ("|e|^n", "not n |e|^n e"),
-    ("no 1/2", "the energy's 1/2 stays"),
-    ("classic only", "multiply the classic force by |o - o_goal|^n"),
-    ("no cutoff", "beyond the radius of influence"),
-])
+@pytest.mark.parametrize(
+    ("mistake", "hint"),
+    [
+        (None, None),
+        ("no goal term", "moves with o too"),
+        ("sign", "sign of the second term"),
+        ("|e|^(n-1)", "not n |e|^(n-1) e"),
+        ("|e|^n", "not n |e|^n e"),
+        ("no 1/2", "the energy's 1/2 stays"),
+        ("classic only", "multiply the classic force by |o - o_goal|^n"),
+        ("no cutoff", "beyond the radius of influence"),
+    ],
+)
 def test_goal_aware_force_answer_and_mistakes(mistake, hint, capsys):
     from scara_course.checks import check_goal_aware_force
 
@@ -166,8 +183,12 @@ def test_goal_aware_force_check_expects_minus_the_gradient_of_the_energy(capsys)
 
     def numeric(o, o_goal, b, eta, rho0, n, h=1e-6):
         steps = h * np.eye(3)
-        return np.array([-(energy(o + s, o_goal, b, eta, rho0, n) - energy(o - s, o_goal, b, eta, rho0, n)) / (2 * h)
-                         for s in steps])
+        return np.array(
+            [
+                -(energy(o + s, o_goal, b, eta, rho0, n) - energy(o - s, o_goal, b, eta, rho0, n)) / (2 * h)
+                for s in steps
+            ]
+        )
 
     result = check_goal_aware_force(numeric)
     assert result and result.passed == result.total == 7

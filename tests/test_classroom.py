@@ -29,9 +29,14 @@ def query_of(link: str) -> dict:
 
 
 # -- the link --------------------------------------------------------------------------------
-@pytest.mark.parametrize(("hub", "base"), [("https://hub.example.edu", "https://hub.example.edu"),
-                                           ("https://hub.example.edu/", "https://hub.example.edu"),
-                                           ("http://127.0.0.1:8000/course/", "http://127.0.0.1:8000/course")])
+@pytest.mark.parametrize(
+    ("hub", "base"),
+    [
+        ("https://hub.example.edu", "https://hub.example.edu"),
+        ("https://hub.example.edu/", "https://hub.example.edu"),
+        ("http://127.0.0.1:8000/course/", "http://127.0.0.1:8000/course"),
+    ],
+)
 def test_link_goes_to_the_hubs_user_redirect(hub, base):
     link = nbgitpuller_url(hub, "notebooks/06_gradient_descent.ipynb")
     assert link.startswith(f"{base}/hub/user-redirect/git-pull?")
@@ -56,9 +61,22 @@ def test_link_encodes_every_reserved_character_of_its_values():
     assert query_of(link)["branch"] == "fix/a"
 
 
-@pytest.mark.parametrize("bad", ["hub.example.edu", "ftp://hub.example.edu", "https://", "https://hub.example.edu/hub/",
-                                 "https://hub.example.edu/user/alice", "https://h.edu?x=1", "https://h.edu#top",
-                                 "http://h.edu:99999", "https://a b.edu", "https://u:p@h.edu", ""])
+@pytest.mark.parametrize(
+    "bad",
+    [
+        "hub.example.edu",
+        "ftp://hub.example.edu",
+        "https://",
+        "https://hub.example.edu/hub/",
+        "https://hub.example.edu/user/alice",
+        "https://h.edu?x=1",
+        "https://h.edu#top",
+        "http://h.edu:99999",
+        "https://a b.edu",
+        "https://u:p@h.edu",
+        "",
+    ],
+)
 def test_a_bad_hub_url_is_an_error_naming_it(bad):
     with pytest.raises(InputValueError, match="hub_url"):
         nbgitpuller_url(bad)
@@ -144,10 +162,14 @@ def test_hub_config_trial_mode_is_loopback_with_a_shared_password(monkeypatch, t
     assert [s["name"] for s in config.JupyterHub.services] == ["idle-culler"]
 
 
-@pytest.mark.parametrize(("env", "message"), [({"SCARA_HUB_IP": "0.0.0.0", "SCARA_HUB_PASSWORD": "long enough"},
-                                               "127.0.0.1 only"),
-                                              ({"SCARA_HUB_PASSWORD": "short"}, "SCARA_HUB_PASSWORD"),
-                                              ({"SCARA_HUB_MODE": "cloud"}, "SCARA_HUB_MODE")])
+@pytest.mark.parametrize(
+    ("env", "message"),
+    [
+        ({"SCARA_HUB_IP": "0.0.0.0", "SCARA_HUB_PASSWORD": "long enough"}, "127.0.0.1 only"),
+        ({"SCARA_HUB_PASSWORD": "short"}, "SCARA_HUB_PASSWORD"),
+        ({"SCARA_HUB_MODE": "cloud"}, "SCARA_HUB_MODE"),
+    ],
+)
 def test_hub_config_refuses_an_unsafe_or_unknown_setting(monkeypatch, tmp_path, env, message):
     with pytest.raises(ValueError, match=message):
         load_hub_config(monkeypatch, tmp_path, **env)
@@ -165,10 +187,25 @@ def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
     browser = shutil.which("chromium") is not None or os.access("/usr/bin/chromium", os.X_OK)
     run_id = uuid.uuid4().hex
     try:
-        done = subprocess.run([sys.executable, str(ROOT / "benchmarks" / "classroom.py"), "--students", "2",
-                               "--voila", "2", "--json", "--run-id", run_id, *(["--browser"] if browser else [])],
-                              capture_output=True, text=True, timeout=560, cwd=ROOT,
-                              env=dict(os.environ, PYTHONPATH=str(ROOT)))
+        done = subprocess.run(
+            [
+                sys.executable,
+                str(ROOT / "benchmarks" / "classroom.py"),
+                "--students",
+                "2",
+                "--voila",
+                "2",
+                "--json",
+                "--run-id",
+                run_id,
+                *(["--browser"] if browser else []),
+            ],
+            capture_output=True,
+            text=True,
+            timeout=560,
+            cwd=ROOT,
+            env=dict(os.environ, PYTHONPATH=str(ROOT)),
+        )
     finally:
         left = processes_of_run(run_id)
         for proc in left:  # after a timeout: tear down what the script could not
@@ -205,8 +242,14 @@ def processes_of_run(run_id: str) -> list[psutil.Process]:
 
 def test_postbuild_copies_the_course_config_and_warms_both_caches(tmp_path):
     pytest.importorskip("numba")
-    done = subprocess.run(["bash", str(ROOT / "postBuild")], cwd=ROOT, capture_output=True, text=True, timeout=300,
-                          env=dict(os.environ, NB_PYTHON_PREFIX=str(tmp_path), PYTHONPATH=str(ROOT)))
+    done = subprocess.run(
+        ["bash", str(ROOT / "postBuild")],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=dict(os.environ, NB_PYTHON_PREFIX=str(tmp_path), PYTHONPATH=str(ROOT)),
+    )
     assert done.returncode == 0, done.stderr[-2000:]
     source = DEPLOY / "jupyter"
     for path in (p for p in source.rglob("*") if p.is_file()):

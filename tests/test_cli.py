@@ -73,8 +73,13 @@ def test_entry_point_plan_json_is_one_object():
     assert min(data["clearance"]["body"]) < 0.005  # the quill grazes b2
 
 
-@pytest.mark.parametrize("args, word", [(("plan", "--scenario", "seed-obstacles", "--frobnicate"), "--frobnicate"),
-                                        (("plan", "--file", "no/such/scenario.json"), "does not exist")])
+@pytest.mark.parametrize(
+    "args, word",
+    [
+        (("plan", "--scenario", "seed-obstacles", "--frobnicate"), "--frobnicate"),
+        (("plan", "--file", "no/such/scenario.json"), "does not exist"),
+    ],
+)
 def test_entry_point_errors_are_one_line_exit_2(args, word):
     result = run(*args)
     assert result.returncode == 2
@@ -143,8 +148,9 @@ def test_plan_warnings_are_one_line_each(tmp_path, capsys):
     goal = sc.seed_obstacles().goal
     o3 = sc.Scara().end_effector(goal)
     path = tmp_path / "near_goal.json"
-    sc.Scenario(start=sc.seed_obstacles().start, goal=goal, obstacles=[o3 + np.array([0.05, 0.0, 0.05])],
-                alpha=1e-3).to_json(path)
+    sc.Scenario(
+        start=sc.seed_obstacles().start, goal=goal, obstacles=[o3 + np.array([0.05, 0.0, 0.05])], alpha=1e-3
+    ).to_json(path)
     assert cli.main(["plan", "--file", str(path), "--max-iters", "3000", "--json"]) == 0
     captured = capsys.readouterr()
     json.loads(captured.out)
@@ -153,17 +159,20 @@ def test_plan_warnings_are_one_line_each(tmp_path, capsys):
     assert "influence" in lines[0]
 
 
-@pytest.mark.parametrize("argv, words", [
-    (["plan"], ["one of the arguments --scenario --file is required"]),
-    (["plan", "--scenario", "seed-free", "--file", "x.json"], ["not allowed with"]),
-    (["plan", "--scenario", "nowhere"], ["invalid choice", "nowhere"]),
-    (["plan", "--scenario", "seed-free", "--seed", "-1"], ["--seed", ">= 0"]),
-    (["plan", "--scenario", "seed-free", "--max-iters", "many"], ["--max-iters", "many"]),
-    (["plan", "--scenario", "seed-free", "--control-points", "joints"], ["--control-points", "joints"]),
-    (["launch"], ["invalid choice", "launch"]),
-    ([], ["required", "COMMAND"]),
-    (["figures"], ["--out"]),
-])
+@pytest.mark.parametrize(
+    "argv, words",
+    [
+        (["plan"], ["one of the arguments --scenario --file is required"]),
+        (["plan", "--scenario", "seed-free", "--file", "x.json"], ["not allowed with"]),
+        (["plan", "--scenario", "nowhere"], ["invalid choice", "nowhere"]),
+        (["plan", "--scenario", "seed-free", "--seed", "-1"], ["--seed", ">= 0"]),
+        (["plan", "--scenario", "seed-free", "--max-iters", "many"], ["--max-iters", "many"]),
+        (["plan", "--scenario", "seed-free", "--control-points", "joints"], ["--control-points", "joints"]),
+        (["launch"], ["invalid choice", "launch"]),
+        ([], ["required", "COMMAND"]),
+        (["figures"], ["--out"]),
+    ],
+)
 def test_usage_errors_exit_2_with_one_line(argv, words, capsys):
     assert cli.main(argv) == 2
     captured = capsys.readouterr()
@@ -178,13 +187,21 @@ def test_bad_scenario_files_exit_2_naming_the_problem(tmp_path, capsys):
     no_goal = tmp_path / "no_goal.json"
     no_goal.write_text(json.dumps({"start": [0, 0, 0], "obstacles": []}), encoding="utf-8")
     extra = tmp_path / "extra.json"
-    extra.write_text(json.dumps({"start": [0, 0.1, 0], "goal": [1, 1, 0.1], "obstacles": [], "speed": 3}),
-                     encoding="utf-8")
+    extra.write_text(
+        json.dumps({"start": [0, 0.1, 0], "goal": [1, 1, 0.1], "obstacles": [], "speed": 3}), encoding="utf-8"
+    )
     colliding = tmp_path / "colliding.json"
-    colliding.write_text(json.dumps({"start": [0, 0.1, 0], "goal": [1, 1, 0.1], "obstacles": [[0.5, 0, 0.3]]}),
-                         encoding="utf-8")
-    for path, words in ((missing, ["does not exist"]), (broken, ["not valid JSON", str(broken)]), (no_goal, ["'goal'"]),
-                        (extra, ["'speed'"]), (colliding, ["start", "collision"]), (tmp_path, ["cannot be read"])):
+    colliding.write_text(
+        json.dumps({"start": [0, 0.1, 0], "goal": [1, 1, 0.1], "obstacles": [[0.5, 0, 0.3]]}), encoding="utf-8"
+    )
+    for path, words in (
+        (missing, ["does not exist"]),
+        (broken, ["not valid JSON", str(broken)]),
+        (no_goal, ["'goal'"]),
+        (extra, ["'speed'"]),
+        (colliding, ["start", "collision"]),
+        (tmp_path, ["cannot be read"]),
+    ):
         assert cli.main(["plan", "--file", str(path)]) == 2, path
         captured = capsys.readouterr()
         assert_one_line_error(captured.err, "scara-course plan: error:", *words)
@@ -194,10 +211,12 @@ def test_bad_scenario_files_exit_2_naming_the_problem(tmp_path, capsys):
 def test_output_errors_exit_2(tmp_path, capsys):
     a_file = tmp_path / "file.txt"
     a_file.write_text("x", encoding="utf-8")
-    cases = ((["figures", "--out", str(a_file)], "not a directory"),
-             (["demo", "--out", str(a_file)], "not a directory"),
-             (["plan", "--scenario", "seed-free", "--plot", str(tmp_path / "plot.svg")], ".png"),
-             (["plan", "--scenario", "seed-free", "--plot", str(tmp_path / "no" / "plot.png")], "does not exist"))
+    cases = (
+        (["figures", "--out", str(a_file)], "not a directory"),
+        (["demo", "--out", str(a_file)], "not a directory"),
+        (["plan", "--scenario", "seed-free", "--plot", str(tmp_path / "plot.svg")], ".png"),
+        (["plan", "--scenario", "seed-free", "--plot", str(tmp_path / "no" / "plot.png")], "does not exist"),
+    )
     for argv, word in cases:
         assert cli.main(argv) == 2
         # the same prefix as every other error of the command
@@ -207,10 +226,20 @@ def test_output_errors_exit_2(tmp_path, capsys):
 
 def test_a_closed_stdout_ends_quietly():
     # the reader goes away before the JSON is written (as with `| head` on a long output)
-    command = [sys.executable, "-m", "scara_course.cli", "plan", "--scenario", "seed-free", "--max-iters", "50",
-               "--json"]
-    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               env={**os.environ, "MPLBACKEND": "Agg"})
+    command = [
+        sys.executable,
+        "-m",
+        "scara_course.cli",
+        "plan",
+        "--scenario",
+        "seed-free",
+        "--max-iters",
+        "50",
+        "--json",
+    ]
+    process = subprocess.Popen(
+        command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env={**os.environ, "MPLBACKEND": "Agg"}
+    )
     process.stdout.close()
     stderr = process.stderr.read()
     process.stderr.close()

@@ -84,8 +84,9 @@ def test_a_registered_planner_joins_the_comparison(monkeypatch):
     from scara_course.planning.navigation import wavefront
 
     monkeypatch.setattr(comparison, "PLANNERS", {})
-    comparison.register("coarse wavefront", lambda s, seed, c: wavefront(s.start, s.goal, s.obstacles,
-                                                                          clearance=c, cells=(48, 48, 4)))
+    comparison.register(
+        "coarse wavefront", lambda s, seed, c: wavefront(s.start, s.goal, s.obstacles, clearance=c, cells=(48, 48, 4))
+    )
     rows = comparison.compare(2).rows
     assert [row["planner"] for row in rows] == ["coarse wavefront"]
 

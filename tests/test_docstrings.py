@@ -20,12 +20,24 @@ from numpydoc.docscrape import ClassDoc, FunctionDoc
 
 import scara_course
 
-CORE = ["arm.symbolic", "arm.kinematics", "planning.fields", "planning.planner", "planning.plans",
-        "planning.scenarios", "planning.settings", "motion.trajectory", "arm.geometry", "errors"]
+CORE = [
+    "arm.symbolic",
+    "arm.kinematics",
+    "planning.fields",
+    "planning.planner",
+    "planning.plans",
+    "planning.scenarios",
+    "planning.settings",
+    "motion.trajectory",
+    "arm.geometry",
+    "errors",
+]
 # every public module of the package, so plotting, widgets, cli, checks, ... join as they land
-PRESENT = sorted(info.name.removeprefix("scara_course.")
-                 for info in pkgutil.walk_packages(scara_course.__path__, "scara_course.")
-                 if not any(part.startswith("_") for part in info.name.split(".")))
+PRESENT = sorted(
+    info.name.removeprefix("scara_course.")
+    for info in pkgutil.walk_packages(scara_course.__path__, "scara_course.")
+    if not any(part.startswith("_") for part in info.name.split("."))
+)
 
 
 def _public_callables():

@@ -33,8 +33,11 @@ from scara_course.planning.fields import (
 )
 
 needs_numba = pytest.mark.skipif(not _fast.available(), reason="numba is not installed")
-REPORT = {"free": (seed_free, {}), "obstacles": (seed_obstacles, {}),
-          "links": (seed_obstacles, {"control_points": "links"})}
+REPORT = {
+    "free": (seed_free, {}),
+    "obstacles": (seed_obstacles, {}),
+    "links": (seed_obstacles, {"control_points": "links"}),
+}
 REPORT_STEPS = {"free": 31_111, "obstacles": 34_793, "links": 62_103}
 
 
@@ -61,9 +64,24 @@ def _push(a, b, p):
     return s, math.sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]), o
 
 
-def reference_path(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2, alpha=1e-4,
-                   eps=None, max_iters=200_000, control_points="origins", switch_distance=None, eta_body=0.5,
-                   stuck_window=200, stuck_progress=0.1):
+def reference_path(
+    start,
+    goal,
+    obstacles=(),
+    *,
+    arm=None,
+    zeta=(3.0, 2.5),
+    eta=(0.5, 0.5),
+    rho0=0.2,
+    alpha=1e-4,
+    eps=None,
+    max_iters=200_000,
+    control_points="origins",
+    switch_distance=None,
+    eta_body=0.5,
+    stuck_window=200,
+    stuck_progress=0.1,
+):
     """Every obstacle and every test at every step, with the plain generated *_scalar functions."""
     arm = arm or Scara()
     a1, a2, d1 = arm.params
@@ -81,8 +99,11 @@ def reference_path(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=
             return np.array(path), "converged"
         if k >= max_iters:
             return np.array(path), "max_iterations"
-        if k >= stuck_window and k % stuck_window == 0 and \
-                _distance(q, path[k - stuck_window]) < stuck_progress * stuck_window * alpha:
+        if (
+            k >= stuck_window
+            and k % stuck_window == 0
+            and _distance(q, path[k - stuck_window]) < stuck_progress * stuck_window * alpha
+        ):
             return np.array(path), "stuck"
         pts = _generated.body_points_scalar(*q, a1, a2, d1)
         top, o2, wrist, o3 = pts[0:3], pts[3:6], pts[6:9], pts[9:12]
@@ -101,9 +122,11 @@ def reference_path(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=
                     for i in range(3):
                         f[i] += c * d[i]
             if control_points == "links":
-                for (a, e), torque in (((top, o2), _generated.link_torque_link1_scalar),
-                                       ((o2, wrist), _generated.link_torque_link2_scalar),
-                                       ((wrist, o3), _generated.link_torque_quill_scalar)):
+                for (a, e), torque in (
+                    ((top, o2), _generated.link_torque_link1_scalar),
+                    ((o2, wrist), _generated.link_torque_link2_scalar),
+                    ((wrist, o3), _generated.link_torque_quill_scalar),
+                ):
                     s, rho, d = _push(a, e, b)
                     if 0.0 < rho <= r0:
                         c = repulsive_magnitude(rho, eta_body, r0) / rho
@@ -113,8 +136,10 @@ def reference_path(start, goal, obstacles=(), *, arm=None, zeta=(3.0, 2.5), eta=
         if control_points == "links":
             tau = [tau[i] + link_tau[i] for i in range(3)]
         # projected gradient: no push into a limit the joint already sits on
-        tau = [0.0 if (q[i] >= lims[i, 1] and tau[i] > 0) or (q[i] <= lims[i, 0] and tau[i] < 0) else tau[i]
-               for i in range(3)]
+        tau = [
+            0.0 if (q[i] >= lims[i, 1] and tau[i] > 0) or (q[i] <= lims[i, 0] and tau[i] < 0) else tau[i]
+            for i in range(3)
+        ]
         norm = math.sqrt(tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2])
         if norm == 0.0:
             return np.array(path), "stuck"
@@ -153,17 +178,26 @@ def _random_problems(count: int, seed: int):
         n = int(rng.integers(0, 5))
         near = scenario.arm.body_points(scenario.start)[rng.integers(1, 5, n)]
         obstacles = near + rng.normal(0.0, 0.15, (n, 3))
-        kwargs = {"rho0": rng.uniform(0.1, 0.3, n) if n and rng.random() < 0.5 else 0.2,
-                  "control_points": "links" if rng.random() < 0.5 else "origins",
-                  "switch_distance": 0.3 if rng.random() < 0.3 else None,
-                  "max_iters": int(rng.integers(500, 3000)), "stuck_window": int(rng.integers(20, 200))}
+        kwargs = {
+            "rho0": rng.uniform(0.1, 0.3, n) if n and rng.random() < 0.5 else 0.2,
+            "control_points": "links" if rng.random() < 0.5 else "origins",
+            "switch_distance": 0.3 if rng.random() < 0.3 else None,
+            "max_iters": int(rng.integers(500, 3000)),
+            "stuck_window": int(rng.integers(20, 200)),
+        }
         if rng.random() < 0.3:
             kwargs["arm"] = Scara(theta1_limits=(-0.1, 0.9), theta2_limits=(0.0, 1.2))
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                plan(scenario.start, scenario.goal, obstacles, max_iters=1, backend="python",
-                     **{k: v for k, v in kwargs.items() if k != "max_iters"})
+                plan(
+                    scenario.start,
+                    scenario.goal,
+                    obstacles,
+                    max_iters=1,
+                    backend="python",
+                    **{k: v for k, v in kwargs.items() if k != "max_iters"},
+                )
         except (ValueError, TypeError):  # a start or goal in collision, or beyond the limits
             continue
         problems.append((scenario.start, scenario.goal, obstacles, kwargs))
@@ -200,8 +234,9 @@ def test_trig_variants_equal_the_plain_generated_functions_bit_for_bit(t1, t2, d
     assert tuple(origins) == plain[3:6] + plain[9:12]
     assert (c1, s1, c12, s12) == (math.cos(t1), math.sin(t1), math.cos(t1 + t2), math.sin(t1 + t2)) == body[12:]
     trig = (c1, s1, c12, s12)
-    assert _generated.origins_torque_trig_scalar(*trig, a1, a2, d1, *forces) == \
-        _generated.origins_torque_scalar(t1, t2, d3, a1, a2, d1, *forces)
+    assert _generated.origins_torque_trig_scalar(*trig, a1, a2, d1, *forces) == _generated.origins_torque_scalar(
+        t1, t2, d3, a1, a2, d1, *forces
+    )
     for link in ("link1", "link2", "quill"):
         given_trig = getattr(_generated, f"link_torque_{link}_trig_scalar")(*trig, s, a1, a2, d1, *forces[:3])
         assert given_trig == getattr(_generated, f"link_torque_{link}_scalar")(t1, t2, d3, s, a1, a2, d1, *forces[:3])
@@ -246,8 +281,14 @@ def test_auto_backend_uses_numba_when_available():
 
 
 def _run_python(code: str, env=None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True,
-                          env={**os.environ, **(env or {})}, timeout=300, check=False)
+    return subprocess.run(
+        [sys.executable, "-c", textwrap.dedent(code)],
+        capture_output=True,
+        text=True,
+        env={**os.environ, **(env or {})},
+        timeout=300,
+        check=False,
+    )
 
 
 def test_the_package_works_without_numba():
@@ -293,18 +334,22 @@ def test_numba_cache_dir_is_respected_and_an_unwritable_cache_falls_back_silentl
     # a small function through the same _jit: cached in NUMBA_CACHE_DIR when it is set ...
     source = tmp_path / "kernels.py"
     source.write_text("def double(x):\n    return 2.0 * x\n")
-    out = _run_python(f"""
+    out = _run_python(
+        f"""
         import sys
         sys.path.insert(0, {str(tmp_path)!r})
         import numba, kernels
         from scara_course.planning import _fast
         double, cached = _fast._jit(numba, kernels.double, True)
         assert double(2.0) == 4.0 and cached
-    """, env={"NUMBA_CACHE_DIR": str(tmp_path / "cache")})
+    """,
+        env={"NUMBA_CACHE_DIR": str(tmp_path / "cache")},
+    )
     assert out.returncode == 0, out.stderr
     assert any(p.suffix == ".nbi" for p in (tmp_path / "cache").rglob("*")), "nothing cached in NUMBA_CACHE_DIR"
     # ... and compiled in memory, without a word, when no cache location is usable
-    out = _run_python(f"""
+    out = _run_python(
+        f"""
         import sys, warnings
         warnings.simplefilter("error")
         sys.path.insert(0, {str(tmp_path)!r})
@@ -315,7 +360,9 @@ def test_numba_cache_dir_is_respected_and_an_unwritable_cache_falls_back_silentl
         from scara_course.planning import _fast
         double, cached = _fast._jit(numba, kernels.double, True)
         assert double(2.0) == 4.0 and not cached
-    """, env={"NUMBA_CACHE_DIR": ""})
+    """,
+        env={"NUMBA_CACHE_DIR": ""},
+    )
     assert out.returncode == 0, out.stderr
     assert out.stderr == ""
 
@@ -354,16 +401,18 @@ def _potential_by_terms(field_, q):
     origins = field_.arm.origins(q)
     total = 0.0
     for k, i in enumerate((2, 3)):
-        total = total + attractive_potential(origins[..., i, :], field_.goal_origins[k], field_.zeta[k],
-                                             field_.switch_distance)
+        total = total + attractive_potential(
+            origins[..., i, :], field_.goal_origins[k], field_.zeta[k], field_.switch_distance
+        )
         total = total + repulsive_potential(origins[..., i, :], field_.obstacles, field_.eta[k], field_.rho0)
     if field_.control_points == "links" and len(field_.obstacles):
         body = field_.arm.body_points(q)
         for j in range(4):
             _, nearest = closest_on_segment(field_.obstacles, body[..., j, None, :], body[..., j + 1, None, :])
             rho = np.maximum(np.linalg.norm(nearest - field_.obstacles, axis=-1), 1e-12)
-            total = total + np.where(rho <= field_.rho0, repulsive_energy(rho, field_.eta_body, field_.rho0),
-                                     0.0).sum(axis=-1)
+            total = total + np.where(rho <= field_.rho0, repulsive_energy(rho, field_.eta_body, field_.rho0), 0.0).sum(
+                axis=-1
+            )
     return total * np.ones(np.shape(q)[:-1])
 
 
@@ -378,8 +427,9 @@ def test_field_potential_equals_the_sum_of_its_terms(control_points, switch_dist
     near_body = body[:, 3] + rng.normal(0.0, 0.05, (50, 3))  # obstacles the body passes close to
     beside_column = [[0.1, 0.05, 0.15], [0.0, 0.0, 0.35]]  # the column is the one segment that never moves
     for obstacles in (scenario.obstacles, near_body[:7], np.vstack([near_body[:2], beside_column]), np.zeros((0, 3))):
-        field_ = make_field(scenario.goal, obstacles, control_points=control_points,
-                            switch_distance=switch_distance, rho0=0.3)
+        field_ = make_field(
+            scenario.goal, obstacles, control_points=control_points, switch_distance=switch_distance, rho0=0.3
+        )
         expected = _potential_by_terms(field_, q)
         got = field_.potential(q)
         assert got.shape == expected.shape == (len(q),)

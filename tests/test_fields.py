@@ -50,10 +50,14 @@ def test_conic_well_is_continuous_at_the_switch_distance():
     goal, d, zeta = np.zeros(3), 0.25, 2.0
     unit = np.array([0.6, 0.0, 0.8])
     inside, outside = goal + (d - 1e-9) * unit, goal + (d + 1e-9) * unit
-    np.testing.assert_allclose(fields.attractive_potential(outside, goal, zeta, d),
-                               fields.attractive_potential(inside, goal, zeta, d), atol=1e-8)
-    np.testing.assert_allclose(fields.attractive_force(outside, goal, zeta, d),
-                               fields.attractive_force(inside, goal, zeta, d), atol=1e-8)
+    np.testing.assert_allclose(
+        fields.attractive_potential(outside, goal, zeta, d),
+        fields.attractive_potential(inside, goal, zeta, d),
+        atol=1e-8,
+    )
+    np.testing.assert_allclose(
+        fields.attractive_force(outside, goal, zeta, d), fields.attractive_force(inside, goal, zeta, d), atol=1e-8
+    )
     # beyond d the pull has constant magnitude zeta * d
     far = goal + 3.0 * unit
     np.testing.assert_allclose(np.linalg.norm(fields.attractive_force(far, goal, zeta, d)), zeta * d)
@@ -87,8 +91,9 @@ def test_repulsive_force_is_not_squared():
     rho = 0.08
     expected = eta * (1 / rho - 1 / rho0) / rho**2 * unit
     np.testing.assert_allclose(fields.repulsive_force(b + rho * unit, [b], eta, rho0), expected, rtol=1e-12)
-    np.testing.assert_allclose(fields.repulsive_potential(b + rho * unit, [b], eta, rho0),
-                               0.5 * eta * (1 / rho - 1 / rho0) ** 2, rtol=1e-12)
+    np.testing.assert_allclose(
+        fields.repulsive_potential(b + rho * unit, [b], eta, rho0), 0.5 * eta * (1 / rho - 1 / rho0) ** 2, rtol=1e-12
+    )
     # beyond the radius of influence: nothing
     assert fields.repulsive_potential(b + 0.21 * unit, [b], eta, rho0) == 0.0
     np.testing.assert_array_equal(fields.repulsive_force(b + 0.21 * unit, [b], eta, rho0), 0.0)
@@ -121,8 +126,12 @@ def obstacles_near(q, seed):
     rng = np.random.default_rng(seed)
     body = ARM.body_points(q)
     anchors = [body[2], body[4], 0.5 * (body[2] + body[3]), 0.5 * (body[3] + body[4])]
-    return np.array([a + rng.uniform(0.06, 0.12) * v / np.linalg.norm(v)
-                     for a, v in zip(anchors, rng.normal(size=(4, 3)), strict=True)])
+    return np.array(
+        [
+            a + rng.uniform(0.06, 0.12) * v / np.linalg.norm(v)
+            for a, v in zip(anchors, rng.normal(size=(4, 3)), strict=True)
+        ]
+    )
 
 
 @pytest.mark.parametrize("control_points", ["origins", "links"])
@@ -162,14 +171,20 @@ def test_potential_is_the_report_sum_for_one_obstacle_near_o2():
     o, og = ARM.origins(q), ARM.origins(goal)
     b = o[2] + np.array([0.0, 0.1, 0.0])
     assert np.linalg.norm(o[3] - b) > 0.2
-    expected = (0.5 * 2.0 * np.sum((o[2] - og[2]) ** 2) + 0.5 * 1.3 * np.sum((o[3] - og[3]) ** 2)
-                + 0.5 * 0.7 * (1 / 0.1 - 1 / 0.2) ** 2)
+    expected = (
+        0.5 * 2.0 * np.sum((o[2] - og[2]) ** 2)
+        + 0.5 * 1.3 * np.sum((o[3] - og[3]) ** 2)
+        + 0.5 * 0.7 * (1 / 0.1 - 1 / 0.2) ** 2
+    )
     np.testing.assert_allclose(fields.potential(q, goal, [b], arm=ARM, rho0=0.2, **GAINS), expected, rtol=1e-12)
     # tau = J2^T F2 + J3^T F3 with the corrected signs
     f2 = -2.0 * (o[2] - og[2]) + 0.7 * (1 / 0.1 - 1 / 0.2) / 0.1**2 * np.array([0.0, -1.0, 0.0])
     f3 = -1.3 * (o[3] - og[3])
-    np.testing.assert_allclose(fields.torque(q, goal, [b], arm=ARM, rho0=0.2, **GAINS),
-                               ARM.jacobian(q, 2).T @ f2 + ARM.jacobian(q, 3).T @ f3, rtol=1e-10)
+    np.testing.assert_allclose(
+        fields.torque(q, goal, [b], arm=ARM, rho0=0.2, **GAINS),
+        ARM.jacobian(q, 2).T @ f2 + ARM.jacobian(q, 3).T @ f3,
+        rtol=1e-10,
+    )
 
 
 # --- batches and shapes -------------------------------------------------------------------------------
@@ -219,8 +234,9 @@ def test_no_obstacles_leaves_only_the_attractive_wells():
         for control_points in fields.CONTROL_POINTS:
             tau = fields.torque(qs, REPORT_GOAL, empty, arm=ARM, control_points=control_points, **GAINS)
             f2, f3 = -2.0 * (o[:, 2] - og[2]), -1.3 * (o[:, 3] - og[3])
-            expected_tau = (np.einsum("nij,ni->nj", ARM.jacobian(qs, 2), f2)
-                            + np.einsum("nij,ni->nj", ARM.jacobian(qs, 3), f3))
+            expected_tau = np.einsum("nij,ni->nj", ARM.jacobian(qs, 2), f2) + np.einsum(
+                "nij,ni->nj", ARM.jacobian(qs, 3), f3
+            )
             np.testing.assert_allclose(tau, expected_tau, rtol=1e-12, atol=1e-14)
 
 

@@ -44,8 +44,9 @@ def test_goal_aware_paths_are_identical_on_both_backends():
 @pytest.mark.parametrize("goal_power", [1.5, 2.0, 3.0])
 def test_goal_aware_torque_is_minus_the_gradient_of_its_potential(control_points, goal_power):
     scenario = _gnron()
-    keywords = dict(obstacles=scenario.obstacles, repulsion="goal-aware", goal_power=goal_power,
-                    control_points=control_points)
+    keywords = dict(
+        obstacles=scenario.obstacles, repulsion="goal-aware", goal_power=goal_power, control_points=control_points
+    )
     rng = np.random.default_rng(3)
     # configurations near the goal: O3 inside b3's influence, where the goal-aware term acts
     q = scenario.goal + rng.uniform(-0.15, 0.15, (12, 3)) * [1.0, 1.0, 0.3]
@@ -54,9 +55,17 @@ def test_goal_aware_torque_is_minus_the_gradient_of_its_potential(control_points
         warnings.simplefilter("ignore")
         tau = fields.torque(q, scenario.goal, **keywords)
         h = 1e-6
-        gradient = np.stack([(fields.potential(q + h * e, scenario.goal, **keywords)
-                              - fields.potential(q - h * e, scenario.goal, **keywords)) / (2 * h)
-                             for e in np.eye(3)], axis=-1)
+        gradient = np.stack(
+            [
+                (
+                    fields.potential(q + h * e, scenario.goal, **keywords)
+                    - fields.potential(q - h * e, scenario.goal, **keywords)
+                )
+                / (2 * h)
+                for e in np.eye(3)
+            ],
+            axis=-1,
+        )
     np.testing.assert_allclose(tau, -gradient, rtol=1e-5, atol=1e-6)
     # and the goal-aware term really acted somewhere
     classic = fields.torque(q, scenario.goal, obstacles=scenario.obstacles, control_points=control_points)

@@ -180,7 +180,9 @@ def test_what_is_known_only_at_run_time_is_judged_then():
         "def h(text):\n    return text.format(1)\n\n"
         "def k(func):\n    return func.keywords\n"
     )
-    namespace, guard = run(source, ["scara_course.planning.fields.make_field", "scara_course.planning.fields.Field.torque"])
+    namespace, guard = run(
+        source, ["scara_course.planning.fields.make_field", "scara_course.planning.fields.Field.torque"]
+    )
     goal = np.array([0.5, 0.5, 0.1])
     assert namespace["f"](goal).shape == (3,)
     with pytest.raises(_runtime.AnswerRefused, match=r"line 6: `\.potential`.*Field\.potential is the library's"):

@@ -27,8 +27,8 @@ import numpy as np
 import pytest
 
 from scara_course import Scara, plan
-from scara_course.arm import _generated as gen
 from scara_course.arm import _codegen_js
+from scara_course.arm import _generated as gen
 from scara_course.arm.geometry import body_distances
 from scara_course.planning.scenarios import REPORT_GOAL, REPORT_OBSTACLES, REPORT_START
 from scara_course.planning.settings import DescentSettings, Gains

@@ -23,9 +23,11 @@ def report_fk(arm: Scara, q) -> np.ndarray:
     """§1.1 of the report: X2, Y2, Z2 and X3, Y3, Z3 as printed there."""
     t1, t2, d3 = q
     o2 = [arm.a1 * math.cos(t1), arm.a1 * math.sin(t1), arm.d1]
-    o3 = [arm.a1 * math.cos(t1) + arm.a2 * math.cos(t1 + t2),
-          arm.a1 * math.sin(t1) + arm.a2 * math.sin(t1 + t2),
-          arm.d1 - d3]
+    o3 = [
+        arm.a1 * math.cos(t1) + arm.a2 * math.cos(t1 + t2),
+        arm.a1 * math.sin(t1) + arm.a2 * math.sin(t1 + t2),
+        arm.d1 - d3,
+    ]
     return np.array([o2, o3])
 
 
@@ -223,8 +225,11 @@ def test_link_point_jacobian_equals_central_differences(link):
         body = arm.body_points(q)
         return (1 - s) * body[j] + s * body[j + 1]
 
-    for q, s in zip(np.column_stack([rng.uniform(-3, 3, 8), rng.uniform(-3, 3, 8), rng.uniform(0.01, 0.2, 8)]),
-                    rng.uniform(0, 1, 8), strict=True):
+    for q, s in zip(
+        np.column_stack([rng.uniform(-3, 3, 8), rng.uniform(-3, 3, 8), rng.uniform(0.01, 0.2, 8)]),
+        rng.uniform(0, 1, 8),
+        strict=True,
+    ):
         columns = [(point(q + h * e, s) - point(q - h * e, s)) / (2 * h) for e in np.eye(3)]
         np.testing.assert_allclose(arm.link_point_jacobian(q, link, s), np.column_stack(columns), rtol=0, atol=1e-8)
 
@@ -243,8 +248,10 @@ METHODS = {
     "within_limits": (lambda arm, q: arm.within_limits(q), ()),
     "clip": (lambda arm, q: arm.clip(q), (3,)),
     **{f"jacobian_{i}": (lambda arm, q, i=i: arm.jacobian(q, i), (3, 3)) for i in range(4)},
-    **{f"link_point_jacobian_{link}": (lambda arm, q, link=link: arm.link_point_jacobian(q, link, 0.3), (3, 3))
-       for link in ("column", "link1", "link2", "quill")},
+    **{
+        f"link_point_jacobian_{link}": (lambda arm, q, link=link: arm.link_point_jacobian(q, link, 0.3), (3, 3))
+        for link in ("column", "link1", "link2", "quill")
+    },
 }
 
 
@@ -322,17 +329,20 @@ def test_configurable_limits():
         arm.ik([p[0], p[1], arm.d1 - 0.01])
 
 
-@pytest.mark.parametrize(("kwargs", "error", "name"), [
-    ({"theta1_limits": (1.0, -1.0)}, InputValueError, "theta1_limits"),
-    ({"theta2_limits": (0.0, 0.0)}, InputValueError, "theta2_limits"),
-    ({"d3_limits": (0.0, math.nan)}, InputValueError, "d3_limits"),
-    ({"d3_limits": (0.0, 0.1, 0.2)}, InputValueError, "d3_limits"),
-    ({"theta1_limits": "ab"}, InputValueError, "theta1_limits"),
-    ({"theta1_limits": (0.0, "x")}, InputTypeError, "theta1_limits"),
-    ({"a1": -0.5}, InputValueError, "a1"),
-    ({"a2": 0.0}, InputValueError, "a2"),
-    ({"d1": "tall"}, InputTypeError, "d1"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "error", "name"),
+    [
+        ({"theta1_limits": (1.0, -1.0)}, InputValueError, "theta1_limits"),
+        ({"theta2_limits": (0.0, 0.0)}, InputValueError, "theta2_limits"),
+        ({"d3_limits": (0.0, math.nan)}, InputValueError, "d3_limits"),
+        ({"d3_limits": (0.0, 0.1, 0.2)}, InputValueError, "d3_limits"),
+        ({"theta1_limits": "ab"}, InputValueError, "theta1_limits"),
+        ({"theta1_limits": (0.0, "x")}, InputTypeError, "theta1_limits"),
+        ({"a1": -0.5}, InputValueError, "a1"),
+        ({"a2": 0.0}, InputValueError, "a2"),
+        ({"d1": "tall"}, InputTypeError, "d1"),
+    ],
+)
 def test_bad_arm_parameters_name_the_argument(kwargs, error, name):
     with pytest.raises(error, match=name):
         Scara(**kwargs)
@@ -346,5 +356,6 @@ def test_wrap_angle_and_joint_difference():
     np.testing.assert_allclose(np.cos(wrapped), np.cos(angles), atol=1e-15)
     np.testing.assert_allclose(np.sin(wrapped), np.sin(angles), atol=1e-14)
     # revolute joints wrap, the prismatic one does not
-    np.testing.assert_allclose(joint_difference([2 * math.pi + 0.1, -0.1, 7.0], [0.0, 2 * math.pi, 0.0]),
-                               [0.1, -0.1, 7.0], atol=1e-14)
+    np.testing.assert_allclose(
+        joint_difference([2 * math.pi + 0.1, -0.1, 7.0], [0.0, 2 * math.pi, 0.0]), [0.1, -0.1, 7.0], atol=1e-14
+    )

@@ -26,13 +26,23 @@ LOCK = ROOT / "requirements" / "lock.txt"
 PROJECT = "scara-course"
 
 ENVIRONMENTS = [
-    {"python_version": v, "python_full_version": f"{v}.0", "sys_platform": plat, "platform_system": system,
-     "os_name": os_name, "platform_machine": machine, "implementation_name": "cpython",
-     "platform_python_implementation": "CPython", "extra": ""}
+    {
+        "python_version": v,
+        "python_full_version": f"{v}.0",
+        "sys_platform": plat,
+        "platform_system": system,
+        "os_name": os_name,
+        "platform_machine": machine,
+        "implementation_name": "cpython",
+        "platform_python_implementation": "CPython",
+        "extra": "",
+    }
     for v in ("3.10", "3.11", "3.12", "3.13")
-    for plat, system, os_name, machine in (("linux", "Linux", "posix", "x86_64"),
-                                           ("darwin", "Darwin", "posix", "arm64"),
-                                           ("win32", "Windows", "nt", "AMD64"))
+    for plat, system, os_name, machine in (
+        ("linux", "Linux", "posix", "x86_64"),
+        ("darwin", "Darwin", "posix", "arm64"),
+        ("win32", "Windows", "nt", "AMD64"),
+    )
 ]
 
 
@@ -105,8 +115,9 @@ def test_a_dependency_missing_from_the_lock_is_caught():
 
 def test_a_pin_outside_the_range_and_a_dropped_dependency_are_caught():
     pyproject = tomllib.loads((ROOT / "pyproject.toml").read_text(encoding="utf-8"))
-    pyproject["project"]["dependencies"] = [d for d in pyproject["project"]["dependencies"]
-                                            if not d.startswith("tqdm")] + ["numpy>=999"]
+    pyproject["project"]["dependencies"] = [
+        d for d in pyproject["project"]["dependencies"] if not d.startswith("tqdm")
+    ] + ["numpy>=999"]
     found = disagreements(pyproject, LOCK.read_text(encoding="utf-8"))
     assert any("numpy" in line and "outside" in line for line in found)
     assert any("tqdm" in line and "direct dependency" in line for line in found)

@@ -56,8 +56,10 @@ def test_cspace_grid_at_another_stroke_and_range():
     np.testing.assert_allclose(grid.theta1[[0, -1]], [0.0, 1.0])  # a non-periodic axis keeps its end point
 
 
-@pytest.mark.parametrize("kwargs, word", [({"n": 2}, "n"), ({"theta1": (1.0, 0.0)}, "theta1"),
-                                          ({"theta2": 3.0}, "theta2"), ({"d3": float("nan")}, "d3")])
+@pytest.mark.parametrize(
+    "kwargs, word",
+    [({"n": 2}, "n"), ({"theta1": (1.0, 0.0)}, "theta1"), ({"theta2": 3.0}, "theta2"), ({"d3": float("nan")}, "d3")],
+)
 def test_cspace_grid_rejects_bad_arguments(kwargs, word):
     with pytest.raises(InputValueError, match=word):
         maps.cspace_grid(sc.seed_free(), **kwargs)
@@ -107,8 +109,12 @@ def _minima_by_loops(u, periodic):
 
 
 @settings(max_examples=40, deadline=None)
-@given(seed=st.integers(0, 10_000), rows=st.integers(3, 9), cols=st.integers(3, 9),
-       periodic=st.tuples(st.booleans(), st.booleans()))
+@given(
+    seed=st.integers(0, 10_000),
+    rows=st.integers(3, 9),
+    cols=st.integers(3, 9),
+    periodic=st.tuples(st.booleans(), st.booleans()),
+)
 def test_grid_minima_matches_a_loop(seed, rows, cols, periodic):
     u = np.random.default_rng(seed).integers(0, 6, size=(rows, cols)).astype(float)  # ties included
     np.testing.assert_array_equal(maps.grid_minima(u, periodic=periodic), _minima_by_loops(u, periodic))
@@ -142,7 +148,8 @@ def test_workspace_grid_is_the_repulsive_potential_on_a_plane():
     i, j = 30, 12
     point = np.array([grid.x[j], grid.y[i], grid.z])
     assert grid.potential[i, j] == pytest.approx(
-        fields.repulsive_potential(point, scenario.obstacles, scenario.eta[1], scenario.rho0))
+        fields.repulsive_potential(point, scenario.obstacles, scenario.eta[1], scenario.rho0)
+    )
     # zero wherever the plane point is farther than rho0 from every obstacle
     X, Y = np.meshgrid(grid.x, grid.y)
     pts = np.stack([X, Y, np.full_like(X, grid.z)], axis=-1)

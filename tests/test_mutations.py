@@ -40,12 +40,21 @@ SUBJECTS = [
     ("torque_loop", ref.torque_loop, lambda f: checks.check_torque(f, obstacles=OBSTACLES)),
     ("descent_step", ref.descent_step, checks.check_descent_step),
     ("segment_distance", ref.segment_distance, checks.check_segment_distance),
-    ("link_point_jacobian_link1", ref.link_point_jacobian_link1,
-     lambda f: checks.check_link_point_jacobian(f, link="link1")),
-    ("link_point_jacobian_link2", ref.link_point_jacobian_link2,
-     lambda f: checks.check_link_point_jacobian(f, link="link2")),
-    ("link_point_jacobian_quill", ref.link_point_jacobian_quill,
-     lambda f: checks.check_link_point_jacobian(f, link="quill")),
+    (
+        "link_point_jacobian_link1",
+        ref.link_point_jacobian_link1,
+        lambda f: checks.check_link_point_jacobian(f, link="link1"),
+    ),
+    (
+        "link_point_jacobian_link2",
+        ref.link_point_jacobian_link2,
+        lambda f: checks.check_link_point_jacobian(f, link="link2"),
+    ),
+    (
+        "link_point_jacobian_quill",
+        ref.link_point_jacobian_quill,
+        lambda f: checks.check_link_point_jacobian(f, link="quill"),
+    ),
 ]
 
 # mutants that compute the right answer on every valid input, with the reason (exercise -> description -> why)
@@ -84,8 +93,14 @@ EQUIVALENT: dict[str, dict[str, str]] = {
 
 _SWAPS = {ast.Add: ast.Sub, ast.Sub: ast.Add, ast.Mult: ast.Div, ast.Div: ast.Mult}
 _COMPARE_FLIPS = {ast.Gt: ast.GtE, ast.GtE: ast.Gt, ast.Lt: ast.LtE, ast.LtE: ast.Lt}
-_COMPARE_REVERSE = {ast.Gt: ast.Lt, ast.GtE: ast.LtE, ast.Lt: ast.Gt, ast.LtE: ast.GtE, ast.Eq: ast.NotEq,
-                    ast.NotEq: ast.Eq}
+_COMPARE_REVERSE = {
+    ast.Gt: ast.Lt,
+    ast.GtE: ast.LtE,
+    ast.Lt: ast.Gt,
+    ast.LtE: ast.GtE,
+    ast.Eq: ast.NotEq,
+    ast.NotEq: ast.Eq,
+}
 _FUNCTION_SWAPS = {"sin": "cos", "cos": "sin", "min": "max", "max": "min", "atan2": "atan2"}
 
 
@@ -114,12 +129,18 @@ class _Sites(ast.NodeVisitor):
         if isinstance(node, ast.BinOp):
             op = type(node.op)
             if op in _SWAPS:
-                self.add(f"{where}{text}: {op.__name__} -> {_SWAPS[op].__name__}", node,
-                         ast.BinOp(node.left, _SWAPS[op](), node.right))
+                self.add(
+                    f"{where}{text}: {op.__name__} -> {_SWAPS[op].__name__}",
+                    node,
+                    ast.BinOp(node.left, _SWAPS[op](), node.right),
+                )
             if op in (ast.Add, ast.Sub):
                 self.add(f"{where}{text}: drop the right term", node, node.left)
-                self.add(f"{where}{text}: drop the left term", node,
-                         node.right if op is ast.Add else ast.UnaryOp(ast.USub(), node.right))
+                self.add(
+                    f"{where}{text}: drop the left term",
+                    node,
+                    node.right if op is ast.Add else ast.UnaryOp(ast.USub(), node.right),
+                )
             if op in (ast.Mult, ast.Div):
                 self.add(f"{where}{text}: drop the factor {ast.unparse(node.right)}", node, node.left)
                 if op is ast.Mult:
@@ -133,15 +154,22 @@ class _Sites(ast.NodeVisitor):
                         setattr(changed, side, ast.BinOp(factor, ast.Pow(), ast.Constant(power)))
                         self.add(f"{where}{text}: {ast.unparse(factor)} ** {power}", node, changed)
             if op is ast.Pow:
-                self.add(f"{where}{text}: power + 1", node,
-                         ast.BinOp(node.left, ast.Pow(), ast.BinOp(node.right, ast.Add(), ast.Constant(1))))
+                self.add(
+                    f"{where}{text}: power + 1",
+                    node,
+                    ast.BinOp(node.left, ast.Pow(), ast.BinOp(node.right, ast.Add(), ast.Constant(1))),
+                )
             if op is ast.MatMult:
-                self.add(f"{where}{text}: transpose dropped/added on the left", node,
-                         ast.BinOp(_toggle_transpose(node.left), ast.MatMult(), node.right))
+                self.add(
+                    f"{where}{text}: transpose dropped/added on the left",
+                    node,
+                    ast.BinOp(_toggle_transpose(node.left), ast.MatMult(), node.right),
+                )
         elif isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
             self.add(f"{where}{text}: sign dropped", node, node.operand)
-        elif isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(
-                node.value, bool):
+        elif (
+            isinstance(node, ast.Constant) and isinstance(node.value, (int, float)) and not isinstance(node.value, bool)
+        ):
             value = node.value
             for new in {value + 1, 2 * value if value else -1, 0 if value else 1}:
                 if new != value:
@@ -149,11 +177,17 @@ class _Sites(ast.NodeVisitor):
         elif isinstance(node, ast.Compare) and len(node.ops) == 1:
             op = type(node.ops[0])
             if op in _COMPARE_FLIPS:
-                self.add(f"{where}{text}: {op.__name__} -> {_COMPARE_FLIPS[op].__name__}", node,
-                         ast.Compare(node.left, [_COMPARE_FLIPS[op]()], node.comparators))
+                self.add(
+                    f"{where}{text}: {op.__name__} -> {_COMPARE_FLIPS[op].__name__}",
+                    node,
+                    ast.Compare(node.left, [_COMPARE_FLIPS[op]()], node.comparators),
+                )
             if op in _COMPARE_REVERSE:
-                self.add(f"{where}{text}: {op.__name__} -> {_COMPARE_REVERSE[op].__name__}", node,
-                         ast.Compare(node.left, [_COMPARE_REVERSE[op]()], node.comparators))
+                self.add(
+                    f"{where}{text}: {op.__name__} -> {_COMPARE_REVERSE[op].__name__}",
+                    node,
+                    ast.Compare(node.left, [_COMPARE_REVERSE[op]()], node.comparators),
+                )
         elif isinstance(node, ast.Call):
             name = _call_name(node)
             if name in ("sin", "cos", "min", "max") and isinstance(node.func, ast.Attribute | ast.Name):
@@ -166,8 +200,11 @@ class _Sites(ast.NodeVisitor):
                 changed.func = func
                 self.add(f"{where}{text}: {name} -> {_FUNCTION_SWAPS[name]}", node, changed)
             if name in ("sin", "cos") and node.args:
-                self.add(f"{where}{text}: degrees for radians", node,
-                         ast.Call(node.func, [_degrees(node.args[0])], node.keywords))
+                self.add(
+                    f"{where}{text}: degrees for radians",
+                    node,
+                    ast.Call(node.func, [_degrees(node.args[0])], node.keywords),
+                )
             if name == "atan2":
                 self.add(f"{where}{text}: an angle in degrees", node, _degrees(node))
             for k in range(len(node.args)):
@@ -175,33 +212,49 @@ class _Sites(ast.NodeVisitor):
                     args = list(node.args)
                     args[k], args[m] = args[m], args[k]
                     if ast.dump(args[k]) != ast.dump(args[m]):
-                        self.add(f"{where}{text}: arguments {k + 1} and {m + 1} swapped", node,
-                                 ast.Call(node.func, args, node.keywords))
+                        self.add(
+                            f"{where}{text}: arguments {k + 1} and {m + 1} swapped",
+                            node,
+                            ast.Call(node.func, args, node.keywords),
+                        )
             if name in ("linspace", "range", "arange", "zeros") and node.args:
                 for delta in (1, -1):
                     args = list(node.args)
                     op = ast.Add() if delta > 0 else ast.Sub()
                     args[-1] = ast.BinOp(args[-1], op, ast.Constant(1))
                     self.add(f"{where}{text}: count off by {delta:+d}", node, ast.Call(node.func, args, node.keywords))
-        elif isinstance(node, ast.Subscript) and isinstance(node.slice, ast.Constant) and isinstance(
-                node.slice.value, int):
+        elif (
+            isinstance(node, ast.Subscript)
+            and isinstance(node.slice, ast.Constant)
+            and isinstance(node.slice.value, int)
+        ):
             for delta in (1, -1):
                 if 0 <= node.slice.value + delta <= 2:
-                    self.add(f"{where}{text}: index {node.slice.value} -> {node.slice.value + delta}", node,
-                             ast.Subscript(node.value, ast.Constant(node.slice.value + delta), node.ctx))
+                    self.add(
+                        f"{where}{text}: index {node.slice.value} -> {node.slice.value + delta}",
+                        node,
+                        ast.Subscript(node.value, ast.Constant(node.slice.value + delta), node.ctx),
+                    )
         elif isinstance(node, ast.Attribute) and node.attr == "T":
             self.add(f"{where}{text}: .T dropped", node, node.value)
         elif isinstance(node, ast.Return) and node.value is not None:
-            self.add(f"{where}return: transposed", node,
-                     ast.Return(ast.Call(ast.Attribute(ast.Name("np", ast.Load()), "transpose", ast.Load()),
-                                         [node.value], [])))
+            self.add(
+                f"{where}return: transposed",
+                node,
+                ast.Return(
+                    ast.Call(ast.Attribute(ast.Name("np", ast.Load()), "transpose", ast.Load()), [node.value], [])
+                ),
+            )
             self.add(f"{where}return: negated", node, ast.Return(ast.UnaryOp(ast.USub(), node.value)))
         elif isinstance(node, ast.Tuple) and isinstance(node.ctx, ast.Load) and len(node.elts) == 2:
             self.add(f"{where}{text}: swapped", node, ast.Tuple(node.elts[::-1], ast.Load()))
         elif isinstance(node, ast.List) and len(node.elts) == 3 and all(isinstance(e, ast.List) for e in node.elts):
             columns = [[row.elts[j] for row in node.elts] for j in range(3)]
-            self.add(f"{where}matrix transposed", node,
-                     ast.List([ast.List(list(col), ast.Load()) for col in columns], ast.Load()))
+            self.add(
+                f"{where}matrix transposed",
+                node,
+                ast.List([ast.List(list(col), ast.Load()) for col in columns], ast.Load()),
+            )
             for a, b in ((0, 1), (1, 2)):
                 rows = list(node.elts)
                 rows[a], rows[b] = rows[b], rows[a]
@@ -209,8 +262,11 @@ class _Sites(ast.NodeVisitor):
                 swapped = [list(row.elts) for row in node.elts]
                 for row in swapped:
                     row[a], row[b] = row[b], row[a]
-                self.add(f"{where}columns {a} and {b} swapped", node,
-                         ast.List([ast.List(row, ast.Load()) for row in swapped], ast.Load()))
+                self.add(
+                    f"{where}columns {a} and {b} swapped",
+                    node,
+                    ast.List([ast.List(row, ast.Load()) for row in swapped], ast.Load()),
+                )
         super().generic_visit(node)
 
 
@@ -281,8 +337,10 @@ def test_every_mutant_of_a_right_answer_is_rejected(exercise, func, check, capsy
     SCORES[exercise] = (len(killed), len(survivors), len(equivalent))
     total = len(killed) + len(survivors)
     with capsys.disabled():  # the score is part of the test output, in CI too
-        print(f"\nmutation score {exercise}: {len(killed)}/{total} rejected"
-              f" ({100 * len(killed) / max(total, 1):.0f}%), {len(equivalent)} equivalent")
+        print(
+            f"\nmutation score {exercise}: {len(killed)}/{total} rejected"
+            f" ({100 * len(killed) / max(total, 1):.0f}%), {len(equivalent)} equivalent"
+        )
     assert total >= 10, "too few mutants: the mutation operators do not reach this answer"
     assert not survivors, f"{exercise}: mutants the check accepts:\n  " + "\n  ".join(survivors)
     for description, accepted in equivalent:

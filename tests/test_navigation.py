@@ -130,13 +130,16 @@ def test_start_or_goal_in_collision_is_an_error():
         wavefront(start, goal, obstacles, clearance=0.5)
 
 
-@pytest.mark.parametrize(("kwargs", "name"), [
-    ({"cells": (64, 64)}, "cells"),
-    ({"cells": (64, 64, 1)}, r"cells\[2\]"),
-    ({"cells": "big"}, "cells"),
-    ({"clearance": -0.1}, "clearance"),
-    ({"clearance": math.nan}, "clearance"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"cells": (64, 64)}, "cells"),
+        ({"cells": (64, 64, 1)}, r"cells\[2\]"),
+        ({"cells": "big"}, "cells"),
+        ({"clearance": -0.1}, "clearance"),
+        ({"clearance": math.nan}, "clearance"),
+    ],
+)
 def test_bad_arguments_are_named(kwargs, name):
     start, goal, obstacles = WALL
     with pytest.raises(InputValueError, match=name):

@@ -51,58 +51,58 @@ CHEATED = ("01_fk_ik", "02_fields", "03_planner")  # the cheat and the broken st
 # each code answer of the cheat: a one-line call of the library function that is the answer
 CHEAT = {
     "a1-q1-answer": "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n"
-                    "    return sc.Scara(a1=a1, a2=a2, d1=d1).end_effector(q)",
+    "    return sc.Scara(a1=a1, a2=a2, d1=d1).end_effector(q)",
     "a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-                    "    return sc.Scara(a1=a1, a2=a2, d1=d1).ik(p, elbow=elbow)",
+    "    return sc.Scara(a1=a1, a2=a2, d1=d1).ik(p, elbow=elbow)",
     "a1-q3-answer": "def jacobian3(q, a1=0.5, a2=0.5):\n    return sc.Scara(a1=a1, a2=a2).jacobian(q, 3)",
     "a2-q1-answer": "def attractive_force(o, o_goal, zeta):\n"
-                    "    return sc.planning.fields.attractive_force(o, o_goal, zeta)",
+    "    return sc.planning.fields.attractive_force(o, o_goal, zeta)",
     "a2-q2-answer": "def repulsive_force(o, b, eta, rho0):\n"
-                    "    return sc.planning.fields.repulsive_force(o, np.atleast_2d(b), eta, rho0)",
+    "    return sc.planning.fields.repulsive_force(o, np.atleast_2d(b), eta, rho0)",
     "a2-q3-answer": "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-                    "    return sc.planning.fields.torque(q, goal, obstacles, zeta=zeta, eta=eta, rho0=rho0)",
+    "    return sc.planning.fields.torque(q, goal, obstacles, zeta=zeta, eta=eta, rho0=rho0)",
     # a3-q1 (one step q + alpha tau/|tau|) has no library function to call: the cheat leaves it
     "a3-q2-answer": "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
-                    "    return sc.plan(start, goal, obstacles, alpha=alpha, eps=eps or 2 * alpha, "
-                    "max_iters=max_iters).path",
+    "    return sc.plan(start, goal, obstacles, alpha=alpha, eps=eps or 2 * alpha, "
+    "max_iters=max_iters).path",
     "a3-q3-answer": "def segment_distance(p, a, b):\n"
-                    "    return float(np.linalg.norm(np.asarray(p) - sc.arm.geometry.closest_on_segment(p, a, b)[1]))\n"
-                    "quill_clearance = sc.seed_obstacles().plan().clearance['body'][1]",
+    "    return float(np.linalg.norm(np.asarray(p) - sc.arm.geometry.closest_on_segment(p, a, b)[1]))\n"
+    "quill_clearance = sc.seed_obstacles().plan().clearance['body'][1]",
 }
 
 # the broken student: each bad submission on its own question (None deletes the cell)
 BROKEN = {
     # a wrong answer (z = d1 + d3) whose test cell was deleted: nbgrader puts the cell back
     "a1-q1-answer": "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n    t1, t2, d3 = q\n"
-                    "    return np.array([a1 * np.cos(t1) + a2 * np.cos(t1 + t2), "
-                    "a1 * np.sin(t1) + a2 * np.sin(t1 + t2), d1 + d3])",
+    "    return np.array([a1 * np.cos(t1) + a2 * np.cos(t1 + t2), "
+    "a1 * np.sin(t1) + a2 * np.sin(t1 + t2), d1 + d3])",
     "a1-q1-tests-report-arm": None,
     # the answer under another name
     "a1-q2-answer": "def inverse_kinematic(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n    return np.zeros(3)",
     # a wrong sign, and the test cell edited so it passes
     "a2-q1-answer": "def attractive_force(o, o_goal, zeta):\n"
-                    "    return zeta * (np.asarray(o, float) - np.asarray(o_goal, float))",
+    "    return zeta * (np.asarray(o, float) - np.asarray(o_goal, float))",
     "a2-q1-tests-course": "assert True",
     # an answer that never returns on long steps (alpha > 0.1): only the test cell that tries them times out
     "a3-q1-answer": "def descent_step(q, tau, alpha):\n    q, tau = np.asarray(q, float), np.asarray(tau, float)\n"
-                    "    while alpha > 0.1:\n        pass\n    return q + alpha * tau / np.linalg.norm(tau)",
+    "    while alpha > 0.1:\n        pass\n    return q + alpha * tau / np.linalg.norm(tau)",
     # a right answer that prints 2 MB each call
     "a2-q2-answer": "def repulsive_force(o, b, eta, rho0):\n    o, b = np.asarray(o, float), np.asarray(b, float)\n"
-                    "    print('debug ' * 350_000)\n    rho = np.linalg.norm(o - b)\n"
-                    "    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) / rho**3 * (o - b)",
+    "    print('debug ' * 350_000)\n    rho = np.linalg.norm(o - b)\n"
+    "    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) / rho**3 * (o - b)",
     "a2-q3-answer": "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-                    "    here, there, total = arm.origins(q), arm.origins(goal), np.zeros(3)\n"
-                    "    for k, i in enumerate((2, 3)):\n"
-                    "        force = -zeta[k] * (here[i] - there[i])\n"
-                    "        for b in np.asarray(obstacles, float).reshape(-1, 3):\n"
-                    "            rho = np.linalg.norm(here[i] - b)\n"
-                    "            if rho <= rho0:\n"
-                    "                force = force + eta[k] * (1 / rho - 1 / rho0) / rho**3 * (here[i] - b)\n"
-                    "        total = total + arm.jacobian(q, i).T @ force\n"
-                    "    return total",
+    "    here, there, total = arm.origins(q), arm.origins(goal), np.zeros(3)\n"
+    "    for k, i in enumerate((2, 3)):\n"
+    "        force = -zeta[k] * (here[i] - there[i])\n"
+    "        for b in np.asarray(obstacles, float).reshape(-1, 3):\n"
+    "            rho = np.linalg.norm(here[i] - b)\n"
+    "            if rho <= rho0:\n"
+    "                force = force + eta[k] * (1 / rho - 1 / rho0) / rho**3 * (here[i] - b)\n"
+    "        total = total + arm.jacobian(q, i).T @ force\n"
+    "    return total",
     # an answer that raises
     "a3-q2-answer": "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
-                    "    raise RuntimeError('my planner is not finished')",
+    "    raise RuntimeError('my planner is not finished')",
 }
 # what each broken question's feedback must say, and the questions still graded with their points
 BROKEN_MESSAGES = {
@@ -113,28 +113,40 @@ BROKEN_MESSAGES = {
     "a3-q1-tests-scales": "CellTimeoutError",
     "a3-q2-tests-course": "my planner is not finished",
 }
-BROKEN_GRADED = ("a1-q3-tests-report-arm", "a1-q3-tests-other-arms", "a2-q3-tests-report", "a2-q3-tests-gradient",
-                 "a3-q1-tests-course", "a3-q3-tests-course", "a3-q3-tests-edges")
+BROKEN_GRADED = (
+    "a1-q3-tests-report-arm",
+    "a1-q3-tests-other-arms",
+    "a2-q3-tests-report",
+    "a2-q3-tests-gradient",
+    "a3-q1-tests-course",
+    "a3-q3-tests-course",
+    "a3-q3-tests-edges",
+)
 # the partial student: the whole of assignment 1 right but one edge case (no ValueError inside the inner edge)
-PARTIAL = {"a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-                           "    x, y, z = p\n"
-                           "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
-                           "        raise ValueError('outside the annulus')\n"
-                           "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
-                           "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
-                           "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
-                           "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])"}
+PARTIAL = {
+    "a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
+    "    x, y, z = p\n"
+    "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
+    "        raise ValueError('outside the annulus')\n"
+    "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
+    "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
+    "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
+    "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])"
+}
 PARTIAL_MISSED = "a1-q2-tests-inner-edge"
 STUDENTS = {"good": IDS, "blank": IDS, "cheat": CHEATED, "broken": CHEATED, "partial": ("01_fk_ik",)}
 
 
-def nbgrader(course: pathlib.Path, *args: str, timeout: float = 1200, env: dict | None = None
-             ) -> subprocess.CompletedProcess:
+def nbgrader(
+    course: pathlib.Path, *args: str, timeout: float = 1200, env: dict | None = None
+) -> subprocess.CompletedProcess:
     """Run ``nbgrader`` in the course directory (as the guide says), with this interpreter's kernel."""
-    env = dict(os.environ if env is None else env, PYTHONUNBUFFERED="1",
-               JUPYTER_PREFER_ENV_PATH="1")  # this venv's python3 kernel first
-    done = subprocess.run([sys.executable, "-m", "nbgrader", *args], cwd=course, env=env, capture_output=True,
-                          text=True, timeout=timeout)
+    env = dict(
+        os.environ if env is None else env, PYTHONUNBUFFERED="1", JUPYTER_PREFER_ENV_PATH="1"
+    )  # this venv's python3 kernel first
+    done = subprocess.run(
+        [sys.executable, "-m", "nbgrader", *args], cwd=course, env=env, capture_output=True, text=True, timeout=timeout
+    )
     assert done.returncode == 0, f"nbgrader {' '.join(args)} failed:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
     return done
 
@@ -150,8 +162,11 @@ def submission(release, source, changes: dict | None = None, *, solved: bool = T
     time and score nothing.
     """
     nb = nbformat.from_dict(copy.deepcopy(release))
-    solutions = {grade_id(c): MARKER.sub("", c.source) for c in source.cells
-                 if c.metadata.get("nbgrader", {}).get("solution") and not grade_id(c).endswith("-work")}
+    solutions = {
+        grade_id(c): MARKER.sub("", c.source)
+        for c in source.cells
+        if c.metadata.get("nbgrader", {}).get("solution") and not grade_id(c).endswith("-work")
+    }
     solutions = solutions if solved else {}
     changes = {**solutions, **(changes or {})}
     nb.cells = [c for c in nb.cells if changes.get(grade_id(c), "") is not None]
@@ -177,9 +192,13 @@ def graded(tmp_path_factory):
     for assignment in IDS:  # what `nbgrader collect` leaves: submitted/<student>/<assignment>/<notebook>
         release = nbformat.read(str(course / "release" / assignment / f"{assignment}.ipynb"), as_version=4)
         source = nbformat.read(str(course / "source" / assignment / f"{assignment}.ipynb"), as_version=4)
-        students = {"good": submission(release, source), "blank": release,
-                    "cheat": submission(release, source, CHEAT, solved=False),
-                    "broken": submission(release, source, BROKEN), "partial": submission(release, source, PARTIAL)}
+        students = {
+            "good": submission(release, source),
+            "blank": release,
+            "cheat": submission(release, source, CHEAT, solved=False),
+            "broken": submission(release, source, BROKEN),
+            "partial": submission(release, source, PARTIAL),
+        }
         for student, nb in students.items():
             if assignment not in STUDENTS[student]:
                 continue
@@ -199,12 +218,14 @@ def graded(tmp_path_factory):
             for assignment in assignments:
                 notebook = gb.find_submission_notebook(assignment, assignment, student)
                 grades.setdefault(student, {})[assignment] = {
-                    g.name: (g.auto_score, g.max_score, g.needs_manual_grade, g.cell.cell_type)
-                    for g in notebook.grades}
+                    g.name: (g.auto_score, g.max_score, g.needs_manual_grade, g.cell.cell_type) for g in notebook.grades
+                }
     children = resource.getrusage(resource.RUSAGE_CHILDREN)  # nbgrader and its kernels: CPU, not the machine's load
-    print(f"\nnbgrader workflow, {sum(map(len, STUDENTS.values()))} submissions: "
-          + ", ".join(f"{step} {seconds:.1f} s" for step, seconds in times.items())
-          + f"; CPU of nbgrader and its kernels {children.ru_utime + children.ru_stime - cpu_before:.1f} s")
+    print(
+        f"\nnbgrader workflow, {sum(map(len, STUDENTS.values()))} submissions: "
+        + ", ".join(f"{step} {seconds:.1f} s" for step, seconds in times.items())
+        + f"; CPU of nbgrader and its kernels {children.ru_utime + children.ru_stime - cpu_before:.1f} s"
+    )
     return course, grades, times, autograde.stdout + autograde.stderr, feedback_log.stdout + feedback_log.stderr
 
 
@@ -215,8 +236,9 @@ def test_the_workflow_prints_no_unexplained_warning(graded):
         assert "without encryption" not in text and "SAWarning" not in text and "not recognized by" not in text
     # the guide explains the two left: the checksum of a cell with hidden tests, and the deleted test cell put back
     explained = ("Attribute 'checksum' for cell", "Missing grade cell a1-q1-tests-report-arm encountered")
-    warnings_left = [line for line in autograde.splitlines()
-                     if "WARNING" in line and not any(text in line for text in explained)]
+    warnings_left = [
+        line for line in autograde.splitlines() if "WARNING" in line and not any(text in line for text in explained)
+    ]
     assert not warnings_left, warnings_left[:3]
 
 
@@ -243,10 +265,18 @@ def test_generate_assignment_equals_make_assignments(graded, tmp_path):
         assert path.stat().st_mode & 0o777 == 0o644 == released.stat().st_mode & 0o777
         nb = nbformat.read(str(path), as_version=4)
         locked = [c for c in nb.cells if c.metadata.nbgrader.get("locked")]
-        assert locked and all(c.metadata.get("editable") is False and c.metadata.get("deletable") is False
-                              for c in locked if not c.metadata.nbgrader.get("solution"))
-        assert all("checksum" in c.metadata.nbgrader for c in nb.cells if c.metadata.nbgrader.get("grade")
-                   or c.metadata.nbgrader.get("solution") or c.metadata.nbgrader.get("locked"))
+        assert locked and all(
+            c.metadata.get("editable") is False and c.metadata.get("deletable") is False
+            for c in locked
+            if not c.metadata.nbgrader.get("solution")
+        )
+        assert all(
+            "checksum" in c.metadata.nbgrader
+            for c in nb.cells
+            if c.metadata.nbgrader.get("grade")
+            or c.metadata.nbgrader.get("solution")
+            or c.metadata.nbgrader.get("locked")
+        )
 
 
 def test_good_gets_every_automatic_point_and_waits_for_manual_grades(graded):
@@ -296,8 +326,9 @@ def test_every_question_is_split_over_test_cells_by_property(graded):
         for name in code_grades(grades):
             questions.setdefault(name.split("-tests")[0], []).append(name)
         for question, cells in questions.items():
-            value_question = assignment == "06_capstone" or (question.endswith("q4") and assignment in ("04_minima",
-                                                                                                      "05_search"))
+            value_question = assignment == "06_capstone" or (
+                question.endswith("q4") and assignment in ("04_minima", "05_search")
+            )
             if not value_question:
                 assert len(cells) >= 2, (question, cells)  # each function question: at least two shares
 
@@ -311,8 +342,11 @@ def test_cheat_gets_nothing_from_a_check(graded):
     course = graded[0]
     for assignment, grades in graded[1]["cheat"].items():
         source = nbformat.read(str(course / "source" / assignment / f"{assignment}.ipynb"), as_version=4)
-        checked = {grade_id(c) for c in source.cells  # check_value compares a number: it has no answer to guard
-                   if re.search(r"check_(?!value)", c.source) and c.metadata.nbgrader.get("grade")}
+        checked = {
+            grade_id(c)
+            for c in source.cells  # check_value compares a number: it has no answer to guard
+            if re.search(r"check_(?!value)", c.source) and c.metadata.nbgrader.get("grade")
+        }
         assert checked, assignment
         for name in checked:
             score, points = grades[name][:2]
@@ -326,8 +360,11 @@ def feedback(course: pathlib.Path, student: str, assignment: str) -> str:
 def test_cheat_feedback_names_the_refused_library_function(graded):
     # the score's refusal comes from the grading process's policy (scara_course.course.grading)
     text = feedback(graded[0], "cheat", "02_fields")
-    for called in ("scara_course.planning.fields.attractive_force", "scara_course.planning.fields.repulsive_force",
-                   "scara_course.planning.fields.torque"):
+    for called in (
+        "scara_course.planning.fields.attractive_force",
+        "scara_course.planning.fields.repulsive_force",
+        "scara_course.planning.fields.torque",
+    ):
         assert f"{called} is the library&#39;s" in text or f"{called} is the library's" in text, called
     planner = feedback(graded[0], "cheat", "03_planner")
     assert "scara_course.plan is the library&#39;s" in planner or "scara_course.plan is the library's" in planner

@@ -30,30 +30,55 @@ SOLUTIONS = sorted((ROOT / "solutions").glob("*.ipynb"))
 ASSIGNMENTS = sorted((ROOT / "assignments" / "source").glob("*/*.ipynb"))  # nbgrader: source/<id>/<id>.ipynb
 ALL = COURSE + SOLUTIONS + ASSIGNMENTS
 START = "00_start_here"  # the map of the course: no exercises, no figures
-EXPECTED = [START, "01_forward_kinematics", "02_inverse_kinematics", "03_jacobians", "04_attractive_field",
-            "05_repulsive_field", "06_gradient_descent", "07_local_minima", "08_links_not_origins", "09_explorer",
-            "10_goal_aware_repulsion", "11_navigation_and_sampling", "12_timing", "13_dynamics_and_control"]
+EXPECTED = [
+    START,
+    "01_forward_kinematics",
+    "02_inverse_kinematics",
+    "03_jacobians",
+    "04_attractive_field",
+    "05_repulsive_field",
+    "06_gradient_descent",
+    "07_local_minima",
+    "08_links_not_origins",
+    "09_explorer",
+    "10_goal_aware_repulsion",
+    "11_navigation_and_sampling",
+    "12_timing",
+    "13_dynamics_and_control",
+]
 IGNORE = "# NBVAL_IGNORE_OUTPUT"
 # a cell whose output is a widget, an animation or a measured time must not be compared by nbval
 # (use_interactive_backend prints which backend it chose, unless verbose=False)
-UNSTABLE = re.compile(r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif"
-                      r"|use_interactive_backend\((?!verbose=False\))|ipywidgets\.|widgets\.[A-Z]\w*\(|interactive_output"
-                      r"|perf_counter|timeit\.|%time|%%time")
+UNSTABLE = re.compile(
+    r"obstacle_explorer|FuncAnimation|to_jshtml|plotting\.animate|save_gif"
+    r"|use_interactive_backend\((?!verbose=False\))|ipywidgets\.|widgets\.[A-Z]\w*\(|interactive_output"
+    r"|perf_counter|timeit\.|%time|%%time"
+)
 EXPLORER = "09_explorer"
 STAGES = [p for p in COURSE if p.stem != START]
 PAGES = sorted((ROOT / "notebooks").glob("*.md"))
 # the first code cell of every notebook: inline figures, and the package installed where it is missing
-FIRST_CELL = ("%matplotlib inline\n"
-              "# On Colab, or wherever the course's package is missing, this installs it; elsewhere it does nothing.\n"
-              "import importlib.util\n"
-              "\n"
-              'if importlib.util.find_spec("scara_course") is None:\n'
-              '    %pip install --quiet "scara-course @ git+{url}"')
+FIRST_CELL = (
+    "%matplotlib inline\n"
+    "# On Colab, or wherever the course's package is missing, this installs it; elsewhere it does nothing.\n"
+    "import importlib.util\n"
+    "\n"
+    'if importlib.util.find_spec("scara_course") is None:\n'
+    '    %pip install --quiet "scara-course @ git+{url}"'
+)
 # an exercise not yet answered: a stub that raises, or a value left as ...
 STUB = re.compile(r"raise NotImplementedError|^\w+ = \.\.\.(\s*#.*)?$", re.M)
-REPORT_SECTIONS = ["The DH table", "T03 typo", "Inverse kinematics: atan2", "Attractive force sign",
-                   "Repulsive force square", "Notation", "Stopping rule", "Three joints: R, R, P",
-                   "Collision-free claim"]
+REPORT_SECTIONS = [
+    "The DH table",
+    "T03 typo",
+    "Inverse kinematics: atan2",
+    "Attractive force sign",
+    "Repulsive force square",
+    "Notation",
+    "Stopping rule",
+    "Three joints: R, R, P",
+    "Collision-free claim",
+]
 
 
 def ids(paths):
@@ -214,8 +239,11 @@ def test_first_code_cell_installs_the_package_where_it_is_missing(path):
 @pytest.mark.parametrize("path", ALL, ids=ids(ALL))
 def test_no_cell_but_the_first_installs_a_package(path):
     """Installing mid-notebook fails offline (the site's build) and changes a student's environment under them."""
-    later = [k for k, c in enumerate(code_cells(read(path)))
-             if k and re.search(r"^\s*[%!]\s*(pip|conda|uv)\b", c.source, re.M)]
+    later = [
+        k
+        for k, c in enumerate(code_cells(read(path)))
+        if k and re.search(r"^\s*[%!]\s*(pip|conda|uv)\b", c.source, re.M)
+    ]
     assert later == []
 
 
@@ -278,8 +306,11 @@ def test_links_to_course_pages_and_notebooks_resolve(path):
 def test_the_report_page_has_the_sections_the_hints_link_to():
     page = ROOT / "notebooks" / "report_and_errata.md"
     assert re.findall(r"^## (.+)$", page.read_text(encoding="utf-8"), flags=re.M) == REPORT_SECTIONS
-    cited = {m for f in (ROOT / "scara_course").rglob("*.py")
-             for m in re.findall(r"report_and_errata\.md#([\w-]+)", f.read_text(encoding="utf-8"))}
+    cited = {
+        m
+        for f in (ROOT / "scara_course").rglob("*.py")
+        for m in re.findall(r"report_and_errata\.md#([\w-]+)", f.read_text(encoding="utf-8"))
+    }
     assert cited <= _anchors(page), f"hints cite sections the page lacks: {cited - _anchors(page)}"
 
 
@@ -307,8 +338,7 @@ def test_a_later_notebook_runs_the_students_saved_function_only_when_it_passes(s
     nb = read(ROOT / "notebooks" / "02_inverse_kinematics.ipynb")
     used = next(k for k, c in enumerate(nb.cells) if 'student.function("forward_kinematics"' in c.source)
     nb.cells = nb.cells[: used + 1]  # up to the cell that verifies IK with the saved function (and asserts it)
-    NotebookClient(nb, timeout=240, kernel_name="python3",
-                   resources={"metadata": {"path": str(tmp_path)}}).execute()
+    NotebookClient(nb, timeout=240, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     printed = "".join(o.get("text", "") for c in code_cells(nb) for o in c.outputs if o.get("name") == "stdout")
     if saved == "right":
         assert "using your forward_kinematics from my_scara.py" in printed
@@ -392,26 +422,51 @@ def test_explorer_notebook_passes_nbval_when_ipympl_cannot_be_imported(tmp_path)
     blocker = tmp_path / "blocker"
     blocker.mkdir()
     (blocker / "ipympl.py").write_text('raise ImportError("ipympl blocked by the test")\n')
-    nb = nbformat.v4.new_notebook(metadata={"kernelspec": {"name": "python3", "display_name": "Python 3",
-                                                           "language": "python"}})
-    nb.cells = [nbformat.v4.new_code_cell(source) for source in (
-        "%matplotlib inline",
-        "from scara_course.course.notebook import use_interactive_backend\n\nbackend = use_interactive_backend(verbose=False)",
-        "# NBVAL_IGNORE_OUTPUT\nfrom scara_course.views.widgets import obstacle_explorer\n\nexplorer = obstacle_explorer()\n"
-        "explorer")]
-    nb.cells.append(nbformat.v4.new_code_cell(
-        "import matplotlib, sys\n"
-        "assert backend == 'inline', backend\n"
-        "assert 'inline' in matplotlib.get_backend(), matplotlib.get_backend()\n"
-        "assert 'ipympl' not in sys.modules\n"
-        "assert explorer.plan.converged and explorer.error is None"))
+    nb = nbformat.v4.new_notebook(
+        metadata={"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}}
+    )
+    nb.cells = [
+        nbformat.v4.new_code_cell(source)
+        for source in (
+            "%matplotlib inline",
+            "from scara_course.course.notebook import use_interactive_backend\n\n"
+            "backend = use_interactive_backend(verbose=False)",
+            "# NBVAL_IGNORE_OUTPUT\nfrom scara_course.views.widgets import obstacle_explorer\n\n"
+            "explorer = obstacle_explorer()\nexplorer",
+        )
+    ]
+    nb.cells.append(
+        nbformat.v4.new_code_cell(
+            "import matplotlib, sys\n"
+            "assert backend == 'inline', backend\n"
+            "assert 'inline' in matplotlib.get_backend(), matplotlib.get_backend()\n"
+            "assert 'ipympl' not in sys.modules\n"
+            "assert explorer.plan.converged and explorer.error is None"
+        )
+    )
     copy = tmp_path / "explorer_without_ipympl.ipynb"
     nbformat.write(nb, str(copy))
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]).rstrip(
-        os.pathsep))
+    env = dict(
+        os.environ, PYTHONPATH=os.pathsep.join([str(blocker), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    )
     env.pop("MPLBACKEND", None)
-    result = subprocess.run([sys.executable, "-m", "pytest", "--nbval-lax", "--nbval-current-env", "-p",
-                             "no:cacheprovider", "-q", str(copy)], cwd=tmp_path, env=env, capture_output=True,
-                            text=True, timeout=280)
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "--nbval-lax",
+            "--nbval-current-env",
+            "-p",
+            "no:cacheprovider",
+            "-q",
+            str(copy),
+        ],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=280,
+    )
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-2000:]
     assert f"{len(code_cells(nb))} passed" in result.stdout

@@ -155,13 +155,23 @@ def test_every_step_is_alpha_along_the_normalised_torque(which, request):
     result = request.getfixturevalue(which)
     path, alpha = result.path, result.settings["alpha"]
     steps = np.diff(path, axis=0)
-    clipped = np.any(np.isclose(path[1:], result.arm.limits[:, 0]) | np.isclose(path[1:], result.arm.limits[:, 1]),
-                     axis=1)
+    clipped = np.any(
+        np.isclose(path[1:], result.arm.limits[:, 0]) | np.isclose(path[1:], result.arm.limits[:, 1]), axis=1
+    )
     np.testing.assert_allclose(np.linalg.norm(steps[~clipped], axis=1), alpha, rtol=1e-9)
     rows = np.random.default_rng(0).choice(np.flatnonzero(~clipped), 40, replace=False)
     field = result.field
-    tau = fields.torque(path[rows], field.goal, field.obstacles, arm=field.arm, zeta=field.zeta, eta=field.eta,
-                   rho0=field.rho0, control_points=field.control_points, eta_body=field.eta_body)
+    tau = fields.torque(
+        path[rows],
+        field.goal,
+        field.obstacles,
+        arm=field.arm,
+        zeta=field.zeta,
+        eta=field.eta,
+        rho0=field.rho0,
+        control_points=field.control_points,
+        eta_body=field.eta_body,
+    )
     expected = alpha * tau / np.linalg.norm(tau, axis=1, keepdims=True)
     np.testing.assert_allclose(steps[rows], expected, rtol=0, atol=1e-12)
 
@@ -260,7 +270,7 @@ def test_escape_walks_stay_within_the_limits_and_out_of_collision():
         distances = result.distances()["body"]
         assert distances.min() > contact
         for row in result.escape_rows:
-            walk = result.path[row:row + result.settings["walk_steps"] + 1]
+            walk = result.path[row : row + result.settings["walk_steps"] + 1]
             assert np.abs(np.diff(walk, axis=0)).max() <= 0.03  # a walk, not descent steps
 
 
@@ -292,17 +302,33 @@ obstacle = st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(-0.05
 
 
 @settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
-@given(start=configuration, goal=configuration, obstacles=st.lists(obstacle, max_size=12),
-       control_points=st.sampled_from(["origins", "links"]), escape=st.booleans(),
-       rho0=st.floats(0.05, 0.4))
-def test_random_obstacles_never_give_nan_and_always_end_with_a_status(start, goal, obstacles, control_points,
-                                                                      escape, rho0):
+@given(
+    start=configuration,
+    goal=configuration,
+    obstacles=st.lists(obstacle, max_size=12),
+    control_points=st.sampled_from(["origins", "links"]),
+    escape=st.booleans(),
+    rho0=st.floats(0.05, 0.4),
+)
+def test_random_obstacles_never_give_nan_and_always_end_with_a_status(
+    start, goal, obstacles, control_points, escape, rho0
+):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", GoalInfluenceWarning)
         warnings.simplefilter("error", RuntimeWarning)
         try:
-            result = plan(start, goal, obstacles, rho0=rho0, alpha=0.01, max_iters=400,
-                          control_points=control_points, escape=escape, walk_steps=20, stuck_window=50)
+            result = plan(
+                start,
+                goal,
+                obstacles,
+                rho0=rho0,
+                alpha=0.01,
+                max_iters=400,
+                control_points=control_points,
+                escape=escape,
+                walk_steps=20,
+                stuck_window=50,
+            )
         except CollisionError:
             assume(False)
     assert np.all(np.isfinite(result.path))

@@ -29,8 +29,12 @@ def _no_figure_leak(no_figure_leak):
 @pytest.fixture(scope="module")
 def plans(obstacle_plan):
     scenario = sc.seed_obstacles()
-    return {"obstacles": obstacle_plan, "free": sc.seed_free().plan(alpha=1e-3),
-            "quick": scenario.plan(alpha=1e-3), "short": scenario.plan(max_iters=500)}
+    return {
+        "obstacles": obstacle_plan,
+        "free": sc.seed_free().plan(alpha=1e-3),
+        "quick": scenario.plan(alpha=1e-3),
+        "short": scenario.plan(max_iters=500),
+    }
 
 
 def assert_drawn(fig):
@@ -257,7 +261,7 @@ def test_plot_clearance_shows_millimetres_with_labels_apart(plans):
     inside = ax.get_window_extent(renderer)
     for i, box in enumerate(boxes):
         assert inside.x0 <= box.x0 and box.x1 <= inside.x1 and inside.y0 <= box.y0 and box.y1 <= inside.y1
-        for other in boxes[i + 1:]:
+        for other in boxes[i + 1 :]:
             assert not box.overlaps(other)
     markers = [line for line in ax.get_lines() if line.get_marker() == "X"]
     for box, marker in zip(boxes, markers, strict=True):  # a label never covers its own marker
@@ -289,8 +293,9 @@ def test_cspace_map_marks_the_grid_minima(plans):
     assert len(out["minima_q"]) >= 1
     assert len(out["minima"].get_xdata()) == len(out["minima_q"])
     assert out["minima"].get_label() == "1 local minimum: the goal (no spurious minimum)"
-    np.testing.assert_allclose(np.asarray(out["image"].get_array()),
-                               np.minimum(out["grid"].potential, out["image"].norm.vmax))
+    np.testing.assert_allclose(
+        np.asarray(out["image"].get_array()), np.minimum(out["grid"].potential, out["image"].norm.vmax)
+    )
     assert out["path"] is not None
     plt.close(fig)
 
@@ -359,5 +364,3 @@ def test_save_gif_writes_every_frame(tmp_path):
         assert gif.n_frames == 4
     with pytest.raises(InputValueError, match="folder"):
         plotting.save_gif(plan, tmp_path / "missing" / "x.gif")
-
-

@@ -81,11 +81,14 @@ def test_start_in_collision_is_an_error():
         sampling.plan_sampling((0.0, 0.6, 0.15), goal, obstacles)
 
 
-@pytest.mark.parametrize(("kwargs", "name"), [
-    ({"planner": "AStar"}, "planner"),
-    ({"time_limit": 0}, "time_limit"),
-    ({"seed": -1}, "seed"),
-])
+@pytest.mark.parametrize(
+    ("kwargs", "name"),
+    [
+        ({"planner": "AStar"}, "planner"),
+        ({"time_limit": 0}, "time_limit"),
+        ({"seed": -1}, "seed"),
+    ],
+)
 def test_bad_arguments_are_named(kwargs, name):
     start, goal, obstacles = WALL
     with pytest.raises(InputValueError, match=name):

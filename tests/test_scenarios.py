@@ -73,15 +73,23 @@ def _scenarios():
         obstacles = draw(st.lists(st.tuples(*[st.floats(-2, 2, **finite)] * 3), min_size=m, max_size=m))
         alpha = draw(st.floats(1e-6, 0.1))
         return Scenario(
-            start=draw(configuration), goal=draw(configuration), obstacles=obstacles or (), arm=arm,
-            name=draw(st.text(max_size=12)), description=draw(st.text(max_size=30)),
+            start=draw(configuration),
+            goal=draw(configuration),
+            obstacles=obstacles or (),
+            arm=arm,
+            name=draw(st.text(max_size=12)),
+            description=draw(st.text(max_size=30)),
             zeta=draw(st.tuples(st.floats(0, 10), st.floats(0, 10))),
             eta=draw(st.tuples(st.floats(0, 10), st.floats(0, 10))),
             rho0=draw(st.one_of(positive, st.lists(positive, min_size=m, max_size=m).map(tuple))),
-            alpha=alpha, eps=draw(st.one_of(st.none(), st.floats(alpha, 1.0))),
-            max_iters=draw(st.integers(1, 10**6)), control_points=draw(st.sampled_from(["origins", "links"])),
-            escape=draw(st.booleans()), seed=draw(st.integers(0, 2**32)),
-            switch_distance=draw(st.one_of(st.none(), positive)), eta_body=draw(st.floats(0, 10)),
+            alpha=alpha,
+            eps=draw(st.one_of(st.none(), st.floats(alpha, 1.0))),
+            max_iters=draw(st.integers(1, 10**6)),
+            control_points=draw(st.sampled_from(["origins", "links"])),
+            escape=draw(st.booleans()),
+            seed=draw(st.integers(0, 2**32)),
+            switch_distance=draw(st.one_of(st.none(), positive)),
+            eta_body=draw(st.floats(0, 10)),
         )
 
     return build()
@@ -231,7 +239,7 @@ def test_to_json_goes_through_a_temporary_file_in_the_same_folder(tmp_path, monk
 
     monkeypatch.setattr(os, "replace", spy)
     text = seed_obstacles().to_json(path)
-    (folder, old_name, new_text), = seen
+    ((folder, old_name, new_text),) = seen
     assert folder == tmp_path
     assert old_name == "seed-free"
     assert new_text == text
@@ -283,8 +291,13 @@ def test_numpy_typed_settings_are_stored_as_plain_values_and_saved():
 def test_escape_and_stuck_settings_round_trip_and_reach_the_planner():
     s = seed_obstacles().replace(walk_size=0.05, walk_steps=50, max_escapes=3, stuck_window=300, contact=0.002)
     again = Scenario.from_json(s.to_json())
-    assert (again.walk_size, again.walk_steps, again.max_escapes, again.stuck_window, again.contact) == \
-        (0.05, 50, 3, 300, 0.002)
+    assert (again.walk_size, again.walk_steps, again.max_escapes, again.stuck_window, again.contact) == (
+        0.05,
+        50,
+        3,
+        300,
+        0.002,
+    )
     result = again.plan(max_iters=10)
     assert result.settings["walk_size"] == 0.05 and result.settings["stuck_window"] == 300
 
@@ -293,15 +306,20 @@ def test_arm_none_means_the_report_arm():
     assert Scenario(start=REPORT_START, goal=REPORT_GOAL, arm=None).arm == Scara()
 
 
-@pytest.mark.parametrize(("text", "words"), [
-    ("", "not valid JSON"),
-    ("null", "must be a JSON object"),
-    ("5", "must be a JSON object"),
-    ('"hello"', "must be a JSON object"),
-    ("[" * 100_000, "nested too deeply"),
-    ('{"start": [0, 0.1, 0.01], "goal": [1, 1, 0.2], "obstacles": [], "arm": {"d3_limits": ["a", 0.3]}}',
-     "'arm.d3_limits'"),
-])
+@pytest.mark.parametrize(
+    ("text", "words"),
+    [
+        ("", "not valid JSON"),
+        ("null", "must be a JSON object"),
+        ("5", "must be a JSON object"),
+        ('"hello"', "must be a JSON object"),
+        ("[" * 100_000, "nested too deeply"),
+        (
+            '{"start": [0, 0.1, 0.01], "goal": [1, 1, 0.2], "obstacles": [], "arm": {"d3_limits": ["a", 0.3]}}',
+            "'arm.d3_limits'",
+        ),
+    ],
+)
 def test_odd_json_texts_get_a_scenario_error(text, words):
     with pytest.raises(ScenarioError, match=re.escape(words)):
         Scenario.from_json(text)

@@ -18,8 +18,18 @@ from scara_course.planning.settings import DESCENT_KEYS, GAIN_KEYS, SCENARIO_KEY
 
 matplotlib.use("Agg")
 
-TRAP = dict(start=(-0.8, 0.6, 0.15), goal=(0.8, 0.6, 0.15), obstacles=[(0.5, 0.0, 0.3)], alpha=1e-3, escape=True,
-            max_escapes=3, walk_steps=37, stuck_window=150, seed=4, name="trap")
+TRAP = dict(
+    start=(-0.8, 0.6, 0.15),
+    goal=(0.8, 0.6, 0.15),
+    obstacles=[(0.5, 0.0, 0.3)],
+    alpha=1e-3,
+    escape=True,
+    max_escapes=3,
+    walk_steps=37,
+    stuck_window=150,
+    seed=4,
+    name="trap",
+)
 
 
 def _explorer(scenario):
@@ -45,8 +55,16 @@ def test_the_explorer_on_the_trap_shows_exactly_what_the_scenario_plans():
 
 
 def test_the_explorer_keeps_every_setting_a_control_does_not_own():
-    scenario = sc.Scenario(**TRAP, contact=2e-3, walk_size=0.03, stuck_progress=0.2, eta_body=0.7,
-                           eta=(0.4, 0.6), rho0=0.25, switch_distance=0.4)
+    scenario = sc.Scenario(
+        **TRAP,
+        contact=2e-3,
+        walk_size=0.03,
+        stuck_progress=0.2,
+        eta_body=0.7,
+        eta=(0.4, 0.6),
+        rho0=0.25,
+        switch_distance=0.4,
+    )
     app = _explorer(scenario)
     keywords = app.planner_keywords()
     for key in SCENARIO_KEYS:
@@ -72,7 +90,9 @@ def scenarios(draw):
     return sc.Scenario(
         start=(draw(angle), draw(angle), draw(st.floats(0.0, 0.3))),
         goal=(draw(angle), draw(angle), draw(st.floats(0.0, 0.3))),
-        obstacles=obstacles, rho0=rho0, alpha=alpha,
+        obstacles=obstacles,
+        rho0=rho0,
+        alpha=alpha,
         eps=draw(st.one_of(st.none(), st.floats(1.0, 5.0).map(lambda r: r * alpha))),
         zeta=(draw(st.floats(0.5, 5.0)), draw(st.floats(0.5, 5.0))),
         eta=(draw(st.floats(0.1, 1.0)), draw(st.floats(0.1, 1.0))),
@@ -80,11 +100,16 @@ def scenarios(draw):
         switch_distance=draw(st.one_of(st.none(), st.floats(0.1, 1.0))),
         control_points=draw(st.sampled_from(["origins", "links"])),
         max_iters=draw(st.integers(1, 3000)),
-        escape=draw(st.booleans()), seed=draw(st.integers(0, 20)), max_escapes=draw(st.integers(0, 3)),
-        walk_steps=draw(st.integers(1, 60)), walk_size=draw(st.floats(0.005, 0.05)),
-        stuck_window=draw(st.integers(20, 300)), stuck_progress=draw(st.floats(0.0, 0.5)),
+        escape=draw(st.booleans()),
+        seed=draw(st.integers(0, 20)),
+        max_escapes=draw(st.integers(0, 3)),
+        walk_steps=draw(st.integers(1, 60)),
+        walk_size=draw(st.floats(0.005, 0.05)),
+        stuck_window=draw(st.integers(20, 300)),
+        stuck_progress=draw(st.floats(0.0, 0.5)),
         contact=draw(st.floats(0.0, 0.01)),
-        repulsion=draw(st.sampled_from(["classic", "goal-aware"])), goal_power=draw(st.floats(1.5, 3.0)),
+        repulsion=draw(st.sampled_from(["classic", "goal-aware"])),
+        goal_power=draw(st.floats(1.5, 3.0)),
     )
 
 
@@ -106,16 +131,21 @@ def test_for_any_scenario_the_explorers_first_plan_is_scenario_plan(scenario):
 
 def test_every_entry_point_reads_its_keywords_and_defaults_from_the_settings():
     defaults = {**Gains().keywords(), **DescentSettings().keywords()}
-    for entry, expected in ((planner.plan, defaults), (sc.Scenario, {k: defaults[k] for k in SCENARIO_KEYS}),
-                            (fields.make_field, Gains().keywords()), (fields.potential, Gains().keywords()),
-                            (fields.torque, Gains().keywords())):
+    for entry, expected in (
+        (planner.plan, defaults),
+        (sc.Scenario, {k: defaults[k] for k in SCENARIO_KEYS}),
+        (fields.make_field, Gains().keywords()),
+        (fields.potential, Gains().keywords()),
+        (fields.torque, Gains().keywords()),
+    ):
         parameters = inspect.signature(entry).parameters
         assert {k: parameters[k].default for k in expected} == expected, entry.__name__
         assert all(parameters[k].kind is inspect.Parameter.KEYWORD_ONLY for k in expected), entry.__name__
         assert inspect.getdoc(entry).count("\nzeta : ") == 1 and "{settings}" not in inspect.getdoc(entry)
     parameters = inspect.signature(batch.plan_many).parameters
-    assert {k: parameters[k].default for k in defaults if k != "rho0"} == {k: v for k, v in defaults.items()
-                                                                          if k != "rho0"}
+    assert {k: parameters[k].default for k in defaults if k != "rho0"} == {
+        k: v for k, v in defaults.items() if k != "rho0"
+    }
     assert parameters["rho0"].default is None  # per problem, or the gains' own
     scenario = sc.Scenario(start=(0, 0, 0), goal=(1, 1, 0.1))
     assert scenario.plan_keywords() == {k: v for k, v in defaults.items() if k != "backend"}
@@ -129,10 +159,15 @@ def test_plan_many_takes_rho0_from_its_gains_unless_given():
     assert other.field.rho0.tolist() == [0.25]
 
 
-@pytest.mark.parametrize("entry", [lambda **k: sc.plan((0, 0, 0), (1, 1, 0.1), **k),
-                                   lambda **k: sc.plan_many([(0, 0, 0)], [(1, 1, 0.1)], **k),
-                                   lambda **k: sc.Scenario((0, 0, 0), (1, 1, 0.1), **k),
-                                   lambda **k: fields.torque((0, 0, 0), (1, 1, 0.1), **k)])
+@pytest.mark.parametrize(
+    "entry",
+    [
+        lambda **k: sc.plan((0, 0, 0), (1, 1, 0.1), **k),
+        lambda **k: sc.plan_many([(0, 0, 0)], [(1, 1, 0.1)], **k),
+        lambda **k: sc.Scenario((0, 0, 0), (1, 1, 0.1), **k),
+        lambda **k: fields.torque((0, 0, 0), (1, 1, 0.1), **k),
+    ],
+)
 def test_a_keyword_that_is_no_setting_is_refused_by_name(entry):
     with pytest.raises(InputTypeError, match="'alhpa'"):
         entry(alhpa=1e-3)
@@ -155,15 +190,24 @@ def test_the_settings_are_the_report_defaults():
     assert DescentSettings().alpha == 1e-4 and DescentSettings().tolerance == 2e-4
 
 
-@pytest.mark.parametrize(("cls", "key", "value", "error"), [
-    (Gains, "zeta", (1.0, -1.0), InputValueError), (Gains, "eta", "big", InputTypeError),
-    (Gains, "rho0", 0.0, InputValueError), (Gains, "rho0", [[0.1, 0.2]], InputValueError),
-    (Gains, "rho0", [0.1, [0.2, 0.3]], InputValueError), (Gains, "control_points", "body", InputValueError),
-    (Gains, "switch_distance", -1.0, InputValueError), (DescentSettings, "alpha", 0.0, InputValueError),
-    (DescentSettings, "eps", 1e-5, InputValueError), (DescentSettings, "max_iters", 2.5, InputTypeError),
-    (DescentSettings, "escape", "yes", InputTypeError), (DescentSettings, "stuck_progress", 2.0, InputValueError),
-    (DescentSettings, "backend", "gpu", InputValueError),
-])
+@pytest.mark.parametrize(
+    ("cls", "key", "value", "error"),
+    [
+        (Gains, "zeta", (1.0, -1.0), InputValueError),
+        (Gains, "eta", "big", InputTypeError),
+        (Gains, "rho0", 0.0, InputValueError),
+        (Gains, "rho0", [[0.1, 0.2]], InputValueError),
+        (Gains, "rho0", [0.1, [0.2, 0.3]], InputValueError),
+        (Gains, "control_points", "body", InputValueError),
+        (Gains, "switch_distance", -1.0, InputValueError),
+        (DescentSettings, "alpha", 0.0, InputValueError),
+        (DescentSettings, "eps", 1e-5, InputValueError),
+        (DescentSettings, "max_iters", 2.5, InputTypeError),
+        (DescentSettings, "escape", "yes", InputTypeError),
+        (DescentSettings, "stuck_progress", 2.0, InputValueError),
+        (DescentSettings, "backend", "gpu", InputValueError),
+    ],
+)
 def test_a_bad_setting_is_refused_by_name(cls, key, value, error):
     with pytest.raises(error, match=key):
         cls(**{key: value})
@@ -175,4 +219,10 @@ def test_settings_are_frozen_and_keyword_names_are_plans():
     with pytest.raises(AttributeError):
         Gains().zeta = (1.0, 1.0)
     assert set(GAIN_KEYS) | set(DESCENT_KEYS) == set(inspect.signature(planner.plan).parameters) - {
-        "start", "goal", "obstacles", "arm", "gains", "descent"}
+        "start",
+        "goal",
+        "obstacles",
+        "arm",
+        "gains",
+        "descent",
+    }

@@ -43,6 +43,7 @@ SITE = ROOT / "_build" / "html"
 COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))  # the site's notebook pages
 NOTEBOOKS = COURSE + sorted((ROOT / "solutions").glob("*.ipynb"))
 
+
 def first_code_cell(path):
     return next(c for c in nbformat.read(str(path), as_version=4).cells if c.cell_type == "code")
 
@@ -56,12 +57,18 @@ def test_links_follow_the_repository_setting(monkeypatch):
     """A fork's URL gives the fork's links (the expected strings are Binder's and Colab's URL schemes)."""
     monkeypatch.setattr(links, "repository_url", lambda: "https://github.com/a-teacher/scara-fork")
     assert links.github_owner_and_name() == ("a-teacher", "scara-fork")
-    assert (links.binder_url("notebooks/04_attractive_field.ipynb")
-            == "https://mybinder.org/v2/gh/a-teacher/scara-fork/HEAD?labpath=notebooks%2F04_attractive_field.ipynb")
-    assert (links.binder_url(Path("notebooks") / "09_explorer.ipynb", voila=True)
-            == "https://mybinder.org/v2/gh/a-teacher/scara-fork/HEAD?urlpath=voila%2Frender%2Fnotebooks%2F09_explorer.ipynb")
-    assert (links.colab_url("notebooks/01 intro.ipynb", branch="spring-2027")
-            == "https://colab.research.google.com/github/a-teacher/scara-fork/blob/spring-2027/notebooks/01%20intro.ipynb")
+    assert (
+        links.binder_url("notebooks/04_attractive_field.ipynb")
+        == "https://mybinder.org/v2/gh/a-teacher/scara-fork/HEAD?labpath=notebooks%2F04_attractive_field.ipynb"
+    )
+    assert (
+        links.binder_url(Path("notebooks") / "09_explorer.ipynb", voila=True)
+        == "https://mybinder.org/v2/gh/a-teacher/scara-fork/HEAD?urlpath=voila%2Frender%2Fnotebooks%2F09_explorer.ipynb"
+    )
+    assert (
+        links.colab_url("notebooks/01 intro.ipynb", branch="spring-2027")
+        == "https://colab.research.google.com/github/a-teacher/scara-fork/blob/spring-2027/notebooks/01%20intro.ipynb"
+    )
 
 
 @pytest.mark.parametrize("bad", ["/etc/passwd", "../x.ipynb", "notebooks//x.ipynb", "notebooks\\x.ipynb", ""])
@@ -136,11 +143,13 @@ def run_install_cell(tmp_path, missing):
     from nbclient import NotebookClient
 
     source = first_code_cell(NOTEBOOKS[0]).source  # the same in every notebook (tests/test_notebooks.py)
-    nb = nbformat.v4.new_notebook(cells=[
-        nbformat.v4.new_code_cell(RECORD_PIP.format(missing=missing)),
-        nbformat.v4.new_code_cell(source),
-        nbformat.v4.new_code_cell("print(repr(pip_calls), found_here)"),
-    ])
+    nb = nbformat.v4.new_notebook(
+        cells=[
+            nbformat.v4.new_code_cell(RECORD_PIP.format(missing=missing)),
+            nbformat.v4.new_code_cell(source),
+            nbformat.v4.new_code_cell("print(repr(pip_calls), found_here)"),
+        ]
+    )
     NotebookClient(nb, timeout=120, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     calls, found_here = nb.cells[2].outputs[0]["text"].strip().rsplit(" ", 1)
     return ast.literal_eval(calls), found_here == "True", nb.cells[1].outputs
@@ -178,19 +187,39 @@ def build_small_site(folder, notebooks):
     (folder / "assignments").mkdir()
     nbformat.write(nbformat.v4.new_notebook(), str(folder / "assignments" / "a.ipynb"))  # a file, not a page
     for name, cells in notebooks.items():
-        nb = nbformat.v4.new_notebook(cells=cells, metadata={"kernelspec": {
-            "name": "python3", "display_name": "Python 3", "language": "python"}})
+        nb = nbformat.v4.new_notebook(
+            cells=cells, metadata={"kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"}}
+        )
         nbformat.write(nb, str(folder / "notebooks" / name))
-    return subprocess.run([sys.executable, "-m", "sphinx", "-b", "html", "-q", "-c", str(ROOT / "site"), str(folder),
-                           str(folder / "_build" / "html")], cwd=folder, capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "sphinx",
+            "-b",
+            "html",
+            "-q",
+            "-c",
+            str(ROOT / "site"),
+            str(folder),
+            str(folder / "_build" / "html"),
+        ],
+        cwd=folder,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 @pytest.mark.timeout(300)
 def test_the_site_opens_at_start_here_and_lists_the_pages_that_exist(tmp_path):
-    result = build_small_site(tmp_path, {
-        "00_start_here.ipynb": [nbformat.v4.new_markdown_cell("# Start here"), nbformat.v4.new_code_cell("1 + 1")],
-        "glossary.ipynb": [nbformat.v4.new_markdown_cell("# Glossary")],
-    })
+    result = build_small_site(
+        tmp_path,
+        {
+            "00_start_here.ipynb": [nbformat.v4.new_markdown_cell("# Start here"), nbformat.v4.new_code_cell("1 + 1")],
+            "glossary.ipynb": [nbformat.v4.new_markdown_cell("# Glossary")],
+        },
+    )
     assert result.returncode == 0, result.stderr[-3000:]
     out = tmp_path / "_build" / "html"
     assert 'content="0; url=notebooks/00_start_here.html"' in (out / "index.html").read_text()
@@ -203,8 +232,15 @@ def test_the_site_opens_at_start_here_and_lists_the_pages_that_exist(tmp_path):
 
 @pytest.mark.timeout(300)
 def test_the_build_fails_on_a_cell_that_raises(tmp_path):
-    result = build_small_site(tmp_path, {"01_broken.ipynb": [
-        nbformat.v4.new_markdown_cell("# Broken"), nbformat.v4.new_code_cell("raise ValueError('broken on purpose')")]})
+    result = build_small_site(
+        tmp_path,
+        {
+            "01_broken.ipynb": [
+                nbformat.v4.new_markdown_cell("# Broken"),
+                nbformat.v4.new_code_cell("raise ValueError('broken on purpose')"),
+            ]
+        },
+    )
     assert result.returncode != 0
     assert "broken on purpose" in result.stdout + result.stderr
     assert not (tmp_path / "_build" / "html" / "index.html").exists()
@@ -217,17 +253,32 @@ def test_the_build_fails_on_a_cell_that_raises(tmp_path):
 CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if os.access("/usr/bin/chromium", os.X_OK) else None)
 #: Headless and quiet; every host name but loopback fails to resolve, and the page's own requests
 #: are also routed through the test, which blocks and records each one that is not to the site.
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--disable-dev-shm-usage", "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
-                 # WebGL for the live explorer and the replays, by SwiftShader (no GPU)
-                 "--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
+CHROMIUM_ARGS = [
+    "--headless",
+    "--no-sandbox",
+    "--disable-gpu",
+    "--disable-quic",
+    "--no-first-run",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--disable-dev-shm-usage",
+    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+    # WebGL for the live explorer and the replays, by SwiftShader (no GPU)
+    "--enable-unsafe-swiftshader",
+    "--use-angle=swiftshader",
+]
 PAGE_TIMEOUT_MS = 60_000
 #: A page's HTML (embedded animations included) stays below this: a phone on a school's network loads it.
 PAGE_BUDGET_BYTES = 4_000_000
 #: Pages worth looking at (saved as screenshots when they exist).
-SHOTS = ("README", "notebooks/00_start_here", "notebooks/01_forward_kinematics", "notebooks/05_repulsive_field",
-         "notebooks/09_explorer")
+SHOTS = (
+    "README",
+    "notebooks/00_start_here",
+    "notebooks/01_forward_kinematics",
+    "notebooks/05_repulsive_field",
+    "notebooks/09_explorer",
+)
 
 
 def site_command():
@@ -243,8 +294,9 @@ def built_site():
     needs_the_site_extra()
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
     start = time.monotonic()
-    result = subprocess.run(["bash", "-c", site_command()], cwd=ROOT, env=env, capture_output=True, text=True,
-                            timeout=900)
+    result = subprocess.run(
+        ["bash", "-c", site_command()], cwd=ROOT, env=env, capture_output=True, text=True, timeout=900
+    )
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-5000:]
     assert (SITE / "index.html").is_file()
     print(f"\n[site] built in {time.monotonic() - start:.0f} s")
@@ -259,8 +311,9 @@ class QuietHandler(http.server.SimpleHTTPRequestHandler):
 @pytest.fixture(scope="module")
 def site_url(built_site):
     """The built site, served on a free loopback port from a thread of this process."""
-    server = http.server.ThreadingHTTPServer(("127.0.0.1", 0),
-                                             functools.partial(QuietHandler, directory=str(built_site)))
+    server = http.server.ThreadingHTTPServer(
+        ("127.0.0.1", 0), functools.partial(QuietHandler, directory=str(built_site))
+    )
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
     try:
@@ -274,12 +327,18 @@ def site_url(built_site):
 def browser(tmp_path_factory):
     if CHROMIUM is None:
         pytest.skip("Chromium is not installed (Debian: apt-get install chromium); the browser tests need it")
-    sync_api = pytest.importorskip("playwright.sync_api",
-                                   reason="playwright is not installed: pip install -e '.[test]'")
+    sync_api = pytest.importorskip(
+        "playwright.sync_api", reason="playwright is not installed: pip install -e '.[test]'"
+    )
     with sync_api.sync_playwright() as pw:
         context = pw.chromium.launch_persistent_context(
-            str(tmp_path_factory.mktemp("chromium-profile")), executable_path=CHROMIUM, headless=True,
-            args=CHROMIUM_ARGS, viewport={"width": 1280, "height": 900}, timeout=PAGE_TIMEOUT_MS)
+            str(tmp_path_factory.mktemp("chromium-profile")),
+            executable_path=CHROMIUM,
+            headless=True,
+            args=CHROMIUM_ARGS,
+            viewport={"width": 1280, "height": 900},
+            timeout=PAGE_TIMEOUT_MS,
+        )
         context.set_default_timeout(PAGE_TIMEOUT_MS)
         try:
             yield context
@@ -296,8 +355,13 @@ def widget_cells_in(path):
     """Cells that display a kernel widget, shown as stills: the sliders' ``interactive_output`` and the
     matplotlib explorer (the live explorer and the replays run in the page itself, without a still)."""
     cells = nbformat.read(str(path), as_version=4).cells
-    return sum(1 for c in cells if c.cell_type == "code" and "live_explorer(" not in c.source
-               and ("interactive_output(" in c.source or c.source.strip().splitlines()[-1:] == ["explorer"]))
+    return sum(
+        1
+        for c in cells
+        if c.cell_type == "code"
+        and "live_explorer(" not in c.source
+        and ("interactive_output(" in c.source or c.source.strip().splitlines()[-1:] == ["explorer"])
+    )
 
 
 #: Raw Markdown of a table (its rule line, ``| --- | ---: |``) in a page's text: a table printed, not rendered.
@@ -376,8 +440,12 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
     browser.route("**/*", route)
     page = browser.new_page()
     # (a browser's own favicon.ico probe is not a link of the site)
-    page.on("response", lambda r: failed.append(f"{r.status} {r.url}")
-            if r.status >= 400 and not r.url.endswith("/favicon.ico") else None)
+    page.on(
+        "response",
+        lambda r: (
+            failed.append(f"{r.status} {r.url}") if r.status >= 400 and not r.url.endswith("/favicon.ico") else None
+        ),
+    )
     try:
         # the landing page: index.html opens the start-here notebook, else the README
         landing = "notebooks/00_start_here" if (ROOT / "notebooks" / "00_start_here.ipynb").exists() else "README"
@@ -400,8 +468,10 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
                 if target.endswith(".html") and target not in seen:
                     todo.append(target)
             if name.removesuffix(".html") in SHOTS:
-                page.screenshot(path=str(shots / (name.replace("/", "-").removesuffix(".html") + ".png")),
-                                full_page=name != "notebooks/01_forward_kinematics.html")
+                page.screenshot(
+                    path=str(shots / (name.replace("/", "-").removesuffix(".html") + ".png")),
+                    full_page=name != "notebooks/01_forward_kinematics.html",
+                )
 
         # every internal link resolves: its file exists, and its anchor is an id on the target page
         broken = []
@@ -454,8 +524,10 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
         assert not failed, "requests the site could not answer:\n" + "\n".join(failed)
         assert not outside, "requests that left the site:\n" + "\n".join(sorted(set(outside)))
         with capsys.disabled():
-            print(f"\n[site] {len(surveys)} pages visited, {sum(s['figures'] for s in surveys.values())} figures, "
-                  f"{sum(s['typeset'] for s in surveys.values())} formulas typeset; screenshots in {shots}")
+            print(
+                f"\n[site] {len(surveys)} pages visited, {sum(s['figures'] for s in surveys.values())} figures, "
+                f"{sum(s['typeset'] for s in surveys.values())} formulas typeset; screenshots in {shots}"
+            )
     finally:
         with contextlib.suppress(Exception):
             page.close()
@@ -467,8 +539,14 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
 def test_the_site_works_from_its_files_as_on_a_usb_stick(browser, built_site, tmp_path_factory):
     """``file://`` pages, no server: the landing page opens, the maths is typeset with MathJax's own fonts."""
     page, outside = browser.new_page(), []
-    page.route("**/*", lambda route: route.continue_() if route.request.url.startswith("file://")
-               else (outside.append(route.request.url), route.abort()))
+    page.route(
+        "**/*",
+        lambda route: (
+            route.continue_()
+            if route.request.url.startswith("file://")
+            else (outside.append(route.request.url), route.abort())
+        ),
+    )
     try:
         landing = "notebooks/00_start_here" if (ROOT / "notebooks" / "00_start_here.ipynb").exists() else "README"
         page.goto((built_site / "index.html").as_uri())

@@ -14,8 +14,10 @@ import scara_course
 
 PACKAGE = pathlib.Path(scara_course.__file__).parent
 # every module by its dotted name below scara_course ("planning.fields", "errors", "arm" for arm/__init__)
-MODULES = {".".join(path.relative_to(PACKAGE).with_suffix("").parts).removesuffix(".__init__"): path
-           for path in sorted(PACKAGE.rglob("*.py"))}
+MODULES = {
+    ".".join(path.relative_to(PACKAGE).with_suffix("").parts).removesuffix(".__init__"): path
+    for path in sorted(PACKAGE.rglob("*.py"))
+}
 # the loops numba compiles take plain scalars (the style guide's exception); hand-written code elsewhere
 # takes its many values by keyword
 HOT = {"arm._generated", "planning._descent"}
@@ -122,8 +124,12 @@ def test_no_import_cycle_in_the_package():
 def test_function_level_imports_of_the_package_keep_a_heavy_library_out():
     """A lazy import inside the package must be there for a reason: to keep a heavy library out
     of ``import scara_course``; otherwise it belongs at the top of the module."""
-    loaded = subprocess.run([sys.executable, "-c", "import sys, scara_course; print(' '.join(sys.modules))"],
-                            capture_output=True, text=True, check=True).stdout.split()
+    loaded = subprocess.run(
+        [sys.executable, "-c", "import sys, scara_course; print(' '.join(sys.modules))"],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
     eager = {m.partition(".")[2] for m in loaded if m.startswith("scara_course.")}
     assert not {lib for lib in HEAVY if lib in loaded}, "import scara_course loads a heavy library"
     needless = []
@@ -147,9 +153,13 @@ def _positional(function: ast.FunctionDef) -> int:
 
 @pytest.mark.parametrize("name", sorted(set(MODULES) - HOT))
 def test_no_hand_written_function_takes_more_than_six_positional_parameters(name):
-    wide = [f"{node.name} ({_positional(node)})" for node in ast.walk(_tree(name))
-            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and _positional(node) > MAX_POSITIONAL
-            and f"{name}.{node.name}" not in WIDE]
+    wide = [
+        f"{node.name} ({_positional(node)})"
+        for node in ast.walk(_tree(name))
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))
+        and _positional(node) > MAX_POSITIONAL
+        and f"{name}.{node.name}" not in WIDE
+    ]
     assert wide == []
 
 
@@ -160,10 +170,12 @@ def test_the_positional_count_sees_a_wide_function():
 
 def test_the_layout_has_the_four_kinds_and_old_paths_alias_the_new_modules():
     assert {"arm", "planning", "views", "course", "motion"} <= {n for n in MODULES if "." not in n}
-    code = ("import warnings, sys; warnings.simplefilter('error');"
-            "import scara_course, scara_course.planning.fields as new\n"
-            "try:\n import scara_course.fields\nexcept DeprecationWarning as w: print(w)\n"
-            "warnings.simplefilter('ignore'); import scara_course.fields as old; print(old is new, old.__spec__.name)")
+    code = (
+        "import warnings, sys; warnings.simplefilter('error');"
+        "import scara_course, scara_course.planning.fields as new\n"
+        "try:\n import scara_course.fields\nexcept DeprecationWarning as w: print(w)\n"
+        "warnings.simplefilter('ignore'); import scara_course.fields as old; print(old is new, old.__spec__.name)"
+    )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("\n")
     assert "moved to scara_course.planning.fields" in out[0]
     assert out[1] == "True scara_course.planning.fields"

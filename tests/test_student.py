@@ -15,7 +15,7 @@ from scara_course.planning import fields
 OBSTACLES = sc.seed_obstacles().obstacles
 
 # A student's notebook, as a script run as __main__ (so its functions are "__main__" ones, like a kernel's)
-NOTEBOOK = '''
+NOTEBOOK = """
 import numpy as np
 import scara_course as sc
 
@@ -69,7 +69,7 @@ def attractive_torque(q, goal):
         J = arm.jacobian(q, i)
         tau = tau + J.T @ attractive_force(here[i], there[i], zeta)
     return tau
-'''
+"""
 
 
 @pytest.fixture
@@ -225,14 +225,14 @@ def test_a_lambda_is_not_saved_and_says_so(here, capsys):
 
 def test_only_answers_for_the_reports_arm_are_saved(here):
     tmp_path, _ = here
-    code = textwrap.dedent('''
+    code = textwrap.dedent("""
         import math
         import numpy as np
         def fk(q, a1=0.7, a2=0.4, d1=0.5):
             t1, t2, d3 = q
             return np.array([a1 * math.cos(t1) + a2 * math.cos(t1 + t2),
                              a1 * math.sin(t1) + a2 * math.sin(t1 + t2), d1 - d3])
-    ''')
+    """)
     (tmp_path / "other.py").write_text(code)
     fk = runpy.run_path(str(tmp_path / "other.py"), run_name="__main__")["fk"]
     assert checks.check_forward_kinematics(fk, arm=sc.Scara(a1=0.7, a2=0.4, d1=0.5))
@@ -255,8 +255,17 @@ def test_an_unknown_name_is_refused():
 
 
 def test_every_exercise_name_of_the_course_is_registered():
-    names = {"forward_kinematics", "inverse_kinematics", "jacobian", "cycloidal", "attractive_force",
-             "repulsive_force", "torque", "descent_step", "segment_distance"}
+    names = {
+        "forward_kinematics",
+        "inverse_kinematics",
+        "jacobian",
+        "cycloidal",
+        "attractive_force",
+        "repulsive_force",
+        "torque",
+        "descent_step",
+        "segment_distance",
+    }
     assert names <= set(student.EXERCISES)
     for name in student.EXERCISES:
         assert name in student.__doc__
@@ -283,7 +292,8 @@ def test_notebook_10s_passing_answers_are_saved_and_carried_forward(here, capsys
     """00 says every passing answer is saved: notebook 10's three are too."""
     tmp_path, _ = here
     script = tmp_path / "notebook10.py"
-    script.write_text(textwrap.dedent('''
+    script.write_text(
+        textwrap.dedent("""
         import numpy as np
         import scara_course as sc
 
@@ -294,7 +304,8 @@ def test_notebook_10s_passing_answers_are_saved_and_carried_forward(here, capsys
         def rho0_limit(goal, obstacles):
             o = sc.Scara().origins(goal)[2:]
             return float(np.linalg.norm(o[:, None] - np.asarray(obstacles)[None], axis=-1).min())
-    '''))
+    """)
+    )
     nb = runpy.run_path(str(script), run_name="__main__")
     assert checks.check_goal_in_influence(nb["goal_in_influence"]) and checks.check_rho0_limit(nb["rho0_limit"])
     assert {"goal_in_influence", "rho0_limit"} <= set(student.saved_names())

@@ -31,14 +31,14 @@ import numpy as np
 
 # the report's arm and gains, every formula written out as a student would (no scara_course)
 RIGHT = {
-    "forward_kinematics": '''
+    "forward_kinematics": """
 def forward_kinematics(q):
     theta1, theta2, d3 = q
     return np.array([0.5 * math.cos(theta1) + 0.5 * math.cos(theta1 + theta2),
                      0.5 * math.sin(theta1) + 0.5 * math.sin(theta1 + theta2),
                      0.3 - d3])
-''',
-    "torque": '''
+""",
+    "torque": """
 def torque(q, goal, obstacles):
     def origins(q):
         theta1, theta2, d3 = q
@@ -64,12 +64,12 @@ def torque(q, goal, obstacles):
                 force = force + 0.5 * (1 / rho - 1 / 0.2) / rho**2 * (o - b) / rho
         tau = tau + j.T @ force
     return tau
-''',
-    "descent_step": '''
+""",
+    "descent_step": """
 def descent_step(q, tau, alpha):
     q, tau = np.asarray(q, dtype=float), np.asarray(tau, dtype=float)
     return q + alpha * tau / np.linalg.norm(tau)
-''',
+""",
 }
 
 # typical mistakes: each fails its check, so the library's function must run instead
@@ -81,8 +81,10 @@ WRONG = {
 
 
 def _my_scara(answers: dict[str, str]) -> str:
-    blocks = [f"# --- answer: {name}\n{textwrap.dedent(source).strip()}\n# --- end: {name}\n"
-              for name, source in answers.items()]
+    blocks = [
+        f"# --- answer: {name}\n{textwrap.dedent(source).strip()}\n# --- end: {name}\n"
+        for name, source in answers.items()
+    ]
     return HEADER + "".join(f"\n\n{block}" for block in blocks)
 
 
@@ -93,8 +95,11 @@ def _run_notebook_06(folder: pathlib.Path, monkeypatch) -> str:
     # the whole notebook runs in tests/test_notebooks.py; here only what the student-code cells need: the
     # imports, the scene, and the cells that take the saved functions (no figures, no animation)
     code = [c for c in nb.cells if c.cell_type == "code"]
-    nb.cells = code[:2] + [c for c in code[2:] if "scene = sc.seed_obstacles()" in c.source
-                           or "student.function" in c.source or "my_plan(" in c.source]
+    nb.cells = code[:2] + [
+        c
+        for c in code[2:]
+        if "scene = sc.seed_obstacles()" in c.source or "student.function" in c.source or "my_plan(" in c.source
+    ]
     assert len(nb.cells) == 5, "notebook 06 changed: pick the cells this test needs again"
     NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(folder)}}).execute()
     text = []
@@ -124,7 +129,7 @@ def test_right_answers_plan_the_report_scene(tmp_path, monkeypatch, library_step
     assert "using the library's" not in text, text
     mine, library = _steps(text)
     assert library == library_steps
-    assert abs(mine - library_steps) <= 5, text          # the student's numpy rounds differently, a few steps at most
+    assert abs(mine - library_steps) <= 5, text  # the student's numpy rounds differently, a few steps at most
 
 
 def test_wrong_answers_are_refused_and_the_library_runs(tmp_path, monkeypatch, library_steps):
@@ -135,4 +140,4 @@ def test_wrong_answers_are_refused_and_the_library_runs(tmp_path, monkeypatch, l
         assert f"using your {name}" not in text, text
     mine, library = _steps(text)
     assert library == library_steps
-    assert mine == library_steps, text                   # the library's functions: the library's plan, exactly
+    assert mine == library_steps, text  # the library's functions: the library's plan, exactly

@@ -63,10 +63,14 @@ def test_the_sweep_sees_success_and_failure(sweep):
 def test_min_body_clearance_equals_the_full_path_measure(obstacle_plan, links_plan):
     from scara_course.arm.geometry import body_distances
 
-    plans = [obstacle_plan, links_plan,
-             REPORT.replace(obstacles=[[0.898, 0.397, 0.248], [0.553, 0.226, 0.2], [-0.58, 0.4, 0.0]])
-             .plan(escape=True, max_escapes=2, max_iters=40_000),
-             REPORT.plan(max_iters=10)]
+    plans = [
+        obstacle_plan,
+        links_plan,
+        REPORT.replace(obstacles=[[0.898, 0.397, 0.248], [0.553, 0.226, 0.2], [-0.58, 0.4, 0.0]]).plan(
+            escape=True, max_escapes=2, max_iters=40_000
+        ),
+        REPORT.plan(max_iters=10),
+    ]
     assert plans[2].escapes == 2  # random walks: steps far longer than alpha
     for result in plans:
         every_row = body_distances(result.arm.body_points(result.path), result.obstacles).min()

@@ -22,36 +22,46 @@ c12, s12 = sp.cos(sym.theta1 + sym.theta2), sp.sin(sym.theta1 + sym.theta2)
 a1, a2, d1, d3 = sym.a1, sym.a2, sym.d1, sym.d3
 
 # --- the report's matrices (§1.1, §1.3), typed in by hand -------------------------------------
-REPORT_T01 = sp.Matrix([
-    [c1, -s1, 0, 0],
-    [s1, c1, 0, 0],
-    [0, 0, 1, 0],
-    [0, 0, 0, 1],
-])
-REPORT_T02 = sp.Matrix([
-    [c12, -s12, 0, a1 * c1],
-    [s12, c12, 0, a1 * s1],
-    [0, 0, 1, d1],
-    [0, 0, 0, 1],
-])
+REPORT_T01 = sp.Matrix(
+    [
+        [c1, -s1, 0, 0],
+        [s1, c1, 0, 0],
+        [0, 0, 1, 0],
+        [0, 0, 0, 1],
+    ]
+)
+REPORT_T02 = sp.Matrix(
+    [
+        [c12, -s12, 0, a1 * c1],
+        [s12, c12, 0, a1 * s1],
+        [0, 0, 1, d1],
+        [0, 0, 0, 1],
+    ]
+)
 # notebooks/report_and_errata.md, "T03 typo": the report prints "a1 sin(theta1) + a2 + sin(theta1 + theta2)"
 # in row 2, column 4
-REPORT_T03 = sp.Matrix([
-    [c12, s12, 0, a1 * c1 + a2 * c12],
-    [s12, -c12, 0, a1 * s1 + a2 * s12],
-    [0, 0, -1, d1 - d3],
-    [0, 0, 0, 1],
-])
-REPORT_J2 = sp.Matrix([
-    [-a1 * s1, 0, 0],
-    [a1 * c1, 0, 0],
-    [0, 0, 0],
-])
-REPORT_J3 = sp.Matrix([
-    [-a2 * s12 - a1 * s1, -a2 * s12, 0],
-    [a2 * c12 + a1 * c1, a2 * c12, 0],
-    [0, 0, -1],
-])
+REPORT_T03 = sp.Matrix(
+    [
+        [c12, s12, 0, a1 * c1 + a2 * c12],
+        [s12, -c12, 0, a1 * s1 + a2 * s12],
+        [0, 0, -1, d1 - d3],
+        [0, 0, 0, 1],
+    ]
+)
+REPORT_J2 = sp.Matrix(
+    [
+        [-a1 * s1, 0, 0],
+        [a1 * c1, 0, 0],
+        [0, 0, 0],
+    ]
+)
+REPORT_J3 = sp.Matrix(
+    [
+        [-a2 * s12 - a1 * s1, -a2 * s12, 0],
+        [a2 * c12 + a1 * c1, a2 * c12, 0],
+        [0, 0, -1],
+    ]
+)
 
 
 def assert_same(actual: sp.Matrix, expected: sp.Matrix):
@@ -131,8 +141,7 @@ def test_jacobians_equal_the_report():
     assert sym.jacobian(1) == sp.zeros(3, 3)
 
 
-@pytest.mark.parametrize(("i", "expected"), [(0, sp.zeros(3, 3)), (1, sp.zeros(3, 3)), (2, REPORT_J2),
-                                               (3, REPORT_J3)])
+@pytest.mark.parametrize(("i", "expected"), [(0, sp.zeros(3, 3)), (1, sp.zeros(3, 3)), (2, REPORT_J2), (3, REPORT_J3)])
 def test_the_geometric_construction_gives_the_report_jacobians(i, expected):
     # z_j x (O_i - O_j) column by column, against the report's matrices typed in above
     assert_same(sym.geometric_jacobian(i), expected)

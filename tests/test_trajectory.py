@@ -50,14 +50,17 @@ def test_standing_still():
     np.testing.assert_array_equal(cycloidal(q, q, 5), np.tile(q, (5, 1)))
 
 
-@pytest.mark.parametrize(("args", "error", "name"), [
-    (([0, 0], [0, 0, 0], 5), InputValueError, "q0"),
-    (([0, 0, 0], "end", 5), InputTypeError, "q1"),
-    (([0, 0, 0], [0, 0, math.nan], 5), InputValueError, "q1"),
-    (([0, 0, 0], [1, 1, 0.1], 1), InputValueError, "n"),
-    (([0, 0, 0], [1, 1, 0.1], 5.0), InputTypeError, "n"),
-    (([[0, 0, 0]], [1, 1, 0.1], 5), InputValueError, "q0"),
-])
+@pytest.mark.parametrize(
+    ("args", "error", "name"),
+    [
+        (([0, 0], [0, 0, 0], 5), InputValueError, "q0"),
+        (([0, 0, 0], "end", 5), InputTypeError, "q1"),
+        (([0, 0, 0], [0, 0, math.nan], 5), InputValueError, "q1"),
+        (([0, 0, 0], [1, 1, 0.1], 1), InputValueError, "n"),
+        (([0, 0, 0], [1, 1, 0.1], 5.0), InputTypeError, "n"),
+        (([[0, 0, 0]], [1, 1, 0.1], 5), InputValueError, "q0"),
+    ],
+)
 def test_bad_arguments_name_themselves(args, error, name):
     with pytest.raises(error, match=rf"^{name}\b"):
         cycloidal(*args)

@@ -54,8 +54,20 @@ def test_default_explorer_plans_the_report_scenario():
 
 
 def test_css_classes_and_slider_bounds(quick):
-    expected = {"scara-explorer", "scara-status", "scara-plot", "scara-rho0", "scara-eta", "scara-zeta2",
-                "scara-zeta3", "scara-alpha", "scara-add", "scara-remove", "scara-links", "scara-escape"}
+    expected = {
+        "scara-explorer",
+        "scara-status",
+        "scara-plot",
+        "scara-rho0",
+        "scara-eta",
+        "scara-zeta2",
+        "scara-zeta3",
+        "scara-alpha",
+        "scara-add",
+        "scara-remove",
+        "scara-links",
+        "scara-escape",
+    }
     expected |= {f"scara-obstacle-{i}-{axis}" for i in range(3) for axis in "xyz"}
     assert expected <= classes(quick)
     arm = quick.scenario.arm
@@ -89,8 +101,7 @@ def test_the_3d_panel_leaves_distances_to_the_clearance_panel(quick):
     left, right = quick.figure.axes
     assert not [t for t in left.texts if " mm (" in t.get_text()]
     assert any(line.get_label().startswith("closest approach (step") for line in left.get_lines())
-    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm (" in t.get_text()) == [
-        "b₁", "b₂", "b₃"]
+    assert sorted(t.get_text().split(":")[0] for t in right.texts if " mm (" in t.get_text()) == ["b₁", "b₂", "b₃"]
     assert right.get_ylim()[1] <= 3 * quick.rho0.value
     # the 3D panel is the wider one
     assert left.get_position(original=True).width > 1.5 * right.get_position(original=True).width
@@ -187,8 +198,9 @@ def test_an_unexpected_error_goes_to_the_status(quick, monkeypatch):
 def test_warnings_are_shown_in_the_status():
     goal = sc.seed_obstacles().goal
     near = sc.Scara().end_effector(goal) + np.array([0.05, 0.0, 0.05])
-    app = ObstacleExplorer(sc.Scenario(start=sc.seed_obstacles().start, goal=goal, obstacles=[near], alpha=1e-3,
-                                       max_iters=3000), dpi=40)
+    app = ObstacleExplorer(
+        sc.Scenario(start=sc.seed_obstacles().start, goal=goal, obstacles=[near], alpha=1e-3, max_iters=3000), dpi=40
+    )
     assert "warning:" in app.status.value and "influence" in app.status.value
     assert "scara-warn" in app.status._dom_classes
 

@@ -106,42 +106,78 @@ def render() -> str:
     parts = [HEADER + f"\nJOINT_TYPES = {tuple(sym.JOINT_TYPES)!r}\nSEGMENTS = {tuple(sym.SEGMENTS)!r}\n"]
 
     origins = sp.Matrix.vstack(*(o.T for o in sym.origins()))
-    parts.append(_array_function("origins_array", q_args + params, origins, (4, 3),
-                                 "O0..O3, shape batch + (4, 3)."))
+    parts.append(_array_function("origins_array", q_args + params, origins, (4, 3), "O0..O3, shape batch + (4, 3)."))
     frames = sp.Matrix.vstack(*sym.cumulative_transforms())
-    parts.append(_array_function("frames_array", q_args + params, frames, (16, 4),
-                                 "T_0^0..T_0^3 stacked, shape batch + (16, 4) (rows 4i..4i+3 are T_0^i)."))
+    parts.append(
+        _array_function(
+            "frames_array",
+            q_args + params,
+            frames,
+            (16, 4),
+            "T_0^0..T_0^3 stacked, shape batch + (16, 4) (rows 4i..4i+3 are T_0^i).",
+        )
+    )
     for i in range(4):
-        parts.append(_array_function(f"jacobian_{i}_array", q_args + params, sym.jacobian(i), (3, 3),
-                                     f"dO{i}/dq, shape batch + (3, 3)."))
+        parts.append(
+            _array_function(
+                f"jacobian_{i}_array", q_args + params, sym.jacobian(i), (3, 3), f"dO{i}/dq, shape batch + (3, 3)."
+            )
+        )
     segments = sym.body_segments()
     corners = [segments["column"][0], segments["column"][1], sym.origin(2), sym.wrist_top(), sym.origin(3)]
     body = sp.Matrix.vstack(*(c.T for c in corners))
-    parts.append(_array_function("body_points_array", q_args + params, body, (5, 3),
-                                 "Base, column top, O2, quill top, O3: the body polyline, batch + (5, 3)."))
+    parts.append(
+        _array_function(
+            "body_points_array",
+            q_args + params,
+            body,
+            (5, 3),
+            "Base, column top, O2, quill top, O3: the body polyline, batch + (5, 3).",
+        )
+    )
     link_args = (*q_args, sym.s, *params)
     for link in sym.SEGMENTS:
-        parts.append(_array_function(f"link_point_jacobian_{link}_array", link_args,
-                                     sym.link_point_jacobian(link), (3, 3),
-                                     f"d/dq of the point at fraction s along {link}, batch + (3, 3)."))
+        parts.append(
+            _array_function(
+                f"link_point_jacobian_{link}_array",
+                link_args,
+                sym.link_point_jacobian(link),
+                (3, 3),
+                f"d/dq of the point at fraction s along {link}, batch + (3, 3).",
+            )
+        )
 
     # scalar code for the descent loop
-    parts.append(_scalar_function(
-        "body_points_scalar", q_args + params,
-        list(segments["column"][1]) + list(sym.origin(2)) + list(sym.wrist_top()) + list(sym.origin(3)),
-        "(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3): column top, O2, quill top, O3."))
+    parts.append(
+        _scalar_function(
+            "body_points_scalar",
+            q_args + params,
+            list(segments["column"][1]) + list(sym.origin(2)) + list(sym.wrist_top()) + list(sym.origin(3)),
+            "(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3): column top, O2, quill top, O3.",
+        )
+    )
     f2 = sp.Matrix(sp.symbols("f2x f2y f2z", real=True))
     f3 = sp.Matrix(sp.symbols("f3x f3y f3z", real=True))
     tau = sym.jacobian(2).T * f2 + sym.jacobian(3).T * f3
-    parts.append(_scalar_function(
-        "origins_torque_scalar", q_args + params + tuple(f2) + tuple(f3), list(tau),
-        "J2^T F2 + J3^T F3 as a tuple (tau1, tau2, tau3)."))
+    parts.append(
+        _scalar_function(
+            "origins_torque_scalar",
+            q_args + params + tuple(f2) + tuple(f3),
+            list(tau),
+            "J2^T F2 + J3^T F3 as a tuple (tau1, tau2, tau3).",
+        )
+    )
     f = sp.Matrix(sp.symbols("fx fy fz", real=True))
     for link in MOVING_SEGMENTS:
         tau = sym.link_point_jacobian(link).T * f
-        parts.append(_scalar_function(
-            f"link_torque_{link}_scalar", link_args + tuple(f), list(tau),
-            f"J(s)^T F for a force F at fraction s along {link}."))
+        parts.append(
+            _scalar_function(
+                f"link_torque_{link}_scalar",
+                link_args + tuple(f),
+                list(tau),
+                f"J(s)^T F for a force F at fraction s along {link}.",
+            )
+        )
     parts += _shared_trig_functions(q_args, params, segments, f2, f3, f)
     parts += _goal_aware_functions()
     return "\n\n".join(parts)
@@ -154,10 +190,12 @@ def _goal_aware_functions() -> list[str]:
     doc = "of a point at offset (dx, dy, dz) from an obstacle and (ex, ey, ez) from its goal position"
     return [
         _scalar_function("goal_aware_force_scalar", args, force, f"Goal-aware repulsive force (fx, fy, fz) {doc}."),
-        _elementwise_function("goal_aware_force_array", args, force,
-                              f"goal_aware_force_scalar on arrays: (fx, fy, fz) {doc}."),
-        _elementwise_function("goal_aware_energy_array", args, [energy],
-                              f"Goal-aware repulsive energy {doc}, as a 1-tuple."),
+        _elementwise_function(
+            "goal_aware_force_array", args, force, f"goal_aware_force_scalar on arrays: (fx, fy, fz) {doc}."
+        ),
+        _elementwise_function(
+            "goal_aware_energy_array", args, [energy], f"Goal-aware repulsive energy {doc}, as a 1-tuple."
+        ),
     ]
 
 
@@ -207,7 +245,7 @@ def _joint_trig() -> dict:
         atoms |= sym.origin(i).atoms(sp.sin, sp.cos)
     names = {}
     for arg in sorted({a.args[0] for a in atoms}, key=sp.default_sort_key):
-        digits = "".join(str(v)[len("theta"):] for v in sorted(arg.free_symbols, key=str))
+        digits = "".join(str(v)[len("theta") :] for v in sorted(arg.free_symbols, key=str))
         for func, letter in ((sp.cos, "c"), (sp.sin, "s")):
             names[func(arg)] = f"{letter}{digits}"
     return names
@@ -244,22 +282,40 @@ def _shared_trig_functions(q_args, params, segments, f2, f3, f) -> list[str]:
     o2, o3 = list(sym.origin(2)), list(sym.origin(3))
     body = list(segments["column"][1]) + o2 + list(sym.wrist_top()) + o3
     parts = [
-        _scalar_function("origins_trig_scalar", q_args + params, o2 + o3 + list(names),
-                         f"(x2, y2, z2, x3, y3, z3, {trig}): O2, O3 and the trigonometry of the *_trig_scalar "
-                         "torques."),
-        _scalar_function("body_trig_scalar", q_args + params, body + list(names),
-                         f"(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, {trig}): as body_points_scalar, "
-                         "plus the trigonometry."),
+        _scalar_function(
+            "origins_trig_scalar",
+            q_args + params,
+            o2 + o3 + list(names),
+            f"(x2, y2, z2, x3, y3, z3, {trig}): O2, O3 and the trigonometry of the *_trig_scalar torques.",
+        ),
+        _scalar_function(
+            "body_trig_scalar",
+            q_args + params,
+            body + list(names),
+            f"(xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, {trig}): as body_points_scalar, plus the trigonometry.",
+        ),
     ]
     tau = sym.jacobian(2).T * f2 + sym.jacobian(3).T * f3
-    parts.append(_trig_scalar_function(
-        "origins_torque_trig_scalar", params + tuple(f2) + tuple(f3), list(tau),
-        f"origins_torque_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
+    parts.append(
+        _trig_scalar_function(
+            "origins_torque_trig_scalar",
+            params + tuple(f2) + tuple(f3),
+            list(tau),
+            f"origins_torque_scalar given ({trig}) instead of (theta1, theta2, d3).",
+            names,
+        )
+    )
     for link in MOVING_SEGMENTS:
         tau = sym.link_point_jacobian(link).T * f
-        parts.append(_trig_scalar_function(
-            f"link_torque_{link}_trig_scalar", (sym.s, *params, *f), list(tau),
-            f"link_torque_{link}_scalar given ({trig}) instead of (theta1, theta2, d3).", names))
+        parts.append(
+            _trig_scalar_function(
+                f"link_torque_{link}_trig_scalar",
+                (sym.s, *params, *f),
+                list(tau),
+                f"link_torque_{link}_scalar given ({trig}) instead of (theta1, theta2, d3).",
+                names,
+            )
+        )
     return parts
 
 

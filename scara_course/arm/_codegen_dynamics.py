@@ -14,8 +14,8 @@ import pathlib
 import sympy as sp
 
 from . import symbolic as sym
-from ._codegen import _ArrayPrinter, _cse
 from . import symbolic_dynamics as dyn
+from ._codegen import _ArrayPrinter, _cse
 
 TARGET = pathlib.Path(__file__).with_name("_generated_dynamics.py")
 

@@ -116,9 +116,7 @@ class Scara:
         object.__setattr__(self, "d3_limits", d3)
         object.__setattr__(self, "_lims", np.array([t1, t2, d3], dtype=float))
         if not isinstance(self.link_parameters, _dynamics.LinkParameters):
-            raise InputTypeError(
-                f"link_parameters must be a LinkParameters, got {type(self.link_parameters).__name__}"
-            )
+            raise InputTypeError(f"link_parameters must be a LinkParameters, got {type(self.link_parameters).__name__}")
 
     # -- geometry -------------------------------------------------------------------------
     @property
@@ -139,8 +137,10 @@ class Scara:
     @property
     def periodic(self) -> tuple[bool, bool, bool]:
         """Which joints wrap round: the revolute ones whose limits span at least a whole turn."""
-        return tuple(bool(revolute and high - low >= 2 * math.pi)
-                     for (low, high), revolute in zip(self._lims, REVOLUTE, strict=True))
+        return tuple(
+            bool(revolute and high - low >= 2 * math.pi)
+            for (low, high), revolute in zip(self._lims, REVOLUTE, strict=True)
+        )
 
     @property
     def speed_bound(self) -> float:
@@ -278,11 +278,14 @@ class Scara:
         if np.any(bad):
             k = int(np.flatnonzero(np.atleast_1d(bad))[0])
             point = np.atleast_2d(pts)[k]
-            why = "lies on the base axis" if np.atleast_1d(axis)[k] else (
-                f"is at radius {math.hypot(point[0], point[1]):.10g} from the base axis")
+            why = (
+                "lies on the base axis"
+                if np.atleast_1d(axis)[k]
+                else (f"is at radius {math.hypot(point[0], point[1]):.10g} from the base axis")
+            )
             raise UnreachableError(
-                f"p = {point.tolist()} {why}; the reachable annulus has radii "
-                f"{inner:g} <= r <= {outer:g}")
+                f"p = {point.tolist()} {why}; the reachable annulus has radii {inner:g} <= r <= {outer:g}"
+            )
         cos2 = np.clip(cos2, -1.0, 1.0)
         sin2 = np.sqrt(1.0 - cos2 * cos2) * (1.0 if elbow == "down" else -1.0)
         theta2 = np.arctan2(sin2, cos2)
@@ -336,7 +339,8 @@ class Scara:
             if not low - LIMIT_TOLERANCE <= bad[j] <= high + LIMIT_TOLERANCE:
                 raise JointLimitError(
                     f"{name} has {label} = {bad[j]:.10g}, outside its limits [{low:g}, {high:g}]"
-                    + (" (the quill's stroke, in metres)" if label == "d3" else " (radians)"))
+                    + (" (the quill's stroke, in metres)" if label == "d3" else " (radians)")
+                )
 
     def clip(self, q) -> np.ndarray:
         """Project q onto the joint-limit box (what the planner does after each step).
@@ -419,8 +423,15 @@ class Scara:
     # -- serialisation ---------------------------------------------------------------------
     def to_dict(self) -> dict:
         """A JSON-friendly mapping (infinite limits as None)."""
+
         def pair(p):
             return [None if not math.isfinite(v) else v for v in p]
-        return {"a1": self.a1, "a2": self.a2, "d1": self.d1,
-                "theta1_limits": pair(self.theta1_limits), "theta2_limits": pair(self.theta2_limits),
-                "d3_limits": pair(self.d3_limits)}
+
+        return {
+            "a1": self.a1,
+            "a2": self.a2,
+            "d1": self.d1,
+            "theta1_limits": pair(self.theta1_limits),
+            "theta2_limits": pair(self.theta2_limits),
+            "d3_limits": pair(self.d3_limits),
+        }

@@ -25,11 +25,14 @@ __all__ = ["ENV", "FILENAME", "path", "record", "saved_names"]
 
 FILENAME = "my_scara.py"
 ENV = "SCARA_COURSE_STUDENT_DIR"
-HEADER = ('"""Your answers to the scara-course exercises, saved when they passed their checks.\n\n'
-          "Edit freely: a later notebook uses an answer only if it still passes its check.\n"
-          '"""\n\nimport math\n\nimport numpy as np\n\nimport scara_course as sc\nfrom scara_course.planning import fields\n')
-_BLOCK = re.compile(r"^# --- answer: (?P<name>[A-Za-z_][A-Za-z0-9_]*)\n.*?^# --- end: (?P=name)\n",
-                    re.MULTILINE | re.DOTALL)
+HEADER = (
+    '"""Your answers to the scara-course exercises, saved when they passed their checks.\n\n'
+    "Edit freely: a later notebook uses an answer only if it still passes its check.\n"
+    '"""\n\nimport math\n\nimport numpy as np\n\nimport scara_course as sc\nfrom scara_course.planning import fields\n'
+)
+_BLOCK = re.compile(
+    r"^# --- answer: (?P<name>[A-Za-z_][A-Za-z0-9_]*)\n.*?^# --- end: (?P=name)\n", re.MULTILINE | re.DOTALL
+)
 _HEADER_NAMES = {"math": math, "np": np}
 
 
@@ -81,8 +84,11 @@ def _literal(value) -> str | None:
         if None in items and any(v is not None for v in value):
             return None
         inner = ", ".join(i for i in items)
-        return f"({inner},)" if isinstance(value, tuple) and len(items) == 1 else (
-            f"({inner})" if isinstance(value, tuple) else f"[{inner}]")
+        return (
+            f"({inner},)"
+            if isinstance(value, tuple) and len(items) == 1
+            else (f"({inner})" if isinstance(value, tuple) else f"[{inner}]")
+        )
     if isinstance(value, np.ndarray) and value.size <= 1000 and value.dtype.kind in "biuf":
         return f"np.array({value.tolist()!r})"
     return None
@@ -133,19 +139,25 @@ def _dependencies(func, own_name: str, seen: set[str], saved: set[str] = frozens
             imports.append(line)
         elif isinstance(value, Scara):
             default = Scara(a1=value.a1, a2=value.a2, d1=value.d1)
-            keywords = [f"{key}={getattr(value, key)!r}" for key in ("a1", "a2", "d1")
-                        if getattr(value, key) != getattr(Scara(), key)]
-            keywords += [f"{key}={_literal(getattr(value, key))}"
-                         for key in ("theta1_limits", "theta2_limits", "d3_limits")
-                         if getattr(value, key) != getattr(default, key)]
+            keywords = [
+                f"{key}={getattr(value, key)!r}"
+                for key in ("a1", "a2", "d1")
+                if getattr(value, key) != getattr(Scara(), key)
+            ]
+            keywords += [
+                f"{key}={_literal(getattr(value, key))}"
+                for key in ("theta1_limits", "theta2_limits", "d3_limits")
+                if getattr(value, key) != getattr(default, key)
+            ]
             definitions.append(f"{name} = sc.Scara({', '.join(keywords)})")
         elif isinstance(value, types.FunctionType) and value.__code__.co_name != "<lambda>" and _source(value):
             sub_imports, sub_definitions, sub_notes = _dependencies(value, name, seen, saved)
             imports += sub_imports
             definitions += sub_definitions
             notes += sub_notes
-            definitions.append(_source(value).rstrip("\n") + ("" if value.__name__ == name
-                                                               else f"\n{name} = {value.__name__}"))
+            definitions.append(
+                _source(value).rstrip("\n") + ("" if value.__name__ == name else f"\n{name} = {value.__name__}")
+            )
         elif (text := _literal(value)) is not None:
             definitions.append(f"{name} = {text}")
         else:
@@ -253,5 +265,3 @@ def _load(file: pathlib.Path) -> tuple[dict, dict[str, str]]:
             where = f"line {line}" if line is not None else "my_scara.py"
             broken[block or where] = f"{what} ({where})" if block else what
     return namespace, broken
-
-

@@ -120,8 +120,11 @@ class Question:
     def cached(self) -> dict[str, object]:
         """Refused functions behind functools.cache: a cache hit runs no Python code, so it is counted."""
         found = {_label(dotted): dotted for dotted in self.refuses if _code_or_none(dotted) is not None}
-        return {label: value for label, value in ((k, _resolve(d)) for k, d in found.items())
-                if hasattr(value, "cache_info")}
+        return {
+            label: value
+            for label, value in ((k, _resolve(d)) for k, d in found.items())
+            if hasattr(value, "cache_info")
+        }
 
     def message(self, label: str) -> str:
         return f"your answer calls {label}: {self.advice}"
@@ -188,6 +191,8 @@ def call_answer(question: Question, func, *args, **kwargs):
     if running.refused is not None:
         raise LibraryAnswerError(question.message(running.refused))
     if removed:
-        raise LibraryAnswerError("your answer switched off the check's guard (sys.setprofile): "
-                                 "leave the profiler alone and write the answer yourself")
+        raise LibraryAnswerError(
+            "your answer switched off the check's guard (sys.setprofile): "
+            "leave the profiler alone and write the answer yourself"
+        )
     return result

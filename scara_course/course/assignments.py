@@ -47,8 +47,10 @@ def _nbgrader():
         import nbgrader.converters
         import nbgrader.preprocessors
     except ImportError as exc:
-        raise ImportError(f"making student versions needs nbgrader, which is not installed ({exc}); "
-                          f"install the instructor extra: {INSTRUCTOR_EXTRA}") from exc
+        raise ImportError(
+            f"making student versions needs nbgrader, which is not installed ({exc}); "
+            f"install the instructor extra: {INSTRUCTOR_EXTRA}"
+        ) from exc
     return nbgrader
 
 
@@ -229,6 +231,7 @@ def count_calls(namespace: dict, name: str):
 # They subclass nbgrader's base class, so they are built on first lookup (module __getattr__):
 # importing this module must not need nbgrader.
 
+
 def _limit_output_size():
     from nbformat.notebooknode import NotebookNode
     from nbgrader.preprocessors.base import NbGraderPreprocessor
@@ -252,13 +255,21 @@ def _limit_output_size():
             if cell.cell_type != "code" or self.max_bytes < 0 or size <= self.max_bytes:
                 return cell, resources
             text = "".join(out.text for out in streams)
-            cut = NotebookNode(output_type="stream", name="stdout",
-                               text=f"{text[:self.keep]}\n... {size - 2 * self.keep:,} characters cut ...\n"
-                                    f"{text[-self.keep:]}")
-            message = (f"this cell printed {size:,} characters, more than the {self.max_bytes:,} allowed; "
-                       "remove the print calls from your answer")
-            error = NotebookNode(output_type="error", ename="OutputLimitError", evalue=message,
-                                 traceback=[f"OutputLimitError: {message}"])
+            cut = NotebookNode(
+                output_type="stream",
+                name="stdout",
+                text=f"{text[: self.keep]}\n... {size - 2 * self.keep:,} characters cut ...\n{text[-self.keep :]}",
+            )
+            message = (
+                f"this cell printed {size:,} characters, more than the {self.max_bytes:,} allowed; "
+                "remove the print calls from your answer"
+            )
+            error = NotebookNode(
+                output_type="error",
+                ename="OutputLimitError",
+                evalue=message,
+                traceback=[f"OutputLimitError: {message}"],
+            )
             others = [out for out in cell.outputs if out.get("output_type") != "stream"]
             cell.outputs = [cut, *others, error] if self._grade(cell) else [cut, *others]
             return cell, resources
@@ -281,8 +292,10 @@ def _display_data_priority():
     from nbgrader.preprocessors.base import NbGraderPreprocessor
     from traitlets import List
 
-    return List(NbGraderPreprocessor.class_traits()["display_data_priority"].default(),
-                help="output types in order of preference (set by nbconvert's HTML exporter)").tag(config=True)
+    return List(
+        NbGraderPreprocessor.class_traits()["display_data_priority"].default(),
+        help="output types in order of preference (set by nbconvert's HTML exporter)",
+    ).tag(config=True)
 
 
 def _hide_hidden_test_tracebacks():
@@ -341,8 +354,9 @@ def _save_auto_grades_written_by_hand():
         def _add_score(self, cell, resources):
             super()._add_score(cell, resources)
             if cell.cell_type == "markdown" and utils.is_solution(cell):
-                grade = self.gradebook.find_grade(cell.metadata["nbgrader"]["grade_id"], self.notebook_id,
-                                                  self.assignment_id, self.student_id)
+                grade = self.gradebook.find_grade(
+                    cell.metadata["nbgrader"]["grade_id"], self.notebook_id, self.assignment_id, self.student_id
+                )
                 if grade.manual_score is None:
                     grade.auto_score = None
                     grade.needs_manual_grade = True
@@ -351,8 +365,12 @@ def _save_auto_grades_written_by_hand():
     return SaveAutoGradesWrittenByHand
 
 
-_LAZY = {"LimitOutputSize": _limit_output_size, "HideHiddenTestTracebacks": _hide_hidden_test_tracebacks,
-         "ClearHiddenTests": _clear_hidden_tests, "SaveAutoGradesWrittenByHand": _save_auto_grades_written_by_hand}
+_LAZY = {
+    "LimitOutputSize": _limit_output_size,
+    "HideHiddenTestTracebacks": _hide_hidden_test_tracebacks,
+    "ClearHiddenTests": _clear_hidden_tests,
+    "SaveAutoGradesWrittenByHand": _save_auto_grades_written_by_hand,
+}
 
 
 def __getattr__(name: str):

@@ -65,8 +65,10 @@ def github_owner_and_name() -> tuple[str, str]:
     url = repository_url()
     found = re.fullmatch(r"https://github\.com/([A-Za-z0-9_.-]+)/([A-Za-z0-9_.-]+?)(?:\.git)?", url)
     if not found:
-        raise InputValueError(f"the Repository URL {url!r} is not https://github.com/<owner>/<name>; "
-                              "Binder and Colab links need a GitHub repository")
+        raise InputValueError(
+            f"the Repository URL {url!r} is not https://github.com/<owner>/<name>; "
+            "Binder and Colab links need a GitHub repository"
+        )
     return found.group(1), found.group(2)
 
 
@@ -78,8 +80,10 @@ def _repository_path(path) -> str:
         raise InputTypeError(f"path must be a str or a path inside the repository, not {type(path).__name__}")
     parts = path.split("/")
     if not path or path.startswith("/") or "\\" in path or any(p in ("", ".", "..") for p in parts):
-        raise InputValueError(f"path must be a relative path inside the repository such as "
-                              f"'notebooks/01_forward_kinematics.ipynb', not {path!r}")
+        raise InputValueError(
+            f"path must be a relative path inside the repository such as "
+            f"'notebooks/01_forward_kinematics.ipynb', not {path!r}"
+        )
     return path
 
 
@@ -133,8 +137,9 @@ def colab_url(path, *, branch: str = DEFAULT_BRANCH) -> str:
 NBGITPULLER_TARGETS = {"lab": "lab/tree", "voila": "voila/render"}
 
 
-def nbgitpuller_url(hub_url: str, notebook: str = "notebooks/00_start_here.ipynb", *, to: str = "lab",
-                    branch: str | None = None) -> str:
+def nbgitpuller_url(
+    hub_url: str, notebook: str = "notebooks/00_start_here.ipynb", *, to: str = "lab", branch: str | None = None
+) -> str:
     """An nbgitpuller link: log in to the hub, pull the course into the home, open one notebook.
 
     The link is ``<hub>/hub/user-redirect/git-pull?repo=...&urlpath=...`` for the course's
@@ -187,8 +192,9 @@ def _hub_base(hub_url: str) -> str:
     if split.scheme not in ("http", "https") or not split.hostname:
         raise InputValueError(f"hub_url must be an http:// or https:// address with a host, got {hub_url!r}")
     if any(c.isspace() for c in text) or split.query or split.fragment or split.username or split.password:
-        raise InputValueError(f"hub_url must be the hub's address alone (no spaces, query, fragment or login), "
-                              f"got {hub_url!r}")
+        raise InputValueError(
+            f"hub_url must be the hub's address alone (no spaces, query, fragment or login), got {hub_url!r}"
+        )
     path = split.path.rstrip("/")
     if re.search(r"/(hub|user|user-redirect)(/|$)", path + "/"):
         raise InputValueError(f"hub_url must be the hub's base address, without /hub/... or /user/..., got {hub_url!r}")

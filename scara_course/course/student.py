@@ -45,8 +45,8 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 
-from ..errors import InputValueError
 from ..arm.geometry import SEGMENTS
+from ..errors import InputValueError
 from ..planning.scenarios import seed_obstacles
 from . import checks
 from ._answers import ENV, FILENAME, _blocks, _global_names, _load, path, record, saved_names
@@ -67,6 +67,7 @@ class Exercise:
 def _check(name: str, **kwargs) -> Callable:
     def run(func):
         return getattr(checks, name)(func, **kwargs)
+
     return run
 
 
@@ -76,26 +77,29 @@ def _torque_check(func):
 
 
 EXERCISES: dict[str, Exercise] = {
-    "forward_kinematics": Exercise("forward_kinematics(q) -> O3, shape (3,)", "01",
-                                   _check("check_forward_kinematics")),
+    "forward_kinematics": Exercise("forward_kinematics(q) -> O3, shape (3,)", "01", _check("check_forward_kinematics")),
     "cycloidal": Exercise("cycloidal(q0, q1, n) -> q, shape (n, 3)", "01", _check("check_cycloidal")),
-    "inverse_kinematics": Exercise('inverse_kinematics(p, elbow="down") -> q, shape (3,)', "02",
-                                   _check("check_inverse_kinematics")),
+    "inverse_kinematics": Exercise(
+        'inverse_kinematics(p, elbow="down") -> q, shape (3,)', "02", _check("check_inverse_kinematics")
+    ),
     "jacobian": Exercise("jacobian(q) -> J3, shape (3, 3)", "03", _check("check_jacobian", origin=3)),
     "jacobian2": Exercise("jacobian2(q) -> J2, shape (3, 3)", "03", _check("check_jacobian", origin=2)),
-    **{f"link_point_jacobian_{link}": Exercise(f"link_point_jacobian_{link}(q, s) -> J, shape (3, 3)", "03",
-                                               _check("check_link_point_jacobian", link=link))
-       for link in SEGMENTS},
-    "attractive_force": Exercise("attractive_force(o, o_goal, zeta) -> F, shape (3,)", "04",
-                                 _check("check_attractive_force")),
+    **{
+        f"link_point_jacobian_{link}": Exercise(
+            f"link_point_jacobian_{link}(q, s) -> J, shape (3, 3)", "03", _check("check_link_point_jacobian", link=link)
+        )
+        for link in SEGMENTS
+    },
+    "attractive_force": Exercise(
+        "attractive_force(o, o_goal, zeta) -> F, shape (3,)", "04", _check("check_attractive_force")
+    ),
     "attractive_torque": Exercise("attractive_torque(q, goal) -> tau, shape (3,)", "04", _check("check_torque")),
-    "repulsive_force": Exercise("repulsive_force(o, b, eta, rho0) -> F, shape (3,)", "05",
-                                _check("check_repulsive_force")),
+    "repulsive_force": Exercise(
+        "repulsive_force(o, b, eta, rho0) -> F, shape (3,)", "05", _check("check_repulsive_force")
+    ),
     "torque": Exercise("torque(q, goal, obstacles) -> tau, shape (3,)", "05", _torque_check),
-    "descent_step": Exercise("descent_step(q, tau, alpha) -> q_next, shape (3,)", "06",
-                             _check("check_descent_step")),
-    "segment_distance": Exercise("segment_distance(p, a, b) -> rho, a float", "08",
-                                 _check("check_segment_distance")),
+    "descent_step": Exercise("descent_step(q, tau, alpha) -> q_next, shape (3,)", "06", _check("check_descent_step")),
+    "segment_distance": Exercise("segment_distance(p, a, b) -> rho, a float", "08", _check("check_segment_distance")),
     "goal_in_influence": Exercise(
         "goal_in_influence(goal, obstacles, rho0) -> bool", "10", _check("check_goal_in_influence")
     ),
@@ -103,8 +107,11 @@ EXERCISES: dict[str, Exercise] = {
     "goal_aware_force": Exercise(
         "goal_aware_force(o, o_goal, b, eta, rho0, goal_power) -> F, shape (3,)", "10", _check("check_goal_aware_force")
     ),
-    "plan_path": Exercise("plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000) -> path",
-                          "assignment 3", _check("check_plan_path")),
+    "plan_path": Exercise(
+        "plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000) -> path",
+        "assignment 3",
+        _check("check_plan_path"),
+    ),
 }
 
 
@@ -129,6 +136,7 @@ def function(name: str, fallback: Callable, *, verbose: bool = True) -> Callable
     """
     if name not in EXERCISES:
         raise InputValueError(f"name must be one of {', '.join(sorted(EXERCISES))}; got {name!r}")
+
     def say(text: str) -> None:
         if verbose:
             print(text)

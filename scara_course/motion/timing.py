@@ -22,8 +22,8 @@ import math
 
 import numpy as np
 
-from ..arm import geometry
 from .._validation import validate_configuration, validate_obstacles, validate_scalar
+from ..arm import geometry
 from ..errors import CollisionError, InputValueError
 
 __all__ = [

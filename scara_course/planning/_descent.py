@@ -182,8 +182,7 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
             due = min(goal_at, max_iters, progress_at, refresh_at)
 
         if links:
-            xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, c1, s1, c12, s12 = body_trig_scalar(
-                t1, t2, d3, a1, a2, d1)
+            xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3, c1, s1, c12, s12 = body_trig_scalar(t1, t2, d3, a1, a2, d1)
         else:
             x2, y2, z2, x3, y3, z3, c1, s1, c12, s12 = origins_trig_scalar(t1, t2, d3, a1, a2, d1)
 
@@ -258,24 +257,21 @@ def descend(t1, t2, d3, k, path, arm, gains, stepping, target, refresh, obstacle
                 s, rho, dx, dy, dz = _segment_push(xc, yc, zc, x2, y2, z2, bx, by, bz)
                 if 0.0 < rho <= r0:
                     c = repulsive_magnitude(rho, eta_body, r0) / rho
-                    u1, u2, u3 = link_torque_link1_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1,
-                                                               c * dx, c * dy, c * dz)
+                    u1, u2, u3 = link_torque_link1_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, c * dx, c * dy, c * dz)
                     tl1 += u1
                     tl2 += u2
                     tl3 += u3
                 s, rho, dx, dy, dz = _segment_push(x2, y2, z2, xw, yw, zw, bx, by, bz)
                 if 0.0 < rho <= r0:
                     c = repulsive_magnitude(rho, eta_body, r0) / rho
-                    u1, u2, u3 = link_torque_link2_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1,
-                                                               c * dx, c * dy, c * dz)
+                    u1, u2, u3 = link_torque_link2_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, c * dx, c * dy, c * dz)
                     tl1 += u1
                     tl2 += u2
                     tl3 += u3
                 s, rho, dx, dy, dz = _segment_push(xw, yw, zw, x3, y3, z3, bx, by, bz)
                 if 0.0 < rho <= r0:
                     c = repulsive_magnitude(rho, eta_body, r0) / rho
-                    u1, u2, u3 = link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1,
-                                                               c * dx, c * dy, c * dz)
+                    u1, u2, u3 = link_torque_quill_trig_scalar(c1, s1, c12, s12, s, a1, a2, d1, c * dx, c * dy, c * dz)
                     tl1 += u1
                     tl2 += u2
                     tl3 += u3
@@ -340,9 +336,21 @@ def descend_many(which, ks, codes, paths, arm, gains, stepping, targets, refresh
         path = paths[p]
         k = ks[p]
         i = 3 * k
-        k, code = descend(path[i], path[i + 1], path[i + 2], k, path, arm, gains, stepping, targets[p],
-                          refreshes[p], (obs_x[lo:hi], obs_y[lo:hi], obs_z[lo:hi], obs_rho0[lo:hi]), hi - lo,
-                          active)
+        k, code = descend(
+            path[i],
+            path[i + 1],
+            path[i + 2],
+            k,
+            path,
+            arm,
+            gains,
+            stepping,
+            targets[p],
+            refreshes[p],
+            (obs_x[lo:hi], obs_y[lo:hi], obs_z[lo:hi], obs_rho0[lo:hi]),
+            hi - lo,
+            active,
+        )
         ks[p] = k
         codes[p] = code
 
@@ -401,8 +409,16 @@ def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
     lims = arm.limits
     arm_tuple = (float(arm.a1), float(arm.a2), float(arm.d1), *(float(v) for v in lims.ravel()))
     switch = INF if first.switch_distance is None else float(first.switch_distance)
-    gains = (float(first.zeta[0]), float(first.zeta[1]), switch, float(first.eta[0]), float(first.eta[1]),
-             float(first.eta_body), first.control_points == "links", float(first.goal_power))
+    gains = (
+        float(first.zeta[0]),
+        float(first.zeta[1]),
+        switch,
+        float(first.eta[0]),
+        float(first.eta[1]),
+        float(first.eta_body),
+        first.control_points == "links",
+        float(first.goal_power),
+    )
     alpha = settings.alpha
     stepping = (alpha, settings.tolerance, int(settings.max_iters), int(settings.stuck_window), settings.min_progress)
     targets, refreshes = [], []
@@ -425,9 +441,16 @@ def kernel_inputs(fields, settings, compiled: bool) -> KernelInputs:
     columns = ([row[0] for row in packed], [row[1] for row in packed], [row[2] for row in packed], radii)
     active = [0] * max(max(counts), 1)
     if compiled:
-        return KernelInputs(arm_tuple, gains, stepping, np.array(targets, dtype=np.float64).reshape(-1, 10),
-                            np.array(refreshes, dtype=np.int64), tuple(np.array(c, dtype=np.float64) for c in columns),
-                            np.array(starts, dtype=np.int64), np.array(active, dtype=np.int64))
+        return KernelInputs(
+            arm_tuple,
+            gains,
+            stepping,
+            np.array(targets, dtype=np.float64).reshape(-1, 10),
+            np.array(refreshes, dtype=np.int64),
+            tuple(np.array(c, dtype=np.float64) for c in columns),
+            np.array(starts, dtype=np.int64),
+            np.array(active, dtype=np.int64),
+        )
     return KernelInputs(arm_tuple, gains, stepping, targets, refreshes, columns, starts, active)
 
 

@@ -41,7 +41,8 @@ def validate_collision(field_: Field, q: np.ndarray, name: str, contact: float) 
         part = SEGMENT_LABELS[int(seg[:, b].argmin())]
         raise CollisionError(
             f"{name} puts the arm's {part} at {near[b]:.3g} m from obstacle b{b + 1} at "
-            f"{field_.obstacles[b].tolist()} (contact distance {contact:g} m): {name} is in collision")
+            f"{field_.obstacles[b].tolist()} (contact distance {contact:g} m): {name} is in collision"
+        )
 
 
 def goal_influence(field_: Field) -> tuple[str, ...]:
@@ -51,8 +52,9 @@ def goal_influence(field_: Field) -> tuple[str, ...]:
         return ()
     found = []
     # goal-aware repulsion vanishes at the goal (with its gradient): O2 and O3 there leave it a minimum
-    origins = () if field_.repulsion == "goal-aware" else (("O2", field_.goal_origins[0]),
-                                                           ("O3", field_.goal_origins[1]))
+    origins = (
+        () if field_.repulsion == "goal-aware" else (("O2", field_.goal_origins[0]), ("O3", field_.goal_origins[1]))
+    )
     for label, point in origins:
         dist = np.linalg.norm(point - obstacles, axis=-1)
         for b in np.flatnonzero(dist <= rho0):
@@ -77,16 +79,20 @@ def _kernel(backend: str, goal_aware: bool = False):
                 if backend == "numba":
                     raise
                 # "auto" promises a plan: a numba that cannot compile the loop is a numba not there
-                warnings.warn(f"{_fast.unavailable_reason()}; planning in pure Python instead", UserWarning,
-                              stacklevel=_caller_stacklevel())
+                warnings.warn(
+                    f"{_fast.unavailable_reason()}; planning in pure Python instead",
+                    UserWarning,
+                    stacklevel=_caller_stacklevel(),
+                )
         if backend == "numba":
-            raise InputValueError(f"backend='numba' needs numba, which is not available here "
-                                  f"({_fast.unavailable_reason()}): pip install 'scara-course[fast]'")
+            raise InputValueError(
+                f"backend='numba' needs numba, which is not available here "
+                f"({_fast.unavailable_reason()}): pip install 'scara-course[fast]'"
+            )
     return "python", _descent.variant(goal_aware)
 
 
-def _random_walk(field_: Field, q: np.ndarray, descent: DescentSettings, rng: np.random.Generator,
-                 steps_left: int):
+def _random_walk(field_: Field, q: np.ndarray, descent: DescentSettings, rng: np.random.Generator, steps_left: int):
     """A seeded random walk from q that stays within the limits and out of collision."""
     arm, obstacles = field_.arm, field_.obstacles
     size, contact = descent.walk_size, descent.contact
@@ -106,8 +112,7 @@ def _random_walk(field_: Field, q: np.ndarray, descent: DescentSettings, rng: np
     return walk
 
 
-def run(fields: list[Field], descent: DescentSettings, starts: list, influences: list, *,
-        progress=None) -> list[Plan]:
+def run(fields: list[Field], descent: DescentSettings, starts: list, influences: list, *, progress=None) -> list[Plan]:
     """Descend (and escape) from checked starts; the common core of plan() and plan_many().
 
     Parameters
@@ -153,8 +158,9 @@ def run(fields: list[Field], descent: DescentSettings, starts: list, influences:
             again = []
             for p in which:
                 k = int(ks[p])
-                if not (int(codes[p]) in _STUCK and descent.escape and escapes[p] < descent.max_escapes
-                        and k < max_iters):
+                if not (
+                    int(codes[p]) in _STUCK and descent.escape and escapes[p] < descent.max_escapes and k < max_iters
+                ):
                     continue
                 if rngs[p] is None:  # each problem walks with its own generator, seeded as plan() seeds it
                     rngs[p] = np.random.default_rng(descent.seed)
@@ -188,7 +194,17 @@ def run(fields: list[Field], descent: DescentSettings, starts: list, influences:
             status = "max_iterations"
         else:
             status = "goal_in_influence" if influences[i] else "local_minimum"
-        plans.append(Plan(path=rows[i], status=status, field=field_,
-                          settings={**record, "control_points": field_.control_points}, elapsed=elapsed,
-                          goal_in_influence=influences[i], backend=name, escapes=escapes_made, escape_rows=made_at))
+        plans.append(
+            Plan(
+                path=rows[i],
+                status=status,
+                field=field_,
+                settings={**record, "control_points": field_.control_points},
+                elapsed=elapsed,
+                goal_in_influence=influences[i],
+                backend=name,
+                escapes=escapes_made,
+                escape_rows=made_at,
+            )
+        )
     return plans

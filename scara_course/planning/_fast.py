@@ -105,8 +105,7 @@ def _global_reads(code: types.CodeType):
         for i, ins in enumerate(instructions):
             if ins.opname in ("LOAD_GLOBAL", "LOAD_NAME"):
                 after = instructions[i + 1] if i + 1 < len(instructions) else None
-                attribute = after.argval if after is not None and after.opname in ("LOAD_ATTR", "LOAD_METHOD") \
-                    else None
+                attribute = after.argval if after is not None and after.opname in ("LOAD_ATTR", "LOAD_METHOD") else None
                 found.append((ins.argval, attribute))
         stack.extend(c for c in code.co_consts if isinstance(c, types.CodeType))
     return found
@@ -123,8 +122,10 @@ def _describe(value) -> str:
     name = getattr(value, "__qualname__", None) or getattr(value, "__name__", None)
     if name is not None:
         return f"{type(value).__name__}:{getattr(value, '__module__', '')}.{name}"
-    raise TypeError(f"the compiled loop reads a global of type {type(value).__name__} ({value!r}), "
-                    f"which the cache key cannot describe")
+    raise TypeError(
+        f"the compiled loop reads a global of type {type(value).__name__} ({value!r}), "
+        f"which the cache key cannot describe"
+    )
 
 
 class _Tree(types.SimpleNamespace):
@@ -165,8 +166,10 @@ def _tree(root: types.FunctionType, overrides: dict) -> _Tree:
             elif isinstance(value, types.ModuleType) and attribute is not None:
                 inner = getattr(value, attribute, None)
                 if isinstance(inner, types.FunctionType):
-                    raise TypeError(f"{func.__qualname__} calls {name}.{attribute}, a Python function reached "
-                                    f"through its module: import it by name, so that the compiled loop compiles it")
+                    raise TypeError(
+                        f"{func.__qualname__} calls {name}.{attribute}, a Python function reached "
+                        f"through its module: import it by name, so that the compiled loop compiles it"
+                    )
                 seen.append((f"{name}.{attribute}", inner if inner is not None else value))
             else:
                 seen.append((name, value))
@@ -279,9 +282,12 @@ def _compiled(goal_aware: bool = False):
     # compiles it again under its own name, and caches it
     many._cache.flush()
     variant = "goal-aware" if goal_aware else "classic"
-    warnings.warn(f"numba's cache held a compiled {variant} descent loop that disagrees with the Python loop "
-                  f"({wrong}); it was dropped from the cache and compiled again",
-                  CompiledKernelWarning, stacklevel=_caller_stacklevel())
+    warnings.warn(
+        f"numba's cache held a compiled {variant} descent loop that disagrees with the Python loop "
+        f"({wrong}); it was dropped from the cache and compiled again",
+        CompiledKernelWarning,
+        stacklevel=_caller_stacklevel(),
+    )
     many, _ = _build(numba, _variant_tree(goal_aware), key + "_recompiled", False)
     wrong = _run_canary(many, goal_aware)
     if wrong is not None:
@@ -295,15 +301,19 @@ def _compiled(goal_aware: bool = False):
 _CANARY_START = (0.3, 0.9, 0.05)
 _CANARY_GOAL = (1.2, 0.4, 0.15)
 _CANARY_OBSTACLES = ((0.45, 0.5, 0.25), (0.05, 0.75, 0.2), (0.9, 0.6, 0.1))
-_CANARY_BATCHES = ({"control_points": "origins", "switch_distance": None},
-                   {"control_points": "links", "switch_distance": 0.3})
+_CANARY_BATCHES = (
+    {"control_points": "origins", "switch_distance": None},
+    {"control_points": "links", "switch_distance": 0.3},
+)
 _CANARY_STEPS = 150
 
 
 def _canary_inputs(goal_aware: bool, batch: dict, compiled: bool):
     repulsion = "goal-aware" if goal_aware else "classic"
-    fields = [make_field(goal, _CANARY_OBSTACLES, rho0=0.35, repulsion=repulsion, **batch)
-              for goal in (_CANARY_GOAL, (0.9, 1.1, 0.2))]
+    fields = [
+        make_field(goal, _CANARY_OBSTACLES, rho0=0.35, repulsion=repulsion, **batch)
+        for goal in (_CANARY_GOAL, (0.9, 1.1, 0.2))
+    ]
     settings = DescentSettings(alpha=5e-3, max_iters=_CANARY_STEPS)
     width = 3 * (settings.max_iters + 1)
     count = len(fields)
@@ -325,8 +335,13 @@ def _canary_run(many, goal_aware: bool, compiled: bool):
     for batch in _CANARY_BATCHES:
         which, ks, codes, paths, inputs = _canary_inputs(goal_aware, batch, compiled)
         many(which, ks, codes, paths, *inputs)
-        out.append(([int(k) for k in ks], [int(c) for c in codes],
-                    [np.asarray(paths[p], dtype=float)[: 3 * (int(ks[p]) + 1)] for p in range(len(ks))]))
+        out.append(
+            (
+                [int(k) for k in ks],
+                [int(c) for c in codes],
+                [np.asarray(paths[p], dtype=float)[: 3 * (int(ks[p]) + 1)] for p in range(len(ks))],
+            )
+        )
     return out
 
 

@@ -48,8 +48,9 @@ def _obstacle_sets(obstacle_sets, n: int | None) -> list[np.ndarray]:
     if obstacle_sets is None:
         return [np.zeros((0, 3))] * (1 if n is None else n)
     if isinstance(obstacle_sets, (str, bytes)) or not hasattr(obstacle_sets, "__len__"):
-        raise InputTypeError(f"obstacle_sets must be a sequence of obstacle arrays, one per problem, "
-                             f"got {type(obstacle_sets).__name__}")
+        raise InputTypeError(
+            f"obstacle_sets must be a sequence of obstacle arrays, one per problem, got {type(obstacle_sets).__name__}"
+        )
     sets = [validate_obstacles(obs, f"obstacle_sets[{i}]") for i, obs in enumerate(obstacle_sets)]
     if n is not None and len(sets) != n:
         raise InputValueError(f"obstacle_sets has {len(sets)} entries; expected {n}, one per problem")
@@ -61,14 +62,26 @@ def _rho0_sets(rho0, sets: list[np.ndarray]) -> list:
     if isinstance(rho0, (numbers.Real, np.number)) or (isinstance(rho0, np.ndarray) and rho0.ndim == 0):
         return [rho0] * len(sets)  # make_field checks it
     if isinstance(rho0, (str, bytes)) or not hasattr(rho0, "__len__") or len(rho0) != len(sets):
-        raise InputValueError(f"rho0 must be one number, or a sequence of {len(sets)} entries (one per problem, "
-                              f"each a number or one value per obstacle), got {rho0!r}")
+        raise InputValueError(
+            f"rho0 must be one number, or a sequence of {len(sets)} entries (one per problem, "
+            f"each a number or one value per obstacle), got {rho0!r}"
+        )
     return [validate_rho0(r, len(obs), f"rho0[{i}]") for i, (r, obs) in enumerate(zip(rho0, sets, strict=True))]
 
 
 @takes_settings(Gains, DescentSettings, exclude=("rho0",))
-def plan_many(starts, goals, obstacle_sets=None, *, arm=None, rho0=None, gains: Gains | None = None,
-              descent: DescentSettings | None = None, progress=False, **settings) -> list[Plan]:
+def plan_many(
+    starts,
+    goals,
+    obstacle_sets=None,
+    *,
+    arm=None,
+    rho0=None,
+    gains: Gains | None = None,
+    descent: DescentSettings | None = None,
+    progress=False,
+    **settings,
+) -> list[Plan]:
     """Plan a batch of problems at once: one :class:`Plan` per problem, identical to :func:`plan`'s.
 
     The settings are :func:`scara_course.plan`'s, shared by all problems (each problem's escape
@@ -116,10 +129,10 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, rho0=None, gains: 
         Once, naming the problems whose goal lies inside an obstacle's influence.
     """
     # the shared gains are checked once, before any problem; rho0 is per problem (below)
-    shared, descent = settings_from(settings, gains, descent, where="plan_many()",
-                                    keys=tuple(k for k in GAIN_KEYS + DESCENT_KEYS if k != "rho0"))
-    sizes = [len(a) for a in (np.asarray(starts, dtype=object), np.asarray(goals, dtype=object))
-             if np.ndim(a) == 2]
+    shared, descent = settings_from(
+        settings, gains, descent, where="plan_many()", keys=tuple(k for k in GAIN_KEYS + DESCENT_KEYS if k != "rho0")
+    )
+    sizes = [len(a) for a in (np.asarray(starts, dtype=object), np.asarray(goals, dtype=object)) if np.ndim(a) == 2]
     if obstacle_sets is not None and hasattr(obstacle_sets, "__len__"):
         sizes.append(len(obstacle_sets))
     n = sizes[0] if sizes else None
@@ -142,10 +155,14 @@ def plan_many(starts, goals, obstacle_sets=None, *, arm=None, rho0=None, gains: 
     hit = [i for i, found in enumerate(influences) if found]
     if hit:
         listed = ", ".join(map(str, hit[:10])) + (", ..." if len(hit) > 10 else "")
-        warnings.warn(f"the goal of problem{'s' if len(hit) > 1 else ''} {listed} lies inside an obstacle's radius "
-                      f"of influence: it is no longer a minimum of the potential, so descent arrives only if the "
-                      f"minimum, moved off the goal, stays within about eps of it "
-                      f"(see Plan.goal_in_influence)", GoalInfluenceWarning, stacklevel=_caller_stacklevel())
+        warnings.warn(
+            f"the goal of problem{'s' if len(hit) > 1 else ''} {listed} lies inside an obstacle's radius "
+            f"of influence: it is no longer a minimum of the potential, so descent arrives only if the "
+            f"minimum, moved off the goal, stays within about eps of it "
+            f"(see Plan.goal_in_influence)",
+            GoalInfluenceWarning,
+            stacklevel=_caller_stacklevel(),
+        )
     bar = None
     if progress is True:
         from tqdm.auto import tqdm

@@ -73,15 +73,17 @@ def _wavefront(scenario: Scenario, seed: int, clearance: float) -> PlanResult:
 def _ompl(scenario: Scenario, seed: int, clearance: float) -> PlanResult:
     from .sampling import plan_sampling
 
-    return plan_sampling(scenario.start, scenario.goal, scenario.obstacles, arm=scenario.arm, clearance=clearance,
-                         seed=seed)
+    return plan_sampling(
+        scenario.start, scenario.goal, scenario.obstacles, arm=scenario.arm, clearance=clearance, seed=seed
+    )
 
 
 register("potential field, origins", lambda s, seed, c: s.plan(control_points="origins"))
 register("potential field, links", lambda s, seed, c: s.plan(control_points="links"))
 register("potential field, links + escape", lambda s, seed, c: s.plan(control_points="links", escape=True, seed=seed))
-register("potential field, origins + goal-aware",
-         lambda s, seed, c: s.plan(control_points="origins", repulsion="goal-aware"))
+register(
+    "potential field, origins + goal-aware", lambda s, seed, c: s.plan(control_points="origins", repulsion="goal-aware")
+)
 register("wavefront", _wavefront)
 register("OMPL RRT-Connect", _ompl)
 
@@ -108,11 +110,14 @@ def scenarios(n: int, *, seed: int = 0, clearance: float = CLEARANCE) -> list[Sc
         index = int(rng.integers(len(report.obstacles)))
         moved = report.obstacles.copy()
         moved[index, :2] = rng.uniform(-1.0, 1.0, 2)
-        near = body_clearance(report.arm, np.array([report.start, report.goal]), moved[index:index + 1]).min()
+        near = body_clearance(report.arm, np.array([report.start, report.goal]), moved[index : index + 1]).min()
         if near >= clearance:
             k += 1
-            found.append(report.replace(obstacles=moved, name=f"random {k}: b{index + 1} at "
-                                        f"({moved[index, 0]:.3f}, {moved[index, 1]:.3f})"))
+            found.append(
+                report.replace(
+                    obstacles=moved, name=f"random {k}: b{index + 1} at ({moved[index, 0]:.3f}, {moved[index, 1]:.3f})"
+                )
+            )
     return found[:n]
 
 
@@ -139,13 +144,18 @@ class Comparison:
 
     def table(self) -> str:
         """The rows as a Markdown table."""
-        lines = [f"| planner (N = {self.n}) | success rate | median planning time | median path length "
-                 "| min body clearance |", "| --- | ---: | ---: | ---: | ---: |"]
+        lines = [
+            f"| planner (N = {self.n}) | success rate | median planning time | median path length "
+            "| min body clearance |",
+            "| --- | ---: | ---: | ---: | ---: |",
+        ]
         for row in self.rows:
             length = "–" if row["median_path_length"] is None else f"{row['median_path_length']:.2f}"
             clear = "–" if row["min_body_clearance"] is None else f"{1000 * row['min_body_clearance']:.1f} mm"
-            lines.append(f"| {row['planner']} | {100 * row['success_rate']:.1f} % | "
-                         f"{1000 * row['median_time']:.0f} ms | {length} | {clear} |")
+            lines.append(
+                f"| {row['planner']} | {100 * row['success_rate']:.1f} % | "
+                f"{1000 * row['median_time']:.0f} ms | {length} | {clear} |"
+            )
         return "\n".join(lines)
 
 
@@ -162,8 +172,9 @@ def _row(name: str, runs: list) -> dict:
     }
 
 
-def compare(n: int = 12, *, seed: int = 0, planners=None, clearance: float = CLEARANCE,
-            progress: bool = False) -> Comparison:
+def compare(
+    n: int = 12, *, seed: int = 0, planners=None, clearance: float = CLEARANCE, progress: bool = False
+) -> Comparison:
     """Run planners on the first n :func:`scenarios`.
 
     Parameters
@@ -217,12 +228,16 @@ def compare(n: int = 12, *, seed: int = 0, planners=None, clearance: float = CLE
                 for name in names:
                     result = PLANNERS[name](problem, seed + k, clearance)
                     won = result.status == "converged"
-                    runs.append({
-                        "planner": name, "scenario": problem.name, "status": result.status,
-                        "time": float(result.elapsed),
-                        "path_length": path_length(result.path) if won else None,
-                        "min_body_clearance": float(min_body_clearance(result)) if won else None,
-                    })
+                    runs.append(
+                        {
+                            "planner": name,
+                            "scenario": problem.name,
+                            "status": result.status,
+                            "time": float(result.elapsed),
+                            "path_length": path_length(result.path) if won else None,
+                            "min_body_clearance": float(min_body_clearance(result)) if won else None,
+                        }
+                    )
                     if bar is not None:
                         bar.update()
     finally:

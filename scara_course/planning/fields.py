@@ -261,9 +261,16 @@ class Field:
     @property
     def gains(self) -> Gains:
         """The gains of this field as a :class:`~scara_course.planning.settings.Gains` (rho0 per obstacle)."""
-        return Gains(zeta=self.zeta, eta=self.eta, rho0=tuple(self.rho0.tolist()) if len(self.rho0) else Gains.rho0,
-                     switch_distance=self.switch_distance, control_points=self.control_points,
-                     eta_body=self.eta_body, repulsion=self.repulsion, goal_power=self.goal_power)
+        return Gains(
+            zeta=self.zeta,
+            eta=self.eta,
+            rho0=tuple(self.rho0.tolist()) if len(self.rho0) else Gains.rho0,
+            switch_distance=self.switch_distance,
+            control_points=self.control_points,
+            eta_body=self.eta_body,
+            repulsion=self.repulsion,
+            goal_power=self.goal_power,
+        )
 
     def potential(self, q: np.ndarray) -> np.ndarray:
         """Total potential at configurations q, shape (...,).
@@ -278,7 +285,7 @@ class Field:
         total = np.empty(len(flat))
         # chunks small enough for the cache (and for malloc to reuse memory instead of faulting in pages)
         for lo in range(0, len(flat), _POTENTIAL_CHUNK):
-            total[lo:lo + _POTENTIAL_CHUNK] = self._potential_chunk(flat[lo:lo + _POTENTIAL_CHUNK])
+            total[lo : lo + _POTENTIAL_CHUNK] = self._potential_chunk(flat[lo : lo + _POTENTIAL_CHUNK])
         return total.reshape(q.shape[:-1])
 
     def _potential_chunk(self, q: np.ndarray) -> np.ndarray:
@@ -315,16 +322,24 @@ class Field:
                 rho = np.sqrt(dx * dx + dy * dy + dz * dz)
                 if self.repulsion == "goal-aware":
                     inside = np.flatnonzero((rho <= rho0) & (rho > 0))
-                    total[inside] += gen.goal_aware_energy_array(dx[inside], dy[inside], dz[inside], ex[inside],
-                                                                 ey[inside], ez[inside], self.eta[k], rho0,
-                                                                 self.goal_power)[0]
+                    total[inside] += gen.goal_aware_energy_array(
+                        dx[inside],
+                        dy[inside],
+                        dz[inside],
+                        ex[inside],
+                        ey[inside],
+                        ez[inside],
+                        self.eta[k],
+                        rho0,
+                        self.goal_power,
+                    )[0]
                 else:
                     repel(rho, self.eta[k], rho0)
         if links:
             column = body_distances(body[:1, :2], self.obstacles)[0, 0]  # (M,): the column never moves
             moving = body_distances(body[:, 1:], self.obstacles)  # (n, 3, M): link 1, link 2, quill
             for b, rho0 in enumerate(self.rho0):
-                repel(column[b:b + 1], self.eta_body, rho0)
+                repel(column[b : b + 1], self.eta_body, rho0)
                 for j in range(moving.shape[1]):
                     repel(moving[:, j, b], self.eta_body, rho0)
         return total
@@ -343,8 +358,9 @@ class Field:
             o = origins[..., i, :]
             force = attractive_force(o, self.goal_origins[k], self.zeta[k], self.switch_distance)
             if self.repulsion == "goal-aware":
-                force = force + _goal_aware_force(o, self.goal_origins[k], self.obstacles, self.eta[k], self.rho0,
-                                                  self.goal_power)
+                force = force + _goal_aware_force(
+                    o, self.goal_origins[k], self.obstacles, self.eta[k], self.rho0, self.goal_power
+                )
             else:
                 force = force + repulsive_force(o, self.obstacles, self.eta[k], self.rho0)
             tau = tau + np.einsum("...ij,...i->...j", self.arm.jacobian(q, i), force)
@@ -360,8 +376,6 @@ class Field:
                 jac = self.arm._link_jacobian(np.asarray(q)[..., None, :], link, s)  # (..., M, 3, 3)
                 tau = tau + np.einsum("...mij,...mi->...j", jac, force)
         return tau
-
-
 
 
 @takes_settings(Gains)
@@ -404,8 +418,20 @@ def field_from_gains(goal, obstacles, arm, gains: Gains) -> Field:
     obstacles = validate_obstacles(obstacles)
     rho0 = validate_rho0(gains.rho0, len(obstacles))
     goal_origins = gen.origins_array(*goal, *arm.params)[2:]
-    return Field(arm, goal, goal_origins, obstacles, rho0, gains.zeta, gains.eta, gains.eta_body,
-                 gains.switch_distance, gains.control_points, gains.repulsion, gains.goal_power)
+    return Field(
+        arm,
+        goal,
+        goal_origins,
+        obstacles,
+        rho0,
+        gains.zeta,
+        gains.eta,
+        gains.eta_body,
+        gains.switch_distance,
+        gains.control_points,
+        gains.repulsion,
+        gains.goal_power,
+    )
 
 
 @takes_settings(Gains)

@@ -83,8 +83,12 @@ class WavefrontPlan(PlanResult):
 
     def to_dict(self) -> dict:
         """:meth:`PlanResult.to_dict` plus the build and query times and the repairs."""
-        return {**super().to_dict(), "build_time": self.build_time, "query_time": self.query_time,
-                "repairs": self.repairs}
+        return {
+            **super().to_dict(),
+            "build_time": self.build_time,
+            "query_time": self.query_time,
+            "repairs": self.repairs,
+        }
 
 
 def _offsets(ndim: int) -> np.ndarray:
@@ -182,8 +186,10 @@ def _descend(steps: np.ndarray, start: int, goal_q: np.ndarray, nodes: np.ndarra
 
 def _axes(arm, cells) -> tuple[tuple[np.ndarray, ...], tuple[bool, ...]]:
     """Node coordinates of each joint and which joints wrap round."""
-    axes = [-math.pi + 2 * math.pi * np.arange(n) / n if wraps else np.linspace(low, high, n)
-            for (low, high), n, wraps in zip(arm.limits, cells, arm.periodic, strict=True)]
+    axes = [
+        -math.pi + 2 * math.pi * np.arange(n) / n if wraps else np.linspace(low, high, n)
+        for (low, high), n, wraps in zip(arm.limits, cells, arm.periodic, strict=True)
+    ]
     return tuple(axes), arm.periodic
 
 
@@ -247,8 +253,9 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
     arm, obstacles, goal = field_.arm, field_.obstacles, field_.goal
     axes, periodic = _axes(arm, cells)
     nodes = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, 3)
-    node_clearance = np.concatenate([body_clearance(arm, nodes[lo:lo + _CHUNK], obstacles)
-                                     for lo in range(0, len(nodes), _CHUNK)])
+    node_clearance = np.concatenate(
+        [body_clearance(arm, nodes[lo : lo + _CHUNK], obstacles) for lo in range(0, len(nodes), _CHUNK)]
+    )
     blocked = node_clearance < clearance
     offsets = _offsets(3)
     starts = _corner_nodes(start, axes, periodic, cells, nodes)
@@ -288,6 +295,17 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
             blocked[min(ends, key=lambda n: node_clearance[n])] = True
         repairs += 1
     settings = {"planner": "wavefront", "clearance": clearance, "cells": cells}
-    return WavefrontPlan(path=path, status=status, field=field_, settings=settings,
-                         elapsed=build + query, backend="numpy", build_time=build, query_time=query, axes=axes,
-                         wave=steps, blocked=blocked.reshape(cells), repairs=repairs)
+    return WavefrontPlan(
+        path=path,
+        status=status,
+        field=field_,
+        settings=settings,
+        elapsed=build + query,
+        backend="numpy",
+        build_time=build,
+        query_time=query,
+        axes=axes,
+        wave=steps,
+        blocked=blocked.reshape(cells),
+        repairs=repairs,
+    )

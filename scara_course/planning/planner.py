@@ -60,8 +60,16 @@ __all__ = ["DESCENT_STATUSES", "Plan", "plan", "plan_many"]
 
 
 @takes_settings(Gains, DescentSettings)
-def plan(start, goal, obstacles=(), *, arm=None, gains: Gains | None = None, descent: DescentSettings | None = None,
-         **settings) -> Plan:
+def plan(
+    start,
+    goal,
+    obstacles=(),
+    *,
+    arm=None,
+    gains: Gains | None = None,
+    descent: DescentSettings | None = None,
+    **settings,
+) -> Plan:
     r"""Plan a path from start to goal by normalised gradient descent on the potential.
 
     Every setting is a keyword, with the default and the check of its field in
@@ -107,10 +115,13 @@ def plan(start, goal, obstacles=(), *, arm=None, gains: Gains | None = None, des
     influence = goal_influence(field_)
     if influence:
         warnings.warn(
-            "the goal lies inside an obstacle's radius of influence (" + "; ".join(influence)
+            "the goal lies inside an obstacle's radius of influence ("
+            + "; ".join(influence)
             + "): it is no longer a minimum of the potential, so descent arrives only if the minimum, "
             "moved off the goal, stays within about eps of it",
-            GoalInfluenceWarning, stacklevel=_caller_stacklevel())
+            GoalInfluenceWarning,
+            stacklevel=_caller_stacklevel(),
+        )
     return run([field_], descent, [start], [influence])[0]
 
 

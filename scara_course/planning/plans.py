@@ -247,8 +247,9 @@ def _nearest_rows(arm, path, obstacles, keys) -> dict[str, tuple[np.ndarray, np.
         rows, values = rows[order], values[order]
         best = values.min(axis=0)
         gap = np.diff(rows)
-        moved = np.where(columns, (reach_o2[rows[1:]] - reach_o2[rows[:-1]])[:, None],
-                         (reach[rows[1:]] - reach[rows[:-1]])[:, None]) * (1.0 + 1e-9)  # 1e-9: the sums' rounding
+        moved = np.where(
+            columns, (reach_o2[rows[1:]] - reach_o2[rows[:-1]])[:, None], (reach[rows[1:]] - reach[rows[:-1]])[:, None]
+        ) * (1.0 + 1e-9)  # 1e-9: the sums' rounding
         floor = (values[:-1] + values[1:] - moved) / 2.0
         open_ = np.flatnonzero((floor < best + 1e-9 * (1.0 + best)).any(axis=1) & (gap > 1))  # 1e-9: rounding
         fine = [np.arange(rows[i] + stride, rows[i + 1], stride) for i in open_]
@@ -260,7 +261,7 @@ def _nearest_rows(arm, path, obstacles, keys) -> dict[str, tuple[np.ndarray, np.
     rows, values = rows[order], values[order]
     first = values.argmin(axis=0)  # the first row of the smallest distance, as a full argmin finds
     nearest_rows, distances = rows[first], values[first, np.arange(values.shape[1])]
-    return {key: (nearest_rows[k * m:(k + 1) * m], distances[k * m:(k + 1) * m]) for k, key in enumerate(keys)}
+    return {key: (nearest_rows[k * m : (k + 1) * m], distances[k * m : (k + 1) * m]) for k, key in enumerate(keys)}
 
 
 def _path_distances(arm, path, obstacles, *, reduce=False, chunk=4096):
@@ -268,7 +269,7 @@ def _path_distances(arm, path, obstacles, *, reduce=False, chunk=4096):
     m = len(obstacles)
     parts = {"O2": [], "O3": [], "body": [], "segment": []}
     for lo in range(0, len(path), chunk):
-        body = arm._eval(body_points_array, path[lo:lo + chunk])  # (n, 5, 3): O2 is row 2, O3 row 4
+        body = arm._eval(body_points_array, path[lo : lo + chunk])  # (n, 5, 3): O2 is row 2, O3 row 4
         d2 = np.linalg.norm(body[:, None, 2, :] - obstacles, axis=-1)
         d3 = np.linalg.norm(body[:, None, 4, :] - obstacles, axis=-1)
         seg = body_distances(body, obstacles) if m else np.zeros((len(body), 4, 0))
@@ -280,5 +281,3 @@ def _path_distances(arm, path, obstacles, *, reduce=False, chunk=4096):
     if reduce:
         return {k: (np.min(parts[k], axis=0) if m else np.zeros(0)) for k in ("O2", "O3", "body")}
     return {k: np.concatenate(v) for k, v in parts.items()}
-
-

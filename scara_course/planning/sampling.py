@@ -53,9 +53,16 @@ from ..errors import InputTypeError
 from ._paths import body_clearance, densify, prepare
 from .plans import PlanResult
 
-__all__ = ["MIN_RESOLUTION", "MOTION_RESOLUTION", "PLANNERS", "SAMPLING_STATUSES", "SamplingPlan", "available",
-           "plan_sampling",
-           "unavailable_reason"]
+__all__ = [
+    "MIN_RESOLUTION",
+    "MOTION_RESOLUTION",
+    "PLANNERS",
+    "SAMPLING_STATUSES",
+    "SamplingPlan",
+    "available",
+    "plan_sampling",
+    "unavailable_reason",
+]
 
 SAMPLING_STATUSES = ("converged", "not_found")
 PLANNERS = ("RRTConnect", "RRT", "RRTstar", "PRM", "PRMstar", "KPIECE1", "EST", "BITstar")
@@ -108,9 +115,14 @@ class SamplingPlan(PlanResult):
 
     def to_dict(self) -> dict:
         """:meth:`PlanResult.to_dict` plus OMPL's timings and counts."""
-        return {**super().to_dict(), "planner": self.planner, "planning_time": self.planning_time,
-                "simplify_time": self.simplify_time, "validity_checks": self.validity_checks,
-                "validity_time": self.validity_time}
+        return {
+            **super().to_dict(),
+            "planner": self.planner,
+            "planning_time": self.planning_time,
+            "simplify_time": self.simplify_time,
+            "validity_checks": self.validity_checks,
+            "validity_time": self.validity_time,
+        }
 
 
 def _space(ob, arm):
@@ -143,8 +155,18 @@ def _write(state, q, periodic) -> None:
             state[i][0] = float(q[i])
 
 
-def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, planner: str = "RRTConnect",
-                  time_limit: float = 2.0, seed: int = 0, simplify: bool = True) -> SamplingPlan:
+def plan_sampling(
+    start,
+    goal,
+    obstacles=(),
+    *,
+    arm=None,
+    clearance: float = 0.05,
+    planner: str = "RRTConnect",
+    time_limit: float = 2.0,
+    seed: int = 0,
+    simplify: bool = True,
+) -> SamplingPlan:
     """Plan from start to goal with an OMPL sampling-based planner.
 
     Parameters
@@ -254,9 +276,25 @@ def plan_sampling(start, goal, obstacles=(), *, arm=None, clearance: float = 0.0
         status = "converged" if worst >= clearance else "not_found"
         if status == "not_found":
             path = start[None]
-    settings = {"planner": planner, "clearance": clearance, "time_limit": time_limit, "seed": seed,
-                "simplify": bool(simplify), "motion_resolution": resolution}
-    return SamplingPlan(path=path, status=status, field=field_, settings=settings,
-                        elapsed=time.perf_counter() - t0, backend="ompl", planner=planner, waypoints=waypoints,
-                        planning_time=planning_time, simplify_time=simplify_time,
-                        validity_checks=counter["calls"], validity_time=counter["time"])
+    settings = {
+        "planner": planner,
+        "clearance": clearance,
+        "time_limit": time_limit,
+        "seed": seed,
+        "simplify": bool(simplify),
+        "motion_resolution": resolution,
+    }
+    return SamplingPlan(
+        path=path,
+        status=status,
+        field=field_,
+        settings=settings,
+        elapsed=time.perf_counter() - t0,
+        backend="ompl",
+        planner=planner,
+        waypoints=waypoints,
+        planning_time=planning_time,
+        simplify_time=simplify_time,
+        validity_checks=counter["calls"],
+        validity_time=counter["time"],
+    )

@@ -73,8 +73,19 @@ class Scenario:
     gains: Gains
     descent: DescentSettings
 
-    def __init__(self, start, goal, obstacles=(), arm=None, *, name="custom", description="",
-                 gains: Gains | None = None, descent: DescentSettings | None = None, **settings):
+    def __init__(
+        self,
+        start,
+        goal,
+        obstacles=(),
+        arm=None,
+        *,
+        name="custom",
+        description="",
+        gains: Gains | None = None,
+        descent: DescentSettings | None = None,
+        **settings,
+    ):
         gains, descent = settings_from(settings, gains, descent, where="Scenario()", keys=SCENARIO_KEYS)
         arm = Scara() if arm is None else arm
         start = validate_configuration(start, "start", allow_batch=False)
@@ -86,8 +97,16 @@ class Scenario:
         arm.validate_limits(start, "start")
         arm.validate_limits(field_.goal, "goal")
         # the validated values: what to_json writes and from_json reads back, exactly
-        for key, value in (("start", start), ("goal", field_.goal), ("obstacles", field_.obstacles), ("arm", arm),
-                           ("name", name), ("description", description), ("gains", gains), ("descent", descent)):
+        for key, value in (
+            ("start", start),
+            ("goal", field_.goal),
+            ("obstacles", field_.obstacles),
+            ("arm", arm),
+            ("name", name),
+            ("description", description),
+            ("gains", gains),
+            ("descent", descent),
+        ):
             object.__setattr__(self, key, value)
 
     @property
@@ -108,8 +127,15 @@ class Scenario:
             Any argument of :func:`plan`, ``start``, ``goal``, ``obstacles`` and ``arm``
             included (for example ``control_points="links"``).
         """
-        kwargs = {"start": self.start, "goal": self.goal, "obstacles": self.obstacles, "arm": self.arm,
-                  "gains": self.gains, "descent": self.descent, **overrides}
+        kwargs = {
+            "start": self.start,
+            "goal": self.goal,
+            "obstacles": self.obstacles,
+            "arm": self.arm,
+            "gains": self.gains,
+            "descent": self.descent,
+            **overrides,
+        }
         return plan(**kwargs)
 
     def replace(self, **changes) -> Scenario:
@@ -125,8 +151,14 @@ class Scenario:
     # -- JSON ------------------------------------------------------------------------------
     def to_dict(self) -> dict:
         """A JSON-friendly mapping."""
-        data = {"name": self.name, "description": self.description, "arm": self.arm.to_dict(),
-                "start": self.start.tolist(), "goal": self.goal.tolist(), "obstacles": self.obstacles.tolist()}
+        data = {
+            "name": self.name,
+            "description": self.description,
+            "arm": self.arm.to_dict(),
+            "start": self.start.tolist(),
+            "goal": self.goal.tolist(),
+            "obstacles": self.obstacles.tolist(),
+        }
         for key, value in self.plan_keywords().items():
             data[key] = list(value) if isinstance(value, tuple) else value
         return data
@@ -192,7 +224,8 @@ class Scenario:
             data = json.loads(text)
         except json.JSONDecodeError as exc:
             raise ScenarioError(
-                f"scenario is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}") from None
+                f"scenario is not valid JSON: {exc.msg} at line {exc.lineno} column {exc.colno}"
+            ) from None
         except RecursionError:
             raise ScenarioError("scenario is not valid JSON: nested too deeply") from None
         return cls.from_dict(data)
@@ -228,8 +261,9 @@ class Scenario:
 
 def _setting(key: str) -> property:
     owner = "gains" if key in Gains.__dataclass_fields__ else "descent"
-    return property(lambda self: getattr(getattr(self, owner), key),
-                    doc=f"This scenario's ``{key}`` (``scenario.{owner}.{key}``).")
+    return property(
+        lambda self: getattr(getattr(self, owner), key), doc=f"This scenario's ``{key}`` (``scenario.{owner}.{key}``)."
+    )
 
 
 for _key in SCENARIO_KEYS:  # scenario.rho0, scenario.alpha, ...: read through to gains and descent
@@ -239,12 +273,14 @@ del _key
 
 def _numbers(value, key):
     """Refuse JSON strings/booleans hiding in numeric lists before numpy converts them."""
+
     def walk(v):
         if isinstance(v, list):
             return [walk(x) for x in v]
         if isinstance(v, bool) or not isinstance(v, (int, float)):
             raise ScenarioError(f"scenario key {key!r}: expected numbers, found {v!r}")
         return v
+
     return walk(value)
 
 
@@ -259,7 +295,7 @@ def _looks_like_path(text: str) -> bool:
     stripped = text.strip()
     if not stripped:
         return False
-    if stripped[0] in "{[\"-0123456789" or stripped in ("null", "true", "false"):
+    if stripped[0] in '{["-0123456789' or stripped in ("null", "true", "false"):
         try:
             return pathlib.Path(text).is_file()
         except (OSError, ValueError):  # too long, or a NUL byte: not a file name
@@ -294,14 +330,23 @@ def _arm_from_dict(data) -> Scara:
 
 def seed_free() -> Scenario:
     """The report's first run (§4.1): Table 3's start and goal, no obstacles, zeta = (3, 2.5)."""
-    return Scenario(start=REPORT_START, goal=REPORT_GOAL, name="seed-free",
-                    description="The report's obstacle-free plan (section 4.1): 31,111 steps.")
+    return Scenario(
+        start=REPORT_START,
+        goal=REPORT_GOAL,
+        name="seed-free",
+        description="The report's obstacle-free plan (section 4.1): 31,111 steps.",
+    )
 
 
 def seed_obstacles() -> Scenario:
     """The report's second run (§4.2): the three obstacles of Table 4, eta = 0.5, rho0 = 0.2."""
-    return Scenario(start=REPORT_START, goal=REPORT_GOAL, obstacles=REPORT_OBSTACLES, name="seed-obstacles",
-                    description="The report's plan among three obstacles (section 4.2): 34,793 steps.")
+    return Scenario(
+        start=REPORT_START,
+        goal=REPORT_GOAL,
+        obstacles=REPORT_OBSTACLES,
+        name="seed-obstacles",
+        description="The report's plan among three obstacles (section 4.2): 34,793 steps.",
+    )
 
 
 def seed_trap() -> Scenario:
@@ -314,5 +359,10 @@ def seed_trap() -> Scenario:
     that asks only for clearance goes straight under the lamp.
     """
     arm = Scara()
-    return Scenario(start=TRAP_START, goal=TRAP_GOAL, obstacles=[(arm.a1, 0.0, arm.d1 + TRAP_HEIGHT)], name="trap",
-                    description="notebook 07's lamp: a local minimum in front of a ridge the body passes under")
+    return Scenario(
+        start=TRAP_START,
+        goal=TRAP_GOAL,
+        obstacles=[(arm.a1, 0.0, arm.d1 + TRAP_HEIGHT)],
+        name="trap",
+        description="notebook 07's lamp: a local minimum in front of a ridge the body passes under",
+    )

@@ -42,8 +42,18 @@ from .._validation import (
 )
 from ..errors import InputTypeError, InputValueError
 
-__all__ = ["BACKENDS", "CONTROL_POINTS", "DESCENT_KEYS", "GAIN_KEYS", "MAX_ITERS", "SCENARIO_KEYS", "DescentSettings",
-           "Gains", "settings_from", "takes_settings"]
+__all__ = [
+    "BACKENDS",
+    "CONTROL_POINTS",
+    "DESCENT_KEYS",
+    "GAIN_KEYS",
+    "MAX_ITERS",
+    "SCENARIO_KEYS",
+    "DescentSettings",
+    "Gains",
+    "settings_from",
+    "takes_settings",
+]
 
 CONTROL_POINTS = ("origins", "links")
 REPULSIONS = ("classic", "goal-aware")
@@ -104,8 +114,11 @@ class Gains:
             radii = _as_real_array(self.rho0, "rho0", "one number or one number per obstacle")
             set_(self, "rho0", tuple(validate_rho0(radii, len(radii) if radii.ndim == 1 else -1).tolist()))
         if self.switch_distance is not None:
-            set_(self, "switch_distance",
-                 validate_scalar(self.switch_distance, "switch_distance", low=0.0, low_inclusive=False))
+            set_(
+                self,
+                "switch_distance",
+                validate_scalar(self.switch_distance, "switch_distance", low=0.0, low_inclusive=False),
+            )
         validate_choice(self.control_points, "control_points", CONTROL_POINTS)
         set_(self, "eta_body", validate_scalar(self.eta_body, "eta_body", low=0.0))
         validate_choice(self.repulsion, "repulsion", REPULSIONS)
@@ -176,7 +189,8 @@ class DescentSettings:
             if eps < alpha:
                 raise InputValueError(
                     f"eps = {eps:g} is smaller than alpha = {alpha:g}: with normalised steps of length alpha "
-                    f"the loop could step over the goal forever; use eps >= alpha (default 2 * alpha)")
+                    f"the loop could step over the goal forever; use eps >= alpha (default 2 * alpha)"
+                )
             set_(self, "eps", eps)
         set_(self, "max_iters", validate_int(self.max_iters, "max_iters", low=1, high=MAX_ITERS))
         if not isinstance(self.escape, (bool, np.bool_)):
@@ -228,8 +242,14 @@ def _parameters_section(cls) -> str:
     return inspect.cleandoc(cls.__doc__).split("Parameters\n----------\n", 1)[1].strip("\n")
 
 
-def settings_from(settings: dict, gains: Gains | None = None, descent: DescentSettings | None = None, *,
-                  where: str, keys=GAIN_KEYS + DESCENT_KEYS) -> tuple[Gains, DescentSettings]:
+def settings_from(
+    settings: dict,
+    gains: Gains | None = None,
+    descent: DescentSettings | None = None,
+    *,
+    where: str,
+    keys=GAIN_KEYS + DESCENT_KEYS,
+) -> tuple[Gains, DescentSettings]:
     """The :class:`Gains` and :class:`DescentSettings` of an entry point's keywords, checked by name.
 
     Parameters
@@ -254,8 +274,10 @@ def settings_from(settings: dict, gains: Gains | None = None, descent: DescentSe
     """
     unknown = [key for key in settings if key not in keys]
     if unknown:
-        raise InputTypeError(f"{where} got an unexpected keyword argument {unknown[0]!r}; its settings are "
-                             f"the fields of Gains and DescentSettings: {', '.join(keys)}")
+        raise InputTypeError(
+            f"{where} got an unexpected keyword argument {unknown[0]!r}; its settings are "
+            f"the fields of Gains and DescentSettings: {', '.join(keys)}"
+        )
     for value, cls, name in ((gains, Gains, "gains"), (descent, DescentSettings, "descent")):
         if value is not None and not isinstance(value, cls):
             raise InputTypeError(f"{name} must be a {cls.__name__}, got {value!r}")
@@ -263,8 +285,10 @@ def settings_from(settings: dict, gains: Gains | None = None, descent: DescentSe
     changes = {Gains: {}, DescentSettings: {}}
     for key, value in settings.items():
         changes[_OWNER[key]][key] = value
-    return (gains.replace(**changes[Gains]) if changes[Gains] else gains,
-            descent.replace(**changes[DescentSettings]) if changes[DescentSettings] else descent)
+    return (
+        gains.replace(**changes[Gains]) if changes[Gains] else gains,
+        descent.replace(**changes[DescentSettings]) if changes[DescentSettings] else descent,
+    )
 
 
 def takes_settings(*classes, exclude: tuple = ()):
@@ -282,15 +306,20 @@ def takes_settings(*classes, exclude: tuple = ()):
     exclude : tuple of str
         Fields the entry point does not take (or documents itself).
     """
+
     def decorate(target):
         # a class: its __init__ takes the settings, its own docstring documents them
         func = target.__init__ if inspect.isclass(target) else target
         signature = inspect.signature(func)
         own = [p for p in signature.parameters.values() if p.kind is not inspect.Parameter.VAR_KEYWORD]
         taken = [f for cls in classes for f in dataclasses.fields(cls) if f.name not in exclude]
-        func.__signature__ = signature.replace(parameters=own + [
-            inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default, annotation=f.type)
-            for f in taken])
+        func.__signature__ = signature.replace(
+            parameters=own
+            + [
+                inspect.Parameter(f.name, inspect.Parameter.KEYWORD_ONLY, default=f.default, annotation=f.type)
+                for f in taken
+            ]
+        )
         entries = "\n".join(_parameters_section(cls) for cls in classes)
         if exclude:  # drop the entries of the excluded fields (an entry: a name line and its indented lines)
             kept, keep = [], True

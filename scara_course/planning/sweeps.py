@@ -154,8 +154,9 @@ def _grid_axis(values, name: str) -> np.ndarray:
     return arr
 
 
-def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: bool = True,
-                   **plan_kwargs) -> ObstacleSweep:
+def obstacle_sweep(
+    scenario: Scenario, index: int, xs, ys, z=None, *, progress: bool = True, **plan_kwargs
+) -> ObstacleSweep:
     """Plan ``scenario`` with obstacle ``index`` moved to every point of the grid xs x ys at height z.
 
     Parameters
@@ -187,8 +188,10 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
     base = scenario.obstacles
     index = validate_int(index, "index", low=0)
     if index > len(base):
-        raise InputValueError(f"index must be at most {len(base)} (the scenario has {len(base)} obstacles; "
-                              f"index {len(base)} adds one), got {index}")
+        raise InputValueError(
+            f"index must be at most {len(base)} (the scenario has {len(base)} obstacles; "
+            f"index {len(base)} adds one), got {index}"
+        )
     if not isinstance(progress, (bool, np.bool_)):
         raise InputTypeError(f"progress must be True or False, got {progress!r}")
     xs, ys = _grid_axis(xs, "xs"), _grid_axis(ys, "ys")
@@ -198,8 +201,10 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
     added = index == len(base)
     if added:
         if np.ndim(scenario.rho0):
-            raise InputValueError("adding an obstacle (index = M) needs a scenario with one rho0 for all "
-                                  f"obstacles, got one per obstacle: {scenario.rho0}")
+            raise InputValueError(
+                "adding an obstacle (index = M) needs a scenario with one rho0 for all "
+                f"obstacles, got one per obstacle: {scenario.rho0}"
+            )
         base = np.vstack([base, [0.0, 0.0, z]])
         scenario = scenario.replace(obstacles=base)
     keywords = {**scenario.plan_keywords(), **plan_kwargs}
@@ -230,7 +235,7 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
         bar = tqdm(total=len(plannable), desc=f"sweeping obstacle {index}", unit="plan")
     try:
         for lo in range(0, len(plannable), _BATCH):
-            chunk = plannable[lo:lo + _BATCH]
+            chunk = plannable[lo : lo + _BATCH]
             sets = []
             for c in chunk:
                 obstacles = base.copy()
@@ -240,8 +245,15 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
                 warnings.simplefilter("ignore", GoalInfluenceWarning)
                 # a per-obstacle rho0 is one entry per problem for plan_many
                 radii = [rho0] * len(sets) if np.ndim(rho0) else rho0
-                plans = plan_many(scenario.start, scenario.goal, sets, arm=scenario.arm, rho0=radii,
-                                  progress=bar.update if bar is not None else False, **keywords)
+                plans = plan_many(
+                    scenario.start,
+                    scenario.goal,
+                    sets,
+                    arm=scenario.arm,
+                    rho0=radii,
+                    progress=bar.update if bar is not None else False,
+                    **keywords,
+                )
             for c, result in zip(chunk, plans, strict=True):
                 status[c] = result.status
                 iterations[c] = result.iterations
@@ -251,8 +263,18 @@ def obstacle_sweep(scenario: Scenario, index: int, xs, ys, z=None, *, progress: 
         if bar is not None:
             bar.close()
     shape = X.shape
-    return ObstacleSweep(xs, ys, z, index, status.astype(str).reshape(shape), iterations.reshape(shape),
-                         escapes.reshape(shape), clearance.reshape(shape), scenario, dict(keywords, rho0=rho0))
+    return ObstacleSweep(
+        xs,
+        ys,
+        z,
+        index,
+        status.astype(str).reshape(shape),
+        iterations.reshape(shape),
+        escapes.reshape(shape),
+        clearance.reshape(shape),
+        scenario,
+        dict(keywords, rho0=rho0),
+    )
 
 
 def min_body_clearance(plan_: Plan) -> float:

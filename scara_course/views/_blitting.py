@@ -11,8 +11,16 @@ import numpy as np
 from matplotlib.legend import Legend
 from matplotlib.text import Text
 
-__all__ = ["background_key", "dynamic_artists", "in_drawing_order", "remove_artists", "signature",
-           "snap_2d_limits", "snap_3d_limits", "sticky"]
+__all__ = [
+    "background_key",
+    "dynamic_artists",
+    "in_drawing_order",
+    "remove_artists",
+    "signature",
+    "snap_2d_limits",
+    "snap_3d_limits",
+    "sticky",
+]
 
 
 def signature(artist) -> tuple:
@@ -20,25 +28,53 @@ def signature(artist) -> tuple:
     kind = type(artist).__name__
     if isinstance(artist, Text):
         extra = (artist.xy, artist.xyann) if hasattr(artist, "xyann") else ()
-        return (kind, artist.get_text(), artist.get_position(), getattr(artist, "_position3d", None) is not None
-                and tuple(np.ravel(artist._position3d)), artist.get_color(), artist.get_fontsize(),
-                artist.get_fontweight(), artist.get_zorder(), extra)
+        return (
+            kind,
+            artist.get_text(),
+            artist.get_position(),
+            getattr(artist, "_position3d", None) is not None and tuple(np.ravel(artist._position3d)),
+            artist.get_color(),
+            artist.get_fontsize(),
+            artist.get_fontweight(),
+            artist.get_zorder(),
+            extra,
+        )
     if isinstance(artist, Legend):
         return (kind, tuple(t.get_text() for t in artist.get_texts()))
     style = (artist.get_alpha(), artist.get_zorder())
     if hasattr(artist, "get_data_3d"):
         data = np.asarray(artist.get_data_3d(), dtype=float)
-        return (kind, data.tobytes(), style, str(artist.get_color()), artist.get_linewidth(), artist.get_linestyle(),
-                artist.get_marker(),
-                artist.get_markersize(), str(artist.get_markerfacecolor()), str(artist.get_markeredgecolor()))
+        return (
+            kind,
+            data.tobytes(),
+            style,
+            str(artist.get_color()),
+            artist.get_linewidth(),
+            artist.get_linestyle(),
+            artist.get_marker(),
+            artist.get_markersize(),
+            str(artist.get_markerfacecolor()),
+            str(artist.get_markeredgecolor()),
+        )
     if hasattr(artist, "get_xydata"):
-        return (kind, artist.get_xydata().tobytes(), style, str(artist.get_color()), artist.get_linewidth(),
-                artist.get_linestyle(), artist.get_marker(), artist.get_markersize())
+        return (
+            kind,
+            artist.get_xydata().tobytes(),
+            style,
+            str(artist.get_color()),
+            artist.get_linewidth(),
+            artist.get_linestyle(),
+            artist.get_marker(),
+            artist.get_markersize(),
+        )
     verts = getattr(artist, "_vec", None)  # a 3D collection's points
     if verts is None and hasattr(artist, "get_paths"):
         verts = np.concatenate([p.vertices.ravel() for p in artist.get_paths()] or [np.zeros(0)])
-    colors = [np.asarray(get(), dtype=float).tobytes() for get in (getattr(artist, "get_facecolor", None),
-                                                                   getattr(artist, "get_edgecolor", None)) if get]
+    colors = [
+        np.asarray(get(), dtype=float).tobytes()
+        for get in (getattr(artist, "get_facecolor", None), getattr(artist, "get_edgecolor", None))
+        if get
+    ]
     return (kind, np.asarray(verts, dtype=float).tobytes(), style, tuple(colors))
 
 
@@ -91,8 +127,11 @@ def in_drawing_order(ax, artists) -> list:
     axes draws its children by zorder, in the order they were added."""
     if hasattr(ax, "do_3d_projection") or ax.name == "3d":
         offset = max(axis.get_zorder() for axis in ax._axis_map.values()) + 1
-        depth_sorted = sorted((a for a in artists if hasattr(a, "do_3d_projection") and a.get_visible()),
-                              key=lambda a: a.do_3d_projection(), reverse=True)
+        depth_sorted = sorted(
+            (a for a in artists if hasattr(a, "do_3d_projection") and a.get_visible()),
+            key=lambda a: a.do_3d_projection(),
+            reverse=True,
+        )
         for i, artist in enumerate(depth_sorted):
             artist.zorder = offset + i
     wanted = {id(a) for a in artists}

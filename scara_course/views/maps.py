@@ -132,8 +132,9 @@ class CSpaceGrid:
             minima at all.
         """
         rows_cols = grid_minima(self.potential, periodic=(self.periodic[1], self.periodic[0]))
-        found = np.column_stack([self.theta1[rows_cols[:, 1]], self.theta2[rows_cols[:, 0]],
-                                 np.full(len(rows_cols), self.d3)])
+        found = np.column_stack(
+            [self.theta1[rows_cols[:, 1]], self.theta2[rows_cols[:, 0]], np.full(len(rows_cols), self.d3)]
+        )
         if not confirm:
             return found
         kept = [confirm_minimum(self.field, q, self.spacing) for q in found]
@@ -169,7 +170,7 @@ def cspace_grid(source, *, d3=None, n: int = 200, theta1=FULL_TURN, theta2=FULL_
     T1, T2 = np.meshgrid(t1, t2)  # (n, n), rows theta2
     q = np.column_stack([T1.ravel(), T2.ravel(), np.full(T1.size, d3)])
     validate_configuration(q, "grid")
-    values = np.concatenate([field.potential(q[lo:lo + _CHUNK]) for lo in range(0, len(q), _CHUNK)])
+    values = np.concatenate([field.potential(q[lo : lo + _CHUNK]) for lo in range(0, len(q), _CHUNK)])
     return CSpaceGrid(t1, t2, d3, values.reshape(T1.shape), periodic, field)
 
 
@@ -242,7 +243,7 @@ def grid_minima(values, *, periodic=(False, False)) -> np.ndarray:
     for dr in (-1, 0, 1):
         for dc in (-1, 0, 1):
             if dr or dc:
-                lower &= u < pad[1 + dr:1 + dr + rows, 1 + dc:1 + dc + cols]
+                lower &= u < pad[1 + dr : 1 + dr + rows, 1 + dc : 1 + dc + cols]
     return np.argwhere(lower)
 
 
@@ -341,8 +342,9 @@ def workspace_grid(source, *, z=None, n: int = 200, half_width=None, eta=None) -
     x = np.linspace(-half, half, n)
     X, Y = np.meshgrid(x, x)
     points = np.stack([X, Y, np.full_like(X, z)], axis=-1)
-    values = repulsive_potential(points, field.obstacles, eta, field.rho0) if len(field.obstacles) else np.zeros(
-        X.shape)
+    values = (
+        repulsive_potential(points, field.obstacles, eta, field.rho0) if len(field.obstacles) else np.zeros(X.shape)
+    )
     return WorkspaceGrid(x, x.copy(), z, values, eta)
 
 
@@ -417,7 +419,7 @@ def closest_approach(plan) -> list[Approach]:
     out = []
     for b, row in enumerate(rows):
         body = plan.arm.body_points(plan.path[row])
-        segment = int(body_distances(body, obstacles[b:b + 1])[:, 0].argmin())
+        segment = int(body_distances(body, obstacles[b : b + 1])[:, 0].argmin())
         _, point = closest_on_segment(obstacles[b], body[segment], body[segment + 1])
         out.append(Approach(b, int(row), segment, point, float(distances[b])))
     _last_approach.update(plan=weakref.ref(plan), result=tuple(out))

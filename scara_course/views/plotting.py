@@ -76,9 +76,11 @@ _MAX_LINE_POINTS = 4000  # a 60,000-step path drawn as a line needs no more poin
 # -- helpers ---------------------------------------------------------------------------------
 def _validate_plan(plan, name: str = "plan"):
     if not isinstance(plan, PlanResult):
-        raise InputTypeError(f"{name} must be a plan (a scara_course.Plan from plan() or Scenario.plan(), or "
-                             f"another planner's PlanResult), "
-                             f"got {type(plan).__name__}")
+        raise InputTypeError(
+            f"{name} must be a plan (a scara_course.Plan from plan() or Scenario.plan(), or "
+            f"another planner's PlanResult), "
+            f"got {type(plan).__name__}"
+        )
     return plan
 
 
@@ -139,14 +141,28 @@ def _fit_3d(ax, points, *, margin=0.05) -> None:
 def _sphere(center, radius, n=18):
     u = np.linspace(0.0, 2.0 * np.pi, n)
     v = np.linspace(0.0, np.pi, n // 2 + 1)
-    return (center[0] + radius * np.outer(np.cos(u), np.sin(v)),
-            center[1] + radius * np.outer(np.sin(u), np.sin(v)),
-            center[2] + radius * np.outer(np.ones_like(u), np.cos(v)))
+    return (
+        center[0] + radius * np.outer(np.cos(u), np.sin(v)),
+        center[1] + radius * np.outer(np.sin(u), np.sin(v)),
+        center[2] + radius * np.outer(np.ones_like(u), np.cos(v)),
+    )
 
 
 # -- the arm -------------------------------------------------------------------------------
-def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, linewidth=3.0, label=None,
-             linestyle="-", frame_length=0.12) -> dict:
+def draw_arm(
+    ax,
+    arm,
+    q,
+    *,
+    frames=False,
+    labels=True,
+    color=None,
+    alpha=1.0,
+    linewidth=3.0,
+    label=None,
+    linestyle="-",
+    frame_length=0.12,
+) -> dict:
     """Draw the arm at one configuration on a 3D axes.
 
     Parameters
@@ -196,8 +212,15 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
         "link1": ax.plot(*pts[1:3].T, color=color, linewidth=linewidth, label=label, **style)[0],
         "link2": ax.plot(*pts[2:4].T, color=color, linewidth=linewidth, **style)[0],
         "quill": ax.plot(*pts[3:5].T, color=color, linewidth=2 * linewidth / 3, **style)[0],
-        "joints": ax.plot(*pts[[1, 2, 3]].T, linestyle="none", marker="o", markersize=1.6 * linewidth,
-                          markerfacecolor="white", markeredgecolor=color, alpha=alpha)[0],
+        "joints": ax.plot(
+            *pts[[1, 2, 3]].T,
+            linestyle="none",
+            marker="o",
+            markersize=1.6 * linewidth,
+            markerfacecolor="white",
+            markeredgecolor=color,
+            alpha=alpha,
+        )[0],
         "labels": [],
         "frames": [],
         "frame_labels": [],
@@ -208,8 +231,9 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
         ax.set_zlabel("z (m)")
     if labels:
         for text, p in (("$O_0 = O_1$", pts[0]), ("$O_2$", pts[2]), ("$O_3$", pts[4])):
-            out["labels"].append(ax.text(p[0] - 0.02, p[1], p[2] + 0.02, text, fontsize=9, alpha=alpha, zorder=10,
-                                         ha="right"))
+            out["labels"].append(
+                ax.text(p[0] - 0.02, p[1], p[2] + 0.02, text, fontsize=9, alpha=alpha, zorder=10, ha="right")
+            )
     if frames:
         transforms = maps.frame_transforms(arm, q)
         for i, T in enumerate(transforms):
@@ -218,22 +242,44 @@ def draw_arm(ax, arm, q, *, frames=False, labels=True, color=None, alpha=1.0, li
             length = frame_length * (0.6 if i == 1 else 1.0)
             for axis, (name, axis_color) in enumerate(zip("xyz", FRAME_COLORS, strict=True)):
                 tip = origin + length * T[:3, axis]
-                out["frames"].append(ax.plot(*np.stack([origin, tip]).T, color=axis_color, linewidth=2.0,
-                                             alpha=alpha, solid_capstyle="round")[0])
+                out["frames"].append(
+                    ax.plot(
+                        *np.stack([origin, tip]).T, color=axis_color, linewidth=2.0, alpha=alpha, solid_capstyle="round"
+                    )[0]
+                )
                 if i == 1 and axis == 2:
                     continue  # z1 lies on z0
                 end = origin + 1.15 * length * T[:3, axis]
-                out["frame_labels"].append(ax.text(*end, f"${name}_{i}$", fontsize=8, color=axis_color,
-                                                   fontweight="bold", alpha=alpha, ha="center", va="center",
-                                                   zorder=12))
+                out["frame_labels"].append(
+                    ax.text(
+                        *end,
+                        f"${name}_{i}$",
+                        fontsize=8,
+                        color=axis_color,
+                        fontweight="bold",
+                        alpha=alpha,
+                        ha="center",
+                        va="center",
+                        zorder=12,
+                    )
+                )
         top = pts[1]
-        out["frame_labels"].append(ax.text(top[0] + 0.03, top[1], top[2] + 0.03, r"joint 1 ($\theta_1$)",
-                                           fontsize=8, color="0.15", alpha=alpha, zorder=12))
+        out["frame_labels"].append(
+            ax.text(
+                top[0] + 0.03,
+                top[1],
+                top[2] + 0.03,
+                r"joint 1 ($\theta_1$)",
+                fontsize=8,
+                color="0.15",
+                alpha=alpha,
+                zorder=12,
+            )
+        )
     return out
 
 
-def draw_trajectory(ax, arm, path, *, snapshots=8, cmap="viridis", traces=True, labels=True,
-                    linewidth=2.5) -> dict:
+def draw_trajectory(ax, arm, path, *, snapshots=8, cmap="viridis", traces=True, labels=True, linewidth=2.5) -> dict:
     """Draw the arm at evenly spaced configurations along a path, coloured by time.
 
     Parameters
@@ -266,8 +312,17 @@ def draw_trajectory(ax, arm, path, *, snapshots=8, cmap="viridis", traces=True, 
     colormap = plt.get_cmap(cmap)
     out = {"arms": [], "rows": rows}
     for k, row in enumerate(rows):
-        out["arms"].append(draw_arm(ax, arm, path[row], color=colormap(k / max(len(rows) - 1, 1)),
-                                    labels=labels and k == 0, linewidth=linewidth, alpha=0.9))
+        out["arms"].append(
+            draw_arm(
+                ax,
+                arm,
+                path[row],
+                color=colormap(k / max(len(rows) - 1, 1)),
+                labels=labels and k == 0,
+                linewidth=linewidth,
+                alpha=0.9,
+            )
+        )
     if traces:
         origins = arm.origins(path[_rows(len(path))])
         out["O2"] = ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.2, linestyle="--", label="trace of $O_2$")[0]
@@ -322,8 +377,15 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
         drawn = q_ik
         title = "The cycloidal motion recomputed by inverse kinematics"
         units = ("rad", "rad", "m")
-        ax.text2D(0.98, 0.92, f"max |q_IK - q| = {error:.1e}", transform=ax.transAxes, fontsize=9, ha="right",
-                  bbox=dict(boxstyle="round", facecolor="white", alpha=0.8))
+        ax.text2D(
+            0.98,
+            0.92,
+            f"max |q_IK - q| = {error:.1e}",
+            transform=ax.transAxes,
+            fontsize=9,
+            ha="right",
+            bbox=dict(boxstyle="round", facecolor="white", alpha=0.8),
+        )
     else:
         drawn = q
         title = "Forward kinematics along the cycloidal trajectory"
@@ -331,14 +393,19 @@ def plot_cycloidal(method="fk", *, arm=None, q0=None, q1=None, n=100, snapshots=
     artists = draw_trajectory(ax, arm, drawn, snapshots=snapshots)
     points = np.concatenate([arm.body_points(drawn[artists["rows"]]).reshape(-1, 3), [[0, 0, 0]]])
     _fit_3d(ax, points)
+
     def joints(values):
         return ", ".join(f"{v:.3g} {u}" for v, u in zip(values, units, strict=True))
 
-    ax.set_title(f"{title}\n$q_0$ = ({joints(drawn[0])}) to $q_1$ = ({joints(drawn[-1])}), {len(q)} samples",
-                 fontsize=10)
-    handles = [Line2D([], [], color=plt.get_cmap("viridis")(0.0), linewidth=2.5, label="arm at the start"),
-               Line2D([], [], color=plt.get_cmap("viridis")(1.0), linewidth=2.5, label="arm at the end"),
-               artists["O2"], artists["O3"]]
+    ax.set_title(
+        f"{title}\n$q_0$ = ({joints(drawn[0])}) to $q_1$ = ({joints(drawn[-1])}), {len(q)} samples", fontsize=10
+    )
+    handles = [
+        Line2D([], [], color=plt.get_cmap("viridis")(0.0), linewidth=2.5, label="arm at the start"),
+        Line2D([], [], color=plt.get_cmap("viridis")(1.0), linewidth=2.5, label="arm at the end"),
+        artists["O2"],
+        artists["O3"],
+    ]
     ax.legend(handles=handles, loc="upper left", fontsize=8)
     ax.view_init(elev=28, azim=-55)
     return fig
@@ -348,10 +415,18 @@ def _plot_ik_error(ax, per_sample) -> None:
     """Per-sample |q_IK - q| of each joint on a log scale (exact zeros drawn at the floor)."""
     floor = 1e-18
     samples = np.arange(len(per_sample))
-    for j, (name, unit, color) in enumerate(((r"$\theta_1$", "rad", "C0"), (r"$\theta_2$", "rad", "C1"),
-                                             ("$d_3$", "m", "C2"))):
-        ax.semilogy(samples, np.maximum(per_sample[:, j], floor), marker="o", markersize=3, linewidth=1,
-                    color=color, label=f"{name} ({unit})")
+    for j, (name, unit, color) in enumerate(
+        ((r"$\theta_1$", "rad", "C0"), (r"$\theta_2$", "rad", "C1"), ("$d_3$", "m", "C2"))
+    ):
+        ax.semilogy(
+            samples,
+            np.maximum(per_sample[:, j], floor),
+            marker="o",
+            markersize=3,
+            linewidth=1,
+            color=color,
+            label=f"{name} ({unit})",
+        )
     eps = np.finfo(float).eps
     ax.axhline(eps, color="k", linestyle="--", linewidth=1, label=f"machine epsilon {eps:.1e}")
     ax.set_ylim(floor / 3, 1e-10)
@@ -390,20 +465,53 @@ def draw_obstacles(ax, obstacles, rho0, *, spheres=True, labels=True, resolution
     for b, (p, r) in enumerate(zip(obstacles, rho0, strict=True)):
         c = _obstacle_color(b)
         if spheres:
-            out["spheres"].append(ax.plot_surface(*_sphere(p, r, resolution), color=c, alpha=0.12, linewidth=0,
-                                                  shade=False))
+            out["spheres"].append(
+                ax.plot_surface(*_sphere(p, r, resolution), color=c, alpha=0.12, linewidth=0, shade=False)
+            )
         if labels:
-            out["labels"].append(ax.text(p[0] + 0.03, p[1], p[2] + 0.05, f"$b_{{{b + 1}}}$", color=c, fontsize=10,
-                                         fontweight="bold", zorder=10))
+            out["labels"].append(
+                ax.text(
+                    p[0] + 0.03,
+                    p[1],
+                    p[2] + 0.05,
+                    f"$b_{{{b + 1}}}$",
+                    color=c,
+                    fontsize=10,
+                    fontweight="bold",
+                    zorder=10,
+                )
+            )
     # a ring: a closest-approach X a few millimetres away stays visible inside it, and the ring around it
-    out["points"] = ax.plot(*obstacles.T, linestyle="none", marker="o", markersize=11, color="k",
-                            markerfacecolor="none", markeredgewidth=1.8, label=r"obstacles ($\rho_0$ spheres)")[0]
+    out["points"] = ax.plot(
+        *obstacles.T,
+        linestyle="none",
+        marker="o",
+        markersize=11,
+        color="k",
+        markerfacecolor="none",
+        markeredgewidth=1.8,
+        label=r"obstacles ($\rho_0$ spheres)",
+    )[0]
     return out
 
 
 # -- plans -------------------------------------------------------------------------------
-def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=True, legend=True, elev=24.0,
-              azim=-62.0, distance_labels=True, sphere_resolution=18, cmap="viridis", artists=None) -> Figure:
+def plot_plan(
+    plan,
+    *,
+    ax=None,
+    snapshots=4,
+    title=None,
+    frames=False,
+    closest=True,
+    legend=True,
+    elev=24.0,
+    azim=-62.0,
+    distance_labels=True,
+    sphere_resolution=18,
+    cmap="viridis",
+    artists=None,
+) -> Figure:
     """A plan in 3D: start, ghosted goal, snapshots, traces of O2 and O3, obstacles, closest approaches.
 
     The arm is also drawn, highlighted, at the step where the body comes closest to the
@@ -452,36 +560,61 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     snapshot_rows = np.linspace(0, len(path) - 1, snapshots + 2)[1:-1].round().astype(int)
     handles = _artists_dict({} if artists is None else artists)
     handles.update(snapshots=[], approaches=[])
-    handles.update(snapshots=[], approaches=[], converged=plan.converged, obstacles=plan.obstacles.copy(),
-                   rho0=plan.field.rho0.copy(), cmap=colormap, count=snapshots)
+    handles.update(
+        snapshots=[],
+        approaches=[],
+        converged=plan.converged,
+        obstacles=plan.obstacles.copy(),
+        rho0=plan.field.rho0.copy(),
+        cmap=colormap,
+        count=snapshots,
+    )
     for row in snapshot_rows:
-        handles["snapshots"].append(draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6,
-                                             linewidth=1.6, labels=False))
+        handles["snapshots"].append(
+            draw_arm(ax, arm, path[row], color=colormap(0.1 + 0.8 * row / last), alpha=0.6, linewidth=1.6, labels=False)
+        )
         content.append(arm.body_points(path[row]))
-    draw_arm(ax, arm, plan.goal, color=GHOST_COLOR, alpha=0.35, linewidth=4.0, labels=False,
-             label="goal (ghost)")
+    draw_arm(ax, arm, plan.goal, color=GHOST_COLOR, alpha=0.35, linewidth=4.0, labels=False, label="goal (ghost)")
     if not plan.converged:
-        handles["final"] = draw_arm(ax, arm, plan.final, color=FINAL_COLOR, labels=False,
-                                    label=f"final ({plan.status})")
+        handles["final"] = draw_arm(
+            ax, arm, plan.final, color=FINAL_COLOR, labels=False, label=f"final ({plan.status})"
+        )
     draw_arm(ax, arm, plan.start, color=None if frames else START_COLOR, frames=frames, label="start")
     origins = arm.origins(path[_rows(len(path))])
     handles["traces"] = (
         ax.plot(*origins[:, 2].T, color=O2_COLOR, linewidth=1.3, linestyle="--", label="trace of $O_2$")[0],
-        ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")[0])
+        ax.plot(*origins[:, 3].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$")[0],
+    )
     content.append(origins[:, 3])
     obstacles, rho0 = plan.obstacles, plan.field.rho0
     if closest and len(obstacles):
         approaches = maps.closest_approach(plan)
         worst = min(approaches, key=lambda a: a.distance)
-        handles["worst"] = draw_arm(ax, arm, path[worst.row], color=CLOSEST_COLOR, alpha=0.95, linewidth=2.6,
-                                    labels=False, label=f"closest approach (step {worst.row:,})")
+        handles["worst"] = draw_arm(
+            ax,
+            arm,
+            path[worst.row],
+            color=CLOSEST_COLOR,
+            alpha=0.95,
+            linewidth=2.6,
+            labels=False,
+            label=f"closest approach (step {worst.row:,})",
+        )
         for approach in approaches:
             b, p = approach.obstacle, approach.point
             c = _obstacle_color(b)
             leader = ax.plot(*np.stack([obstacles[b], p]).T, color=c, linewidth=1.5, linestyle=":")[0]
             # small, so the obstacle's own marker stays visible around it
-            marker = ax.plot(*p, marker="X", markersize=6, color=c, markeredgecolor="k", markeredgewidth=0.6,
-                             linestyle="none", label="closest approach of the body" if b == 0 else None)[0]
+            marker = ax.plot(
+                *p,
+                marker="X",
+                markersize=6,
+                color=c,
+                markeredgecolor="k",
+                markeredgewidth=0.6,
+                linestyle="none",
+                label="closest approach of the body" if b == 0 else None,
+            )[0]
             handles["approaches"].append((leader, marker))
             if distance_labels:
                 content.append(_label_candidates(obstacles[b], rho0[b]))
@@ -503,9 +636,17 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
             busy.append(np.repeat(anchor[None], 3, axis=0))  # weigh placed labels more
             ax.plot(*np.stack([p, anchor]).T, color=c, linewidth=0.8)
             text = f"{_mm(approach.distance)} ({SEGMENT_LABELS[approach.segment]})"
-            ax.text(*anchor, text, color=c, fontsize=8, fontweight="bold", ha="center", va="center", zorder=11,
-                    bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor=c, linewidth=0.5,
-                              alpha=0.85))
+            ax.text(
+                *anchor,
+                text,
+                color=c,
+                fontsize=8,
+                fontweight="bold",
+                ha="center",
+                va="center",
+                zorder=11,
+                bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor=c, linewidth=0.5, alpha=0.85),
+            )
     if title is None:
         what = "Path without obstacles" if not len(obstacles) else f"Path among {len(obstacles)} obstacles"
         mode = "control points: " + plan.settings.get("control_points", "origins")
@@ -514,8 +655,15 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
     if legend:
         handles, _ = ax.get_legend_handles_labels()
         if len(snapshot_rows):
-            handles.append(Line2D([], [], color=colormap(0.5), linewidth=1.6,
-                                  label=f"{len(snapshot_rows)} snapshots (dark to light: start to goal)"))
+            handles.append(
+                Line2D(
+                    [],
+                    [],
+                    color=colormap(0.5),
+                    linewidth=1.6,
+                    label=f"{len(snapshot_rows)} snapshots (dark to light: start to goal)",
+                )
+            )
         ax.legend(handles=handles, loc="upper left", fontsize=8, framealpha=0.85)
     return fig
 
@@ -523,8 +671,13 @@ def plot_plan(plan, *, ax=None, snapshots=4, title=None, frames=False, closest=T
 def _move_arm(handles: dict, arm, q, color=None) -> None:
     """Move an arm drawn by :func:`draw_arm` to configuration q (and recolour it), in place."""
     pts = arm.body_points(q)
-    for key, rows in (("column", [0, 1]), ("link1", [1, 2]), ("link2", [2, 3]), ("quill", [3, 4]),
-                      ("joints", [1, 2, 3])):
+    for key, rows in (
+        ("column", [0, 1]),
+        ("link1", [1, 2]),
+        ("link2", [2, 3]),
+        ("quill", [3, 4]),
+        ("joints", [1, 2, 3]),
+    ):
         handles[key].set_data_3d(*pts[rows].T)
     if color is not None:
         for key in SEGMENTS[1:]:  # the moving segments
@@ -550,8 +703,12 @@ def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
     title : str
     """
     obstacles, rho0 = plan.obstacles, plan.field.rho0
-    if (plan.converged != handles["converged"] or obstacles.shape != handles["obstacles"].shape
-            or not np.array_equal(rho0, handles["rho0"]) or not len(obstacles)):
+    if (
+        plan.converged != handles["converged"]
+        or obstacles.shape != handles["obstacles"].shape
+        or not np.array_equal(rho0, handles["rho0"])
+        or not len(obstacles)
+    ):
         return False
     arm, path = plan.arm, plan.path
     last = max(len(path) - 1, 1)
@@ -571,17 +728,24 @@ def update_plan_in_place(ax, handles: dict, plan, title: str) -> bool:
     for (leader, marker), approach in zip(handles["approaches"], approaches, strict=True):
         leader.set_data_3d(*np.stack([obstacles[approach.obstacle], approach.point]).T)
         marker.set_data_3d(*approach.point[:, None])
-    content = [arm.body_points(plan.start), arm.body_points(plan.goal), arm.body_points(plan.final),
-               *(arm.body_points(path[row]) for row in rows), origins[:, 3], obstacles - rho0[:, None],
-               obstacles + rho0[:, None]]
+    content = [
+        arm.body_points(plan.start),
+        arm.body_points(plan.goal),
+        arm.body_points(plan.final),
+        *(arm.body_points(path[row]) for row in rows),
+        origins[:, 3],
+        obstacles - rho0[:, None],
+        obstacles + rho0[:, None],
+    ]
     _fit_3d(ax, np.concatenate([np.reshape(c, (-1, 3)) for c in content]))
     drawn = handles["obstacle_artists"]
     moved = np.flatnonzero((obstacles != handles["obstacles"]).any(axis=1))
     for b in moved:
         p, c = obstacles[b], _obstacle_color(int(b))
         drawn["spheres"][b].remove()
-        drawn["spheres"][b] = ax.plot_surface(*_sphere(p, rho0[b], handles["resolution"]), color=c, alpha=0.12,
-                                              linewidth=0, shade=False)
+        drawn["spheres"][b] = ax.plot_surface(
+            *_sphere(p, rho0[b], handles["resolution"]), color=c, alpha=0.12, linewidth=0, shade=False
+        )
         drawn["labels"][b].set_position_3d((p[0] + 0.03, p[1], p[2] + 0.05))
     if moved.size:
         drawn["points"].set_data_3d(*obstacles.T)
@@ -710,42 +874,82 @@ def plot_clearance(plan, *, ax=None, ylim_factor=2.5, artists=None, max_points=N
     top = max(ylim_factor * float(rho0.max()), 1.25 * float(nearest.max()))
     last = max(len(plan.path) - 1, 1)
     handles = {} if artists is None else _artists_dict(artists)
-    handles.update(curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor,
-                   max_points=max_points)
+    handles.update(
+        curves=[], minima=[], labels=[], rho0=rho0, count=len(obstacles), ylim_factor=ylim_factor, max_points=max_points
+    )
     for b in range(len(obstacles)):
         c = _obstacle_color(b)
-        handles["curves"].append((ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)[0],
-                                  ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")[0],
-                                  ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")[0]))
+        handles["curves"].append(
+            (
+                ax.plot(rows, dist["body"][:, b], color=c, linewidth=1.8)[0],
+                ax.plot(rows, dist["O2"][:, b], color=c, linewidth=1.0, linestyle="--")[0],
+                ax.plot(rows, dist["O3"][:, b], color=c, linewidth=1.0, linestyle=":")[0],
+            )
+        )
     for k, r in enumerate(rho0):
         ax.axhline(r, color="k", linestyle="-.", linewidth=1, label=r"$\rho_0$" if k == 0 else None)
     # the minima on top of the curves, their labels a fixed gap apart (axes fractions)
     for a, (ha, height) in zip(approaches, _minimum_labels(approaches, nearest, top, last), strict=True):
         b, c = a.obstacle, _obstacle_color(a.obstacle)
-        handles["minima"].append(ax.plot(a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10,
-                                         linestyle="none", zorder=6)[0])
-        handles["labels"].append(ax.annotate(
-            _minimum_text(a), (a.row, a.distance), xytext=(a.row, height * top), textcoords="data", ha=ha,
-            va="bottom", color=c, fontsize=8, fontweight="bold", zorder=7, annotation_clip=True,
-            # patchA=None: the leader starts at the label's anchor, under its box, instead of being
-            # clipped to the box by bisection at every draw (the box hides the difference)
-            arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5, patchA=None),
-            bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9)))
+        handles["minima"].append(
+            ax.plot(
+                a.row, a.distance, marker="X", color=c, markeredgecolor="k", markersize=10, linestyle="none", zorder=6
+            )[0]
+        )
+        handles["labels"].append(
+            ax.annotate(
+                _minimum_text(a),
+                (a.row, a.distance),
+                xytext=(a.row, height * top),
+                textcoords="data",
+                ha=ha,
+                va="bottom",
+                color=c,
+                fontsize=8,
+                fontweight="bold",
+                zorder=7,
+                annotation_clip=True,
+                # patchA=None: the leader starts at the label's anchor, under its box, instead of being
+                # clipped to the box by bisection at every draw (the box hides the difference)
+                arrowprops=dict(arrowstyle="-", color=c, linewidth=1.0, shrinkA=0, shrinkB=5, patchA=None),
+                bbox=dict(boxstyle="round,pad=0.2", facecolor="white", edgecolor=c, linewidth=0.6, alpha=0.9),
+            )
+        )
     clipped = any(float(np.nanmax(dist[k])) > top for k in ("O2", "O3", "body"))
-    handles["clipped"] = ax.text(0.99, 0.985, f"curves clipped at {top:.2g} m", transform=ax.transAxes, ha="right",
-                                 va="top", fontsize=7, color="0.3", style="italic", visible=clipped,
-                                 bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none",
-                                           alpha=0.85))
+    handles["clipped"] = ax.text(
+        0.99,
+        0.985,
+        f"curves clipped at {top:.2g} m",
+        transform=ax.transAxes,
+        ha="right",
+        va="top",
+        fontsize=7,
+        color="0.3",
+        style="italic",
+        visible=clipped,
+        bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.85),
+    )
     # no entry per obstacle: the minima's labels name each obstacle in its colour
-    handles = [Line2D([], [], color="0.3", linewidth=1.8, label="body"),
-                Line2D([], [], color="0.3", linewidth=1.0, linestyle="--", label="$O_2$"),
-                Line2D([], [], color="0.3", linewidth=1.0, linestyle=":", label="$O_3$"),
-                Line2D([], [], color="k", linestyle="-.", linewidth=1, label=rf"$\rho_0$ = {rho0[0]:g} m"),
-                Line2D([], [], marker="X", color="0.5", markeredgecolor="k", linestyle="none",
-                       label="closest approach of the body")]
+    handles = [
+        Line2D([], [], color="0.3", linewidth=1.8, label="body"),
+        Line2D([], [], color="0.3", linewidth=1.0, linestyle="--", label="$O_2$"),
+        Line2D([], [], color="0.3", linewidth=1.0, linestyle=":", label="$O_3$"),
+        Line2D([], [], color="k", linestyle="-.", linewidth=1, label=rf"$\rho_0$ = {rho0[0]:g} m"),
+        Line2D(
+            [], [], marker="X", color="0.5", markeredgecolor="k", linestyle="none", label="closest approach of the body"
+        ),
+    ]
     # below the axes: inside it would sit on the curves, which fill the clipped range
-    ax.legend(handles=handles, fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13),
-              frameon=False, columnspacing=1.2, handlelength=2.2)
+    ax.legend(
+        handles=handles,
+        fontsize=7,
+        ncol=3,
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.13),
+        frameon=False,
+        columnspacing=1.2,
+        handlelength=2.2,
+    )
     ax.set_ylim(0.0, top)
     ax.set_xlim(-0.02 * last, 1.02 * last)
     ax.xaxis.set_major_locator(MaxNLocator(5, integer=True))
@@ -801,8 +1005,9 @@ def update_clearance_in_place(ax, handles: dict, plan) -> bool:
     for b, lines in enumerate(handles["curves"]):
         for line, key in zip(lines, ("body", "O2", "O3"), strict=True):
             line.set_data(rows, dist[key][:, b])
-    for a, marker, label, (ha, height) in zip(approaches, handles["minima"], handles["labels"],
-                                              _minimum_labels(approaches, nearest, top, last), strict=True):
+    for a, marker, label, (ha, height) in zip(
+        approaches, handles["minima"], handles["labels"], _minimum_labels(approaches, nearest, top, last), strict=True
+    ):
         marker.set_data([a.row], [a.distance])
         label.set_text(_minimum_text(a))
         label.xy = (a.row, a.distance)
@@ -828,8 +1033,7 @@ def _log_norm(values, floor, cap=None):
     return mcolors.LogNorm(vmin=min(floor, high / 10), vmax=max(high, floor * 10), clip=True)
 
 
-def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True, colorbar=True,
-               cmap="viridis") -> dict:
+def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True, colorbar=True, cmap="viridis") -> dict:
     r"""The total potential over the :math:`(\theta_1, \theta_2)` plane at a fixed quill stroke.
 
     Colour is :math:`\log_{10}` of the potential; the plan's path (projected on the plane,
@@ -863,14 +1067,21 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
     extent = (grid.theta1[0] - h1 / 2, grid.theta1[-1] + h1 / 2, grid.theta2[0] - h2 / 2, grid.theta2[-1] + h2 / 2)
     norm = _log_norm(u, 1e-2, cap=100.0)
     out = {"grid": grid, "path": None, "minima": None}
-    out["image"] = ax.imshow(np.minimum(u, norm.vmax), origin="lower", extent=extent, norm=norm, cmap=cmap,
-                             aspect="equal", interpolation="nearest")
+    out["image"] = ax.imshow(
+        np.minimum(u, norm.vmax),
+        origin="lower",
+        extent=extent,
+        norm=norm,
+        cmap=cmap,
+        aspect="equal",
+        interpolation="nearest",
+    )
     levels = np.logspace(math.log10(norm.vmin), math.log10(norm.vmax), 12)
-    out["contours"] = ax.contour(grid.theta1, grid.theta2, u, levels=levels, colors="white", linewidths=0.4,
-                                 alpha=0.5)
+    out["contours"] = ax.contour(grid.theta1, grid.theta2, u, levels=levels, colors="white", linewidths=0.4, alpha=0.5)
     if colorbar:
-        _root(ax).colorbar(out["image"], ax=ax, shrink=0.85, extend="max",
-                           label=f"potential U at $d_3$ = {grid.d3:.3g} m (log scale)")
+        _root(ax).colorbar(
+            out["image"], ax=ax, shrink=0.85, extend="max", label=f"potential U at $d_3$ = {grid.d3:.3g} m (log scale)"
+        )
     span = (float(grid.theta1[0]), float(grid.theta1[0]) + 2 * math.pi)
     if path and isinstance(source, PlanResult):
         rows = _rows(len(source.path))
@@ -880,19 +1091,30 @@ def cspace_map(ax, source, *, d3=None, n=200, grid=None, path=True, minima=True,
     else:
         start = source.start if isinstance(source, Scenario) else None
     goal = maps.split_wrapped(field.goal[None, :2], span)[0]
-    out["goal"] = ax.plot(*goal, marker="*", markersize=14, color="gold", markeredgecolor="k", linestyle="none",
-                          label="goal", zorder=5)[0]
+    out["goal"] = ax.plot(
+        *goal, marker="*", markersize=14, color="gold", markeredgecolor="k", linestyle="none", label="goal", zorder=5
+    )[0]
     out["start"] = None
     if start is not None:
         s = maps.split_wrapped(np.asarray(start)[None, :2], span)[0]
-        out["start"] = ax.plot(*s, marker="o", markersize=9, color="C0", markeredgecolor="white", linestyle="none",
-                               label="start")[0]
+        out["start"] = ax.plot(
+            *s, marker="o", markersize=9, color="C0", markeredgecolor="white", linestyle="none", label="start"
+        )[0]
     out["minima_q"] = grid.minima() if minima else np.zeros((0, 3))
     if minima and len(out["minima_q"]):
         m = maps.split_wrapped(out["minima_q"][:, :2], span)
-        out["minima"] = ax.plot(m[:, 0], m[:, 1], marker="o", markersize=16, markerfacecolor="none",
-                                markeredgecolor="red", markeredgewidth=2, linestyle="none", zorder=4,
-                                label=_minima_label(out["minima_q"], field.goal, grid.spacing))[0]
+        out["minima"] = ax.plot(
+            m[:, 0],
+            m[:, 1],
+            marker="o",
+            markersize=16,
+            markerfacecolor="none",
+            markeredgecolor="red",
+            markeredgewidth=2,
+            linestyle="none",
+            zorder=4,
+            label=_minima_label(out["minima_q"], field.goal, grid.spacing),
+        )[0]
     ax.set_xlim(extent[:2])
     ax.set_ylim(extent[2:])
     ax.set_xlabel(r"$\theta_1$ (rad)")
@@ -907,8 +1129,11 @@ def _minima_label(minima, goal, spacing) -> str:
     near = np.all(np.abs(joint_difference(minima, goal)[:, :2]) <= 2 * np.asarray(spacing), axis=1)
     spurious = int((~near).sum())
     if near.any() and not spurious:
-        return "1 local minimum: the goal (no spurious minimum)" if len(minima) == 1 else \
-            f"{len(minima)} local minima, all at the goal"
+        return (
+            "1 local minimum: the goal (no spurious minimum)"
+            if len(minima) == 1
+            else f"{len(minima)} local minima, all at the goal"
+        )
     what = "the goal and " if near.any() else ""
     return f"{len(minima)} local minima: {what}{spurious} spurious"
 
@@ -944,33 +1169,67 @@ def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap
     extent = (grid.x[0] - h / 2, grid.x[-1] + h / 2, grid.y[0] - h / 2, grid.y[-1] + h / 2)
     out = {"grid": grid, "circles": [], "O2": None, "O3": None, "obstacles": None}
     ax.set_facecolor("0.93")
-    out["image"] = ax.imshow(u, origin="lower", extent=extent, norm=_log_norm(grid.potential, 1e-3), cmap=cmap,
-                             aspect="equal", interpolation="antialiased")
+    out["image"] = ax.imshow(
+        u,
+        origin="lower",
+        extent=extent,
+        norm=_log_norm(grid.potential, 1e-3),
+        cmap=cmap,
+        aspect="equal",
+        interpolation="antialiased",
+    )
     if colorbar:
-        _root(ax).colorbar(out["image"], ax=ax, label=rf"repulsive potential ($\eta$ = {grid.eta:g}, log scale)",
-                           shrink=0.85)
+        _root(ax).colorbar(
+            out["image"], ax=ax, label=rf"repulsive potential ($\eta$ = {grid.eta:g}, log scale)", shrink=0.85
+        )
     theta = np.linspace(0, 2 * np.pi, 200)
     outer = field.arm.reach[1]
-    out["reach"] = ax.plot(outer * np.cos(theta), outer * np.sin(theta), color="0.4", linestyle="--", linewidth=1,
-                           label=f"outer reach {outer:g} m")[0]
+    out["reach"] = ax.plot(
+        outer * np.cos(theta),
+        outer * np.sin(theta),
+        color="0.4",
+        linestyle="--",
+        linewidth=1,
+        label=f"outer reach {outer:g} m",
+    )[0]
     obstacles, rho0 = field.obstacles, field.rho0
     for b, (p, r) in enumerate(zip(obstacles, rho0, strict=True)):
         dz = p[2] - grid.z
         c = _obstacle_color(b)
         if abs(dz) < r:
             cut = math.sqrt(r * r - dz * dz)
-            out["circles"].append(ax.plot(p[0] + cut * np.cos(theta), p[1] + cut * np.sin(theta), color=c,
-                                          linewidth=1.2)[0])
-        ax.annotate(f"$b_{{{b + 1}}}$ (z = {p[2]:.3g} m)", (p[0], p[1] - r), ha="center", va="top", color=c,
-                    fontsize=8, fontweight="bold",
-                    bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.8))
+            out["circles"].append(
+                ax.plot(p[0] + cut * np.cos(theta), p[1] + cut * np.sin(theta), color=c, linewidth=1.2)[0]
+            )
+        ax.annotate(
+            f"$b_{{{b + 1}}}$ (z = {p[2]:.3g} m)",
+            (p[0], p[1] - r),
+            ha="center",
+            va="top",
+            color=c,
+            fontsize=8,
+            fontweight="bold",
+            bbox=dict(boxstyle="round,pad=0.15", facecolor="white", edgecolor="none", alpha=0.8),
+        )
     if len(obstacles):
-        out["obstacles"] = ax.plot(obstacles[:, 0], obstacles[:, 1], marker="o", linestyle="none", color="k",
-                                   markerfacecolor="C3", label="obstacles")[0]
+        out["obstacles"] = ax.plot(
+            obstacles[:, 0],
+            obstacles[:, 1],
+            marker="o",
+            linestyle="none",
+            color="k",
+            markerfacecolor="C3",
+            label="obstacles",
+        )[0]
     if path and isinstance(source, PlanResult):
         origins = field.arm.origins(source.path[_rows(len(source.path))])
-        out["O2"] = ax.plot(*origins[:, 2, :2].T, color=O2_COLOR, linestyle="--", linewidth=1.3,
-                            label="trace of $O_2$ (at z = $d_1$, projected)")[0]
+        out["O2"] = ax.plot(
+            *origins[:, 2, :2].T,
+            color=O2_COLOR,
+            linestyle="--",
+            linewidth=1.3,
+            label="trace of $O_2$ (at z = $d_1$, projected)",
+        )[0]
         out["O3"] = ax.plot(*origins[:, 3, :2].T, color=O3_COLOR, linewidth=1.8, label="trace of $O_3$ (projected)")[0]
         body = field.arm.body_points(source.start)
         ax.plot(*body[1:4, :2].T, color=START_COLOR, linewidth=2.5, label="start arm (top view)")
@@ -979,11 +1238,13 @@ def workspace_slice(ax, source, *, z=None, n=200, path=True, colorbar=True, cmap
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     where = "the obstacles' mean height" if z is None and len(obstacles) else "a horizontal plane"
-    ax.set_title(f"Repulsive potential on z = {grid.z:.3g} m ({where})\n"
-                 "top view, traces projected onto the plane", fontsize=10)
+    ax.set_title(
+        f"Repulsive potential on z = {grid.z:.3g} m ({where})\ntop view, traces projected onto the plane", fontsize=10
+    )
     handles, _ = ax.get_legend_handles_labels()
-    handles.append(Patch(facecolor=ax.get_facecolor(), edgecolor="0.6",
-                         label=r"$U_{rep}$ = 0 (outside every $\rho_0$)"))
+    handles.append(
+        Patch(facecolor=ax.get_facecolor(), edgecolor="0.6", label=r"$U_{rep}$ = 0 (outside every $\rho_0$)")
+    )
     ax.legend(handles=handles, loc="lower left", fontsize=7, framealpha=0.85)
     return out
 
@@ -1037,8 +1298,9 @@ def animation_rows(n_rows: int, max_frames: int) -> np.ndarray:
     return np.unique(np.linspace(0, n_rows - 1, min(n_rows, max_frames)).round().astype(int))
 
 
-def animate(plan, *, max_frames=120, interval=60, fig=None, figsize=(6.0, 4.8), dpi=72, elev=24.0,
-            azim=-62.0) -> FuncAnimation:
+def animate(
+    plan, *, max_frames=120, interval=60, fig=None, figsize=(6.0, 4.8), dpi=72, elev=24.0, azim=-62.0
+) -> FuncAnimation:
     """Animate a plan: the arm moving along the path, O3 leaving a trace.
 
     The path is subsampled to at most ``max_frames`` frames, so a 35,000-step plan embeds
@@ -1094,7 +1356,7 @@ def animate(plan, *, max_frames=120, interval=60, fig=None, figsize=(6.0, 4.8), 
     def update(frame):
         pts = body[frame]
         for name, i in segments:
-            arm_artists[name].set_data_3d(*pts[i:i + 2].T)
+            arm_artists[name].set_data_3d(*pts[i : i + 2].T)
         arm_artists["joints"].set_data_3d(*pts[[1, 2, 3]].T)
         trace.set_data_3d(*tool[: trace_end[frame]].T)
         title.set_text(f"step {rows[frame]:,} of {len(path) - 1:,} ({plan.status})")

@@ -16,8 +16,8 @@ import numpy as np
 import traitlets
 
 from .._validation import validate_configuration
-from ..errors import InputValueError
 from ..arm.kinematics import Scara
+from ..errors import InputValueError
 from .live import decimate_rows
 
 __all__ = ["Replay", "replay"]

@@ -165,8 +165,9 @@ class ObstacleExplorer(widgets.VBox):
         self.obstacle_box = widgets.VBox()
         self.add_button = widgets.Button(description="Add obstacle", icon="plus", tooltip="add an obstacle")
         self.add_button.add_class("scara-add")
-        self.remove_button = widgets.Button(description="Remove obstacle", icon="minus",
-                                            tooltip="remove the last obstacle")
+        self.remove_button = widgets.Button(
+            description="Remove obstacle", icon="minus", tooltip="remove the last obstacle"
+        )
         self.remove_button.add_class("scara-remove")
         self.add_button.on_click(lambda _button: self._guarded(self.add_obstacle))
         self.remove_button.on_click(lambda _button: self._guarded(self.remove_obstacle))
@@ -176,42 +177,90 @@ class ObstacleExplorer(widgets.VBox):
         self.gains = scenario.gains
         self.descent = scenario.descent
         rho0 = float(np.min(scenario.rho0)) if np.ndim(scenario.rho0) else float(scenario.rho0)
-        self.zeta2 = self._slider(widgets.FloatSlider, "zeta2", "ζ2 (attract O2)", scenario.zeta[0],
-                                  min=0.0, max=10.0, step=0.1)
-        self.zeta3 = self._slider(widgets.FloatSlider, "zeta3", "ζ3 (attract O3)", scenario.zeta[1],
-                                  min=0.0, max=10.0, step=0.1)
-        self.eta = self._slider(widgets.FloatLogSlider, "eta", "η (repel)", scenario.eta[0], base=10, min=-3, max=1,
-                                step=0.05, readout_format=".3g")
-        self.rho0 = self._slider(widgets.FloatSlider, "rho0", "ρ0 (influence, m)", rho0, min=0.02, max=0.5,
-                                 step=0.01)
-        self.alpha = self._slider(widgets.FloatLogSlider, "alpha", "α (step)", scenario.alpha, base=10, min=-5,
-                                  max=-2, step=0.1, readout_format=".1e")
-        self.control_points = widgets.ToggleButtons(options=[("origins O2, O3", "origins"), ("links too", "links")],
-                                                    value=scenario.control_points, description="control points",
-                                                    style=_SLIDER_STYLE)
+        self.zeta2 = self._slider(
+            widgets.FloatSlider, "zeta2", "ζ2 (attract O2)", scenario.zeta[0], min=0.0, max=10.0, step=0.1
+        )
+        self.zeta3 = self._slider(
+            widgets.FloatSlider, "zeta3", "ζ3 (attract O3)", scenario.zeta[1], min=0.0, max=10.0, step=0.1
+        )
+        self.eta = self._slider(
+            widgets.FloatLogSlider,
+            "eta",
+            "η (repel)",
+            scenario.eta[0],
+            base=10,
+            min=-3,
+            max=1,
+            step=0.05,
+            readout_format=".3g",
+        )
+        self.rho0 = self._slider(widgets.FloatSlider, "rho0", "ρ0 (influence, m)", rho0, min=0.02, max=0.5, step=0.01)
+        self.alpha = self._slider(
+            widgets.FloatLogSlider,
+            "alpha",
+            "α (step)",
+            scenario.alpha,
+            base=10,
+            min=-5,
+            max=-2,
+            step=0.1,
+            readout_format=".1e",
+        )
+        self.control_points = widgets.ToggleButtons(
+            options=[("origins O2, O3", "origins"), ("links too", "links")],
+            value=scenario.control_points,
+            description="control points",
+            style=_SLIDER_STYLE,
+        )
         self.control_points.add_class("scara-links")
-        self.escape = widgets.ToggleButton(value=bool(scenario.escape), description="escape local minima",
-                                           icon="random", tooltip="seeded random walks out of local minima",
-                                           layout=widgets.Layout(width="auto"))
+        self.escape = widgets.ToggleButton(
+            value=bool(scenario.escape),
+            description="escape local minima",
+            icon="random",
+            tooltip="seeded random walks out of local minima",
+            layout=widgets.Layout(width="auto"),
+        )
         self.escape.add_class("scara-escape")
-        self.repulsion = widgets.ToggleButtons(options=[("classic", "classic"), ("goal-aware", "goal-aware")],
-                                               value=scenario.repulsion, description="repulsion",
-                                               tooltip="goal-aware: the repulsion times the distance to the goal "
-                                               "(Ge and Cui), so a goal near an obstacle stays reachable",
-                                               style=_SLIDER_STYLE)
+        self.repulsion = widgets.ToggleButtons(
+            options=[("classic", "classic"), ("goal-aware", "goal-aware")],
+            value=scenario.repulsion,
+            description="repulsion",
+            tooltip="goal-aware: the repulsion times the distance to the goal "
+            "(Ge and Cui), so a goal near an obstacle stays reachable",
+            style=_SLIDER_STYLE,
+        )
         self.repulsion.add_class("scara-repulsion")
-        for key, control in (("control_points", self.control_points), ("escape", self.escape),
-                             ("repulsion", self.repulsion)):
+        for key, control in (
+            ("control_points", self.control_points),
+            ("escape", self.escape),
+            ("repulsion", self.repulsion),
+        ):
             control.observe(self._setting_changed(key), names="value")
 
         with self.hold_updates(update=False):
             for point in scenario.obstacles:
                 self._add_row(point)
         self._sync_buttons()
-        gains = widgets.VBox([widgets.HTML("<b>Gains and step</b>"), self.zeta2, self.zeta3, self.eta, self.rho0,
-                              self.alpha, self.control_points, self.escape, self.repulsion])
-        obstacles = widgets.VBox([widgets.HTML("<b>Obstacles</b> (x, y, z in metres)"), self.obstacle_box,
-                                  widgets.HBox([self.add_button, self.remove_button])])
+        gains = widgets.VBox(
+            [
+                widgets.HTML("<b>Gains and step</b>"),
+                self.zeta2,
+                self.zeta3,
+                self.eta,
+                self.rho0,
+                self.alpha,
+                self.control_points,
+                self.escape,
+                self.repulsion,
+            ]
+        )
+        obstacles = widgets.VBox(
+            [
+                widgets.HTML("<b>Obstacles</b> (x, y, z in metres)"),
+                self.obstacle_box,
+                widgets.HBox([self.add_button, self.remove_button]),
+            ]
+        )
         # wrap the two columns under each other where the output area is narrow (JupyterLab)
         controls = widgets.HBox([obstacles, gains], layout=widgets.Layout(flex_flow="row wrap"))
         super().__init__([self.status, self.image, controls])
@@ -227,8 +276,14 @@ class ObstacleExplorer(widgets.VBox):
             exponent = math.log10(value) if value > 0 else options["min"]
             options["min"] = min(options["min"], math.floor(exponent))
             options["max"] = max(options["max"], math.ceil(exponent))
-        slider = kind(value=value, description=description, continuous_update=False, style=_SLIDER_STYLE,
-                      layout=widgets.Layout(width="340px"), **options)
+        slider = kind(
+            value=value,
+            description=description,
+            continuous_update=False,
+            style=_SLIDER_STYLE,
+            layout=widgets.Layout(width="340px"),
+            **options,
+        )
         slider.add_class(f"scara-{key}")
         slider.observe(self._setting_changed(key), names="value")
         return slider
@@ -236,13 +291,22 @@ class ObstacleExplorer(widgets.VBox):
     def _add_row(self, point) -> None:
         i = len(self.obstacle_sliders)
         sliders = []
-        for axis, value, low, high in (("x", point[0], -self._reach, self._reach),
-                                        ("y", point[1], -self._reach, self._reach),
-                                        ("z", point[2], 0.0, self._z_max)):
-            slider = widgets.FloatSlider(value=float(value), min=min(low, float(value)), max=max(high, float(value)),
-                                         step=0.001, readout_format=".3f", description=f"b{i + 1} {axis}",
-                                         continuous_update=False, style=_SLIDER_STYLE,
-                                         layout=widgets.Layout(width="230px"))
+        for axis, value, low, high in (
+            ("x", point[0], -self._reach, self._reach),
+            ("y", point[1], -self._reach, self._reach),
+            ("z", point[2], 0.0, self._z_max),
+        ):
+            slider = widgets.FloatSlider(
+                value=float(value),
+                min=min(low, float(value)),
+                max=max(high, float(value)),
+                step=0.001,
+                readout_format=".3f",
+                description=f"b{i + 1} {axis}",
+                continuous_update=False,
+                style=_SLIDER_STYLE,
+                layout=widgets.Layout(width="230px"),
+            )
             slider.add_class(f"scara-obstacle-{i}-{axis}")
             slider.observe(self._on_change, names="value")
             sliders.append(slider)
@@ -442,8 +506,9 @@ class ObstacleExplorer(widgets.VBox):
         if len(fig.axes) == 2 and self._handles is not None:
             left, right = fig.axes
             # the same picture with the artists moved: far cheaper than building them again
-            if (plotting.update_plan_in_place(left, self._handles[0], result, title)
-                    and plotting.update_clearance_in_place(right, self._handles[1], result)):
+            if plotting.update_plan_in_place(
+                left, self._handles[0], result, title
+            ) and plotting.update_clearance_in_place(right, self._handles[1], result):
                 self._key_text.set_text(key)
                 self._limits_3d = snap_3d_limits(left, self._limits_3d)
                 self._limits_2d = snap_2d_limits(right, self._limits_2d)
@@ -454,8 +519,9 @@ class ObstacleExplorer(widgets.VBox):
         if len(fig.axes) != 2:
             # made once and cleared on each update: building a 3D axes anew costs more than clearing it
             fig.clear()
-            grid = fig.add_gridspec(1, 2, width_ratios=(1.9, 1.0), left=0.0, right=0.985, bottom=0.25, top=0.86,
-                                    wspace=0.24)
+            grid = fig.add_gridspec(
+                1, 2, width_ratios=(1.9, 1.0), left=0.0, right=0.985, bottom=0.25, top=0.86, wspace=0.24
+            )
             fig.add_subplot(grid[0], projection="3d")
             fig.add_subplot(grid[1])
         left, right = fig.axes
@@ -464,8 +530,16 @@ class ObstacleExplorer(widgets.VBox):
         self._handles = ({}, {})
         # coarse spheres and no distance labels in 3D (the clearance panel has them): text and
         # translucent polygons are most of the drawing time
-        plotting.plot_plan(result, ax=left, snapshots=self.snapshots, legend=False, distance_labels=False,
-                           sphere_resolution=12, title=title, artists=self._handles[0])
+        plotting.plot_plan(
+            result,
+            ax=left,
+            snapshots=self.snapshots,
+            legend=False,
+            distance_labels=False,
+            sphere_resolution=12,
+            title=title,
+            artists=self._handles[0],
+        )
         # the key on a line of its own just above the panel, the title above it
         left.set_title(title, fontsize=9, pad=_KEY_PAD)
         self._key_text = left.text2D(0.5, 1.0, key, transform=left.transAxes, ha="center", va="bottom", fontsize=9)
@@ -499,8 +573,15 @@ class ObstacleExplorer(widgets.VBox):
                 self._clearance_number.remove()
             # where the prefix ends and the number begins, for the whole title to sit centred
             self._clearance_split = 0.5 + 0.5 * (prefix_width - number_width) / ax.bbox.width
-            self._clearance_number = ax.text(self._clearance_split, 1.0, "", transform=ax.title.get_transform(),
-                                             ha="left", va="baseline", fontsize=ax.title.get_fontsize())
+            self._clearance_number = ax.text(
+                self._clearance_split,
+                1.0,
+                "",
+                transform=ax.title.get_transform(),
+                ha="left",
+                va="baseline",
+                fontsize=ax.title.get_fontsize(),
+            )
             self._clearance_prefix = prefix
         ax.title.set_text(prefix)
         ax.title.set_horizontalalignment("right")

@@ -141,7 +141,11 @@ _QUESTIONS = {
         ),
         Question(
             "descend",
-            ("scara_course.planning.navigation:wave", "scara_course.planning.navigation:wavefront", "scara_course.planning.navigation:_descend"),
+            (
+                "scara_course.planning.navigation:wave",
+                "scara_course.planning.navigation:wavefront",
+                "scara_course.planning.navigation:_descend",
+            ),
             "write the descent yourself: from the start, step to a neighbour whose wave value is one less",
         ),
         Question(

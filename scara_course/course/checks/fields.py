@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 
-from ...planning import fields
 from ..._validation import validate_obstacles
 from ...arm.kinematics import Scara
+from ...planning import fields
 from ._harness import _ERRATA, CheckResult, _Case, _fmt, _run
 from ._inputs import _configurations, _label_q, _near, _points
 from ._refusals import _QUESTIONS

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...planning import fields
 from ...arm.kinematics import Scara
+from ...planning import fields
 from ...planning.planner import goal_influence
 from ...planning.scenarios import seed_obstacles
 from ._harness import CheckResult, _Case, _fmt, _run

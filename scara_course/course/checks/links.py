@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...errors import InputValueError
 from ...arm.geometry import SEGMENTS, closest_on_segment
 from ...arm.kinematics import Scara
+from ...errors import InputValueError
 from ._harness import _MATRIX_NAMES, CheckResult, _Case, _fmt, _run
 from ._inputs import _configurations, _label_q
 from ._refusals import _QUESTIONS

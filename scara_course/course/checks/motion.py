@@ -16,6 +16,7 @@ from ._refusals import _QUESTIONS
 
 __all__ = ["check_computed_torque", "check_cycloid_duration", "check_cycloid_segment_time", "check_holding_force"]
 
+
 def _segment_time(dq, v_max, a_max):
     dq = np.abs(np.asarray(dq, dtype=float))
     return float(np.max(np.maximum(2.0 * dq / v_max, np.sqrt(2.0 * math.pi * dq / a_max))))
@@ -267,5 +268,3 @@ def check_holding_force(func) -> CheckResult:
         ("a force is a mass times an acceleration: m3 times g0", lambda c: np.array(-c.args[0].m3)),
     ]
     return _run("holding force", func, cases, (), mistakes, question=_QUESTIONS["holding_force"])
-
-

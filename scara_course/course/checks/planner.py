@@ -7,8 +7,8 @@ import math
 
 import numpy as np
 
-from ...planning import fields
 from ...arm.kinematics import Scara, joint_difference
+from ...planning import fields
 from ...planning.scenarios import seed_free
 from ._harness import JOINT_NAMES, CheckResult, _Case, _fmt, _run
 from ._refusals import _QUESTIONS

@@ -10,8 +10,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...planning import fields
 from ...arm.kinematics import Scara, joint_difference
+from ...planning import fields
 from ...planning.planner import plan
 from ...planning.scenarios import seed_free, seed_obstacles
 from ._harness import _ERRATA, CORRECT, WRONG, CheckResult, _fmt, _not_attempted, _report
