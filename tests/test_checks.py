@@ -637,6 +637,24 @@ LIBRARY_ANSWERS = [  # (check, the library as the answer, extra, the name the ch
         {},
         "scara_course.arm._generated.goal_aware_force_scalar",
     ),
+    (
+        checks.check_cycloid_segment_time,
+        lambda dq, v, a: sc.motion.timing.cycloid_timing(np.array([np.zeros(3), dq]), v, a).duration,
+        {},
+        "scara_course.motion.timing.cycloid_timing",
+    ),
+    (
+        checks.check_cycloid_duration,
+        lambda w, v, a: sc.motion.timing.cycloid_timing(np.asarray(w, dtype=float), v, a).duration,
+        {},
+        "scara_course.motion.timing.cycloid_timing",
+    ),
+    (
+        checks.check_holding_force,
+        lambda p: sc.Scara(link_parameters=p).gravity([0.0, 0.0, 0.0])[2],
+        {},
+        "scara_course.Scara.gravity",
+    ),
 ]
 
 
@@ -657,6 +675,7 @@ def test_every_check_refuses_the_library_function_itself():
     assert covered == {getattr(checks, name) for name in checks.__all__ if name.startswith("check_")} - {
         checks.check_value,
         checks.check_link_point_jacobian,
+        checks.check_computed_torque,  # its answer takes M and h: no library function has that signature
     }
     for link in ("link1", "quill"):
         result = checks.check_link_point_jacobian(

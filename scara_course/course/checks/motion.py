@@ -249,7 +249,7 @@ def check_holding_force(func) -> CheckResult:
     scara_course.Scara.inverse_dynamics, scara_course.arm.dynamics.gravity,
     scara_course.arm.dynamics.inverse_dynamics. Allows: anything else.
     """
-    from ..arm.dynamics import LinkParameters
+    from ...arm.dynamics import LinkParameters
 
     sets = [LinkParameters(), LinkParameters(m1=7.0, m2=4.0, m3=1.5, g0=9.7), LinkParameters(m3=5.0, g0=1.62)]
     cases = [
