@@ -86,25 +86,63 @@ def _pair(q, qd, names=("q", "qd")):
 
 
 def mass_matrix(scara, q) -> np.ndarray:
-    """M(q) of ``scara``, shape (3, 3) or (N, 3, 3); see :meth:`scara_course.Scara.mass_matrix`."""
+    """M(q) of ``scara``, shape (3, 3) or (N, 3, 3); see :meth:`scara_course.Scara.mass_matrix`.
+
+    Parameters
+    ----------
+    scara : Scara
+        The arm (its lengths and ``link_parameters``).
+    q : array_like, shape (3,) or (N, 3)
+        Joint positions (theta1, theta2, d3).
+    """
     q = validate_configuration(q)
     return gen.mass_matrix_array(q[..., 0], q[..., 1], q[..., 2], *_parameters(scara))
 
 
 def coriolis_matrix(scara, q, qd) -> np.ndarray:
-    """C(q, qd), shape (3, 3) or (N, 3, 3); see :meth:`scara_course.Scara.coriolis_matrix`."""
+    """C(q, qd), shape (3, 3) or (N, 3, 3); see :meth:`scara_course.Scara.coriolis_matrix`.
+
+    Parameters
+    ----------
+    scara : Scara
+        The arm (its lengths and ``link_parameters``).
+    q : array_like, shape (3,) or (N, 3)
+        Joint positions (theta1, theta2, d3).
+    qd : array_like, shape like q
+        Joint velocities.
+    """
     q, qd = _pair(q, qd)
     return gen.coriolis_matrix_array(*np.moveaxis(q, -1, 0), *np.moveaxis(qd, -1, 0), *_parameters(scara))
 
 
 def gravity(scara, q) -> np.ndarray:
-    """g(q), shape (3,) or (N, 3); see :meth:`scara_course.Scara.gravity`."""
+    """g(q), shape (3,) or (N, 3); see :meth:`scara_course.Scara.gravity`.
+
+    Parameters
+    ----------
+    scara : Scara
+        The arm (its lengths and ``link_parameters``).
+    q : array_like, shape (3,) or (N, 3)
+        Joint positions (theta1, theta2, d3).
+    """
     q = validate_configuration(q)
     return gen.gravity_array(q[..., 0], q[..., 1], q[..., 2], *_parameters(scara))
 
 
 def inverse_dynamics(scara, q, qd, qdd) -> np.ndarray:
-    """M qdd + C qd + g, shape (3,) or (N, 3); see :meth:`scara_course.Scara.inverse_dynamics`."""
+    """M qdd + C qd + g, shape (3,) or (N, 3); see :meth:`scara_course.Scara.inverse_dynamics`.
+
+    Parameters
+    ----------
+    scara : Scara
+        The arm (its lengths and ``link_parameters``).
+    q : array_like, shape (3,) or (N, 3)
+        Joint positions (theta1, theta2, d3).
+    qd : array_like, shape like q
+        Joint velocities.
+    qdd : array_like, shape like q
+        Joint accelerations.
+    """
     q, qd = _pair(q, qd)
     _, qdd = _pair(q, qdd, ("q", "qdd"))
     return gen.inverse_dynamics_array(
@@ -113,7 +151,19 @@ def inverse_dynamics(scara, q, qd, qdd) -> np.ndarray:
 
 
 def forward_dynamics(scara, q, qd, tau) -> np.ndarray:
-    """qdd = M^-1 (tau - C qd - g), shape (3,) or (N, 3); see :meth:`scara_course.Scara.forward_dynamics`."""
+    """qdd = M^-1 (tau - C qd - g), shape (3,) or (N, 3); see :meth:`scara_course.Scara.forward_dynamics`.
+
+    Parameters
+    ----------
+    scara : Scara
+        The arm (its lengths and ``link_parameters``).
+    q : array_like, shape (3,) or (N, 3)
+        Joint positions (theta1, theta2, d3).
+    qd : array_like, shape like q
+        Joint velocities.
+    tau : array_like, shape like q
+        Joint torques and the quill's force.
+    """
     q, qd = _pair(q, qd)
     _, tau = _pair(q, tau, ("q", "tau"))
     bias = inverse_dynamics(scara, q, qd, np.zeros_like(q))

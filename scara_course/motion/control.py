@@ -39,6 +39,11 @@ CONTROLLERS = ("computed_torque", "pd")
 class TrackingResult:
     """A simulated tracking run sampled at ``rate`` Hz.
 
+    Parameters
+    ----------
+    controller : str
+        ``"computed_torque"`` or ``"pd"`` (:data:`CONTROLLERS`).
+
     Attributes
     ----------
     t : ndarray, shape (N,)
