@@ -20,7 +20,7 @@ MODULES = {
 }
 # the loops numba compiles take plain scalars (the style guide's exception); hand-written code elsewhere
 # takes its many values by keyword
-HOT = {"arm._generated", "planning._descent"}
+HOT = {"arm._generated", "arm._generated_dynamics", "planning._descent"}
 MAX_POSITIONAL = 6
 WIDE = {"checks._run"}  # the checks' harness (another branch's module, reported to the lead)
 # the heavy libraries a lazy import may keep out of `import scara_course`

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validation import validate_scalar
+from ..arm.dynamics import _unchecked
 from ..errors import InputValueError
 
 __all__ = ["TrackingResult", "track"]
@@ -120,9 +121,7 @@ def track(
     -------
     TrackingResult
     """
-    from scipy.integrate import solve_ivp
-
-    from ..arm.dynamics import _unchecked
+    from scipy.integrate import solve_ivp  # the motion extra: scipy stays out of import scara_course
 
     if controller not in CONTROLLERS:
         raise InputValueError(f"controller must be one of {CONTROLLERS}, got {controller!r}")

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from ...arm.dynamics import LinkParameters
 from ._harness import CheckResult, _Case, _fmt, _run
 from ._refusals import _QUESTIONS
 
@@ -249,8 +250,6 @@ def check_holding_force(func) -> CheckResult:
     scara_course.Scara.inverse_dynamics, scara_course.arm.dynamics.gravity,
     scara_course.arm.dynamics.inverse_dynamics. Allows: anything else.
     """
-    from ...arm.dynamics import LinkParameters
-
     sets = [LinkParameters(), LinkParameters(m1=7.0, m2=4.0, m3=1.5, g0=9.7), LinkParameters(m3=5.0, g0=1.62)]
     cases = [
         _Case(f"LinkParameters(m1={p.m1:g}, m2={p.m2:g}, m3={p.m3:g}, g0={p.g0:g})", (p,), np.array(-p.m3 * p.g0))
