@@ -66,5 +66,5 @@ class GoalInfluenceWarning(UserWarning):
     """The goal lies inside an obstacle's radius of influence, so it is no longer a minimum."""
 
 
-class CompiledKernelWarning(RuntimeWarning):
+class CompiledKernelWarning(UserWarning):
     """numba's cache held a compiled descent loop that disagrees with the Python loop; it was dropped."""

@@ -415,6 +415,8 @@ def test_every_exception_is_exported_and_a_value_or_type_error():
         assert inspect.getdoc(cls)
         if issubclass(cls, Warning):
             assert issubclass(cls, UserWarning)
+        elif cls is errors.GradingSecretError:  # the instructor's setup, not bad input: a RuntimeError
+            assert issubclass(cls, RuntimeError) and not issubclass(cls, (ValueError, TypeError))
         else:
             assert issubclass(cls, (ValueError, TypeError))
     for cls in (UnreachableError, JointLimitError, CollisionError, scara_course.ScenarioError):
