@@ -184,6 +184,7 @@ class _Checker:
 
     # -- everything else, node by node ------------------------------------------------------
     def nodes(self, tree: ast.Module) -> None:
+        self._function_locals = _function_locals(tree)
         for node in ast.walk(tree):
             kind = type(node)
             if kind in STATEMENT_REASONS:
@@ -285,7 +286,10 @@ class _Checker:
                     "an answer may change only arrays and lists it made itself (a name of yours)",
                 )
             elif base.id in self.context.setup_names or base.id in self.context.test_names:
-                if base.id not in self.context.own_names:
+                # an array the enclosing function made itself (a local of that name) is the answer's own
+                if base.id not in self.context.own_names and base.id not in self._function_locals.get(
+                    id(statement), ()
+                ):
                     self.refuse(statement, f"assigning into `{base.id}`", "the notebook defines it, not your answer")
 
     def _handler(self, node: ast.ExceptHandler) -> None:
@@ -343,6 +347,46 @@ def _first_use(tree: ast.Module, name: str, table) -> ast.AST | None:
             if best is None or node.lineno < best.lineno:
                 best = node
     return best
+
+
+def _function_locals(tree: ast.Module) -> dict:
+    """id(node) -> the local names of the innermost function around it (nodes at the top: absent).
+
+    A local is a parameter or a name the function itself binds, less those it declares global or
+    nonlocal; a nested function's bindings are its own.
+    """
+    found: dict = {}
+
+    def locals_of(func) -> frozenset:
+        names = {a.arg for a in (*func.args.posonlyargs, *func.args.args, *func.args.kwonlyargs)}
+        names |= {a.arg for a in (func.args.vararg, func.args.kwarg) if a is not None}
+        declared: set = set()
+        stack = list(ast.iter_child_nodes(func))
+        while stack:
+            node = stack.pop()
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+                names.add(node.name)
+                continue
+            if isinstance(node, ast.Lambda):
+                continue
+            if isinstance(node, (ast.Global, ast.Nonlocal)):
+                declared.update(node.names)
+            elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+                names.add(node.id)
+            stack.extend(ast.iter_child_nodes(node))
+        return frozenset(names - declared)
+
+    def visit(node, current) -> None:
+        for child in ast.iter_child_nodes(node):
+            if current is not None:
+                found[id(child)] = current
+            if isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+                visit(child, locals_of(child))
+            else:
+                visit(child, current)
+
+    visit(tree, None)
+    return found
 
 
 def check(cell: str, source: str, context: Context) -> list[Refusal]:

@@ -17,7 +17,11 @@ import numpy as np
 PACKAGE = "scara_course"
 ALLOWED_MODULES = frozenset(
     {"math", "numpy", "numpy.linalg", "numpy.random", "numpy.fft", "numpy.polynomial", "numpy.emath"}
+    # the standard library's containers and search helpers (a wave needs a queue), and warnings (to quiet one)
+    | {"collections", "heapq", "itertools", "bisect", "warnings"}
 )
+# where those helpers are implemented (deque.__module__ is "collections", heappush's is "_heapq")
+_ALLOWED_IMPLEMENTATIONS = ALLOWED_MODULES | {"_collections", "_heapq", "_bisect"}
 # numpy names that read or write files, reach C memory, print sources or install callbacks
 DENIED_NUMPY = frozenset(
     """load loadtxt save savez savez_compressed savetxt genfromtxt fromfile fromregex memmap DataSource
@@ -181,7 +185,7 @@ def name_verdict(name: str, value, allow: Allowances) -> str | None:
         return f"{name} is {what} ({_canonical(value)}), and this question allows {allow.listed()}"
     if isinstance(value, (*_FUNCTION_TYPES, type)) and getattr(value, "__module__", "") not in ("numpy", "math"):
         module = getattr(value, "__module__", "") or ""
-        if not module.startswith("numpy"):
+        if not module.startswith("numpy") and module not in _ALLOWED_IMPLEMENTATIONS:
             return f"{name} ({_canonical(value)}) is not something an answer may use"
     return None
 
