@@ -62,7 +62,8 @@ def test_a_start_with_little_to_spare_gets_a_finer_resolution():
 @pytest.mark.parametrize("planner", ["RRT", "PRM"])
 def test_other_planners_solve_the_trap(planner):
     start, goal, obstacles = WALL
-    plan = sampling.plan_sampling(start, goal, obstacles, clearance=0.05, planner=planner, time_limit=5.0)  # stops when solved; a loaded machine needs more than 0.5 s
+    # the planner stops when solved; a loaded machine needed more than 0.5 s
+    plan = sampling.plan_sampling(start, goal, obstacles, clearance=0.05, planner=planner, time_limit=5.0)
     assert_plan_contract(plan, start, goal, 0.05)
     assert plan.planner == planner and plan.to_dict()["planner"] == planner
 
