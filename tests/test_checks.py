@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -1074,17 +1075,26 @@ def rho0_limit_with(every_origin=False, largest=False):
 
 
 def link2_symbolic(substitute=False, lambdified=False):
-    """03 ex. 4 with SymPy: the Jacobian of P(s) on link 2, its lengths substituted or not."""
-    import sympy as sp
+    """03 ex. 4 with SymPy: the Jacobian of P(s) on link 2, its lengths substituted or not.
 
-    from scara_course.arm import symbolic as sym
+    Derived at the answer's first call, not when the module is imported: every test process imports
+    this module to collect the tests, and the derivation costs seconds of SymPy.
+    """
 
-    jac = sym.link_point("link2").jacobian(sym.q)
-    if substitute:  # the hint, literally: expr.subs({a1: 0.5, a2: 0.5})
-        jac = jac.subs({sym.a1: 0.5, sym.a2: 0.5})
-    if lambdified:
-        return sp.lambdify((sym.q, sym.s), jac, "numpy")
-    return lambda q, s: jac.subs({sym.theta1: q[0], sym.theta2: q[1], sym.d3: q[2], sym.s: s})
+    @functools.cache
+    def derived():
+        import sympy as sp
+
+        from scara_course.arm import symbolic as sym
+
+        jac = sym.link_point("link2").jacobian(sym.q)
+        if substitute:  # the hint, literally: expr.subs({a1: 0.5, a2: 0.5})
+            jac = jac.subs({sym.a1: 0.5, sym.a2: 0.5})
+        if lambdified:
+            return sp.lambdify((sym.q, sym.s), jac, "numpy")
+        return lambda q, s: jac.subs({sym.theta1: q[0], sym.theta2: q[1], sym.d3: q[2], sym.s: s})
+
+    return lambda q, s: derived()(q, s)
 
 
 # (check, its keywords, the wrong answer, words of its hint, the answer with the hint followed literally)
