@@ -51,7 +51,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent / "tests"))
 
-from test_browser import CHROMIUM, CHROMIUM_ARGS, Server, jupyter_env, venv_tool  # noqa: E402
+from browsing import CHROMIUM, CHROMIUM_ARGS, Server, jupyter_env, venv_tool  # noqa: E402
 
 from scara_course.views import voila_config  # noqa: E402
 from scara_course.views.live import write_static_page  # noqa: E402
@@ -72,8 +72,8 @@ LATENCY_JS = """(since) => { const a = document.querySelector('.scara-live').__s
               source: f ? f.source : null, kernel: k ? k.t - inp.t : null});
   }
   return {inputs: out, last: a.inputs.length ? a.inputs[a.inputs.length - 1].request : 0,
-          frames: frames.map(f => ({t: f.t, start: f.start, source: f.source, plan: f.plan, render: f.render,
-                                    next: f.next, inFrame: f.inFrame, timings: f.timings}))}; }"""
+          frames: frames.map(f => ({request: f.request, t: f.t, start: f.start, source: f.source, plan: f.plan,
+                                    render: f.render, next: f.next, inFrame: f.inFrame, timings: f.timings}))}; }"""
 
 KERNEL_JS = """() => { const r = document.querySelector('.scara-live').__scara.last; return r && r.kernel_ms; }"""
 
@@ -118,10 +118,132 @@ def breakdown(frames, source):
     return out
 
 
-def measure(page, moves, interval):
+#: the trace categories of Chromium's EventLatency (cc, input), its frames' PipelineReporter and
+#: ProxyMain::BeginMainFrame (cc, benchmark) and performance.mark (blink.user_timing, to align the clocks)
+TRACE_CATEGORIES = ["cc", "benchmark", "input", "latency", "blink.user_timing"]
+CLOCK_MARK = "scara-latency-clock"
+PRESENTED = ("STATE_PRESENTED_ALL", "STATE_PRESENTED_PARTIAL")
+
+
+class Trace:
+    """Chromium's own timing of the run (CDP ``Tracing``), read as Chromium's tools read it.
+
+    * ``EventLatency`` (cc/metrics/event_latency_tracing_recorder.cc): one async slice per input event
+      that reached the renderer, from the event's creation (``ts`` of its begin: the same clock as the
+      page's ``event.timeStamp``) to the presentation of the frame the event's own handling asked for
+      (its end, after a ``SubmitCompositorFrameToPresentationCompositorFrame`` stage), or to the end of
+      its main-thread dispatch when that asked for no frame (a ``RendererMainFinishedToTermination``
+      stage, no presentation);
+    * ``PipelineReporter`` (cc/metrics/compositor_frame_reporter.cc): one per frame of the renderer's
+      compositor, ``frame_sequence`` and ``state`` in its args, ending when the frame was presented
+      (``STATE_PRESENTED_ALL``) or dropped;
+    * ``ProxyMain::BeginMainFrame``: the main thread's part of frame ``begin_frame_id``, which commits
+      what the page drew before it, or in its animation callbacks.
+    """
+
+    def __init__(self, events, page_clock_ms):
+        events = sorted(events, key=lambda e: e["ts"])
+        mark = next(e for e in events if e["name"] == CLOCK_MARK)
+        # trace ts (microseconds) = (page time + offset) * 1000
+        self.offset_ms = mark["ts"] / 1000 - page_clock_ms
+        self.latencies = []  # EventLatency: type, begin, end (page ms), presented
+        self.main_frames = []  # committed BeginMainFrames: sequence, start, end (page ms)
+        self.presented = {}  # frame sequence -> presentation (page ms)
+        open_ = {}
+        for e in events:
+            ph, name = e["ph"], e["name"]
+            t = e["ts"] / 1000 - self.offset_ms
+            key = (e.get("pid"), e.get("cat"), (e.get("id2") or {}).get("local", e.get("id")))
+            if name == "EventLatency" and ph == "b":
+                args = e["args"]["event_latency"]
+                open_[key] = {"type": args["event_type"], "begin": t, "end": None, "stages": set()}
+            elif name == "EventLatency" and ph == "e" and key in open_:
+                entry = open_.pop(key)
+                entry["end"] = t
+                entry["presented"] = "SubmitCompositorFrameToPresentationCompositorFrame" in entry["stages"]
+                self.latencies.append(entry)
+            elif key in open_ and ph in ("b", "n"):
+                open_[key]["stages"].add(name)
+            elif name == "PipelineReporter" and ph == "b":
+                reporter = e["args"]["frame_reporter"]
+                open_[("frame", *key)] = (reporter["frame_sequence"], reporter["state"])
+            elif name == "PipelineReporter" and ph == "e" and ("frame", *key) in open_:
+                sequence, state = open_.pop(("frame", *key))
+                if state in PRESENTED:
+                    self.presented[sequence] = min(t, self.presented.get(sequence, t))
+            elif name == "ProxyMain::BeginMainFrame" and ph == "X":
+                self.main_frames.append(
+                    {"sequence": e["args"]["begin_frame_id"], "start": t, "end": t + e["dur"] / 1000, "commit": False}
+                )
+            elif name == "ProxyMain::BeginMainFrame::commit" and self.main_frames:
+                self.main_frames[-1]["commit"] = True
+        self.main_frames = [f for f in self.main_frames if f["commit"]]
+        self.sequences = sorted(self.presented)
+
+    def presentation(self, drawn):
+        """When the picture that render() returned at ``drawn`` (page ms) was presented: the first
+        committed main frame that ended after it carries it (drawn between frames: the next one; in a
+        frame's animation callback: that one), presented with its frame, or the first presented after."""
+        frame = next((f for f in self.main_frames if f["end"] >= drawn), None)
+        if frame is None:
+            return None, None
+        sequence = next((s for s in self.sequences if s >= frame["sequence"]), None)
+        if sequence is None:
+            return None, None
+        return self.presented[sequence], sequence == frame["sequence"]
+
+    def event_latencies(self, kind, inputs):
+        """The EventLatency slices of one event type, matched to the page's inputs by their time stamps."""
+        slices = [s for s in self.latencies if s["type"] == kind]
+        out = []
+        for inp in inputs:
+            near = min(slices, key=lambda s: abs(s["begin"] - inp["t"]), default=None)
+            if near is not None and abs(near["begin"] - inp["t"]) < 0.5:  # the same event: its creation time
+                out.append(near)
+        return slices, out
+
+
+def chromium_latency(trace, inputs, frames, kind):
+    """For each input: Chromium's EventLatency of its event, and the presentation of the frame that
+    carried the picture answering it (the first picture showing its request or a later one)."""
+    slices, matched = trace.event_latencies(kind, inputs)
+    presented, exact, agree = [], 0, []
+    for inp in inputs:
+        f = next((f for f in frames if f["request"] >= inp["request"]), None)
+        when, same = trace.presentation(f["t"]) if f else (None, None)
+        presented.append(None if when is None else when - inp["t"])
+        exact += bool(same)
+        s = next((s for s in matched if abs(s["begin"] - inp["t"]) < 0.5), None)
+        if s is not None and s["presented"] and when is not None:
+            agree.append(abs(s["end"] - when))  # Chromium's own attribution against the picture's frame
+    return {
+        "event_type": kind,
+        "event_latency_slices": len(slices),
+        "matched_inputs": len(matched),
+        "event_latency_presented": sum(s["presented"] for s in matched),
+        # Chromium's TotalLatency: creation -> presentation, for the events whose own handling asked for a frame
+        "event_latency": summary(s["end"] - s["begin"] for s in matched if s["presented"]),
+        # the frame carrying the answer, presented (Chromium's presentation time of that frame)
+        "presented": summary(presented),
+        "presented_in_its_own_frame": exact,
+        "max_disagreement_ms": max(agree) if agree else None,
+    }
+
+
+def measure(page, moves, interval, cdp=None):
     page.wait_for_selector(".scara-live-status[data-status]", timeout=180_000)
     page.wait_for_timeout(1500)  # the page's first plans (V8 compiles the loop while they run)
     out = {}
+    events, finished = [], []
+    if cdp is not None:
+        cdp.on("Tracing.dataCollected", lambda p: events.extend(p["value"]))
+        cdp.on("Tracing.tracingComplete", lambda p: finished.append(True))
+        cdp.send(
+            "Tracing.start",
+            {"traceConfig": {"includedCategories": TRACE_CATEGORIES}, "transferMode": "ReportEvents"},
+        )
+        page.wait_for_timeout(200)
+        clock = page.evaluate(f"() => performance.mark('{CLOCK_MARK}').startTime")
     count = "() => document.querySelector('.scara-live').__scara.inputs.length"
     # the drag: b2 grabbed in the scene, moved a few pixels at a time
     since = page.evaluate(count)
@@ -174,6 +296,15 @@ def measure(page, moves, interval):
     }
     if pressed and pressed[-1]["kernel"] is not None:
         out["last_key_to_kernel_frame_ms"] = pressed[-1]["kernel"]
+    if cdp is not None:
+        cdp.send("Tracing.end")
+        for _ in range(600):
+            if finished:
+                break
+            page.wait_for_timeout(100)
+        trace = Trace(events, clock)
+        out["drag"]["chromium"] = chromium_latency(trace, moved, drag["frames"], "MOUSE_DRAGGED")
+        out["keys"]["chromium"] = chromium_latency(trace, pressed, keys["frames"], "KEY_PRESSED")
     return out
 
 
@@ -183,7 +314,14 @@ def main(argv=None):
     parser.add_argument("--interval", type=int, default=20, help="ms between two moves")
     parser.add_argument("--only", choices=("voila", "static"), help="one of the two runs")
     parser.add_argument("--json", action="store_true")
+    parser.add_argument(
+        "--no-trace", action="store_true", help="without Chromium's trace (EventLatency, frames' presentation)"
+    )
     args = parser.parse_args(argv)
+
+    def cdp(page):
+        return None if args.no_trace else page.context.new_cdp_session(page)
+
     if CHROMIUM is None:
         sys.exit("Chromium is not installed (Debian: apt-get install chromium)")
     from playwright.sync_api import sync_playwright
@@ -199,7 +337,7 @@ def main(argv=None):
             )
             results["static"] = {"load_before": load()}
             page.goto(write_static_page(tmp / "static").as_uri())
-            results["static"].update(measure(page, args.moves, args.interval), load_after=load())
+            results["static"].update(measure(page, args.moves, args.interval, cdp(page)), load_after=load())
             page.close()
         if args.only in (None, "voila"):
             import nbformat
@@ -228,7 +366,7 @@ def main(argv=None):
                 page = browser.new_page(viewport={"width": 1280, "height": 1100})
                 results["voila"] = {"load_before": load()}
                 page.goto(server.url + "/", wait_until="domcontentloaded", timeout=180_000)
-                results["voila"].update(measure(page, args.moves, args.interval), load_after=load())
+                results["voila"].update(measure(page, args.moves, args.interval, cdp(page)), load_after=load())
                 page.close()
             finally:
                 server.stop()
@@ -267,6 +405,28 @@ def main(argv=None):
             f" an update's cycle {b.get('cycle_ms') or float('nan'):.0f} ms (the page draws at least"
             f" {1000 / (b.get('cycle_ms') or float('nan')):.0f} updates/s)"
         )
+        for what in ("drag", "keys"):
+            c = r[what].get("chromium")
+            if not c:
+                continue
+            el, pr = c["event_latency"], c["presented"]
+            total = (
+                f"TotalLatency median {el['median_ms']:.0f} ms (p90 {el['p90_ms']:.0f})"
+                if el["n"]
+                else "no TotalLatency: the event's own dispatch asked for no frame"
+            )
+            print(
+                f"{'':>9}Chromium, {what}: {c['event_latency_slices']} EventLatency {c['event_type']} events,"
+                f" {c['matched_inputs']} of them the page's inputs (same creation time), {c['event_latency_presented']}"
+                f" presented: {total}; the frame carrying the answer presented: median {pr['median_ms']:.0f} ms"
+                f" (p90 {pr['p90_ms']:.0f}, max {pr['max_ms']:.0f}, n {pr['n']}; {c['presented_in_its_own_frame']} in"
+                f" the main frame that committed it)"
+                + (
+                    f"; against Chromium's own attribution: at most {c['max_disagreement_ms']:.2f} ms apart"
+                    if c["max_disagreement_ms"] is not None
+                    else ""
+                )
+            )
         if r.get("scene"):
             print(f"{'':>9}the scene: {r['scene']['calls']} draw calls, {r['scene']['triangles']} triangles")
         if "release_to_kernel_frame_ms" in r:

@@ -3,7 +3,7 @@
 // minimum clearances and the row where the body comes nearest. The static site plans every
 // change here; in Jupyter and Voilà the widget plans here during a drag and the kernel confirms.
 import { body_points } from "../../scara_course/views/static/kinematics.mjs";
-import { decimate, distances, nearestRows, plan } from "../../scara_course/views/static/planner.mjs";
+import { decimate, distances, nearestRows, replan } from "../../scara_course/views/static/planner.mjs";
 
 /** The body points (five [x, y, z] per row, flat) of a flat path's rows. */
 export function bodyOf(path, arm) {
@@ -32,14 +32,16 @@ export function planOptions(setup, scene) {
 
 /**
  * Plan a scene in the browser: the numbers LiveExplorer sends, plus ``timings`` (ms) of each part
- * (plan, clearance, curve: the decimated rows' distances and body points).
+ * (plan, clearance, curve: the decimated rows' distances and body points) and ``result``, planner.mjs's
+ * plan. Given the ``previous`` one (a drag's last), the loop resumes from it where only obstacles moved
+ * (planner.mjs's replan(): the same path, bitwise, as planning afresh; ``resumedAt`` is its row).
  */
-export function planInBrowser(setup, scene) {
+export function planInBrowser(setup, scene, previous = null) {
   const options = planOptions(setup, scene);
   const t0 = performance.now();
   let result;
   try {
-    result = plan(options);
+    result = replan(previous, options);
   } catch (error) {
     return { error: error.message };
   }
@@ -67,7 +69,8 @@ export function planInBrowser(setup, scene) {
     status: result.status, iterations: result.iterations, converged: result.status === "converged", escapes: 0,
     clearance: m ? Array.from(nearest.distances) : [], elapsed: (t1 - t0) / 1000, rows: n, path, body, curve,
     warnings, error: null, closest,
-    timings: { plan: t1 - t0, clearance: t2 - t1, curve: t3 - t2 },
+    timings: { plan: t1 - t0, clearance: t2 - t1, curve: t3 - t2, resumedAt: result.resumedAt },
+    result,
   };
 }
 
@@ -87,6 +90,7 @@ export class FramePlanner {
     this.setup = setup;
     this.show = show;
     this.pending = null;  // the newest scene not yet planned
+    this.previous = null;  // the last plan, which the next one resumes from
     this.waiting = false;  // a plan shown that no frame has drawn yet
     this.queued = false;  // a run() is queued
     this.run = () => {
@@ -96,7 +100,9 @@ export class FramePlanner {
       this.pending = null;
       this.waiting = true;
       const started = performance.now();
-      this.show({ ...planInBrowser(this.setup, scene), request: id, source: "browser", started });
+      const numbers = planInBrowser(this.setup, scene, this.previous);
+      if (numbers.result) this.previous = numbers.result;
+      this.show({ ...numbers, request: id, source: "browser", started });
     };
     // after a frame: a task (a MessageChannel's message runs as soon as the frame's task has ended)
     const channel = typeof MessageChannel === "function" ? new MessageChannel() : null;

@@ -22,7 +22,9 @@ function mountExplorer(box) {
     },
   });
   explorer.inputs = log.inputs;
-  explorer.show({ ...planInBrowser(setup, scene), request: 0, source: "browser" });
+  const first = planInBrowser(setup, scene);
+  if (first.result) planner.previous = first.result;  // the first drag's plans resume from it
+  explorer.show({ ...first, request: 0, source: "browser" });
 }
 
 function mountReplay(box) {

@@ -67,7 +67,10 @@ export default {
     // the first plans of a page run while V8 compiles the loop: run two before the first drag
     const warm = setTimeout(() => {
       planInBrowser(setup, model.get("scene"));
-      setTimeout(() => planInBrowser(setup, model.get("scene")), 0);
+      setTimeout(() => {
+        const numbers = planInBrowser(setup, model.get("scene"));
+        if (numbers.result && !planner.previous) planner.previous = numbers.result;  // the first drag resumes from it
+      }, 0);
     }, 0);
     return () => {
       clearTimeout(warm);

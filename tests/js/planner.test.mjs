@@ -14,6 +14,7 @@ import {
   distances,
   nearestRows,
   plan,
+  replan,
 } from "../../scara_course/views/static/planner.mjs";
 
 const START = [0, 0.0873, 0.01];
@@ -171,6 +172,89 @@ test("nearestRows() finds the rows and distances of a full scan, measuring a few
   assert.deepEqual(Array.from(nearestRows(Float64Array.of(0, 0, 0.1), OBSTACLES).rows), [0, 0, 0]);
   assert.throws(() => nearestRows(Float64Array.of(0, 0), OBSTACLES), (e) => e.argument === "path");
   assert.throws(() => distances(jumpy, [[0, 0]]), (e) => e.argument === "obstacles[0]");
+});
+
+// a seeded generator (mulberry32), so that the drags below are the same on every run
+function seeded(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+function samePlan(got, want, what) {
+  assert.equal(got.status, want.status, what);
+  assert.equal(got.iterations, want.iterations, what);
+  assert.deepEqual(got.goalInInfluence, want.goalInInfluence, what);
+  assert.equal(got.path.length, want.path.length, what);
+  // bitwise: Object.is tells -0 from 0 (a Float64Array's deepEqual compares with ==)
+  for (let i = 0; i < want.path.length; i++) {
+    if (!Object.is(got.path[i], want.path[i])) assert.fail(`${what}: path[${i}] = ${got.path[i]}, not ${want.path[i]}`);
+  }
+}
+
+test("replan() during a seeded drag is plan() afresh, bitwise, and resumes part-way", () => {
+  // each drag: one obstacle moved a little at a time, each plan resumed from the one before, as the
+  // explorer's browser planner does; a move that puts the body on an obstacle must throw as plan() does
+  const drags = [
+    { controlPoints: "origins", seed: 1 },
+    { controlPoints: "links", seed: 2 },
+    { controlPoints: "origins", repulsion: "goal-aware", seed: 3 },
+    { controlPoints: "origins", rho0: [0.2, 0.25, 0.15], seed: 4 },
+    { controlPoints: "origins", maxIters: 12_000, seed: 5 }, // stops at max_iterations
+    { controlPoints: "links", switchDistance: 0.3, seed: 6 },
+  ];
+  const statuses = new Set();
+  let resumed = 0;
+  let unchanged = 0;
+  let steps = 0;
+  for (const { seed, ...settings } of drags) {
+    const random = seeded(seed);
+    const obstacles = OBSTACLES.map((p) => p.slice());
+    let previous = null;
+    for (let move = 0; move < 7; move++) {
+      const b = Math.floor(random() * obstacles.length);
+      for (let i = 0; i < 3; i++) obstacles[b][i] += (random() - 0.5) * (i === 2 ? 0.04 : 0.12);
+      const options = { start: START, goal: GOAL, obstacles: obstacles.map((p) => p.slice()), ...settings };
+      let want;
+      try {
+        want = plan(options);
+      } catch (error) {
+        assert.throws(() => replan(previous, options), (e) => e.message === error.message);
+        continue;
+      }
+      const got = replan(previous, options);
+      samePlan(got, want, `drag ${seed}, move ${move}`);
+      statuses.add(want.status);
+      steps += 1;
+      if (got.resumedAt > 0 && got.resumedAt < want.iterations) resumed += 1;
+      if (got.resumedAt === want.iterations) unchanged += 1;
+      previous = got;
+    }
+  }
+  // the resumed loop was exercised, and so were plans of every kind of stop these drags reach
+  assert.ok(resumed >= 10, `${resumed} of ${steps} plans resumed part-way`);
+  assert.ok(statuses.has("converged") && statuses.has("max_iterations"), [...statuses].join(", "));
+  assert.ok(unchanged + resumed <= steps);
+  // anything but the obstacles changed: a plan afresh, still equal
+  const first = plan({ start: START, goal: GOAL, obstacles: OBSTACLES });
+  for (const change of [{ alpha: 2e-4 }, { goal: [1.5, 2, 0.3] }, { obstacles: OBSTACLES.slice(0, 2) },
+    { zeta: [3, 2] }, { controlPoints: "links" }, { rho0: 0.3 }]) {
+    const options = { start: START, goal: GOAL, obstacles: OBSTACLES, ...change };
+    const got = replan(first, options);
+    samePlan(got, plan(options), JSON.stringify(change));
+    if (!change.rho0 && !change.obstacles) assert.equal(got.resumedAt, 0, JSON.stringify(change));
+  }
+  // the same obstacles again: the same steps, shared; no previous plan: afresh
+  const again = replan(first, { start: START, goal: GOAL, obstacles: OBSTACLES.map((p) => p.slice()) });
+  samePlan(again, first, "unchanged");
+  assert.equal(again.resumedAt, first.iterations);
+  samePlan(replan(null, { start: START, goal: GOAL, obstacles: OBSTACLES }), first, "no previous plan");
+  assert.throws(() => replan(first, { start: START, goal: GOAL, alpha: 0 }), (e) => e.argument === "alpha");
 });
 
 test("decimate() keeps the first and last rows and n evenly spaced rows in order", () => {

@@ -369,6 +369,10 @@ function goalInfluence(arm, goal, obstacles, rho0, controlPoints, repulsion) {
 // -- the loop ----------------------------------------------------------------------------------
 let pathBuffer = new Float64Array(0);
 let activeBuffer = new Int32Array(1);
+// the loop's state at each refresh row (rows 0, refresh, 2 refresh, ...): where its next goal and
+// progress tests are due; with the path's row that is all replan() needs to resume there
+let goalsBuffer = new Int32Array(1);
+let progressBuffer = new Int32Array(1);
 const POINTS = new Float64Array(16);
 const TAU = new Float64Array(3);
 const FORCE = new Float64Array(3);
@@ -380,21 +384,42 @@ function wrap(e) {
   return r - PI;
 }
 
+// the neighbour list's test, at a refresh: is obstacle (bx, by, bz) within reach of a control point
+// (origins: O2, O3; links: the moving segments link 1, link 2 and the quill; the column never moves)
+function nearBody(links, b, bx, by, bz, reach) {
+  if (links) {
+    return segmentPush(b[0], b[1], b[2], b[3], b[4], b[5], bx, by, bz, PUSH)[1] <= reach
+      || segmentPush(b[3], b[4], b[5], b[6], b[7], b[8], bx, by, bz, PUSH)[1] <= reach
+      || segmentPush(b[6], b[7], b[8], b[9], b[10], b[11], bx, by, bz, PUSH)[1] <= reach;
+  }
+  let dx = b[3] - bx;
+  let dy = b[4] - by;
+  let dz = b[5] - bz;
+  if (dx * dx + dy * dy + dz * dz <= reach * reach) return true;
+  dx = b[9] - bx;
+  dy = b[10] - by;
+  dz = b[11] - bz;
+  return dx * dx + dy * dy + dz * dz <= reach * reach;
+}
+
 /**
- * _descent.descend: from (t1, t2, d3), stored at path row 0, until a stop condition.
- * Returns k (the last stored row) * 4 + the code, to return two integers without allocating.
+ * _descent.descend: from (t1, t2, d3), stored at path row p.k0 (0, or a refresh row replan() resumes
+ * at, with the goal and progress tests due at p.goalAt0 and p.progressAt0), until a stop condition.
+ * At each refresh row k it stores in p.goals and p.progress, at k / refresh, where those two tests were
+ * due as the row began. Returns k (the last stored row) * 4 + the code, to return two integers without
+ * allocating.
  */
 function descend(path, p) {
   const { a1, a2, d1, lo1, hi1, lo2, hi2, lo3, hi3 } = p;
   const { zeta2, zeta3, eta2, eta3, etaBody, switchDistance, links, goalAware, goalPower } = p;
   const { alpha, eps, maxIters, window, minProgress, refresh, margin } = p;
   const { g1, g2, g3, gx2, gy2, gz2, gx3, gy3, gz3 } = p;
-  const { obstacles, rho0, active } = p;
+  const { obstacles, rho0, active, goals, progress } = p;
   const nObs = rho0.length;
-  let t1 = path[0];
-  let t2 = path[1];
-  let d3 = path[2];
-  let k = 0;
+  let k = p.k0;
+  let t1 = path[3 * k];
+  let t2 = path[3 * k + 1];
+  let d3 = path[3 * k + 2];
   let nActive = 0;
   const conic = switchDistance < INF;
   const attractiveGain = (dist, zeta) => (dist <= switchDistance ? zeta : (zeta * switchDistance) / dist);
@@ -402,8 +427,8 @@ function descend(path, p) {
   let negGain3 = -attractiveGain(0.0, zeta3);
   const clipAngles = lo1 > -INF || hi1 < INF || lo2 > -INF || hi2 < INF;
   const perStep = STEP_SLACK * alpha + STEP_FLOOR;
-  let goalAt = k;
-  let progressAt = k + window;
+  let goalAt = p.goalAt0;
+  let progressAt = p.progressAt0;
   let refreshAt = k;
   let due = k;
   let j = 3 * k;
@@ -412,6 +437,8 @@ function descend(path, p) {
   let c1 = 0.0, s1 = 0.0, c12 = 0.0, s12 = 0.0;
   for (;;) {
     if (k >= due) {
+      const goalEntry = goalAt;
+      const progressEntry = progressAt;
       if (k >= goalAt) {
         // the report's test, revolute joints compared modulo 2 pi
         let e1 = t1 - g1;
@@ -436,32 +463,14 @@ function descend(path, p) {
       }
       if (k >= refreshAt) {
         const b = body_points_scalar(t1, t2, d3, a1, a2, d1, POINTS);
-        xc = b[0]; yc = b[1]; zc = b[2]; x2 = b[3]; y2 = b[4]; z2 = b[5];
-        xw = b[6]; yw = b[7]; zw = b[8]; x3 = b[9]; y3 = b[10]; z3 = b[11];
         nActive = 0;
         for (let m = 0; m < nObs; m++) {
-          const reach = rho0[m] + margin;
-          const bx = obstacles[3 * m];
-          const by = obstacles[3 * m + 1];
-          const bz = obstacles[3 * m + 2];
-          let near;
-          if (links) {
-            // the whole body: link 1, link 2 and the quill (the column never moves)
-            near = segmentPush(xc, yc, zc, x2, y2, z2, bx, by, bz, PUSH)[1] <= reach;
-            near = near || segmentPush(x2, y2, z2, xw, yw, zw, bx, by, bz, PUSH)[1] <= reach;
-            near = near || segmentPush(xw, yw, zw, x3, y3, z3, bx, by, bz, PUSH)[1] <= reach;
-          } else {
-            let dx = x2 - bx;
-            let dy = y2 - by;
-            let dz = z2 - bz;
-            near = dx * dx + dy * dy + dz * dz <= reach * reach;
-            dx = x3 - bx;
-            dy = y3 - by;
-            dz = z3 - bz;
-            near = near || dx * dx + dy * dy + dz * dz <= reach * reach;
+          if (nearBody(links, b, obstacles[3 * m], obstacles[3 * m + 1], obstacles[3 * m + 2], rho0[m] + margin)) {
+            active[nActive++] = m;
           }
-          if (near) active[nActive++] = m;
         }
+        goals[k / refresh] = goalEntry;
+        progress[k / refresh] = progressEntry;
         refreshAt = k + refresh;
       }
       due = Math.min(goalAt, maxIters, progressAt, refreshAt);
@@ -620,35 +629,8 @@ function descend(path, p) {
   }
 }
 
-/**
- * Plan a path from start to goal by normalised gradient descent on the potential (Python's plan()).
- *
- * @param {object} options
- * @param {number[]} options.start - (theta1, theta2, d3), within the joint limits, out of collision.
- * @param {number[]} options.goal - likewise.
- * @param {number[][]} [options.obstacles=[]] - point obstacles [x, y, z].
- * @param {number|number[]} [options.zeta=[3, 2.5]] - attractive gains of O2 and O3 (or of O1, O2, O3).
- * @param {number|number[]} [options.eta=[0.5, 0.5]] - repulsive gains of O2 and O3 (or of O1, O2, O3).
- * @param {number|number[]} [options.rho0=0.2] - radius of influence, one or one per obstacle.
- * @param {number} [options.alpha=1e-4] - step length in joint space.
- * @param {number|null} [options.eps=null] - stop within eps of the goal; null: 2 * alpha; >= alpha.
- * @param {number} [options.maxIters=200000] - most steps taken.
- * @param {"origins"|"links"} [options.controlPoints="origins"] - "links" adds a floating control point on
- *   each of the body's four segments, SEGMENTS of kinematics.mjs (column, link1, link2, quill).
- * @param {"classic"|"goal-aware"} [options.repulsion="classic"] - goal-aware: Ge and Cui's repulsion on O2, O3.
- * @param {number|null} [options.switchDistance=null] - Spong's conic well beyond this distance.
- * @param {number} [options.etaBody=0.5] - repulsive gain of the floating control points.
- * @param {number} [options.goalPower=2] - the goal-aware factor's power (> 1).
- * @param {number} [options.stuckWindow=200] - steps over which net progress is measured.
- * @param {number} [options.stuckProgress=0.1] - stuck below this fraction of the distance walked.
- * @param {number} [options.contact=1e-3] - distance at which an obstacle touches the body.
- * @param {object} [options.arm] - {a1, a2, d1, theta1Limits, theta2Limits, d3Limits}; default ARM.
- * @returns {{status: string, iterations: number, path: Float64Array, goalInInfluence: string[]}}
- *   path holds 3 * (iterations + 1) numbers, row k = (theta1, theta2, d3) after k steps.
- * @throws {PlannerInputError} a bad argument (JointLimitError, CollisionError for start and goal); the
- *   message and `argument` name it.
- */
-export function plan(options) {
+// plan()'s options, checked (each error names its argument), and the loop's settings made from them
+function prepare(options) {
   plainObject(options, "options");
   unknownKeys(options, PLAN_KEYS, "", "plan()");
   const get = (key) => (options[key] === undefined ? DEFAULTS[key] : options[key]);
@@ -698,29 +680,171 @@ export function plan(options) {
   const margin = refresh * alpha * speedBound;
   const at = body_points(goal[0], goal[1], goal[2], arm.a1, arm.a2, arm.d1, BODY);
 
-  const width = 3 * (maxIters + 1);
-  if (pathBuffer.length < width) pathBuffer = new Float64Array(width);
-  if (activeBuffer.length < m) activeBuffer = new Int32Array(m);
-  const path = pathBuffer;
-  path[0] = start[0];
-  path[1] = start[1];
-  path[2] = start[2];
   const [lo1, hi1, lo2, hi2, lo3, hi3] = arm.limits;
-  const packed = descend(path, {
+  const settings = {
     a1: arm.a1, a2: arm.a2, d1: arm.d1, lo1, hi1, lo2, hi2, lo3, hi3,
     zeta2, zeta3, eta2, eta3, etaBody, switchDistance, goalPower,
     links: controlPoints === "links", goalAware: repulsion === "goal-aware",
     alpha, eps, maxIters, window, minProgress: stuckProgress * window * alpha, refresh, margin,
     g1: goal[0], g2: goal[1], g3: goal[2], gx2: at[6], gy2: at[7], gz2: at[8], gx3: at[12], gy3: at[13], gz3: at[14],
-    obstacles, rho0, active: activeBuffer,
+  };
+  return { start, settings, obstacles, rho0, influence };
+}
+
+// what a plan's numbers depend on besides its obstacles: replan() resumes only when all are the same
+const SETTING_NAMES = [
+  "a1", "a2", "d1", "lo1", "hi1", "lo2", "hi2", "lo3", "hi3", "zeta2", "zeta3", "eta2", "eta3", "etaBody",
+  "switchDistance", "goalPower", "links", "goalAware", "alpha", "eps", "maxIters", "window", "minProgress",
+  "refresh", "margin", "g1", "g2", "g3", "gx2", "gy2", "gz2", "gx3", "gy3", "gz3",
+];
+
+// a plan's loop state, kept for replan(): its inputs, its stop code, and the loop's state at its refresh rows
+const SAVED = new WeakMap();
+
+/**
+ * Run the loop of a prepared plan: from its start, or (``from``) from a refresh row of an earlier plan
+ * whose path is the same up to that row: ``{row, previous}``, previous a SAVED entry.
+ */
+function run(prepared, from) {
+  const { start, settings, obstacles, rho0, influence } = prepared;
+  const { maxIters, refresh, window } = settings;
+  const m = rho0.length;
+  const width = 3 * (maxIters + 1);
+  if (pathBuffer.length < width) pathBuffer = new Float64Array(width);
+  if (activeBuffer.length < m) activeBuffer = new Int32Array(m);
+  const checkpoints = Math.floor(maxIters / refresh) + 1;
+  if (goalsBuffer.length < checkpoints) {
+    goalsBuffer = new Int32Array(checkpoints);
+    progressBuffer = new Int32Array(checkpoints);
+  }
+  const path = pathBuffer;
+  let k0 = 0;
+  let goalAt0 = 0;
+  let progressAt0 = window;
+  if (from) {
+    const { row, previous } = from;
+    path.set(previous.path.subarray(0, 3 * (row + 1)));
+    const i = row / refresh;
+    goalsBuffer.set(previous.goals.subarray(0, i + 1));
+    progressBuffer.set(previous.progress.subarray(0, i + 1));
+    k0 = row;
+    goalAt0 = previous.goals[i];
+    progressAt0 = previous.progress[i];
+  } else {
+    path[0] = start[0];
+    path[1] = start[1];
+    path[2] = start[2];
+  }
+  const packed = descend(path, {
+    ...settings, obstacles, rho0, active: activeBuffer, goals: goalsBuffer, progress: progressBuffer,
+    k0, goalAt0, progressAt0,
   });
   const k = Math.floor(packed / 4);
-  const code = packed % 4;
+  return finish(prepared, k, packed % 4, path.slice(0, 3 * (k + 1)), goalsBuffer.slice(0, Math.floor(k / refresh) + 1),
+    progressBuffer.slice(0, Math.floor(k / refresh) + 1));
+}
+
+function finish(prepared, k, code, path, goals, progress) {
+  const { influence } = prepared;
   let status;
   if (code === CONVERGED) status = "converged";
   else if (code === MAX_ITERATIONS) status = "max_iterations";
   else status = influence.length ? "goal_in_influence" : "local_minimum";
-  return { status, iterations: k, path: path.slice(0, 3 * (k + 1)), goalInInfluence: influence };
+  const result = { status, iterations: k, path, goalInInfluence: influence };
+  SAVED.set(result, { ...prepared, k, code, path, goals, progress });
+  return result;
+}
+
+/**
+ * Plan a path from start to goal by normalised gradient descent on the potential (Python's plan()).
+ *
+ * @param {object} options
+ * @param {number[]} options.start - (theta1, theta2, d3), within the joint limits, out of collision.
+ * @param {number[]} options.goal - likewise.
+ * @param {number[][]} [options.obstacles=[]] - point obstacles [x, y, z].
+ * @param {number|number[]} [options.zeta=[3, 2.5]] - attractive gains of O2 and O3 (or of O1, O2, O3).
+ * @param {number|number[]} [options.eta=[0.5, 0.5]] - repulsive gains of O2 and O3 (or of O1, O2, O3).
+ * @param {number|number[]} [options.rho0=0.2] - radius of influence, one or one per obstacle.
+ * @param {number} [options.alpha=1e-4] - step length in joint space.
+ * @param {number|null} [options.eps=null] - stop within eps of the goal; null: 2 * alpha; >= alpha.
+ * @param {number} [options.maxIters=200000] - most steps taken.
+ * @param {"origins"|"links"} [options.controlPoints="origins"] - "links" adds a floating control point on
+ *   each of the body's four segments, SEGMENTS of kinematics.mjs (column, link1, link2, quill).
+ * @param {"classic"|"goal-aware"} [options.repulsion="classic"] - goal-aware: Ge and Cui's repulsion on O2, O3.
+ * @param {number|null} [options.switchDistance=null] - Spong's conic well beyond this distance.
+ * @param {number} [options.etaBody=0.5] - repulsive gain of the floating control points.
+ * @param {number} [options.goalPower=2] - the goal-aware factor's power (> 1).
+ * @param {number} [options.stuckWindow=200] - steps over which net progress is measured.
+ * @param {number} [options.stuckProgress=0.1] - stuck below this fraction of the distance walked.
+ * @param {number} [options.contact=1e-3] - distance at which an obstacle touches the body.
+ * @param {object} [options.arm] - {a1, a2, d1, theta1Limits, theta2Limits, d3Limits}; default ARM.
+ * @returns {{status: string, iterations: number, path: Float64Array, goalInInfluence: string[]}}
+ *   path holds 3 * (iterations + 1) numbers, row k = (theta1, theta2, d3) after k steps.
+ * @throws {PlannerInputError} a bad argument (JointLimitError, CollisionError for start and goal); the
+ *   message and `argument` name it.
+ */
+export function plan(options) {
+  return run(prepare(options), null);
+}
+
+/**
+ * The first refresh row of a previous plan from which its loop would take other steps with the new
+ * obstacles, or -1 when it takes the same steps to its end (same stop).
+ *
+ * The loop adds obstacle b's push only while b is on its neighbour list, which each refresh row
+ * rebuilds from the test nearBody (with the row's body and b's reach, rho0[b] + margin). Up to the
+ * first refresh row at which an obstacle that changed is on the list, with its old place or its new
+ * one, neither loop adds anything of it, and the others are the same: both loops add the same numbers
+ * in the same order, so their rows, and their tests of goal, progress and iterations, are the same.
+ */
+function divergence(previous, next) {
+  const a = previous.settings;
+  const b = next.settings;
+  for (const name of SETTING_NAMES) if (!Object.is(a[name], b[name])) return 0;
+  const m = next.rho0.length;
+  if (previous.rho0.length !== m) return 0;
+  const changed = [];
+  for (let i = 0; i < m; i++) {
+    if (!Object.is(previous.rho0[i], next.rho0[i]) || !Object.is(previous.obstacles[3 * i], next.obstacles[3 * i])
+      || !Object.is(previous.obstacles[3 * i + 1], next.obstacles[3 * i + 1])
+      || !Object.is(previous.obstacles[3 * i + 2], next.obstacles[3 * i + 2])) changed.push(i);
+  }
+  if (!changed.length) return -1;
+  const { a1, a2, d1, links, refresh, margin } = b;
+  const path = previous.path;
+  for (let row = 0; row <= previous.k; row += refresh) {
+    const body = body_points_scalar(path[3 * row], path[3 * row + 1], path[3 * row + 2], a1, a2, d1, POINTS);
+    for (const i of changed) {
+      for (const [points, rho0] of [[previous.obstacles, previous.rho0], [next.obstacles, next.rho0]]) {
+        if (nearBody(links, body, points[3 * i], points[3 * i + 1], points[3 * i + 2], rho0[i] + margin)) return row;
+      }
+    }
+  }
+  return -1;
+}
+
+/**
+ * plan(options), bitwise, from an earlier plan's loop where it can: when only obstacles moved (a drag),
+ * the steps up to the first refresh row at which a moved obstacle, at its old place or its new one, is
+ * on the loop's neighbour list are the earlier plan's (see divergence), and the loop resumes there with
+ * the state it had (its row, where its goal and progress tests were due). Anything else that differs
+ * (start, goal, gains, settings, the number of obstacles) plans afresh.
+ *
+ * @param {object|null} previous - a result of plan() or replan() (its path unmodified), or null.
+ * @param {object} options - as plan()'s.
+ * @returns the same as plan(options) (tests/js/planner.test.mjs holds the two equal), plus, under
+ *   ``resumedAt``, the row the loop resumed at (0: a plan afresh; the last row: the same steps as
+ *   previous, whose path it then shares).
+ */
+export function replan(previous, options) {
+  const next = prepare(options);
+  const saved = previous ? SAVED.get(previous) : undefined;
+  const row = saved ? divergence(saved, next) : 0;
+  let result;
+  if (row < 0) result = finish(next, saved.k, saved.code, saved.path, saved.goals, saved.progress);
+  else result = run(next, row ? { row, previous: saved } : null);
+  result.resumedAt = row < 0 ? saved.k : row;
+  return result;
 }
 
 function checkPath(path, name = "path") {
