@@ -112,7 +112,7 @@ def breakdown(frames, source):
         "render_ms": statistics.median(f["render"] for f in drawn),
     }
     timed = [f["timings"] for f in drawn if f.get("timings")]
-    for key in ("plan", "clearance", "curve", "scene", "status", "curveDrawing"):
+    for key in ("plan", "clearance", "curve", "scene", "curveNumbers", "status", "curveDrawing"):
         if timed:
             out[key + "_ms"] = statistics.median(t[key] for t in timed)
     return out
@@ -205,17 +205,27 @@ class Trace:
 
 def chromium_latency(trace, inputs, frames, kind):
     """For each input: Chromium's EventLatency of its event, and the presentation of the frame that
-    carried the picture answering it (the first picture showing its request or a later one)."""
+    carried the picture answering it (the first picture showing its request or a later one).
+
+    Chromium's TotalLatency ends at the frame the event's own handling asked for; when the page
+    answered an earlier input meanwhile, that frame carries the earlier answer, not this one (the
+    explorer plans only the newest scene after the frame): such an event is counted in
+    ``event_latency_early`` and its "presented" is the later frame that carries its answer."""
     slices, matched = trace.event_latencies(kind, inputs)
-    presented, exact, agree = [], 0, []
+    presented, exact, agree, early, rows = [], 0, [], 0, []
     for inp in inputs:
         f = next((f for f in frames if f["request"] >= inp["request"]), None)
         when, same = trace.presentation(f["t"]) if f else (None, None)
         presented.append(None if when is None else when - inp["t"])
         exact += bool(same)
         s = next((s for s in matched if abs(s["begin"] - inp["t"]) < 0.5), None)
-        if s is not None and s["presented"] and when is not None:
-            agree.append(abs(s["end"] - when))  # Chromium's own attribution against the picture's frame
+        total = s["end"] - s["begin"] if s is not None and s["presented"] else None
+        rows.append({"request": inp["request"], "event_latency": total, "presented": presented[-1]})
+        if total is not None and when is not None:
+            if s["end"] < when - 1.0:  # Chromium's frame came before the one with this input's answer
+                early += 1
+            else:
+                agree.append(abs(s["end"] - when))  # Chromium's own attribution against the picture's frame
     return {
         "event_type": kind,
         "event_latency_slices": len(slices),
@@ -226,7 +236,9 @@ def chromium_latency(trace, inputs, frames, kind):
         # the frame carrying the answer, presented (Chromium's presentation time of that frame)
         "presented": summary(presented),
         "presented_in_its_own_frame": exact,
+        "event_latency_early": early,
         "max_disagreement_ms": max(agree) if agree else None,
+        "per_input": rows,
     }
 
 
@@ -399,7 +411,8 @@ def main(argv=None):
         print(
             f"{'':>9}per browser update (medians): plan {b.get('plan_ms', float('nan')):.1f} ms, clearance"
             f" {b.get('clearance_ms', float('nan')):.1f}, curve {b.get('curve_ms', float('nan')):.1f}, scene"
-            f" {b.get('scene_ms', float('nan')):.1f}, status {b.get('status_ms', float('nan')):.1f}, curve drawing"
+            f" {b.get('scene_ms', float('nan')):.1f}, curve's numbers {b.get('curveNumbers_ms', float('nan')):.1f},"
+            f" status {b.get('status_ms', float('nan')):.1f}, curve drawing"
             f" {b.get('curveDrawing_ms', float('nan')):.1f}, of it in a frame"
             f" {b.get('in_frame_planning_ms', float('nan')):.1f}, render {b.get('render_ms', float('nan')):.1f};"
             f" an update's cycle {b.get('cycle_ms') or float('nan'):.0f} ms (the page draws at least"
@@ -422,7 +435,8 @@ def main(argv=None):
                 f" (p90 {pr['p90_ms']:.0f}, max {pr['max_ms']:.0f}, n {pr['n']}; {c['presented_in_its_own_frame']} in"
                 f" the main frame that committed it)"
                 + (
-                    f"; against Chromium's own attribution: at most {c['max_disagreement_ms']:.2f} ms apart"
+                    f"; Chromium's own attribution: {c['event_latency_early']} to an earlier frame (with an older"
+                    f" answer), the others at most {c['max_disagreement_ms']:.2f} ms apart"
                     if c["max_disagreement_ms"] is not None
                     else ""
                 )

@@ -889,15 +889,16 @@ const REFINE = [16, 4, 1];
  * (a1 + a2)|d theta1| + a2 |d theta2| + |d d3| (chords are shorter than arcs), and the distance from
  * an obstacle to a segment changes no more than its ends move; so between two measured rows with
  * distances di and dj, D the sum of those bounds over the steps between, no row is nearer than
- * (di + dj - D) / 2. A first pass measures every 64th row and the last, then every 16th, 4th and every
- * row, each only in the stretches whose bound is below the best distance found (with a margin of
- * 1e-9 for the sums' rounding). The result is that of measuring every row (tests/js/planner.test.mjs).
+ * (di + dj - D) / 2. A first pass measures every 64th row and the last, then, for each obstacle on its
+ * own, every 16th, 4th and every row, each only in the stretches whose bound is below that obstacle's
+ * best distance found (with a margin of 1e-9 for the sums' rounding). The result is that of measuring
+ * every row (tests/js/planner.test.mjs).
  *
  * @param {Float64Array|number[]} path - flat, 3 * (K + 1) numbers, as plan() returns it.
  * @param {number[][]} obstacles - point obstacles [x, y, z].
  * @param {object} [arm] - as in plan(); default ARM.
  * @returns {{rows: Int32Array, distances: Float64Array, measured: number}} per obstacle; measured
- *   counts the rows measured.
+ *   counts the body's placements computed (a row of the first pass once, a later row once per obstacle).
  */
 export function nearestRows(path, obstacles, arm) {
   checkPath(path);
@@ -920,48 +921,55 @@ export function nearestRows(path, obstacles, arm) {
     reach[r] = reach[r - 1] + r1 * Math.abs(path[i] - path[i - 3]) + a2 * Math.abs(path[i + 1] - path[i - 2])
       + Math.abs(path[i + 2] - path[i - 1]);
   }
+  // the first pass: every 64th row and the last, all obstacles at each (one body per row)
+  const coarse = [];
+  for (let r = 0; r < last; r += COARSE) coarse.push(r);
+  coarse.push(last);
   const row = new Float64Array(m);
-  let rows = [];
-  let values = [];
-  const measure = (r) => {
+  const coarseValues = [];
+  for (const r of coarse) {
     rowDistances(path, 3 * r, points, m, a1, a2, d1, row);
-    rows.push(r);
-    for (let b = 0; b < m; b++) values.push(row[b]);
-  };
-  for (let r = 0; r < last; r += COARSE) measure(r);
-  measure(last);
-  let measured = rows.length;
-  for (const stride of REFINE) {
-    const best = new Float64Array(m).fill(INF);
-    for (let i = 0; i < rows.length; i++) {
-      for (let b = 0; b < m; b++) if (values[m * i + b] < best[b]) best[b] = values[m * i + b];
-    }
-    const oldRows = rows;
-    const oldValues = values;
-    rows = [];
-    values = [];
-    for (let i = 0; i < oldRows.length; i++) {
-      rows.push(oldRows[i]);
-      for (let b = 0; b < m; b++) values.push(oldValues[m * i + b]);
-      if (i === oldRows.length - 1 || oldRows[i + 1] - oldRows[i] <= 1) continue;
-      const moved = (reach[oldRows[i + 1]] - reach[oldRows[i]]) * (1.0 + 1e-9);
-      let open = false;
-      for (let b = 0; b < m && !open; b++) {
-        const floor = (oldValues[m * i + b] + oldValues[m * (i + 1) + b] - moved) / 2.0;
-        open = floor < best[b] + 1e-9 * (1.0 + best[b]);
-      }
-      if (!open) continue;
-      for (let r = oldRows[i] + stride; r < oldRows[i + 1]; r += stride) {
-        measure(r);
-        measured += 1;
-      }
-    }
+    for (let b = 0; b < m; b++) coarseValues.push(row[b]);
   }
-  // rows is increasing: the first row of the least distance, as a full scan finds
-  for (let i = 0; i < rows.length; i++) {
-    for (let b = 0; b < m; b++) {
-      if (values[m * i + b] < distances[b]) {
-        distances[b] = values[m * i + b];
+  let measured = coarse.length;
+  // then each obstacle on its own: its stretches that may hold a row nearer than its best
+  for (let b = 0; b < m; b++) {
+    const px = points[3 * b];
+    const py = points[3 * b + 1];
+    const pz = points[3 * b + 2];
+    let rows = coarse;
+    let values = coarse.map((_, i) => coarseValues[m * i + b]);
+    for (const stride of REFINE) {
+      let best = INF;
+      for (const v of values) if (v < best) best = v;
+      const oldRows = rows;
+      const oldValues = values;
+      rows = [];
+      values = [];
+      for (let i = 0; i < oldRows.length; i++) {
+        rows.push(oldRows[i]);
+        values.push(oldValues[i]);
+        if (i === oldRows.length - 1 || oldRows[i + 1] - oldRows[i] <= 1) continue;
+        const moved = (reach[oldRows[i + 1]] - reach[oldRows[i]]) * (1.0 + 1e-9);
+        const floor = (oldValues[i] + oldValues[i + 1] - moved) / 2.0;
+        if (!(floor < best + 1e-9 * (1.0 + best))) continue;
+        for (let r = oldRows[i] + stride; r < oldRows[i + 1]; r += stride) {
+          const body = body_points(path[3 * r], path[3 * r + 1], path[3 * r + 2], a1, a2, d1, BODY);
+          let d = INF;
+          for (let s = 0; s < 4; s++) {
+            const e = segmentDistance(body, s, px, py, pz);
+            if (e < d) d = e;
+          }
+          rows.push(r);
+          values.push(d);
+          measured += 1;
+        }
+      }
+    }
+    // rows is increasing: the first row of the least distance, as a full scan finds
+    for (let i = 0; i < rows.length; i++) {
+      if (values[i] < distances[b]) {
+        distances[b] = values[i];
         nearest[b] = rows[i];
       }
     }
