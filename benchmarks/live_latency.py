@@ -22,7 +22,20 @@ picture showing its request or a later one, two ways:
 * **committed**: the start of the first animation frame after the one that took the picture to the
   compositor (the frame after next when it was drawn between frames, the next one when it was drawn in a
   frame): by then that frame has been committed (with software WebGL, read back from the GPU process).
-  This is the figure a student sees, give or take the display compositor's own drawing.
+  A proxy: Chromium presents that frame later still (below).
+* **presented**, Chromium's own: the benchmark records a trace (CDP ``Tracing``) and takes the
+  presentation time of the frame that carried the picture (the first committed main frame that ended
+  after render() returned; its ``PipelineReporter`` slice ends when the frame was presented). This is
+  the figure a student sees. Beside it, Chromium's ``EventLatency`` of each input event, matched to the
+  page's inputs by the event's creation time (the page's ``event.timeStamp``): its TotalLatency ends at
+  the presentation of the frame that the event's own handling asked for. A drag's moves get none:
+  Chromium's slice of a move ends with its main-thread dispatch ("RendererMainFinishedToTermination",
+  a fraction of a millisecond of processing), which asked for no frame: the move's plan and picture come
+  outside it (the page plans from the ``pointerrawupdate``, or after the frame carrying the last picture).
+  A key press's does, and it checks the frame matching: it equals "presented" within a fraction of a
+  millisecond, except where the key's frame carried an earlier press's answer (the explorer plans only the
+  newest scene after a frame), which Chromium counts and "presented" does not (``event_latency_early``;
+  ``event_latency_late`` counts the few that Chromium puts in a later frame than the one with the answer).
 
 It also prints where an update's milliseconds went (planning, clearance, the curve's numbers, the
 scene, the status line, the curve's drawing, three.js's render call, and what of it ran inside a frame),
@@ -34,7 +47,7 @@ planned and drew it or waited for the screen; 1000 / cycle updates a second is w
 at least (the next plan starts as soon as the frame carrying a picture has ended). The machine's load
 (``os.getloadavg``) is printed before and after each run: the machine is shared, so read the figures with it.
 
-    python benchmarks/live_latency.py [--moves 40] [--interval 20] [--only voila|static] [--json]
+    python benchmarks/live_latency.py [--moves 40] [--interval 20] [--only voila|static] [--json] [--no-trace]
 """
 
 from __future__ import annotations
@@ -113,8 +126,8 @@ def breakdown(frames, source):
     }
     timed = [f["timings"] for f in drawn if f.get("timings")]
     for key in ("plan", "clearance", "curve", "scene", "curveNumbers", "status", "curveDrawing"):
-        if timed:
-            out[key + "_ms"] = statistics.median(t[key] for t in timed)
+        if any(key in t for t in timed):  # (an older front end times fewer parts)
+            out[key + "_ms"] = statistics.median(t[key] for t in timed if key in t)
     return out
 
 
@@ -212,7 +225,7 @@ def chromium_latency(trace, inputs, frames, kind):
     explorer plans only the newest scene after the frame): such an event is counted in
     ``event_latency_early`` and its "presented" is the later frame that carries its answer."""
     slices, matched = trace.event_latencies(kind, inputs)
-    presented, exact, agree, early, rows = [], 0, [], 0, []
+    presented, exact, agree, early, late, rows = [], 0, [], 0, 0, []
     for inp in inputs:
         f = next((f for f in frames if f["request"] >= inp["request"]), None)
         when, same = trace.presentation(f["t"]) if f else (None, None)
@@ -222,10 +235,13 @@ def chromium_latency(trace, inputs, frames, kind):
         total = s["end"] - s["begin"] if s is not None and s["presented"] else None
         rows.append({"request": inp["request"], "event_latency": total, "presented": presented[-1]})
         if total is not None and when is not None:
+            # Chromium's own attribution against the frame of the picture that answered the input
             if s["end"] < when - 1.0:  # Chromium's frame came before the one with this input's answer
                 early += 1
+            elif s["end"] > when + 1.0:  # Chromium reports a later frame than the one with its answer
+                late += 1
             else:
-                agree.append(abs(s["end"] - when))  # Chromium's own attribution against the picture's frame
+                agree.append(abs(s["end"] - when))
     return {
         "event_type": kind,
         "event_latency_slices": len(slices),
@@ -237,6 +253,8 @@ def chromium_latency(trace, inputs, frames, kind):
         "presented": summary(presented),
         "presented_in_its_own_frame": exact,
         "event_latency_early": early,
+        "event_latency_late": late,
+        "event_latency_agree": len(agree),
         "max_disagreement_ms": max(agree) if agree else None,
         "per_input": rows,
     }
@@ -435,8 +453,9 @@ def main(argv=None):
                 f" (p90 {pr['p90_ms']:.0f}, max {pr['max_ms']:.0f}, n {pr['n']}; {c['presented_in_its_own_frame']} in"
                 f" the main frame that committed it)"
                 + (
-                    f"; Chromium's own attribution: {c['event_latency_early']} to an earlier frame (with an older"
-                    f" answer), the others at most {c['max_disagreement_ms']:.2f} ms apart"
+                    f"; Chromium's own frame: the same for {c['event_latency_agree']} (at most"
+                    f" {c['max_disagreement_ms']:.2f} ms apart), earlier for {c['event_latency_early']} (it carried"
+                    f" an older answer), later for {c['event_latency_late']}"
                     if c["max_disagreement_ms"] is not None
                     else ""
                 )

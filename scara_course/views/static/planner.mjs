@@ -416,7 +416,7 @@ function descend(path, p) {
   const { g1, g2, g3, gx2, gy2, gz2, gx3, gy3, gz3 } = p;
   const { obstacles, rho0, active, goals, progress } = p;
   const nObs = rho0.length;
-  let k = p.k0;
+  let k = p.k0 | 0; // (| 0: an integer to V8's compiler)
   let t1 = path[3 * k];
   let t2 = path[3 * k + 1];
   let d3 = path[3 * k + 2];
@@ -735,9 +735,15 @@ function run(prepared, from) {
     path[1] = start[1];
     path[2] = start[2];
   }
+  // an object literal of the loop's own shape (one made by spreading settings slows the loop by a quarter in V8)
+  const q = settings;
   const packed = descend(path, {
-    ...settings, obstacles, rho0, active: activeBuffer, goals: goalsBuffer, progress: progressBuffer,
-    k0, goalAt0, progressAt0,
+    a1: q.a1, a2: q.a2, d1: q.d1, lo1: q.lo1, hi1: q.hi1, lo2: q.lo2, hi2: q.hi2, lo3: q.lo3, hi3: q.hi3,
+    zeta2: q.zeta2, zeta3: q.zeta3, eta2: q.eta2, eta3: q.eta3, etaBody: q.etaBody, switchDistance: q.switchDistance,
+    goalPower: q.goalPower, links: q.links, goalAware: q.goalAware, alpha: q.alpha, eps: q.eps, maxIters: q.maxIters,
+    window: q.window, minProgress: q.minProgress, refresh: q.refresh, margin: q.margin,
+    g1: q.g1, g2: q.g2, g3: q.g3, gx2: q.gx2, gy2: q.gy2, gz2: q.gz2, gx3: q.gx3, gy3: q.gy3, gz3: q.gz3,
+    obstacles, rho0, active: activeBuffer, goals: goalsBuffer, progress: progressBuffer, k0, goalAt0, progressAt0,
   });
   const k = Math.floor(packed / 4);
   return finish(prepared, k, packed % 4, path.slice(0, 3 * (k + 1)), goalsBuffer.slice(0, Math.floor(k / refresh) + 1),
