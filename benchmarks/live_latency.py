@@ -135,7 +135,7 @@ def breakdown(frames, source):
 #: ProxyMain::BeginMainFrame (cc, benchmark) and performance.mark (blink.user_timing, to align the clocks)
 TRACE_CATEGORIES = ["cc", "benchmark", "input", "latency", "blink.user_timing"]
 CLOCK_MARK = "scara-latency-clock"
-PRESENTED = ("STATE_PRESENTED_ALL", "STATE_PRESENTED_PARTIAL")
+PRESENTED = "STATE_PRESENTED_ALL"
 
 
 class Trace:
@@ -149,7 +149,8 @@ class Trace:
       stage, no presentation);
     * ``PipelineReporter`` (cc/metrics/compositor_frame_reporter.cc): one per frame of the renderer's
       compositor, ``frame_sequence`` and ``state`` in its args, ending when the frame was presented
-      (``STATE_PRESENTED_ALL``) or dropped;
+      (``STATE_PRESENTED_ALL``) or dropped; when the main thread is late the frame's reporter forks,
+      and the part with the main frame's ``Commit`` stage is the one that shows what the page drew;
     * ``ProxyMain::BeginMainFrame``: the main thread's part of frame ``begin_frame_id``, which commits
       what the page drew before it, or in its animation callbacks.
     """
@@ -179,11 +180,15 @@ class Trace:
                 open_[key]["stages"].add(name)
             elif name == "PipelineReporter" and ph == "b":
                 reporter = e["args"]["frame_reporter"]
-                open_[("frame", *key)] = (reporter["frame_sequence"], reporter["state"])
+                open_[("frame", *key)] = (reporter["frame_sequence"], reporter["state"], set())
             elif name == "PipelineReporter" and ph == "e" and ("frame", *key) in open_:
-                sequence, state = open_.pop(("frame", *key))
-                if state in PRESENTED:
+                sequence, state, stages = open_.pop(("frame", *key))
+                # the frame's main-thread part presented: a slow main frame forks its reporter, whose
+                # compositor-only part may be presented before the main part (that has the Commit stage)
+                if state == PRESENTED and "Commit" in stages:
                     self.presented[sequence] = min(t, self.presented.get(sequence, t))
+            elif ("frame", *key) in open_ and ph == "b":
+                open_[("frame", *key)][2].add(name)
             elif name == "ProxyMain::BeginMainFrame" and ph == "X":
                 self.main_frames.append(
                     {"sequence": e["args"]["begin_frame_id"], "start": t, "end": t + e["dur"] / 1000, "commit": False}
