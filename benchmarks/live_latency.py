@@ -125,7 +125,7 @@ def breakdown(frames, source):
         "render_ms": statistics.median(f["render"] for f in drawn),
     }
     timed = [f["timings"] for f in drawn if f.get("timings")]
-    for key in ("plan", "clearance", "curve", "scene", "curveNumbers", "status", "curveDrawing"):
+    for key in ("plan", "clearance", "curve", "scene", "status", "curveDrawing"):
         if any(key in t for t in timed):  # (an older front end times fewer parts)
             out[key + "_ms"] = statistics.median(t[key] for t in timed if key in t)
     return out
@@ -434,8 +434,7 @@ def main(argv=None):
         print(
             f"{'':>9}per browser update (medians): plan {b.get('plan_ms', float('nan')):.1f} ms, clearance"
             f" {b.get('clearance_ms', float('nan')):.1f}, curve {b.get('curve_ms', float('nan')):.1f}, scene"
-            f" {b.get('scene_ms', float('nan')):.1f}, curve's numbers {b.get('curveNumbers_ms', float('nan')):.1f},"
-            f" status {b.get('status_ms', float('nan')):.1f}, curve drawing"
+            f" {b.get('scene_ms', float('nan')):.1f}, status {b.get('status_ms', float('nan')):.1f}, curve drawing"
             f" {b.get('curveDrawing_ms', float('nan')):.1f}, of it in a frame"
             f" {b.get('in_frame_planning_ms', float('nan')):.1f}, render {b.get('render_ms', float('nan')):.1f};"
             f" an update's cycle {b.get('cycle_ms') or float('nan'):.0f} ms (the page draws at least"

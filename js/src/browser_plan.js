@@ -31,9 +31,8 @@ export function planOptions(setup, scene) {
 }
 
 /**
- * Plan a scene in the browser: the numbers LiveExplorer sends (the curve's as ``curveOf()``, which the
- * view calls once the scene is drawn), plus ``timings`` (ms) of each part (plan, clearance, curve: the
- * decimated rows' body points and the nearest arm) and ``result``, planner.mjs's
+ * Plan a scene in the browser: the numbers LiveExplorer sends, plus ``timings`` (ms) of each part
+ * (plan, clearance, curve: the decimated rows' distances and body points) and ``result``, planner.mjs's
  * plan. Given the ``previous`` one (a drag's last), the loop resumes from it where only obstacles moved
  * (planner.mjs's replan(): the same path, bitwise, as planning afresh; ``resumedAt`` is its row).
  */
@@ -52,9 +51,7 @@ export function planInBrowser(setup, scene, previous = null) {
   const t2 = performance.now();
   const path = decimate(result.path, setup.maxPoints);
   const n = path.length / 3;
-  // the curve's numbers (the body's distances at the decimated rows) only for the curve, which the view
-  // draws after the scene: curveOf() gives them, and the view calls it then
-  const curveOf = m ? () => distances(path, scene.obstacles, options.arm) : () => new Float64Array(0);
+  const curve = m ? distances(path, scene.obstacles, options.arm) : new Float64Array(0);
   const body = bodyOf(path, options.arm);
   let closest = null;
   if (m) {
@@ -70,8 +67,7 @@ export function planInBrowser(setup, scene, previous = null) {
     ? [`the goal lies within rho0 of ${result.goalInInfluence.join(", ")}: it is no longer a minimum`] : [];
   return {
     status: result.status, iterations: result.iterations, converged: result.status === "converged", escapes: 0,
-    clearance: m ? Array.from(nearest.distances) : [], elapsed: (t1 - t0) / 1000, rows: n, path, body, curve: null,
-    curveOf,
+    clearance: m ? Array.from(nearest.distances) : [], elapsed: (t1 - t0) / 1000, rows: n, path, body, curve,
     warnings, error: null, closest,
     timings: { plan: t1 - t0, clearance: t2 - t1, curve: t3 - t2, resumedAt: result.resumedAt },
     result,

@@ -527,7 +527,7 @@ export function createExplorer(root, options) {
     ctx.fillStyle = "#222";
     ctx.textAlign = "center";
     ctx.fillText("Body clearance to each obstacle along the path (m)", left + w / 2, 18);
-    if (!last || !last.rows || !last.curve) return;  // (a browser plan's curve: its numbers come after the scene)
+    if (!last || !last.rows) return;
     const m = last.clearance.length;
     const n = last.rows;
     // the scale ends at 2 rho0: beyond rho0 no obstacle acts, and the closest approaches are what matter
@@ -741,25 +741,17 @@ export function createExplorer(root, options) {
     if (result.status !== "converged" && n) endArm.set(bodyRow(result.body, n - 1));
     else endArm.mesh.visible = false;
     const t1 = performance.now();
+    showStatus(result);
+    const t2 = performance.now();
+    drawCurve();
+    const t3 = performance.now();
     root.dataset.request = String(result.request);
     drawnRequest = result.request;
     drawnSource = result.source;
-    const timings = { ...(result.timings || {}), scene: t1 - t0 };
-    drawnTimings = timings;
+    drawnTimings = { ...(result.timings || {}), scene: t1 - t0, status: t2 - t1, curveDrawing: t3 - t2 };
     drawnStart = result.started === undefined ? null : result.started;
-    // between frames, the scene first: the renderer (software WebGL: in the GPU process, whose picture the
-    // next frame waits for) draws it while the page works out the curve's numbers and writes the status line
-    // and the curve, which go to the screen with the same frame
-    if (!inFrame) draw(t1, t1, false);
-    const t2 = performance.now();
-    if (!result.curve && result.curveOf) result.curve = result.curveOf();  // the browser planner's, computed here
-    const t3 = performance.now();
-    showStatus(result);
-    const t4 = performance.now();
-    drawCurve();
-    const t5 = performance.now();
-    Object.assign(timings, { curveNumbers: t3 - t2, status: t4 - t3, curveDrawing: t5 - t4 });
     if (inFrame) requestRender();  // the frame draws it next
+    else draw(t3, t3, false);
   }
 
   /** Replace the scene (obstacles and settings) from outside, unless the hand is on it. */
