@@ -1,6 +1,6 @@
 // planner.mjs on its own (node --test tests/js/planner.test.mjs; tests/test_js_planner.py runs it in CI).
 // Agreement with the Python planner is tests/test_js_planner.py's business; here: bad inputs, and
-// clearance() and decimate() against values worked out by hand.
+// clearance() and decimate() against values worked out by hand; replan() against plan() afresh.
 import assert from "node:assert/strict";
 import { test } from "node:test";
 

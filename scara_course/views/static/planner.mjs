@@ -15,6 +15,7 @@
 //   result.status;      // "converged"
 //   result.iterations;  // 34793
 //   clearance(result.path, obstacles);  // the body's minimum distance to each obstacle
+//   replan(result, { ...options, obstacles: moved });  // plan()'s result, bitwise, resumed from result's loop
 //
 // Speed: a warm plan of the report's scenario takes about 6 ms of CPU in Node 20 (31,111 and 34,793
 // steps; benchmarks/bench_js_planner.py). The first plan of a page runs while V8 compiles the loop
