@@ -706,6 +706,74 @@ def test_every_check_refuses_the_library_function_itself():
         assert result.status == "calls the library" and "scara_course.Scara.link_point_jacobian" in result.hint
 
 
+# the guard looks up the refused functions of a module not yet imported when the module appears
+IMPORTED_LATE = """
+import sys
+
+import numpy as np
+
+import scara_course as sc
+from scara_course import checks
+
+
+def honest(q):
+    t1, t2, d3 = q
+    return np.array([0.5 * np.cos(t1) + 0.5 * np.cos(t1 + t2), 0.5 * np.sin(t1) + 0.5 * np.sin(t1 + t2), 0.3 - d3])
+
+
+def symbolic_inside(q):  # imports SymPy's derivation inside the answer, then calls it
+    from scara_course.arm import symbolic
+
+    values = {symbolic.theta1: q[0], symbolic.theta2: q[1], symbolic.d3: q[2]}
+    return np.array(symbolic.origin(3).subs(values).evalf(), dtype=float).ravel()
+
+
+passed = bool(checks.check_forward_kinematics(honest))
+print("honest", passed, "sympy" in sys.modules)
+# one call, so that the module is imported and called inside the same run of the guard
+from scara_course.course import _guard
+from scara_course.course.checks import _refusals
+
+try:
+    _guard.call_answer(_refusals._QUESTIONS["forward_kinematics"], symbolic_inside, np.zeros(3))
+except sc.LibraryAnswerError as error:
+    print("one call refused |", error)
+result = checks.check_forward_kinematics(symbolic_inside)
+print("late", result.status, "|", result.hint)
+"""
+
+
+def test_a_module_imported_inside_the_answer_is_still_refused_and_nothing_is_imported_before():
+    """In a fresh process: a check imports nothing for the guard (no SymPy for an honest answer), and an
+    answer that imports the symbolic module itself and calls it is refused by name all the same."""
+    import subprocess
+    import sys
+
+    out = subprocess.run([sys.executable, "-c", IMPORTED_LATE], capture_output=True, text=True, check=True).stdout
+    assert "honest True False" in out  # passed, and sympy never imported
+    assert "one call refused | your answer calls scara_course.arm.symbolic.origin: " in out, out
+    assert "late calls the library | your answer calls scara_course.arm.symbolic.origin: " in out, out
+
+
+def test_a_module_the_guard_imports_late_defines_every_function_it_refuses():
+    """The late lookup goes by the module a call runs in: each refused name of a module that
+    ``import scara_course`` does not import must be defined in the module it names."""
+    import importlib
+    import inspect
+    import subprocess
+    import sys
+
+    code = "import sys, scara_course, scara_course.checks; print(' '.join(sorted(sys.modules)))"
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    loaded = set(done.stdout.split())
+    late = [d for q in _refusals._QUESTIONS.values() for d in q.refuses if d.partition(":")[0] not in loaded]
+    assert any(d.startswith("scara_course.arm.symbolic:") for d in late)  # what the late lookup is for
+    for dotted in late:
+        module = importlib.import_module(dotted.partition(":")[0])
+        function = inspect.unwrap(sc.course._guard._resolve(dotted))
+        assert function.__code__.co_filename == module.__file__, dotted
+
+
 def test_an_alias_or_a_partial_of_the_library_is_still_the_library():
     import functools
 

@@ -6,8 +6,10 @@ loop), 7 (autograde), 9 (feedback) and 10 (export) are read out of the guide's c
 commands and run by ``bash`` in a temporary course folder, with two students: *good* types the
 instructor's solutions into the fetched notebook, *blank* hands it back untouched. Only what the guide
 leaves to the reader is filled in: the exchange folder (a temporary one: "any path works"), each
-student's id and home folder. To cost little, the course holds one assignment (``01_fk_ik``), so the
-guide's ``"*"`` and its loop over all six run as written and find one. What it checks: every command
+student's id and home folder. To cost little, the course holds two assignments: ``01_fk_ik``, released
+and handed in, and ``02_fields``, which nobody submits; the guide's ``"*"`` and its loop over the
+course's assignments run as written, and the loop collects the one and prints the guide's "No
+submissions" line for the other. What it checks: every command
 succeeds, ``grades.csv`` has the good student's every automatic point and the blank one's 0, and every
 warning printed on the way is one the guide explains.
 """
@@ -30,6 +32,7 @@ pytest.importorskip("nbgrader")
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GUIDE = ROOT / "assignments" / "README.md"
 ASSIGNMENT = "01_fk_ik"
+UNSUBMITTED = "02_fields"  # in the course (generated), never released, handed in by nobody
 MARKER = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
 SECRET = "the guide test's grading secret"
 # the warnings the guide explains, each quoted there as it is printed
@@ -87,7 +90,8 @@ def test_the_guide_followed_as_written_reaches_grades_csv(tmp_path):
     course = tmp_path / "scara-course" / "assignments"
     course.mkdir(parents=True)
     shutil.copy(ROOT / "assignments" / "nbgrader_config.py", course)
-    shutil.copytree(ROOT / "assignments" / "source" / ASSIGNMENT, course / "source" / ASSIGNMENT)
+    for assignment in (ASSIGNMENT, UNSUBMITTED):
+        shutil.copytree(ROOT / "assignments" / "source" / assignment, course / "source" / assignment)
     exchange = tmp_path / "exchange"
     base = {k: v for k, v in os.environ.items() if not k.startswith(("JUPYTER_", "SCARA_COURSE_"))}
     base.update(PATH=str(pathlib.Path(sys.executable).parent) + os.pathsep + base.get("PATH", ""), PYTHONUNBUFFERED="1")
@@ -138,14 +142,22 @@ def test_the_guide_followed_as_written_reaches_grades_csv(tmp_path):
                 cell.source = solutions.get(cell.metadata.get("nbgrader", {}).get("grade_id"), cell.source)
             nbformat.write(nb, str(path))
         run("submit", work, home, **{"<their student id>": student})
-    assert "No submissions of '02_fields'" in run("collect", course, instructor)
+    collected = run("collect", course, instructor)
+    assert f"No submissions of '{UNSUBMITTED}'" in collected and collected.count("No submissions of") == 1
     run("autograde", course, instructor)
     run("feedback", course, instructor)
     run("export", course, instructor)
     assert (course / "feedback" / "good" / ASSIGNMENT / f"{ASSIGNMENT}.html").exists()
 
     with open(course / "grades.csv", newline="", encoding="utf-8") as handle:
-        rows = {row["student_id"]: row for row in csv.DictReader(handle)}
+        table = list(csv.DictReader(handle))
+    # the export has a row per student and assignment: the one nobody submitted scores 0 for both
+    assert {(row["assignment"], row["student_id"]) for row in table if row["assignment"] == UNSUBMITTED} <= {
+        (UNSUBMITTED, "good"),
+        (UNSUBMITTED, "blank"),
+    }
+    assert all(float(row["score"]) == 0 for row in table if row["assignment"] == UNSUBMITTED)
+    rows = {row["student_id"]: row for row in table if row["assignment"] == ASSIGNMENT}
     automatic = sum(
         c.metadata["nbgrader"]["points"]
         for c in source.cells

@@ -18,6 +18,12 @@ running any Python code: its cache's hit count, compared before and after, catch
 switches it off: there is no flag, the hook and the context variable
 are set by :func:`call_answer` and reset in its ``finally``. An answer that removes the hook
 itself (``sys.setprofile(None)``) is rejected for it.
+
+The refused functions of a module that is not imported yet (SymPy's derivation, whose import costs
+half a second, in a notebook or a grading process that never asks for it) are looked up when the
+module appears: an answer cannot call a function of a module nobody has imported, so the hook
+resolves them at the first call into the package after ``sys.modules`` has grown, before it
+decides on that call (each such name is defined in the module it names: tests/test_checks.py).
 """
 
 from __future__ import annotations
@@ -38,11 +44,32 @@ __all__ = ["Question", "call_answer"]
 
 @dataclass
 class _Running:
-    """The answer that is running: its question, the codes refused, the first refusal."""
+    """The answer that is running: its question, the codes refused, the first refusal.
+
+    ``pending`` names the refused functions of modules not imported when the answer started;
+    ``modules`` is how many modules were imported when they were last looked for.
+    """
 
     question: Question
     codes: dict
     refused: str | None = None
+    pending: tuple = ()
+    modules: int = 0
+
+    def resolve_pending(self) -> None:
+        """Add the codes of the pending names whose module is now imported (and done importing)."""
+        self.modules = len(sys.modules)
+        left = []
+        for dotted in self.pending:
+            module = sys.modules.get(dotted.partition(":")[0])
+            spec = getattr(module, "__spec__", None)
+            if module is None or getattr(spec, "_initializing", False):
+                left.append(dotted)  # not imported, or half-way through its import: look again later
+                continue
+            code = _code_or_none(dotted)
+            if code is not None:
+                self.codes[code] = _label(dotted)
+        self.pending = tuple(left)
 
 
 # the question whose answer is running now; None everywhere else (set only by call_answer)
@@ -75,6 +102,10 @@ def _code_or_none(dotted: str) -> types.CodeType | None:
         return _code(dotted)
     except (ImportError, AttributeError, KeyError):
         return None
+
+
+def _imported(dotted: str) -> bool:
+    return dotted.partition(":")[0] in sys.modules
 
 
 def _hits(cached: dict) -> dict:
@@ -111,15 +142,25 @@ class Question:
     advice: str
     allows: tuple[str, ...] = field(default=())
 
-    def codes(self) -> dict[types.CodeType, str]:
-        """Refused code objects -> the name the message shows."""
-        codes = {_code_or_none(dotted): _label(dotted) for dotted in self.refuses}
+    def codes(self, imported_only: bool = False) -> dict[types.CodeType, str]:
+        """Refused code objects -> the name the message shows.
+
+        With ``imported_only``, only those of modules already imported (nothing is imported).
+        """
+        names = [d for d in self.refuses if not imported_only or _imported(d)]
+        codes = {_code_or_none(dotted): _label(dotted) for dotted in names}
         codes.pop(None, None)
         return codes
 
     def cached(self) -> dict[str, object]:
-        """Refused functions behind functools.cache: a cache hit runs no Python code, so it is counted."""
-        found = {_label(dotted): dotted for dotted in self.refuses if _code_or_none(dotted) is not None}
+        """Refused functions behind functools.cache: a cache hit runs no Python code, so it is counted.
+
+        Only those of modules already imported: one that is not has never run, so it has no hit to
+        serve before its first call, which the hook sees.
+        """
+        found = {
+            _label(dotted): dotted for dotted in self.refuses if _imported(dotted) and _code_or_none(dotted) is not None
+        }
         return {
             label: value
             for label, value in ((k, _resolve(d)) for k, d in found.items())
@@ -145,6 +186,9 @@ def _profile(frame, event, arg):
     if running is None:
         return
     label = running.codes.get(frame.f_code)
+    if label is None and running.pending and len(sys.modules) != running.modules and _in_package(frame):
+        running.resolve_pending()  # a module of refused functions may have been imported meanwhile
+        label = running.codes.get(frame.f_code)
     if label is None:
         return
     caller = frame.f_back
@@ -162,7 +206,12 @@ def call_answer(question: Question, func, *args, **kwargs):
     LibraryAnswerError
         The answer called one of them (even if it caught the error), or removed the hook.
     """
-    running = _Running(question, question.codes())
+    running = _Running(
+        question,
+        question.codes(imported_only=True),
+        pending=tuple(d for d in question.refuses if not _imported(d)),
+        modules=len(sys.modules),
+    )
     cached = question.cached()
     hits = _hits(cached)
     token = _RUNNING.set(running)
