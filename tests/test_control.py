@@ -6,13 +6,18 @@ never need clipping. The simulated motion is replayed in MuJoCo in ``tests/test_
 
 from __future__ import annotations
 
+import importlib.util
+
 import numpy as np
 import pytest
 
-pytest.importorskip("toppra", reason="the motion extra (toppra) is not installed")
-
 from scara_course import InputValueError, LinkParameters, Scara, timed_plan
 from scara_course.motion.control import track
+
+# found, not imported: every test process collects this module, and importing toppra costs a second
+pytestmark = pytest.mark.skipif(
+    importlib.util.find_spec("toppra") is None, reason="the motion extra (toppra) is not installed"
+)
 
 V_MAX = np.array([3.0, 4.0, 1.0])
 A_MAX = np.array([10.0, 15.0, 5.0])

@@ -6,17 +6,21 @@ code); the limits are checked at 1 kHz on a grid offset from any the module used
 
 from __future__ import annotations
 
+import importlib.util
 import itertools
 import math
 
 import numpy as np
 import pytest
 
-pytest.importorskip("toppra", reason="the motion extra (toppra) is not installed")
-
 from scara_course import InputValueError, Scara, time_parameterize, timed_plan
 from scara_course.motion.timing import cycloid_timing, shortcut
 from scara_course.motion.trajectory import cycloidal
+
+# found, not imported: every test process collects this module, and importing toppra costs a second
+pytestmark = pytest.mark.skipif(
+    importlib.util.find_spec("toppra") is None, reason="the motion extra (toppra) is not installed"
+)
 
 V_MAX = np.array([3.0, 4.0, 1.0])  # rad/s, rad/s, m/s
 A_MAX = np.array([10.0, 15.0, 5.0])  # rad/s^2, rad/s^2, m/s^2
