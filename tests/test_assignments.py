@@ -381,9 +381,13 @@ def test_one_missed_edge_case_fails_only_its_test_cell(where, monkeypatch, tmp_p
     question = missed.split("-tests")[0]
     namespace: dict = {}
     results = {}
-    for cell in _cells(assignment):
+    cells = _cells(assignment)
+    # the notebook up to the question's last test cell, without the other questions' test cells
+    # (nothing later can matter to the question, and a later answer may plan the report's scene)
+    last = max(k for k, cell in enumerate(cells) if meta(cell)["grade_id"].startswith(f"{question}-tests"))
+    for cell in cells[: last + 1]:
         gid = meta(cell)["grade_id"]
-        if gid.endswith("-work"):
+        if gid.endswith("-work") or ("-tests" in gid and not gid.startswith(f"{question}-tests")):
             continue
         source = OVERFITTED[where] if gid == f"{question}-answer" else cell.source
         if not gid.startswith(f"{question}-tests"):
