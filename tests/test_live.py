@@ -24,7 +24,7 @@ from browsing import only_requests_to
 
 import scara_course as sc
 from scara_course.errors import InputTypeError, InputValueError
-from scara_course.views.live import CLEARANCE_THRESHOLD, SITE_BUNDLE, LiveExplorer, decimate_rows, write_static_page
+from scara_course.views.live import CLEARANCE_THRESHOLD, LiveExplorer, decimate_rows, write_static_page
 from scara_course.views.replay import replay
 
 REPO = Path(__file__).resolve().parents[1]
@@ -307,37 +307,3 @@ def test_voila_drag_gives_new_paths_during_the_drag(voila_09, page):
     keys = page.evaluate(LOG_JS)
     assert "browser" in keys["sources"][during["frames"] :] and keys["sources"][-1] == "kernel", keys
     assert page.errors == []
-
-
-@browser
-@pytest.mark.timeout(400)
-def test_the_site_runs_the_explorer_and_a_replay_from_file(page, tmp_path):
-    """A small site built with the course's configuration: the executed widgets run in the page, no kernel."""
-    import nbformat
-    from test_site import build_small_site
-
-    result = build_small_site(
-        tmp_path,
-        {
-            "09_live.ipynb": [
-                nbformat.v4.new_markdown_cell("# Live"),
-                nbformat.v4.new_code_cell("from scara_course.views.live import live_explorer\nlive_explorer()"),
-                nbformat.v4.new_code_cell(
-                    "import scara_course as sc\nfrom scara_course.views.replay import replay\n"
-                    "replay(sc.seed_free().plan(), max_points=60)"
-                ),
-            ]
-        },
-    )
-    assert result.returncode == 0, result.stderr[-3000:]
-    html = tmp_path / "_build" / "html"
-    assert (html / "_static" / SITE_BUNDLE).is_file()
-    outside = only_requests_to(page, lambda url: url.startswith("file://"))
-    page.goto((html / "notebooks" / "09_live.html").as_uri())
-    status = page.locator(STATUS)
-    status.wait_for(timeout=60_000)
-    assert status.get_attribute("data-iterations") == "34793" and status.get_attribute("data-status") == "converged"
-    page.locator(".scara-replay").wait_for(timeout=30_000)
-    assert page.errors == []
-    assert "of 31,111" in page.locator(".scara-replay-time").inner_text()  # the free plan's steps
-    assert outside == []

@@ -524,3 +524,31 @@ def test_the_site_works_from_its_files_as_on_a_usb_stick(browser, built_site, tm
         assert not outside, outside
     finally:
         page.close()
+
+
+def test_the_site_runs_the_explorer_and_a_replay_from_file(browser, built_site):
+    """From ``file://``, no server and no kernel: notebook 09's live explorer plans the report's scene in
+    the page (planner.mjs) to the Python planner's status and step count, and notebook 06's replay plays
+    the plan from its numbers, nothing loaded from outside the site's files."""
+    import scara_course as sc
+    from scara_course.views.live import SITE_BUNDLE
+
+    assert (built_site / "_static" / SITE_BUNDLE).is_file()  # the front end, served from the site's files
+    expected = sc.seed_obstacles().plan()  # Python's plan of the explorer's first scene (the report's)
+    page = browser.new_page()
+    errors = []
+    page.on("pageerror", lambda error: errors.append(str(error)))
+    outside = only_requests_to(page, lambda url: url.startswith("file://"))
+    try:
+        page.goto((built_site / "notebooks" / "09_explorer.html").as_uri())
+        status = page.locator(".scara-live-status[data-status]").first
+        status.wait_for(timeout=60_000)
+        assert status.get_attribute("data-status") == expected.status == "converged"
+        assert status.get_attribute("data-iterations") == str(expected.iterations)
+        page.goto((built_site / "notebooks" / "06_gradient_descent.html").as_uri())
+        clock = page.locator(".scara-replay-time").first
+        clock.wait_for(timeout=30_000)
+        assert f"of {expected.iterations:,}" in clock.inner_text()  # the replay of 06's plan, step by step
+        assert errors == [] and outside == [], (errors, outside)
+    finally:
+        page.close()
