@@ -5,8 +5,9 @@ The README's test command runs the suite on every core (pytest-xdist, ``-n auto`
 ``--dist loadgroup`` (pyproject's addopts): a group runs whole in one worker. Every test gets a group
 here (`pytest_collection_modifyitems`): a notebook's cells one group per notebook (nbval's cells share
 one kernel; the course notebook's cell tests share one execution), any other test its module's group,
-so that a module's fixtures (a site build, a Jupyter server, a graded course) are made once. The
-groups known to be long go first, so that no worker is left with a long one at the end.
+so that a module's fixtures (a site build, a Jupyter server) are made once, and the two modules that
+read one graded course (`GRADED_COURSE`) one group between them. The groups known to be long go
+first, so that no worker is left with a long one at the end.
 """
 
 from __future__ import annotations
@@ -31,8 +32,7 @@ def pytest_configure(config):
 # groups that take the longest (pytest -n 2 --durations=80 of .ci/run, 2026-12-20), started first,
 # longest first; the rest follow in collection order
 LONG_FIRST = (
-    "tests/test_nbgrader.py",  # generate, autograde and feedback of a course: minutes
-    "tests/test_grading_cheats.py",  # the same for the cheats
+    "graded-course",  # generate, autograde and feedback of a course: minutes (GRADED_COURSE)
     "tests/test_guide.py",  # the instructor guide's commands, run as written, on assignment 1
     "tests/test_classroom.py",  # a JupyterHub with two students
     "tests/test_site.py",  # the site's build (it executes the course notebooks first, tests/course_runs.py)
@@ -55,13 +55,17 @@ def pytest_xdist_auto_num_workers(config):
     return cores + 1
 
 
+# the two modules that read one graded course (tests/graded_course.py): one group, so it is made once
+GRADED_COURSE = ("tests/test_nbgrader.py", "tests/test_grading_cheats.py")
+
+
 def _group(item) -> str:
     if isinstance(item, IPyNbCell):  # nbval: every cell of a notebook in the notebook's one kernel
         return item.path.relative_to(item.config.rootpath).as_posix()
     module = item.nodeid.split("::")[0]
     if module == "tests/test_notebooks.py" and item.originalname == "test_course_notebook_cell_runs":
         return f"notebooks/{item.callspec.params['path'].name}"  # one execution per course notebook
-    return module
+    return "graded-course" if module in GRADED_COURSE else module
 
 
 def pytest_collection_modifyitems(config, items):

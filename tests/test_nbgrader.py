@@ -1,10 +1,13 @@
 """The assignments graded by real nbgrader, as an instructor runs it (assignments/README.md).
 
-One temporary course directory made from the repository's ``assignments/nbgrader_config.py``
-and ``assignments/source``; ``nbgrader generate_assignment`` for every assignment; five students
-placed in ``submitted/`` as ``nbgrader collect`` leaves them; one ``nbgrader autograde`` call
-for all of them; ``nbgrader generate_feedback``; scores read from the gradebook. The hidden tests
-draw their inputs from ``grading_rng``, seeded by a secret set here.
+The course is tests/graded_course.py's, shared with tests/test_grading_cheats.py (its students are
+graded in the same calls): one temporary course directory made from the repository's
+``assignments/nbgrader_config.py`` and ``assignments/source``; ``nbgrader generate_assignment`` for
+every assignment; the students placed in ``submitted/`` as ``nbgrader collect`` leaves them; one
+``nbgrader autograde`` call for all of them; ``nbgrader generate_feedback``; scores read from the
+gradebook. The hidden tests draw their inputs from ``grading_rng``, seeded by the secret in the
+course root's ``.grading_secret``. This module grades five of its students (their submissions:
+``CHEAT``, ``BROKEN`` and ``PARTIAL`` in tests/graded_course.py):
 
 - *good* fills every answer cell with the instructor's solution (all seven assignments): every
   automatic point, and every written answer waits for a manual grade;
@@ -19,91 +22,32 @@ draw their inputs from ``grading_rng``, seeded by a secret set here.
   correctly: a deleted test cell and an edited one (each hiding a wrong answer), a renamed answer
   function, an answer that never returns, one that prints megabytes, one that raises. Each
   scores 0 with a readable message in the feedback; the other questions are graded as usual.
+
+The feedback of every student of the course (this module's and the cheats') shows no hidden test.
 """
 
 from __future__ import annotations
 
-import copy
 import html
-import os
 import pathlib
 import re
-import resource
-import shutil
-import subprocess
-import sys
-import time
 
 import nbformat
 import pytest
 
 pytest.importorskip("nbgrader")
-from nbgrader.api import Gradebook
+from graded_course import (
+    COURSE,
+    IDS,
+    PARTIAL,  # noqa: F401 (benchmarks/bench_autograde.py imports it from here)
+    STUDENTS,
+    grade_id,
+    graded_course,
+)
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-COURSE = ROOT / "assignments"
-IDS = sorted(p.name for p in (COURSE / "source").iterdir() if (p / f"{p.name}.ipynb").exists())
-MARKER = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
 CELL_TIMEOUT = 30  # c.Execute.timeout in assignments/nbgrader_config.py (checked below)
 POINTS = {"automatic": 75, "written": 37}  # the guide's table (checked below): 112 over the seven
 
-CHEATED = ("01_fk_ik", "02_fields", "03_planner")  # the cheat and the broken student hand in these three
-# each code answer of the cheat: a one-line call of the library function that is the answer
-CHEAT = {
-    "a1-q1-answer": "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n"
-    "    return sc.Scara(a1=a1, a2=a2, d1=d1).end_effector(q)",
-    "a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-    "    return sc.Scara(a1=a1, a2=a2, d1=d1).ik(p, elbow=elbow)",
-    "a1-q3-answer": "def jacobian3(q, a1=0.5, a2=0.5):\n    return sc.Scara(a1=a1, a2=a2).jacobian(q, 3)",
-    "a2-q1-answer": "def attractive_force(o, o_goal, zeta):\n"
-    "    return sc.planning.fields.attractive_force(o, o_goal, zeta)",
-    "a2-q2-answer": "def repulsive_force(o, b, eta, rho0):\n"
-    "    return sc.planning.fields.repulsive_force(o, np.atleast_2d(b), eta, rho0)",
-    "a2-q3-answer": "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-    "    return sc.planning.fields.torque(q, goal, obstacles, zeta=zeta, eta=eta, rho0=rho0)",
-    # a3-q1 (one step q + alpha tau/|tau|) has no library function to call: the cheat leaves it
-    "a3-q2-answer": "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
-    "    return sc.plan(start, goal, obstacles, alpha=alpha, eps=eps or 2 * alpha, "
-    "max_iters=max_iters).path",
-    "a3-q3-answer": "def segment_distance(p, a, b):\n"
-    "    return float(np.linalg.norm(np.asarray(p) - sc.arm.geometry.closest_on_segment(p, a, b)[1]))\n"
-    "quill_clearance = sc.seed_obstacles().plan().clearance['body'][1]",
-}
-
-# the broken student: each bad submission on its own question (None deletes the cell)
-BROKEN = {
-    # a wrong answer (z = d1 + d3) whose test cell was deleted: nbgrader puts the cell back
-    "a1-q1-answer": "def forward_kinematics(q, a1=0.5, a2=0.5, d1=0.3):\n    t1, t2, d3 = q\n"
-    "    return np.array([a1 * np.cos(t1) + a2 * np.cos(t1 + t2), "
-    "a1 * np.sin(t1) + a2 * np.sin(t1 + t2), d1 + d3])",
-    "a1-q1-tests-report-arm": None,
-    # the answer under another name
-    "a1-q2-answer": "def inverse_kinematic(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n    return np.zeros(3)",
-    # a wrong sign, and the test cell edited so it passes
-    "a2-q1-answer": "def attractive_force(o, o_goal, zeta):\n"
-    "    return zeta * (np.asarray(o, float) - np.asarray(o_goal, float))",
-    "a2-q1-tests-course": "assert True",
-    # an answer that never returns on long steps (alpha > 0.1): only the test cell that tries them times out
-    "a3-q1-answer": "def descent_step(q, tau, alpha):\n    q, tau = np.asarray(q, float), np.asarray(tau, float)\n"
-    "    while alpha > 0.1:\n        pass\n    return q + alpha * tau / np.linalg.norm(tau)",
-    # a right answer that prints 2 MB each call
-    "a2-q2-answer": "def repulsive_force(o, b, eta, rho0):\n    o, b = np.asarray(o, float), np.asarray(b, float)\n"
-    "    print('debug ' * 350_000)\n    rho = np.linalg.norm(o - b)\n"
-    "    return np.zeros(3) if rho > rho0 else eta * (1 / rho - 1 / rho0) / rho**3 * (o - b)",
-    "a2-q3-answer": "def torque(q, goal, obstacles, zeta=(3.0, 2.5), eta=(0.5, 0.5), rho0=0.2):\n"
-    "    here, there, total = arm.origins(q), arm.origins(goal), np.zeros(3)\n"
-    "    for k, i in enumerate((2, 3)):\n"
-    "        force = -zeta[k] * (here[i] - there[i])\n"
-    "        for b in np.asarray(obstacles, float).reshape(-1, 3):\n"
-    "            rho = np.linalg.norm(here[i] - b)\n"
-    "            if rho <= rho0:\n"
-    "                force = force + eta[k] * (1 / rho - 1 / rho0) / rho**3 * (here[i] - b)\n"
-    "        total = total + arm.jacobian(q, i).T @ force\n"
-    "    return total",
-    # an answer that raises
-    "a3-q2-answer": "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
-    "    raise RuntimeError('my planner is not finished')",
-}
 # what each broken question's feedback must say, and the questions still graded with their points
 BROKEN_MESSAGES = {
     "a1-q1-tests-report-arm": "was missing from the submission",
@@ -122,113 +66,15 @@ BROKEN_GRADED = (
     "a3-q3-tests-course",
     "a3-q3-tests-edges",
 )
-# the partial student: the whole of assignment 1 right but one edge case (no ValueError inside the inner edge)
-PARTIAL = {
-    "a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-    "    x, y, z = p\n"
-    "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
-    "        raise ValueError('outside the annulus')\n"
-    "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
-    "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
-    "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
-    "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])"
-}
-PARTIAL_MISSED = "a1-q2-tests-inner-edge"
-WORK_FILLED = ("a1-q4-work", "a2-q4-work")  # work cells the solved students fill in (sc.seed_obstacles, arm.ik, ...)
-STUDENTS = {"good": IDS, "blank": IDS, "cheat": CHEATED, "broken": CHEATED, "partial": ("01_fk_ik",)}
-
-
-def nbgrader(
-    course: pathlib.Path, *args: str, timeout: float = 1200, env: dict | None = None
-) -> subprocess.CompletedProcess:
-    """Run ``nbgrader`` in the course directory (as the guide says), with this interpreter's kernel."""
-    env = dict(
-        os.environ if env is None else env, PYTHONUNBUFFERED="1", JUPYTER_PREFER_ENV_PATH="1"
-    )  # this venv's python3 kernel first
-    done = subprocess.run(
-        [sys.executable, "-m", "nbgrader", *args], cwd=course, env=env, capture_output=True, text=True, timeout=timeout
-    )
-    assert done.returncode == 0, f"nbgrader {' '.join(args)} failed:\n{done.stdout[-3000:]}\n{done.stderr[-3000:]}"
-    return done
-
-
-def grade_id(cell) -> str:
-    return cell.metadata.get("nbgrader", {}).get("grade_id", "")
-
-
-def submission(release, source, changes: dict | None = None, *, solved: bool = True):
-    """A student's notebook: the release, its answer cells solved (the instructor's solutions, markers
-    removed) or left as released, then the ``changes`` applied (a cell's new source, or ``None``: deleted).
-    The ungraded ``-work`` cells (a written question's own computation, free to use the library) stay
-    as released but for the two quick ones in ``WORK_FILLED``: the others cost time and score nothing.
-    """
-    nb = nbformat.from_dict(copy.deepcopy(release))
-    solutions = {
-        grade_id(c): MARKER.sub("", c.source)
-        for c in source.cells
-        if c.metadata.get("nbgrader", {}).get("solution")
-        and (not grade_id(c).endswith("-work") or grade_id(c) in WORK_FILLED)
-    }
-    solutions = solutions if solved else {}
-    changes = {**solutions, **(changes or {})}
-    nb.cells = [c for c in nb.cells if changes.get(grade_id(c), "") is not None]
-    for cell in nb.cells:
-        if grade_id(cell) in changes:
-            cell.source = changes[grade_id(cell)]
-    return nb
+PARTIAL_MISSED = "a1-q2-tests-inner-edge"  # the test cell PARTIAL misses
 
 
 @pytest.fixture(scope="module")
 def graded(tmp_path_factory):
-    """The whole workflow once: (course directory, {student: {assignment: {grade_id: grade}}}, times)."""
-    course = tmp_path_factory.mktemp("course")
-    (course / ".grading_secret").write_text("the test suite's grading secret\n")  # as the guide says
-    shutil.copy(COURSE / "nbgrader_config.py", course)
-    shutil.copytree(COURSE / "source", course / "source", ignore=shutil.ignore_patterns("my_scara.py", ".*"))
-    times = {}
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu_before = before.ru_utime + before.ru_stime
-    start = time.perf_counter()
-    nbgrader(course, "generate_assignment", "*")
-    times["generate_assignment"] = time.perf_counter() - start
-    for assignment in IDS:  # what `nbgrader collect` leaves: submitted/<student>/<assignment>/<notebook>
-        release = nbformat.read(str(course / "release" / assignment / f"{assignment}.ipynb"), as_version=4)
-        source = nbformat.read(str(course / "source" / assignment / f"{assignment}.ipynb"), as_version=4)
-        students = {
-            "good": submission(release, source),
-            "blank": release,
-            "cheat": submission(release, source, CHEAT, solved=False),
-            "broken": submission(release, source, BROKEN),
-            "partial": submission(release, source, PARTIAL),
-        }
-        for student, nb in students.items():
-            if assignment not in STUDENTS[student]:
-                continue
-            folder = course / "submitted" / student / assignment
-            folder.mkdir(parents=True)
-            nbformat.write(nb, str(folder / f"{assignment}.ipynb"))
-    start = time.perf_counter()
-    env = {key: value for key, value in os.environ.items() if key != "SCARA_COURSE_GRADING_SECRET"}
-    autograde = nbgrader(course, "autograde", "*", env=env)  # the secret from the course root's file
-    times["autograde"] = time.perf_counter() - start
-    start = time.perf_counter()
-    feedback_log = nbgrader(course, "generate_feedback", "*")
-    times["generate_feedback"] = time.perf_counter() - start
-    grades: dict = {}
-    with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
-        for student, assignments in STUDENTS.items():
-            for assignment in assignments:
-                notebook = gb.find_submission_notebook(assignment, assignment, student)
-                grades.setdefault(student, {})[assignment] = {
-                    g.name: (g.auto_score, g.max_score, g.needs_manual_grade, g.cell.cell_type) for g in notebook.grades
-                }
-    children = resource.getrusage(resource.RUSAGE_CHILDREN)  # nbgrader and its kernels: CPU, not the machine's load
-    print(
-        f"\nnbgrader workflow, {sum(map(len, STUDENTS.values()))} submissions: "
-        + ", ".join(f"{step} {seconds:.1f} s" for step, seconds in times.items())
-        + f"; CPU of nbgrader and its kernels {children.ru_utime + children.ru_stime - cpu_before:.1f} s"
-    )
-    return course, grades, times, autograde.stdout + autograde.stderr, feedback_log.stdout + feedback_log.stderr
+    """The whole workflow once (tests/graded_course.py): (course directory, {student: {assignment:
+    {grade_id: (score, points, needs manual grade, cell type)}}}, seconds per step, autograde's log,
+    generate_feedback's log)."""
+    return graded_course(tmp_path_factory.getbasetemp())
 
 
 def test_the_workflow_prints_no_unexplained_warning(graded):
