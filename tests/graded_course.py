@@ -334,11 +334,28 @@ class GradedCourse(NamedTuple):
     feedback_log: str
 
 
-@functools.cache
 def graded_course(folder: pathlib.Path) -> GradedCourse:
     """The whole workflow once per process (the module docstring's steps) in ``folder / "graded-course"``
-    (a session's temporary folder: ``tmp_path_factory.getbasetemp()``); every student's grades."""
-    course = folder / "graded-course"
+    (a session's temporary folder: ``tmp_path_factory.getbasetemp()``); every student's grades.
+
+    A workflow that failed fails the second module too, with the same error, rather than running again.
+    """
+    course, error = _graded_course(folder)
+    if error is not None:
+        raise error
+    return course
+
+
+@functools.cache
+def _graded_course(folder: pathlib.Path) -> tuple[GradedCourse | None, BaseException | None]:
+    try:
+        return _grade(folder / "graded-course"), None
+    except Exception as error:  # raised again by graded_course, for each module that asks
+        return None, error
+
+
+def _grade(course: pathlib.Path) -> GradedCourse:
+    """Make the course in ``course``, grade every student, read the grades."""
     course.mkdir()
     (course / ".grading_secret").write_text("the test suite's grading secret\n")  # as the guide says
     shutil.copy(COURSE / "nbgrader_config.py", course)
