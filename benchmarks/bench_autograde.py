@@ -85,8 +85,7 @@ def kind_of(k: int) -> str:
 
 def submission(release, source, kind: str, k: int):
     """Student k's notebook: the release with the answers of their kind, and a touch of their own."""
-    from test_grading_cheats import UNUSUAL
-    from test_nbgrader import PARTIAL
+    from graded_course import PARTIAL, UNUSUAL
 
     nb = nbformat.from_dict(copy.deepcopy(release))
     if kind == "blank":

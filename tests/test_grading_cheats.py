@@ -29,7 +29,6 @@ pytest.importorskip("nbgrader")
 from graded_course import (
     CHEATS,
     FIRST_THREE,
-    UNUSUAL,  # noqa: F401 (benchmarks/bench_autograde.py imports it from here)
     grade_id,
     graded_course,
 )

@@ -39,7 +39,6 @@ pytest.importorskip("nbgrader")
 from graded_course import (
     COURSE,
     IDS,
-    PARTIAL,  # noqa: F401 (benchmarks/bench_autograde.py imports it from here)
     STUDENTS,
     grade_id,
     graded_course,
