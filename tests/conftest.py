@@ -1,5 +1,5 @@
-"""Shared fixtures (the report's three plans, computed once per session; a figure-leak guard) and the
-test run's distribution over processes.
+"""Shared fixtures (the report's three plans, computed once per session; a figure-leak guard), the
+test run's distribution over processes, and numba's cache warmed once at the start of a run.
 
 The README's test command runs the suite on every core (pytest-xdist, ``-n auto``) with
 ``--dist loadgroup`` (pyproject's addopts): a group runs whole in one worker. Every test gets a group
@@ -12,7 +12,11 @@ first, so that no worker is left with a long one at the end.
 
 from __future__ import annotations
 
+import importlib.util
 import os
+import pathlib
+import subprocess
+import sys
 
 import matplotlib.pyplot as plt
 import pytest
@@ -20,13 +24,52 @@ from nbval.plugin import IPyNbCell
 
 from scara_course import seed_free, seed_obstacles
 
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
 
 def pytest_configure(config):
-    """A grading secret for the test run (the hidden tests draw their inputs from it), unless one is set.
+    """A grading secret for the test run (the hidden tests draw their inputs from it), unless one is set;
+    and, in a run over several workers, numba's cache warmed in the background (`_warm_numba`).
 
     Set in the environment, so that nbval's kernels (started by this process) see it too.
     """
     os.environ.setdefault("SCARA_COURSE_GRADING_SECRET", "scara-course test suite: not a real secret")
+    if not hasattr(config, "workerinput") and config.getoption("numprocesses", None):
+        config.stash[_WARMING] = _warm_numba()
+
+
+def pytest_unconfigure(config):
+    warming = config.stash.get(_WARMING, None)
+    if warming is not None:
+        try:
+            warming.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            warming.kill()
+            warming.wait()
+
+
+_WARMING = pytest.StashKey[subprocess.Popen]()
+
+
+def _warm_numba() -> subprocess.Popen | None:
+    """Compile the descent loop (both variants) into numba's on-disk cache while the workers collect.
+
+    On a fresh clone the cache is empty, and the first processes to plan compile the loop at the
+    same time: watching the cache's files during ``.ci/run`` (2026-12-21), the classic loop was
+    compiled by three processes within 4 s and the goal-aware one by two, about 8 s of CPU each.
+    Started here, once, before any test runs, the compile is done by the time the first test plans
+    (the workers spend their first seconds collecting), and every process after loads the kernel.
+    The script is the one the deployment runs (``deploy/warm_cache.py``); without numba it does nothing.
+    """
+    if importlib.util.find_spec("numba") is None:
+        return None
+    return subprocess.Popen(
+        [sys.executable, str(ROOT / "deploy" / "warm_cache.py"), "--one"],
+        cwd=ROOT,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
 
 
 # groups that take the longest (pytest -n 2 --durations=80 of .ci/run, 2026-12-20), started first,
