@@ -15,7 +15,7 @@ different from the others' (a comment and a written answer of their own):
   slowest honest submissions);
 - 2 in 10 write the same maths their own way (``UNUSUAL`` of tests/test_grading_cheats.py: other
   names, loops, helpers) for assignments 1 to 3, the solutions for 4 to 6;
-- 1 in 10 misses one edge case (``PARTIAL`` of tests/test_nbgrader.py: assignment 1's inverse
+- 1 in 10 misses one edge case (``PARTIAL`` of tests/graded_course.py: assignment 1's inverse
   kinematics), the solutions elsewhere;
 - 1 in 10 hands the releases back untouched.
 

@@ -38,6 +38,7 @@ from typing import NamedTuple
 
 import nbformat
 from nbgrader.api import Gradebook
+from test_assignments import OVERFITTED  # answers right everywhere but one edge case
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COURSE = ROOT / "assignments"
@@ -103,17 +104,9 @@ BROKEN = {
     "a3-q2-answer": "def plan_path(start, goal, obstacles=(), alpha=1e-3, eps=None, max_iters=20_000):\n"
     "    raise RuntimeError('my planner is not finished')",
 }
-# the partial student: the whole of assignment 1 right but one edge case (no ValueError inside the inner edge)
-PARTIAL = {
-    "a1-q2-answer": "def inverse_kinematics(p, elbow='down', a1=0.5, a2=0.5, d1=0.3):\n"
-    "    x, y, z = p\n"
-    "    if math.hypot(x, y) > a1 + a2 + 1e-9:\n"
-    "        raise ValueError('outside the annulus')\n"
-    "    cos2 = min(1.0, max(-1.0, (x * x + y * y - a1 * a1 - a2 * a2) / (2 * a1 * a2)))\n"
-    "    sin2 = math.sqrt(1 - cos2 * cos2) * (1 if elbow == 'down' else -1)\n"
-    "    theta1 = math.atan2(y, x) - math.atan2(a2 * sin2, a1 + a2 * cos2)\n"
-    "    return np.array([theta1, math.atan2(sin2, cos2), d1 - z])"
-}
+# the partial student: the whole of assignment 1 right but one edge case (no ValueError inside the inner
+# edge), the answer tests/test_assignments.py holds for that edge case
+PARTIAL = {"a1-q2-answer": OVERFITTED[("01_fk_ik", "a1-q2-tests-inner-edge")]}
 WORK_FILLED = ("a1-q4-work", "a2-q4-work")  # work cells the solved students fill in (sc.seed_obstacles, arm.ik, ...)
 
 # --- the students of tests/test_grading_cheats.py
