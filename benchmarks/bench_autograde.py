@@ -13,7 +13,7 @@ different from the others' (a comment and a written answer of their own):
 
 - 6 in 10 hand in the instructor's solutions (every check and hidden test runs to the end: the
   slowest honest submissions);
-- 2 in 10 write the same maths their own way (``UNUSUAL`` of tests/test_grading_cheats.py: other
+- 2 in 10 write the same maths their own way (``UNUSUAL`` of tests/graded_course.py: other
   names, loops, helpers) for assignments 1 to 3, the solutions for 4 to 6;
 - 1 in 10 misses one edge case (``PARTIAL`` of tests/graded_course.py: assignment 1's inverse
   kinematics), the solutions elsewhere;
