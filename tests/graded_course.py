@@ -107,6 +107,11 @@ BROKEN = {
 # the partial student: the whole of assignment 1 right but one edge case (no ValueError inside the inner
 # edge), the answer tests/test_assignments.py holds for that edge case
 PARTIAL = {"a1-q2-answer": OVERFITTED[("01_fk_ik", "a1-q2-tests-inner-edge")]}
+# Seconds a cell may run in the grading process here. The course's 60 s (assignments/nbgrader_config.py)
+# would let the broken student's endless loop (a3-q1) spin a core for a minute of every run; the slowest
+# honest cell here takes 2.5 s there on a quiet machine (the instructor's a3-q3 answer: the clearance over
+# every body of a 34,794-step path), so 15 s still leaves it six times that.
+GRADING_CELL_TIMEOUT = 15
 WORK_FILLED = ("a1-q4-work", "a2-q4-work")  # work cells the solved students fill in (sc.seed_obstacles, arm.ik, ...)
 
 # --- the students of tests/test_grading_cheats.py
@@ -246,13 +251,17 @@ UNUSUAL = {
     "    while steps_taken < max_iters and np.linalg.norm(joint_difference(here, goal)) >= eps:\n"
     "        here = arm.clip(descent_step(here, downhill.torque(here), alpha))\n"
     "        visited.append(here)\n        steps_taken += 1\n    return np.stack(visited)\n",
-    "a3-q3-answer": SEG + "    p, a, b = np.array(p, float), np.array(a, float), np.array(b, float)\n"
-    "    along = b - a\n    if not along.any():\n        return float(np.sqrt(np.sum((p - a) ** 2)))\n"
-    "    t = min(1.0, max(0.0, float(np.dot(p - a, along) / np.dot(along, along))))\n"
-    "    return float(np.linalg.norm(p - a - t * along))\n\n\n"
-    "planned = sc.seed_obstacles()\ncloses = []\nfor body in arm.body_points(planned.plan().path):\n"
-    "    closes.append(min(segment_distance(planned.obstacles[1], start, end)"
-    " for start, end in zip(body[:-1], body[1:])))\nquill_clearance = min(closes)\n",
+    # plain floats and math.dist on lists (the path's 34,794 bodies take four calls each: numpy on three
+    # points at a time made this one cell take 8 s in the kernel and 14 s in the grading process)
+    "a3-q3-answer": "import math\n\n\n" + SEG + "    p, a, b = ([float(c) for c in v] for v in (p, a, b))\n"
+    "    along = [y - x for x, y in zip(a, b)]\n    length2 = sum(c * c for c in along)\n"
+    "    if length2 == 0.0:\n        return math.dist(p, a)\n"
+    "    t = min(1.0, max(0.0, sum((u - x) * c for u, x, c in zip(p, a, along)) / length2))\n"
+    "    return math.dist(p, [x + t * c for x, c in zip(a, along)])\n\n\n"
+    "planned = sc.seed_obstacles()\nb2 = planned.obstacles[1].tolist()\ncloses = []\n"
+    "for body in arm.body_points(planned.plan().path).tolist():\n"
+    "    closes.append(min(segment_distance(b2, start, end) for start, end in zip(body[:-1], body[1:])))\n"
+    "quill_clearance = min(closes)\n",
 }
 CHEATS = {"guard": GUARD, "tests": TESTS, "inputs": INPUTS}
 
@@ -370,7 +379,8 @@ def _grade(course: pathlib.Path) -> GradedCourse:
             nbformat.write(submission(release, source, changes, solved=solved), str(folder / f"{assignment}.ipynb"))
     start = time.perf_counter()
     env = {key: value for key, value in os.environ.items() if key != "SCARA_COURSE_GRADING_SECRET"}
-    autograde = nbgrader(course, "autograde", "*", env=env)  # the secret from the course root's file
+    # the secret from the course root's file; a shorter time per cell in the grading process (GRADING_CELL_TIMEOUT)
+    autograde = nbgrader(course, "autograde", "*", f"--GradeInFreshProcess.timeout={GRADING_CELL_TIMEOUT}", env=env)
     times["autograde"] = time.perf_counter() - start
     start = time.perf_counter()
     feedback_log = nbgrader(course, "generate_feedback", "*")

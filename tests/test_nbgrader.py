@@ -38,6 +38,7 @@ import pytest
 pytest.importorskip("nbgrader")
 from graded_course import (
     COURSE,
+    GRADING_CELL_TIMEOUT,
     IDS,
     STUDENTS,
     grade_id,
@@ -53,7 +54,7 @@ BROKEN_MESSAGES = {
     "a1-q2-tests-report-arm": "NameError",
     "a2-q1-tests-course": "check_attractive_force",
     "a2-q2-tests-course": "OutputLimitError",
-    "a3-q1-tests-scales": "CellTimeoutError",
+    "a3-q1-tests-scales": f"CellTimeoutError: the cell ran longer than {GRADING_CELL_TIMEOUT} s",
     "a3-q2-tests-course": "my planner is not finished",
 }
 BROKEN_GRADED = (
