@@ -37,7 +37,6 @@ import time
 from typing import NamedTuple
 
 import nbformat
-from nbgrader.api import Gradebook
 from test_assignments import OVERFITTED  # answers right everywhere but one edge case
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -385,6 +384,8 @@ def _grade(course: pathlib.Path) -> GradedCourse:
     start = time.perf_counter()
     feedback_log = nbgrader(course, "generate_feedback", "*")
     times["generate_feedback"] = time.perf_counter() - start
+    from nbgrader.api import Gradebook  # here: importing this module must not import nbgrader
+
     grades: dict = {}
     with Gradebook(f"sqlite:///{course / 'gradebook.db'}") as gb:
         for student, assignments in STUDENTS.items():

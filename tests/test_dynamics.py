@@ -12,7 +12,6 @@ import math
 import numpy as np
 import pytest
 import sympy as sp
-from scipy.integrate import solve_ivp
 
 from scara_course import Scara
 from scara_course.arm import _codegen_dynamics
@@ -101,6 +100,8 @@ def test_energy_is_conserved_in_free_motion(arm):
         return np.concatenate([x[3:], arm.forward_dynamics(x[:3], x[3:], np.zeros(3))])
 
     x0 = np.array([0.3, -1.1, 0.05, 2.0, -3.0, 0.2])
+    from scipy.integrate import solve_ivp  # here: scipy.integrate costs a second at collection in every worker
+
     sol = solve_ivp(rhs, (0.0, 2.0), x0, method="DOP853", rtol=1e-11, atol=1e-12, dense_output=True)
     assert sol.success
     e = np.array([energy(x) for x in sol.y.T])

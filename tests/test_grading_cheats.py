@@ -24,14 +24,15 @@ import re
 
 import nbformat
 import pytest
-
-pytest.importorskip("nbgrader")
 from graded_course import (
     CHEATS,
     FIRST_THREE,
     grade_id,
     graded_course,
 )
+from installed import require
+
+require("nbgrader")
 
 IDS = FIRST_THREE  # the assignments this module's students hand in
 STUDENTS = ("unusual", "blank", *CHEATS)

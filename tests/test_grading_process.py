@@ -11,12 +11,12 @@ import pathlib
 import re
 
 import nbformat
-import pytest
+from installed import require
 from nbformat.v4 import new_code_cell, new_notebook
 
 from scara_course.course.grading import _runner
 
-pytest.importorskip("nbgrader")
+require("nbgrader")
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SOURCE = ROOT / "assignments" / "source"

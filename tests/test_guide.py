@@ -25,9 +25,9 @@ import subprocess
 import sys
 
 import nbformat
-import pytest
+from installed import require
 
-pytest.importorskip("nbgrader")
+require("nbgrader")
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 GUIDE = ROOT / "assignments" / "README.md"

@@ -34,8 +34,6 @@ import re
 
 import nbformat
 import pytest
-
-pytest.importorskip("nbgrader")
 from graded_course import (
     COURSE,
     GRADING_CELL_TIMEOUT,
@@ -44,6 +42,9 @@ from graded_course import (
     grade_id,
     graded_course,
 )
+from installed import require
+
+require("nbgrader")
 
 CELL_TIMEOUT = 30  # c.Execute.timeout in assignments/nbgrader_config.py (checked below)
 POINTS = {"automatic": 75, "written": 37}  # the guide's table (checked below): 112 over the seven

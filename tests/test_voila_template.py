@@ -10,11 +10,12 @@ import re
 from pathlib import Path
 
 import pytest
+from installed import require
 from traitlets.config import Config
 
 from scara_course.views import voila_config
 
-voila_paths = pytest.importorskip("voila.paths", reason="Voila is in the lab extra")
+require("voila", reason="Voila is in the lab extra")
 
 TEMPLATE = voila_config.DATA_DIR / "voila" / "templates" / voila_config.TEMPLATE
 OUTSIDE = re.compile(r"""(?:href|src)=["'](https?://[^"']+)""")
@@ -25,13 +26,19 @@ def clean_jupyter_path(monkeypatch):
     monkeypatch.delenv("JUPYTER_PATH", raising=False)
 
 
+def voila_paths():
+    from voila import paths  # here, not at collection (tests/installed.py)
+
+    return paths
+
+
 def test_configure_selects_the_template_and_voila_finds_it(clean_jupyter_path):
     c = Config()
     voila_config.configure(c)
     voila_config.configure(c)  # twice: the data path gains the folder once
     assert c.VoilaConfiguration.template == "scara-course"
     assert os.environ["JUPYTER_PATH"].split(os.pathsep).count(str(voila_config.DATA_DIR)) == 1
-    paths = voila_paths.collect_template_paths(["voila", "nbconvert"], "scara-course", prune=True)
+    paths = voila_paths().collect_template_paths(["voila", "nbconvert"], "scara-course", prune=True)
     assert paths[0] == str(TEMPLATE)
     assert any(Path(p).parts[-2:] == ("templates", "lab") for p in paths), "it extends Voila's lab template"
 
@@ -47,7 +54,7 @@ def test_the_template_removes_every_outside_link_of_voilas_lab_template(clean_ju
     voila_config.configure(Config())
     lab = next(
         Path(p) / "index.html.j2"
-        for p in voila_paths.collect_template_paths(["voila"], "lab", prune=True)
+        for p in voila_paths().collect_template_paths(["voila"], "lab", prune=True)
         if Path(p).name == "lab" and (Path(p) / "index.html.j2").is_file()
     )
     links = {tag for tag in re.findall(r"<link [^>]*>", lab.read_text()) if OUTSIDE.search(tag)}
