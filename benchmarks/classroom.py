@@ -8,7 +8,8 @@ Everything runs on 127.0.0.1 and is torn down by PID before the script ends, als
 3. Each student logs in with the password and opens the link that ``scara-course link`` prints; the
    course's repository URL is redirected by git's ``insteadOf`` to a bare clone of this checkout, so
    nothing leaves the machine. The pull goes through nbgitpuller's own API, as its page's script does.
-4. Each student, at the same time, runs ``notebooks/06_gradient_descent.ipynb`` cell by cell on their
+4. Each student, at the same time, runs a course notebook (``--notebook``, by default
+   ``notebooks/06_gradient_descent.ipynb``) cell by cell on their
    own kernel through the kernel websocket (KernelChannel, the protocol a browser tab speaks), then one explorer update
    (``kernel_start_s``, ``notebook_s``, ``explorer_update_s``; ``peak_rss_mib`` of server and kernel).
 5. Nothing lost: a student's edit to the notebook survives a restart of their server and of the hub,
@@ -460,10 +461,11 @@ class Student:
                     return proc
         raise ClassroomError(f"{self.name}'s server process was not found")
 
-    def run_notebook(self, course: str) -> dict:
-        """Notebook 06 cell by cell, then one explorer update, on a kernel of this student's own."""
-        notebook = self.contents(f"{course}/{NOTEBOOK}")["content"]
-        folder = f"{course}/{pathlib.PurePosixPath(NOTEBOOK).parent}"
+    def run_notebook(self, course: str, path: str = NOTEBOOK) -> dict:
+        """The notebook at ``path`` (in the course) cell by cell, then one explorer update, on a kernel of
+        this student's own."""
+        notebook = self.contents(f"{course}/{path}")["content"]
+        folder = f"{course}/{pathlib.PurePosixPath(path).parent}"
         result = {}
         with PeakRss(self.server_process()) as rss:
             t0 = time.perf_counter()
@@ -489,7 +491,7 @@ class Student:
                     if reply["status"] != "ok" and not expected_error:
                         errors = [o for o in reply["outputs"] if o.get("output_type") == "error"]
                         detail = f"{errors[0]['ename']}: {errors[0]['evalue']}" if errors else reply["status"]
-                        raise ClassroomError(f"{self.name}: {NOTEBOOK} cell {index} failed: {detail}")
+                        raise ClassroomError(f"{self.name}: {path} cell {index} failed: {detail}")
                 result["notebook_s"] = time.perf_counter() - t0
                 reply = client.execute(EXPLORER_UPDATE, timeout=120)
                 if reply["status"] != "ok":
@@ -740,11 +742,13 @@ def run(
     log,
     browser: bool = False,
     run_id: str | None = None,
+    notebook: str = NOTEBOOK,
 ) -> dict:
     run_id = run_id or uuid.uuid4().hex
     names = [f"student-{i + 1}" for i in range(students)]
     report = {
         "students": students,
+        "notebook": notebook,
         "run_id": run_id,
         "errors": 0,
         "error_messages": [],
@@ -788,7 +792,7 @@ def run(
 
         # the link exactly as the command prints it, for the course's real repository URL
         link = subprocess.run(
-            [sys.executable, "-m", "scara_course.cli", "link", hub.url, "--notebook", NOTEBOOK],
+            [sys.executable, "-m", "scara_course.cli", "link", hub.url, "--notebook", notebook],
             capture_output=True,
             text=True,
             timeout=60,
@@ -821,9 +825,9 @@ def run(
             properties["fetchNews"]["default"] == "false" and properties["checkForUpdates"]["default"] is False
         )
 
-        phase(f"{NOTEBOOK} and an explorer update")
+        phase(f"{notebook} and an explorer update")
         with ThreadPoolExecutor(students) as pool:
-            ran = list(pool.map(lambda s: s.run_notebook(course), class_))
+            ran = list(pool.map(lambda s: s.run_notebook(course, notebook), class_))
         for key in ("kernel_start_s", "notebook_s", "explorer_update_s", "peak_rss_mib"):
             report[key] = [round(r[key], 2 if key != "peak_rss_mib" else 0) for r in ran]
 
@@ -846,7 +850,7 @@ def run(
             raise ClassroomError(f"the explorer under Voila on the hub failed to render ({voila['urlpath']})")
 
         # nothing lost: each student edits the notebook ...
-        path = f"{course}/{NOTEBOOK}"
+        path = f"{course}/{notebook}"
         for student in class_:
             notebook = student.contents(path)["content"]
             notebook["cells"].append(
@@ -942,7 +946,7 @@ def table(report: dict) -> str:
         f"  the link in Chromium, to the notebook open in JupyterLab: {report.get('browser_link_s', '–')} s "
         f"(news prompts: {report.get('browser_news_prompts', '–')})",
         f"  kernel start:               {span(report['kernel_start_s'], ' s')}",
-        f"  {NOTEBOOK}:  {span(report['notebook_s'], ' s')}",
+        f"  {report['notebook']}:  {span(report['notebook_s'], ' s')}",
         f"  explorer update:            {span(report['explorer_update_s'], ' s')}",
         f"  the explorer's link, Voila on the hub: {report.get('hub_voila_s', '–')} s",
         f"  peak RSS, server + kernel:  {span(report['peak_rss_mib'], ' MiB')}",
@@ -988,6 +992,11 @@ def main(argv=None) -> int:
         action="store_true",
         help="the first student follows the link in headless Chromium (Debian's chromium)",
     )
+    parser.add_argument(
+        "--notebook",
+        default=NOTEBOOK,
+        help=f"the course notebook each student runs, a path in the repository (default {NOTEBOOK})",
+    )
     parser.add_argument("--json", action="store_true", help="print one JSON object")
     parser.add_argument("--keep", action="store_true", help="keep the working folder (logs, homes) and print it")
     parser.add_argument(
@@ -1001,6 +1010,8 @@ def main(argv=None) -> int:
         parser.error(f"--students must be 1..{MAX_STUDENTS}, got {args.students}")
     if args.browser and chromium() is None:
         parser.error("--browser needs Debian's chromium (apt-get install chromium)")
+    if not (ROOT / args.notebook).is_file() or not args.notebook.endswith(".ipynb"):
+        parser.error(f"--notebook must be a notebook of the repository, got {args.notebook!r}")
     if shutil.which("configurable-http-proxy") is None:
         parser.error("configurable-http-proxy is not installed (npm install -g configurable-http-proxy)")
     workdir = pathlib.Path(tempfile.mkdtemp(prefix="scara-classroom-"))
@@ -1013,7 +1024,9 @@ def main(argv=None) -> int:
     # SIGTERM (a timeout, a CI runner) ends the run through its finally blocks: nothing is left running
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     try:
-        report = run(args.students, args.voila, workdir, log, browser=args.browser, run_id=args.run_id)
+        report = run(
+            args.students, args.voila, workdir, log, browser=args.browser, run_id=args.run_id, notebook=args.notebook
+        )
     finally:
         if args.keep:
             print(f"working folder kept: {workdir}", file=sys.stderr)

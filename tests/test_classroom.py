@@ -176,6 +176,9 @@ def test_hub_config_refuses_an_unsafe_or_unknown_setting(monkeypatch, tmp_path, 
 
 
 # -- a hub with two students -----------------------------------------------------------------
+CLASS_NOTEBOOK = "notebooks/02_inverse_kinematics.ipynb"  # what each student runs in the hub test
+
+
 @pytest.mark.hub
 @pytest.mark.timeout(600)
 def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
@@ -195,6 +198,9 @@ def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
                 "2",
                 "--voila",
                 "2",
+                # a lighter course notebook than the benchmark's 06 (9 CPU-s a student): the hub's part is the same
+                "--notebook",
+                CLASS_NOTEBOOK,
                 "--json",
                 "--run-id",
                 run_id,
@@ -216,6 +222,7 @@ def test_two_students_on_a_hub_lose_nothing_and_leave_nothing_running():
     assert done.stdout.strip(), done.stderr[-2000:]
     report = json.loads(done.stdout)
     assert report["errors"] == 0, report["error_messages"]
+    assert report["notebook"] == CLASS_NOTEBOOK and CLASS_NOTEBOOK.rpartition("/")[2] in report["link"]
     assert report["persisted"] is True and report["pull_keeps_edits"] is True
     assert report["news_prompt_off"] is True
     for key in ("server_start_s", "kernel_start_s", "notebook_s", "explorer_update_s", "peak_rss_mib"):
