@@ -47,6 +47,21 @@ CHROMIUM_ARGS = [
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
 ]
 
+#: Where the browser tests keep their pictures of pages that passed (``SCARA_COURSE_SCREENSHOTS``, a
+#: folder): none unless asked, since a full-page screenshot costs Chromium about a CPU-second in software
+#: rendering. A failed page's picture is always saved (in pytest's temporary folder otherwise).
+SCREENSHOTS = os.environ.get("SCARA_COURSE_SCREENSHOTS") or None
+
+
+def screenshot_folder(tmp_path_factory, name: str) -> Path:
+    """``SCARA_COURSE_SCREENSHOTS/<name>`` when set, else a temporary folder (for failures' pictures)."""
+    if SCREENSHOTS is None:
+        return tmp_path_factory.mktemp(name)
+    folder = Path(SCREENSHOTS) / name
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
 #: How long a server may take to answer HTTP on a busy 2-core machine.
 SERVER_TIMEOUT_S = 60
 

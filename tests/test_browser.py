@@ -31,7 +31,18 @@ import time
 from pathlib import Path
 
 import pytest
-from browsing import REPO, Server, jupyter_env, log_tail, persistent_chromium, sync_playwright, venv_tool, voila
+from browsing import (
+    REPO,
+    SCREENSHOTS,
+    Server,
+    jupyter_env,
+    log_tail,
+    persistent_chromium,
+    screenshot_folder,
+    sync_playwright,
+    venv_tool,
+    voila,
+)
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(150)]
 
@@ -165,8 +176,11 @@ def wait_for_new_picture(page, old_src, what):
         raise AssertionError(f"after {what}, the plot image was not replaced") from err
 
 
-def shoot(page, folder, name, capsys, element=None):
-    """Save a screenshot of the page (or of one element) and print its path past pytest's capture."""
+def shoot(page, folder, name, capsys, element=None, *, failure=False):
+    """Save a screenshot of the page (or of one element) and print its path past pytest's capture: always
+    for a ``failure``, else only when ``SCARA_COURSE_SCREENSHOTS`` asks for them (tests/browsing.py)."""
+    if not failure and SCREENSHOTS is None:
+        return None
     path = folder / name
     if element is None:
         page.screenshot(path=str(path), full_page=True)
@@ -223,7 +237,7 @@ def page(browser):
 
 @pytest.fixture(scope="module")
 def screenshots(tmp_path_factory):
-    return tmp_path_factory.mktemp("screenshots")
+    return screenshot_folder(tmp_path_factory, "screenshots")
 
 
 @pytest.fixture(scope="module")
@@ -364,7 +378,7 @@ def test_voila_explorer_replans_when_a_person_moves_the_sliders(voila_server, pa
     try:
         wait_for_plan(page)
     except AssertionError:
-        shoot(page, screenshots, "voila-failed.png", capsys)
+        shoot(page, screenshots, "voila-failed.png", capsys, failure=True)
         assert_no_widget_errors(page)
         raise
     assert_no_widget_errors(page)
@@ -438,7 +452,7 @@ def test_jupyterlab_runs_the_explorer_notebook(lab_server, page, screenshots, ca
             timeout=WIDGET_TIMEOUT_MS,
         )
     except Exception as err:
-        shoot(page, screenshots, f"lab-{backend}-failed.png", capsys)
+        shoot(page, screenshots, f"lab-{backend}-failed.png", capsys, failure=True)
         assert_no_widget_errors(page)
         raise AssertionError(f"the explorer did not render in JupyterLab:\n{log_tail(lab_server.log_path)}") from err
     assert_no_widget_errors(page)
@@ -467,7 +481,7 @@ def test_voila_route_of_the_jupyter_server_serves_the_explorer(lab_server, page,
         # Voila runs every cell of 09 before it shows the page: a minute or more on a busy machine
         page.locator(".scara-live-status[data-status]").wait_for(timeout=2 * WIDGET_TIMEOUT_MS)
     except Exception:
-        shoot(page, screenshots, "voila-route-failed.png", capsys)
+        shoot(page, screenshots, "voila-route-failed.png", capsys, failure=True)
         assert_no_widget_errors(page)
         raise
     assert page.locator(".scara-live-status").get_attribute("data-iterations") == "34793"
@@ -505,7 +519,7 @@ def test_jupyterlab_drag_replans_the_live_explorer(lab_server, page, screenshots
     try:
         status.wait_for(timeout=2 * WIDGET_TIMEOUT_MS)
     except Exception:
-        shoot(page, screenshots, "lab-live-failed.png", capsys)
+        shoot(page, screenshots, "lab-live-failed.png", capsys, failure=True)
         assert_no_widget_errors(page)
         raise
     assert status.get_attribute("data-iterations") == "34793" and status.get_attribute("data-source") == "kernel"

@@ -11,7 +11,7 @@
   figures, typeset maths and launch links, every widget a still with its picture, no page shows a traceback,
   a table as raw Markdown, a path of the machine that built it or an equation wider than its column, and
   nothing leaves the site.
-  Screenshots of a few pages go to a temporary folder whose path is printed. A second test opens the
+  With ``SCARA_COURSE_SCREENSHOTS`` set to a folder, screenshots of a few pages go there. A second test opens the
   built files without a server (``file://``, as from a USB stick).
 """
 
@@ -32,7 +32,7 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from browsing import only_requests_to, persistent_chromium, sync_playwright
+from browsing import SCREENSHOTS, only_requests_to, persistent_chromium, screenshot_folder, sync_playwright
 from course_runs import executed, kernel
 
 from scara_course import InputTypeError, InputValueError
@@ -255,7 +255,7 @@ def test_the_build_fails_on_a_cell_that_raises(tmp_path):
 PAGE_TIMEOUT_MS = 60_000
 #: A page's HTML (embedded animations included) stays below this: a phone on a school's network loads it.
 PAGE_BUDGET_BYTES = 4_000_000
-#: Pages worth looking at (saved as screenshots when they exist).
+#: Pages worth looking at (saved as screenshots when they exist and ``SCARA_COURSE_SCREENSHOTS`` asks).
 SHOTS = (
     "README",
     "notebooks/00_start_here",
@@ -405,7 +405,7 @@ SURVEY_JS = """async () => {
 @pytest.mark.timeout(1200)
 def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_factory, capsys):
     # browser first: without Chromium the test skips before it spends a minute building the site
-    shots = tmp_path_factory.mktemp("site-screenshots")
+    shots = screenshot_folder(tmp_path_factory, "site-screenshots")
     failed = []
     outside = only_requests_to(browser, lambda url: url.startswith(site_url + "/") or url == site_url)
     page = browser.new_page()
@@ -437,7 +437,7 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
                 target = parts.path.lstrip("/") or "index.html"
                 if target.endswith(".html") and target not in seen:
                     todo.append(target)
-            if name.removesuffix(".html") in SHOTS:
+            if SCREENSHOTS is not None and name.removesuffix(".html") in SHOTS:
                 page.screenshot(
                     path=str(shots / (name.replace("/", "-").removesuffix(".html") + ".png")),
                     full_page=name != "notebooks/01_forward_kinematics.html",
@@ -496,7 +496,8 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
         with capsys.disabled():
             print(
                 f"\n[site] {len(surveys)} pages visited, {sum(s['figures'] for s in surveys.values())} figures, "
-                f"{sum(s['typeset'] for s in surveys.values())} formulas typeset; screenshots in {shots}"
+                f"{sum(s['typeset'] for s in surveys.values())} formulas typeset"
+                + (f"; screenshots in {shots}" if SCREENSHOTS is not None else "")
             )
     finally:
         with contextlib.suppress(Exception):
