@@ -53,12 +53,13 @@ at least (the next plan starts as soon as the frame carrying a picture has ended
 from __future__ import annotations
 
 import argparse
+import asyncio
 import json
 import os
+import shutil
 import statistics
 import sys
 import tempfile
-import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -67,6 +68,7 @@ sys.path.insert(0, str(HERE.parent / "tests"))
 from browsing import CHROMIUM, CHROMIUM_ARGS, Server, jupyter_env, venv_tool  # noqa: E402
 
 from scara_course.views import voila_config  # noqa: E402
+from scara_course.views._front_end import BUNDLE  # noqa: E402
 from scara_course.views.live import write_static_page  # noqa: E402
 
 APP = """from scara_course.views.live import live_explorer
@@ -80,9 +82,12 @@ LATENCY_JS = """(since) => { const a = document.querySelector('.scara-live').__s
   const out = [];
   for (const inp of inputs) {
     const f = answer(inp), k = answer(inp, 'kernel');
-    out.push({request: inp.request, kind: inp.kind, t: inp.t, latency: f ? f.t - inp.t : null,
-              committed: f && f.next ? f.next - inp.t : null,
-              source: f ? f.source : null, kernel: k ? k.t - inp.t : null});
+    // one row per move the browser delivered (an event's coalesced moves each have their time stamp)
+    for (const t of inp.times || [inp.t]) {
+      out.push({request: inp.request, kind: inp.kind, t, latency: f ? f.t - t : null,
+                committed: f && f.next ? f.next - t : null,
+                source: f ? f.source : null, kernel: k ? k.t - t : null});
+    }
   }
   return {inputs: out, last: a.inputs.length ? a.inputs[a.inputs.length - 1].request : 0,
           frames: frames.map(f => ({request: f.request, t: f.t, start: f.start, source: f.source, plan: f.plan,
@@ -265,63 +270,102 @@ def chromium_latency(trace, inputs, frames, kind):
     }
 
 
-def measure(page, moves, interval, cdp=None):
-    page.wait_for_selector(".scara-live-status[data-status]", timeout=180_000)
-    page.wait_for_timeout(1500)  # the page's first plans (V8 compiles the loop while they run)
+def mouse(kind, x, y, buttons, **more):
+    """A CDP ``Input.dispatchMouseEvent`` of the left button (``buttons``: 1 while it is held)."""
+    return {"type": kind, "x": x, "y": y, "button": "left", "buttons": buttons, **more}
+
+
+async def drag(page, cdp, at, moves, interval, paced):
+    """Grab the point ``at`` (client pixels) and move it by ``moves`` small steps, then let go.
+
+    ``paced``: the moves go out every ``interval`` ms whether or not the browser has handled the previous
+    ones (each CDP ``Input.dispatchMouseEvent`` is sent without waiting for its reply, which Chromium gives
+    when the renderer has taken the event), as a hand's mouse sends its 60-125 events a second; otherwise
+    each move waits for that reply, then ``interval`` ms (Playwright's ``mouse.move``: fewer moves a second
+    than the page could answer, whenever the page is busy when a move comes)."""
+    await cdp.send("Input.dispatchMouseEvent", mouse("mouseMoved", at["x"], at["y"], 0, button="none"))
+    await cdp.send("Input.dispatchMouseEvent", mouse("mousePressed", at["x"], at["y"], 1, clickCount=1))
+    loop = asyncio.get_running_loop()
+    sent, t0 = [], loop.time()
+    for i in range(1, moves + 1):
+        x, y = at["x"] - 2.0 * i, at["y"] + 0.7 * i
+        move = cdp.send("Input.dispatchMouseEvent", mouse("mouseMoved", x, y, 1))
+        if paced:
+            sent.append(asyncio.ensure_future(move))
+            await asyncio.sleep(max(0.0, t0 + i * interval / 1000 - loop.time()))
+        else:
+            await move
+            await asyncio.sleep(interval / 1000)
+    await asyncio.gather(*sent)
+    await page.wait_for_timeout(1000)  # the last answers, the mouse still down
+    await cdp.send("Input.dispatchMouseEvent", mouse("mouseReleased", x, y, 0, clickCount=1))
+
+
+async def measure(page, moves, interval, paced=True, trace=True, save_trace=None, categories=()):
+    cdp = await page.context.new_cdp_session(page)
+    await page.wait_for_selector(".scara-live-status[data-status]", timeout=180_000)
+    await page.wait_for_timeout(1500)  # the page's first plans (V8 compiles the loop while they run)
     out = {}
     events, finished = [], []
-    if cdp is not None:
+    if trace:
         cdp.on("Tracing.dataCollected", lambda p: events.extend(p["value"]))
         cdp.on("Tracing.tracingComplete", lambda p: finished.append(True))
-        cdp.send(
+        await cdp.send(
             "Tracing.start",
-            {"traceConfig": {"includedCategories": TRACE_CATEGORIES}, "transferMode": "ReportEvents"},
+            {"traceConfig": {"includedCategories": [*TRACE_CATEGORIES, *categories]}, "transferMode": "ReportEvents"},
         )
-        page.wait_for_timeout(200)
-        clock = page.evaluate(f"() => performance.mark('{CLOCK_MARK}').startTime")
+        await page.wait_for_timeout(200)
+        clock = await page.evaluate(f"() => performance.mark('{CLOCK_MARK}').startTime")
     count = "() => document.querySelector('.scara-live').__scara.inputs.length"
     # the drag: b2 grabbed in the scene, moved a few pixels at a time
-    since = page.evaluate(count)
-    at = page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
-    page.mouse.move(at["x"], at["y"])
-    page.mouse.down()
-    start = page.evaluate("() => performance.now()")
-    for i in range(1, moves + 1):
-        page.mouse.move(at["x"] - 2.0 * i, at["y"] + 0.7 * i)
-        time.sleep(interval / 1000)  # not page.wait_for_timeout: a round trip to the driver less per move
-    end = page.evaluate("() => performance.now()")
-    page.wait_for_timeout(1000)  # the last answers, the mouse still down
-    page.mouse.up()
-    page.wait_for_timeout(3000)  # the kernel's plan of the release (voila)
-    drag = page.evaluate(LATENCY_JS, since)
-    moved = [i for i in drag["inputs"] if i["kind"] == "drag"]
-    release = [i for i in drag["inputs"] if i["kind"] == "release"]
-    during = [f for f in drag["frames"] if start <= f["t"] <= end]
+    since = await page.evaluate(count)
+    at = await page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
+    renders = (
+        "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
+        " return r ? r.info.render.frame : 0; }"
+    )
+    rendered = await page.evaluate(renders)
+    await drag(page, cdp, at, moves, interval, paced)
+    rendered = await page.evaluate(renders) - rendered
+    await page.wait_for_timeout(3000)  # the kernel's plan of the release (voila)
+    dragged = await page.evaluate(LATENCY_JS, since)
+    moved = [i for i in dragged["inputs"] if i["kind"] == "drag"]
+    release = [i for i in dragged["inputs"] if i["kind"] == "release"]
+    # the drag's span: from its first move to its last, as the page saw them (event time stamps)
+    start, end = (min(i["t"] for i in moved), max(i["t"] for i in moved)) if moved else (0.0, 0.0)
+    span = max(end - start, 1e-9) / 1000
+    during = [f for f in dragged["frames"] if start <= f["t"] <= end]
     out["drag"] = {
         **summary(i["latency"] for i in moved),
         "inputs": len(moved),
+        "events": len({i["request"] for i in moved}),  # the page's move events (the browser may merge moves)
         "committed": summary(i["committed"] for i in moved),
         "drawn_by": sorted({i["source"] for i in moved if i["source"]}),
-        "updates_per_s": len(during) / ((end - start) / 1000),
-        "inputs_per_s": len(moved) / ((end - start) / 1000),
-        "breakdown": breakdown(drag["frames"], "browser"),
+        "paced": paced,
+        "updates_per_s": len(during) / span,
+        # three.js's render() calls from the grab to the release: the pictures that show a plan, and those
+        # that show only the obstacle moved since (drawn in a frame, before the plan of that move)
+        "renders": rendered,
+        "pictures_with_a_plan": len([f for f in dragged["frames"] if f["t"] >= start]),
+        "inputs_per_s": (len(moved) - 1) / span,
+        "breakdown": breakdown(dragged["frames"], "browser"),
     }
     # what the last picture cost the renderer: three.js's count of draw calls and triangles
-    out["scene"] = page.evaluate(
+    out["scene"] = await page.evaluate(
         "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
         " return r ? {calls: r.info.render.calls, triangles: r.info.render.triangles} : null; }"
     )
     if release and release[-1]["kernel"] is not None:
         out["release_to_kernel_frame_ms"] = release[-1]["kernel"]
-        out["kernel_update_ms"] = page.evaluate(KERNEL_JS)
-    # keys: b2 selected (by the drag), arrow presses
-    since = page.evaluate(count)
-    page.locator(".scara-live").focus()
+        out["kernel_update_ms"] = await page.evaluate(KERNEL_JS)
+    # keys: b2 selected (by the drag), arrow presses, each after the browser took the last
+    since = await page.evaluate(count)
+    await page.locator(".scara-live").focus()
     for _ in range(moves):
-        page.keyboard.press("ArrowLeft")
-        time.sleep(interval / 1000)
-    page.wait_for_timeout(3000)
-    keys = page.evaluate(LATENCY_JS, since)
+        await page.keyboard.press("ArrowLeft")
+        await asyncio.sleep(interval / 1000)
+    await page.wait_for_timeout(3000)
+    keys = await page.evaluate(LATENCY_JS, since)
     pressed = [i for i in keys["inputs"] if i["kind"] == "key"]
     out["keys"] = {
         **summary(i["latency"] for i in pressed),
@@ -331,87 +375,119 @@ def measure(page, moves, interval, cdp=None):
     }
     if pressed and pressed[-1]["kernel"] is not None:
         out["last_key_to_kernel_frame_ms"] = pressed[-1]["kernel"]
-    if cdp is not None:
-        cdp.send("Tracing.end")
+    if trace:
+        await cdp.send("Tracing.end")
         for _ in range(600):
             if finished:
                 break
-            page.wait_for_timeout(100)
-        trace = Trace(events, clock)
-        out["drag"]["chromium"] = chromium_latency(trace, moved, drag["frames"], "MOUSE_DRAGGED")
-        out["keys"]["chromium"] = chromium_latency(trace, pressed, keys["frames"], "KEY_PRESSED")
+            await page.wait_for_timeout(100)
+        if save_trace is not None:  # for chrome://tracing or ui.perfetto.dev
+            save_trace.write_text(json.dumps({"traceEvents": events}))
+        chromium = Trace(events, clock)
+        out["drag"]["chromium"] = chromium_latency(chromium, moved, dragged["frames"], "MOUSE_DRAGGED")
+        out["keys"]["chromium"] = chromium_latency(chromium, pressed, keys["frames"], "KEY_PRESSED")
+    await cdp.detach()
     return out
+
+
+async def run(args):
+    from playwright.async_api import async_playwright
+
+    results = {"chromium_args": CHROMIUM_ARGS, "moves": args.moves, "interval_ms": args.interval}
+    paced = args.driver == "paced"
+
+    def tracing(name):  # where to save the trace, and its further categories
+        folder = args.save_trace
+        return (folder / f"{name}.json" if folder else None), args.categories
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        async with async_playwright() as pw:
+            browser = await pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+            if args.only in (None, "static"):
+                page = await browser.new_page(viewport={"width": 1280, "height": 1100})
+                await page.route(
+                    "**/*",
+                    lambda route: route.continue_() if route.request.url.startswith("file://") else route.abort(),
+                )
+                folder = tmp / "static"
+                index = write_static_page(folder)
+                if args.bundle:  # another front end (e.g. main's) on the same page
+                    shutil.copyfile(args.bundle, folder / BUNDLE)
+                results["static"] = {"load_before": load()}
+                await page.goto(index.as_uri())
+                measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("static"))
+                results["static"].update(measured, load_after=load())
+                await page.close()
+            if args.only in (None, "voila"):
+                import nbformat
+
+                app = tmp / "explorer.ipynb"
+                notebook = nbformat.v4.new_notebook()
+                notebook.cells = [nbformat.v4.new_code_cell(APP)]
+                notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+                nbformat.write(notebook, app)
+                server = Server(
+                    [
+                        venv_tool("voila"),
+                        f"--Voila.config_file_paths={voila_config.DATA_DIR}",  # as the README's command
+                        str(app),
+                        "--no-browser",
+                        "--port={port}",
+                        "--Voila.ip=127.0.0.1",
+                        "--Voila.port_retries=0",
+                    ],
+                    cwd=tmp,
+                    env=jupyter_env(tmp / "home"),
+                    log_path=tmp / "voila.log",
+                )
+                server.start()
+                try:
+                    page = await browser.new_page(viewport={"width": 1280, "height": 1100})
+                    results["voila"] = {"load_before": load()}
+                    await page.goto(server.url + "/", wait_until="domcontentloaded", timeout=180_000)
+                    measured = await measure(
+                        page, args.moves, args.interval, paced, not args.no_trace, *tracing("voila")
+                    )
+                    results["voila"].update(measured, load_after=load())
+                    await page.close()
+                finally:
+                    server.stop()
+            await browser.close()
+    return results
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--moves", type=int, default=40, help="pointer moves (and key presses) per run, >= 30")
-    parser.add_argument("--interval", type=int, default=20, help="ms between two moves")
+    parser.add_argument("--interval", type=int, default=16, help="ms between two moves")
+    parser.add_argument(
+        "--driver",
+        choices=("paced", "awaited"),
+        default="paced",
+        help="paced: a move every --interval ms, as a mouse sends them; awaited: each move waits for the browser",
+    )
     parser.add_argument("--only", choices=("voila", "static"), help="one of the two runs")
+    parser.add_argument("--bundle", type=Path, help="the static page with this bundle instead (e.g. main's)")
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--save-trace", type=Path, help="a folder: Chromium's trace of each run saved there")
+    parser.add_argument(
+        "--categories", nargs="*", default=(), help="further trace categories (e.g. toplevel disabled-by-default-gpu)"
+    )
     parser.add_argument(
         "--no-trace", action="store_true", help="without Chromium's trace (EventLatency, frames' presentation)"
     )
     args = parser.parse_args(argv)
-
-    def cdp(page):
-        return None if args.no_trace else page.context.new_cdp_session(page)
-
     if CHROMIUM is None:
         sys.exit("Chromium is not installed (Debian: apt-get install chromium)")
-    from playwright.sync_api import sync_playwright
-
-    results = {"chromium_args": CHROMIUM_ARGS, "moves": args.moves, "interval_ms": args.interval}
-    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as pw:
-        tmp = Path(tmp)
-        browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
-        if args.only in (None, "static"):
-            page = browser.new_page(viewport={"width": 1280, "height": 1100})
-            page.route(
-                "**/*", lambda route: route.continue_() if route.request.url.startswith("file://") else route.abort()
-            )
-            results["static"] = {"load_before": load()}
-            page.goto(write_static_page(tmp / "static").as_uri())
-            results["static"].update(measure(page, args.moves, args.interval, cdp(page)), load_after=load())
-            page.close()
-        if args.only in (None, "voila"):
-            import nbformat
-
-            app = tmp / "explorer.ipynb"
-            notebook = nbformat.v4.new_notebook()
-            notebook.cells = [nbformat.v4.new_code_cell(APP)]
-            notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-            nbformat.write(notebook, app)
-            server = Server(
-                [
-                    venv_tool("voila"),
-                    f"--Voila.config_file_paths={voila_config.DATA_DIR}",  # as the README's command
-                    str(app),
-                    "--no-browser",
-                    "--port={port}",
-                    "--Voila.ip=127.0.0.1",
-                    "--Voila.port_retries=0",
-                ],
-                cwd=tmp,
-                env=jupyter_env(tmp / "home"),
-                log_path=tmp / "voila.log",
-            )
-            server.start()
-            try:
-                page = browser.new_page(viewport={"width": 1280, "height": 1100})
-                results["voila"] = {"load_before": load()}
-                page.goto(server.url + "/", wait_until="domcontentloaded", timeout=180_000)
-                results["voila"].update(measure(page, args.moves, args.interval, cdp(page)), load_after=load())
-                page.close()
-            finally:
-                server.stop()
-        browser.close()
+    results = asyncio.run(run(args))
     if args.json:
         print(json.dumps(results, indent=1))
         return
     print(
-        f"{args.moves} moves and {args.moves} key presses, one every {args.interval} ms; Chromium headless,"
-        " SwiftShader; input event -> the picture showing its path (render() returned)"
+        f"{args.moves} moves ({'one every' if args.driver == 'paced' else 'each awaited, then'} {args.interval} ms)"
+        f" and {args.moves} key presses; Chromium headless, SwiftShader; input event -> the picture showing its"
+        " path (render() returned)"
     )
     for name in ("voila", "static"):
         if name not in results:
@@ -420,7 +496,8 @@ def main(argv=None):
         d, k, b = r["drag"], r["keys"], r["drag"]["breakdown"]
         print(
             f"{name:>7}: drag median {d['median_ms']:.0f} ms (p90 {d['p90_ms']:.0f}, max {d['max_ms']:.0f},"
-            f" n {d['n']}), {d['updates_per_s']:.1f} updates/s (of {d['inputs_per_s']:.1f} moves/s),"
+            f" n {d['n']}), {d['updates_per_s']:.1f} updates/s (of {d['inputs_per_s']:.1f} moves/s delivered,"
+            f" {d['events']} move events),"
             f" drawn by {'+'.join(d['drawn_by'])};"
             f" keys median {k['median_ms']:.0f} ms (p90 {k['p90_ms']:.0f}, max {k['max_ms']:.0f}, n {k['n']})"
             f" | {r['load_before']} -> {r['load_after']}"
@@ -464,6 +541,10 @@ def main(argv=None):
                     else ""
                 )
             )
+        print(
+            f"{'':>9}three.js render() calls during the drag: {d['renders']}, {d['pictures_with_a_plan']} of them"
+            " showing a new plan"
+        )
         if r.get("scene"):
             print(f"{'':>9}the scene: {r['scene']['calls']} draw calls, {r['scene']['triangles']} triangles")
         if "release_to_kernel_frame_ms" in r:

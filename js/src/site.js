@@ -15,9 +15,9 @@ function mountExplorer(box) {
   const planner = new FramePlanner(setup, (numbers) => explorer.show(numbers));
   const explorer = createExplorer(root, {
     setup, scene, escape: false, beforeFrame: planner.beforeFrame,
-    onChange: (next, timeStamp, kind) => {
+    onChange: (next, timeStamp, kind, times) => {
       if (kind === "release") return; // the last move's plan is drawn already
-      planner.request(log.add(timeStamp, kind), next);
+      planner.request(log.add(timeStamp, kind, times), next);
       explorer.requestRender();
     },
   });

@@ -149,8 +149,9 @@ export class ArmMesh {
  * @param {object} options
  *   setup: {start, goal, startBody, goalBody (five [x, y, z] each), arm: {a1, a2, d1}, threshold}
  *   scene: {obstacles: [[x, y, z]...], settings: {...}}
- *   onChange(scene, timeStamp, kind): the hand changed the scene ("drag", "key", "control", "release");
- *     timeStamp is that of the earliest input event the change answers (a pointer move's coalesced events)
+ *   onChange(scene, timeStamp, kind, times): the hand changed the scene ("drag", "key", "control", "release");
+ *     timeStamp is that of the earliest input event the change answers, ``times`` (a drag's) those of every
+ *     move the browser delivered as this one event (its coalesced events)
  *   beforeFrame(): called at the start of each animation frame, before the scene is drawn: a planner that
  *     calls show() there has its path in that very frame (FramePlanner plans before the frame, and there
  *     only when nothing did)
@@ -315,7 +316,8 @@ export function createExplorer(root, options) {
     if (!drag || event.pointerId !== drag.pointerId) return;
     // the browser may deliver several moves as one (a busy frame): the input is the earliest of them
     const coalesced = event.getCoalescedEvents ? event.getCoalescedEvents() : [];
-    const since = coalesced.length ? Math.min(event.timeStamp, ...coalesced.map((e) => e.timeStamp)) : event.timeStamp;
+    const times = coalesced.length ? coalesced.map((e) => e.timeStamp) : [event.timeStamp];
+    const since = Math.min(event.timeStamp, ...times);
     const at = new THREE.Vector3();
     if (!rayFrom(event).intersectPlane(drag.plane, at)) return;
     at.add(drag.offset);
@@ -329,7 +331,7 @@ export function createExplorer(root, options) {
     } else {
       p[2] = Math.min(Math.max(at.z, 0), zMax);
     }
-    moveObstacle(drag.index, p, since, "drag");
+    moveObstacle(drag.index, p, since, "drag", times);
   });
   const endDrag = (event) => {
     if (!drag || event.pointerId !== drag.pointerId) return;
@@ -374,12 +376,12 @@ export function createExplorer(root, options) {
     requestRender();
   }
 
-  function moveObstacle(index, p, timeStamp, kind) {
+  function moveObstacle(index, p, timeStamp, kind, times = null) {
     scene.obstacles[index] = p;
     placeObstacles();
     syncObstacleInputs();
     requestRender();
-    options.onChange(structuredClone(scene), timeStamp, kind);
+    options.onChange(structuredClone(scene), timeStamp, kind, times);
   }
 
   // -- the controls ------------------------------------------------------------------------------
@@ -789,16 +791,19 @@ export function createExplorer(root, options) {
   return api;
 }
 
-/** Every input the explorer answered: ``{request, t, kind}`` (t: the event's time stamp), ids counted up. */
+/**
+ * Every input the explorer answered: ``{request, t, kind}`` (t: the event's time stamp; ``times``, when the
+ * browser merged several pointer moves into the event, each one's), ids counted up.
+ */
 export class InputLog {
   constructor() {
     this.last = 0;
     this.inputs = [];
   }
 
-  add(timeStamp, kind) {
+  add(timeStamp, kind, times = null) {
     const request = ++this.last;
-    this.inputs.push({ request, t: timeStamp, kind });
+    this.inputs.push(times && times.length > 1 ? { request, t: timeStamp, kind, times } : { request, t: timeStamp, kind });
     return request;
   }
 }

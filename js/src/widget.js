@@ -33,10 +33,10 @@ export default {
     };
     const explorer = createExplorer(el, {
       setup, scene: model.get("scene"), beforeFrame: planner.beforeFrame, confirms: true,
-      onChange: (scene, timeStamp, kind) => {
+      onChange: (scene, timeStamp, kind, times) => {
         clearTimeout(confirmTimer);
         confirmTimer = null;
-        const id = log.add(timeStamp, kind);
+        const id = log.add(timeStamp, kind, times);
         latest = scene;
         if (kind === "release") {
           kernel.submit(id, scene); // the last move's plan is drawn already: the kernel's confirms it
