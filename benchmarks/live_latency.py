@@ -9,9 +9,13 @@ In headless Debian Chromium (Playwright with ``executable_path``, WebGL by Swift
   ``file://``: ``planner.mjs`` plans in the page, always.
 
 For each, the mouse grabs b2 in the scene and drags it in ``--moves`` small steps, one every
-``--interval`` ms (or slower: each move waits for the browser to take it), as a hand does; then the same
-number of arrow-key presses. The explorer's front end logs each input event (its ``timeStamp``; for a
-pointer move that the browser delivered with others, the earliest of them) with the request it made,
+``--interval`` ms (16: a mouse sends 60-125 moves a second), whether or not the browser has handled the
+last one, as a hand does (CDP ``Input.dispatchMouseEvent`` sent without waiting for its reply; with
+``--driver awaited`` each move waits for it, as Playwright's ``mouse.move`` does, so that a busy page
+gets fewer moves); then the same number of arrow-key presses, each after the browser took the last.
+The explorer's front end logs each input event (its ``timeStamp``; for a pointer move that the browser
+delivered with others, each one's: every move delivered is an input, whose answer is the picture of the
+event it came with or a later one) with the request it made,
 and each picture with the request it shows and who planned it. The browser plans a move as soon as it
 arrives (``pointerrawupdate``, a key press) and draws its picture at once, between two frames; the next
 frame takes that picture to the compositor. An input's latency is the time from its event to the first
@@ -36,18 +40,33 @@ picture showing its request or a later one, two ways:
   millisecond, except where the key's frame carried an earlier press's answer (the explorer plans only the
   newest scene after a frame), which Chromium counts and "presented" does not (``event_latency_early``;
   ``event_latency_late`` counts the few that Chromium puts in a later frame than the one with the answer).
+  A scene whose canvas sends its pictures to viz itself (a ``desynchronized`` WebGL context, or an
+  OffscreenCanvas; the page says so in ``__scara.ownSink``) is not in the page's frames: its picture is
+  presented by the display's swap (viz's ``Graphics.Pipeline`` steps) after the first aggregation that
+  follows viz's receipt of the canvas's next frame (the swap's end is the time ``PipelineReporter`` gives
+  a main frame, to the microsecond); the status line and the curve still come with the page's frame,
+  whose presentation is printed beside it.
+
+``--only floor`` measures, the same way, a page that answers each move or key press with one pixel of a
+WebGL canvas of the scene's size (``--attrs`` its context's attributes, e.g. ``'{"desynchronized": true}'``):
+what remains of the latency when planning and drawing cost nothing.
 
 It also prints where an update's milliseconds went (planning, clearance, the curve's numbers, the
 scene, the status line, the curve's drawing, three.js's render call, and what of it ran inside a frame),
 and for voila the time from the release to the kernel's frame and from the last key press to it (keys rest
 300 ms before the kernel plans). Updates per second are the pictures drawn during the drag over its
-duration, beside the moves the driver managed per second (a picture answers every move it can), and an
+duration, beside the moves the driver delivered per second (a picture answers every move it can), and an
 update's cycle: from the start of its work (its plan) to its "committed" frame, during which the page
 planned and drew it or waited for the screen; 1000 / cycle updates a second is what the page can draw
 at least (the next plan starts as soon as the frame carrying a picture has ended). The machine's load
 (``os.getloadavg``) is printed before and after each run: the machine is shared, so read the figures with it.
 
-    python benchmarks/live_latency.py [--moves 40] [--interval 20] [--only voila|static] [--json] [--no-trace]
+    python benchmarks/live_latency.py [--moves 40] [--interval 16] [--driver paced|awaited]
+        [--only voila|static|floor] [--attrs JSON] [--bundle FILE] [--json] [--no-trace]
+        [--save-trace FOLDER] [--categories CATEGORY ...]
+
+(``--bundle``: the static page with another front end, e.g. ``main``'s, for a before/after pair;
+``--save-trace``: each run's Chromium trace, for ui.perfetto.dev.)
 """
 
 from __future__ import annotations
@@ -60,6 +79,7 @@ import shutil
 import statistics
 import sys
 import tempfile
+import urllib.parse
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -92,6 +112,54 @@ LATENCY_JS = """(since) => { const a = document.querySelector('.scara-live').__s
   return {inputs: out, last: a.inputs.length ? a.inputs[a.inputs.length - 1].request : 0,
           frames: frames.map(f => ({request: f.request, t: f.t, start: f.start, source: f.source, plan: f.plan,
                                     render: f.render, next: f.next, inFrame: f.inFrame, timings: f.timings}))}; }"""
+
+#: The floor: a page with the explorer's logging and a WebGL canvas of the scene's size (692 x 458 CSS
+#: pixels at this viewport), whose answer to each pointer move or key press is one pixel of a new colour
+#: (a scissored clear), drawn at once as the explorer draws a plan's picture: what is left of the latency
+#: when planning and drawing cost nothing. ``?attrs=`` the context's attributes as JSON.
+FLOOR_PAGE = """<!doctype html><html lang="en"><head><meta charset="utf-8"><title>floor</title></head>
+<body style="margin:16px"><div class="scara-live" tabindex="0" style="outline:none">
+<div class="scara-live-status">one pixel a move</div>
+<canvas style="display:block;width:692px;height:458px;border:1px solid #ddd;touch-action:none"></canvas></div>
+<script>
+const root = document.querySelector('.scara-live'), status = root.firstElementChild, canvas = root.lastElementChild;
+canvas.width = 692; canvas.height = 458;
+const attrs = JSON.parse(new URLSearchParams(location.search).get('attrs') || '{}');
+const gl = canvas.getContext('webgl2', {antialias: false, ...attrs});
+const inputs = [], frames = [];
+let request = 0, grabbed = false;
+function draw(id, start) {
+  gl.enable(gl.SCISSOR_TEST);
+  gl.scissor(id % 600, 200, 1, 1);
+  gl.clearColor((id % 7) / 7, 0.5, 0.5, 1);
+  gl.clear(gl.COLOR_BUFFER_BIT);
+  gl.flush();
+  const entry = {request: id, t: performance.now(), source: 'browser', start, plan: 0, render: 0, inFrame: false};
+  frames.push(entry);
+  requestAnimationFrame(() => requestAnimationFrame(() => { entry.next = performance.now(); }));
+}
+function answer(t, kind, times) {
+  const id = ++request;
+  inputs.push(times && times.length > 1 ? {request: id, t, kind, times} : {request: id, t, kind});
+  draw(id, performance.now());
+}
+gl.clearColor(1, 1, 1, 1); gl.clear(gl.COLOR_BUFFER_BIT);
+canvas.addEventListener('pointerdown', (e) => { grabbed = true; canvas.setPointerCapture(e.pointerId); });
+canvas.addEventListener('pointerrawupdate', (e) => {
+  if (!grabbed) return;
+  const times = e.getCoalescedEvents().map((c) => c.timeStamp);
+  answer(Math.min(e.timeStamp, ...times), 'drag', times);
+});
+canvas.addEventListener('pointerup', (e) => {
+  grabbed = false;
+  inputs.push({request: ++request, t: e.timeStamp, kind: 'release'});
+});
+root.addEventListener('keydown', (e) => { if (e.key === 'ArrowLeft') answer(e.timeStamp, 'key'); });
+root.__scara = {inputs, frames, renderer: null, ownSink: !!gl.getContextAttributes().desynchronized,
+  obstacleScreen: () => { const r = canvas.getBoundingClientRect(); return {x: r.left + 400, y: r.top + 200}; }};
+status.dataset.status = 'converged';
+</script></body></html>
+"""
 
 KERNEL_JS = """() => { const r = document.querySelector('.scara-live').__scara.last; return r && r.kernel_ms; }"""
 
@@ -141,6 +209,9 @@ def breakdown(frames, source):
 TRACE_CATEGORIES = ["cc", "benchmark", "input", "latency", "blink.user_timing"]
 CLOCK_MARK = "scara-latency-clock"
 PRESENTED = "STATE_PRESENTED_ALL"
+#: Blink's canvases that send their own frames to viz have frame sinks numbered from 2**31 (the page's
+#: widget has a small one): how the trace tells their frames from the page's
+CANVAS_SINK = 2**31
 
 
 class Trace:
@@ -168,6 +239,8 @@ class Trace:
         self.latencies = []  # EventLatency: type, begin, end (page ms), presented
         self.main_frames = []  # committed BeginMainFrames: sequence, start, end (page ms)
         self.presented = {}  # frame sequence -> presentation (page ms)
+        # viz's steps (Graphics.Pipeline): a canvas's own frames received, the display's aggregations, its swaps
+        self.canvas_frames, self.aggregations, self.swaps = [], [], []
         open_ = {}
         for e in events:
             ph, name = e["ph"], e["name"]
@@ -200,13 +273,31 @@ class Trace:
                 )
             elif name == "ProxyMain::BeginMainFrame::commit" and self.main_frames:
                 self.main_frames[-1]["commit"] = True
+            elif name == "Graphics.Pipeline" and ph == "X":
+                step = e["args"]["chrome_graphics_pipeline"]
+                sink = step.get("frame_sink_id") or {}
+                if step["step"] == "STEP_RECEIVE_COMPOSITOR_FRAME" and sink.get("frame_sink_id", 0) >= CANVAS_SINK:
+                    self.canvas_frames.append(t)
+                elif step["step"] == "STEP_SURFACE_AGGREGATION":
+                    self.aggregations.append(t)
+                elif step["step"] == "STEP_SWAP_BUFFERS_ACK":
+                    self.swaps.append(t + e.get("dur", 0) / 1000)
         self.main_frames = [f for f in self.main_frames if f["commit"]]
         self.sequences = sorted(self.presented)
 
-    def presentation(self, drawn):
+    def presentation(self, drawn, own_sink=False):
         """When the picture that render() returned at ``drawn`` (page ms) was presented: the first
         committed main frame that ended after it carries it (drawn between frames: the next one; in a
-        frame's animation callback: that one), presented with its frame, or the first presented after."""
+        frame's animation callback: that one), presented with its frame, or the first presented after.
+
+        ``own_sink``: the scene's canvas sends its frames to viz itself (a ``desynchronized`` canvas, or an
+        OffscreenCanvas in a worker), not with the page's main frames: the picture is presented by the
+        display's swap after the first aggregation that follows viz's receipt of the canvas's next frame."""
+        if own_sink:
+            received = next((r for r in self.canvas_frames if r >= drawn), None)
+            aggregated = next((a for a in self.aggregations if received is not None and a >= received), None)
+            swapped = next((w for w in self.swaps if aggregated is not None and w >= aggregated), None)
+            return swapped, swapped is not None
         frame = next((f for f in self.main_frames if f["end"] >= drawn), None)
         if frame is None:
             return None, None
@@ -226,7 +317,7 @@ class Trace:
         return slices, out
 
 
-def chromium_latency(trace, inputs, frames, kind):
+def chromium_latency(trace, inputs, frames, kind, own_sink=False):
     """For each input: Chromium's EventLatency of its event, and the presentation of the frame that
     carried the picture answering it (the first picture showing its request or a later one).
 
@@ -235,11 +326,14 @@ def chromium_latency(trace, inputs, frames, kind):
     explorer plans only the newest scene after the frame): such an event is counted in
     ``event_latency_early`` and its "presented" is the later frame that carries its answer."""
     slices, matched = trace.event_latencies(kind, inputs)
-    presented, exact, agree, early, late, rows = [], 0, [], 0, 0, []
+    presented, exact, agree, early, late, rows, numbers = [], 0, [], 0, 0, [], []
     for inp in inputs:
         f = next((f for f in frames if f["request"] >= inp["request"]), None)
-        when, same = trace.presentation(f["t"]) if f else (None, None)
+        when, same = trace.presentation(f["t"], own_sink) if f else (None, None)
         presented.append(None if when is None else when - inp["t"])
+        if own_sink:  # the status line and the curve come with the page's frames: when they showed the numbers
+            page_frame, _ = trace.presentation(f["t"]) if f else (None, None)
+            numbers.append(None if page_frame is None else page_frame - inp["t"])
         exact += bool(same)
         s = next((s for s in matched if abs(s["begin"] - inp["t"]) < 0.5), None)
         total = s["end"] - s["begin"] if s is not None and s["presented"] else None
@@ -262,6 +356,8 @@ def chromium_latency(trace, inputs, frames, kind):
         # the frame carrying the answer, presented (Chromium's presentation time of that frame)
         "presented": summary(presented),
         "presented_in_its_own_frame": exact,
+        # own_sink: the page's frame with the status line and the curve of that plan, presented
+        "numbers_presented": summary(numbers),
         "event_latency_early": early,
         "event_latency_late": late,
         "event_latency_agree": len(agree),
@@ -349,6 +445,7 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
         "pictures_with_a_plan": len([f for f in dragged["frames"] if f["t"] >= start]),
         "inputs_per_s": (len(moved) - 1) / span,
         "breakdown": breakdown(dragged["frames"], "browser"),
+        "pictures": dragged["frames"],  # each picture's timings (--json)
     }
     # what the last picture cost the renderer: three.js's count of draw calls and triangles
     out["scene"] = await page.evaluate(
@@ -384,8 +481,9 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
         if save_trace is not None:  # for chrome://tracing or ui.perfetto.dev
             save_trace.write_text(json.dumps({"traceEvents": events}))
         chromium = Trace(events, clock)
-        out["drag"]["chromium"] = chromium_latency(chromium, moved, dragged["frames"], "MOUSE_DRAGGED")
-        out["keys"]["chromium"] = chromium_latency(chromium, pressed, keys["frames"], "KEY_PRESSED")
+        own = out["own_sink"] = await page.evaluate("() => !!document.querySelector('.scara-live').__scara.ownSink")
+        out["drag"]["chromium"] = chromium_latency(chromium, moved, dragged["frames"], "MOUSE_DRAGGED", own)
+        out["keys"]["chromium"] = chromium_latency(chromium, pressed, keys["frames"], "KEY_PRESSED", own)
     await cdp.detach()
     return out
 
@@ -418,6 +516,14 @@ async def run(args):
                 await page.goto(index.as_uri())
                 measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("static"))
                 results["static"].update(measured, load_after=load())
+                await page.close()
+            if args.only == "floor":
+                page = await browser.new_page(viewport={"width": 1280, "height": 1100})
+                (tmp / "floor.html").write_text(FLOOR_PAGE, encoding="utf-8")
+                results["floor"] = {"load_before": load(), "attrs": args.attrs}
+                await page.goto((tmp / "floor.html").as_uri() + "?attrs=" + urllib.parse.quote(args.attrs))
+                measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("floor"))
+                results["floor"].update(measured, load_after=load())
                 await page.close()
             if args.only in (None, "voila"):
                 import nbformat
@@ -467,7 +573,12 @@ def main(argv=None):
         default="paced",
         help="paced: a move every --interval ms, as a mouse sends them; awaited: each move waits for the browser",
     )
-    parser.add_argument("--only", choices=("voila", "static"), help="one of the two runs")
+    parser.add_argument(
+        "--only",
+        choices=("voila", "static", "floor"),
+        help="one of the two runs; floor: a page that answers each input with one pixel of a WebGL canvas",
+    )
+    parser.add_argument("--attrs", default="{}", help="floor: the WebGL context's attributes, as JSON")
     parser.add_argument("--bundle", type=Path, help="the static page with this bundle instead (e.g. main's)")
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--save-trace", type=Path, help="a folder: Chromium's trace of each run saved there")
@@ -489,7 +600,7 @@ def main(argv=None):
         f" and {args.moves} key presses; Chromium headless, SwiftShader; input event -> the picture showing its"
         " path (render() returned)"
     )
-    for name in ("voila", "static"):
+    for name in ("voila", "static", "floor"):
         if name not in results:
             continue
         r = results[name]
@@ -522,6 +633,12 @@ def main(argv=None):
             if not c:
                 continue
             el, pr = c["event_latency"], c["presented"]
+            if c["numbers_presented"]["n"]:
+                nu = c["numbers_presented"]
+                print(
+                    f"{'':>9}{what}: the scene's canvas sends its own frames; the page's frame with the status line"
+                    f" and curve of that plan presented: median {nu['median_ms']:.0f} ms (p90 {nu['p90_ms']:.0f})"
+                )
             total = (
                 f"TotalLatency median {el['median_ms']:.0f} ms (p90 {el['p90_ms']:.0f})"
                 if el["n"]
