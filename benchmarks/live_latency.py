@@ -371,24 +371,26 @@ def mouse(kind, x, y, buttons, **more):
     return {"type": kind, "x": x, "y": y, "button": "left", "buttons": buttons, **more}
 
 
-async def drag(page, cdp, at, moves, interval, paced):
+async def drag(page, cdp, at, moves, interval, paced, back=False):
     """Grab the point ``at`` (client pixels) and move it by ``moves`` small steps, then let go.
 
     ``paced``: the moves go out every ``interval`` ms whether or not the browser has handled the previous
     ones (each CDP ``Input.dispatchMouseEvent`` is sent without waiting for its reply, which Chromium gives
     when the renderer has taken the event), as a hand's mouse sends its 60-125 events a second; otherwise
     each move waits for that reply, then ``interval`` ms (Playwright's ``mouse.move``: fewer moves a second
-    than the page could answer, whenever the page is busy when a move comes)."""
+    than the page could answer, whenever the page is busy when a move comes). ``back``: then as many steps
+    back, so that the obstacle ends where it was (a drag before the measured one)."""
     await cdp.send("Input.dispatchMouseEvent", mouse("mouseMoved", at["x"], at["y"], 0, button="none"))
     await cdp.send("Input.dispatchMouseEvent", mouse("mousePressed", at["x"], at["y"], 1, clickCount=1))
     loop = asyncio.get_running_loop()
     sent, t0 = [], loop.time()
-    for i in range(1, moves + 1):
+    steps = [*range(1, moves + 1), *(range(moves - 1, -1, -1) if back else ())]
+    for k, i in enumerate(steps, 1):
         x, y = at["x"] - 2.0 * i, at["y"] + 0.7 * i
         move = cdp.send("Input.dispatchMouseEvent", mouse("mouseMoved", x, y, 1))
         if paced:
             sent.append(asyncio.ensure_future(move))
-            await asyncio.sleep(max(0.0, t0 + i * interval / 1000 - loop.time()))
+            await asyncio.sleep(max(0.0, t0 + k * interval / 1000 - loop.time()))
         else:
             await move
             await asyncio.sleep(interval / 1000)
@@ -397,10 +399,14 @@ async def drag(page, cdp, at, moves, interval, paced):
     await cdp.send("Input.dispatchMouseEvent", mouse("mouseReleased", x, y, 0, clickCount=1))
 
 
-async def measure(page, moves, interval, paced=True, trace=True, save_trace=None, categories=()):
+async def measure(page, moves, interval, paced=True, trace=True, save_trace=None, categories=(), warm=0):
     cdp = await page.context.new_cdp_session(page)
     await page.wait_for_selector(".scara-live-status[data-status]", timeout=180_000)
     await page.wait_for_timeout(1500)  # the page's first plans (V8 compiles the loop while they run)
+    for _ in range(warm):  # drags before the measured one (b2 there and back): not a page's first drag
+        at = await page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
+        await drag(page, cdp, at, moves, interval, paced, back=True)
+        await page.wait_for_timeout(3000)  # the kernel's plan of the release (voila)
     out = {}
     events, finished = [], []
     if trace:
@@ -496,7 +502,7 @@ async def run(args):
 
     def tracing(name):  # where to save the trace, and its further categories
         folder = args.save_trace
-        return (folder / f"{name}.json" if folder else None), args.categories
+        return (folder / f"{name}.json" if folder else None), args.categories, args.warm
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -580,6 +586,9 @@ def main(argv=None):
     )
     parser.add_argument("--attrs", default="{}", help="floor: the WebGL context's attributes, as JSON")
     parser.add_argument("--bundle", type=Path, help="the static page with this bundle instead (e.g. main's)")
+    parser.add_argument(
+        "--warm", type=int, default=0, help="drags before the measured one (there and back): a page's later drags"
+    )
     parser.add_argument("--json", action="store_true")
     parser.add_argument("--save-trace", type=Path, help="a folder: Chromium's trace of each run saved there")
     parser.add_argument(
@@ -596,7 +605,8 @@ def main(argv=None):
         print(json.dumps(results, indent=1))
         return
     print(
-        f"{args.moves} moves ({'one every' if args.driver == 'paced' else 'each awaited, then'} {args.interval} ms)"
+        f"{args.moves} moves ({'one every' if args.driver == 'paced' else 'each awaited, then'} {args.interval} ms"
+        f"{f', after {args.warm} drags there and back' if args.warm else ''})"
         f" and {args.moves} key presses; Chromium headless, SwiftShader; input event -> the picture showing its"
         " path (render() returned)"
     )
