@@ -161,6 +161,17 @@ status.dataset.status = 'converged';
 </script></body></html>
 """
 
+DRAW_JS = """() => { const a = document.querySelector('.scara-live').__scara, r = a.renderer;
+  if (!r || !a.world) return null;
+  const gl = r.getContext(), pixel = new Uint8Array(4), times = [];
+  for (let i = 0; i < 21; i++) {
+    const t0 = performance.now();
+    r.render(a.world, a.camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    times.push(performance.now() - t0);
+  }
+  return times.sort((x, y) => x - y)[10]; }"""
+
 KERNEL_JS = """() => { const r = document.querySelector('.scara-live').__scara.last; return r && r.kernel_ms; }"""
 
 
@@ -458,6 +469,9 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
         "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
         " return r ? {calls: r.info.render.calls, triangles: r.info.render.triangles} : null; }"
     )
+    # what SwiftShader takes to draw the scene's picture: render() and a one-pixel readPixels, which waits
+    # for the picture (the page's frames wait so for each picture when software WebGL is read back)
+    out["draw_ms"] = await page.evaluate(DRAW_JS)
     if release and release[-1]["kernel"] is not None:
         out["release_to_kernel_frame_ms"] = release[-1]["kernel"]
         out["kernel_update_ms"] = await page.evaluate(KERNEL_JS)
@@ -672,6 +686,10 @@ def main(argv=None):
             f"{'':>9}three.js render() calls during the drag: {d['renders']}, {d['pictures_with_a_plan']} of them"
             " showing a new plan"
         )
+        if r.get("draw_ms") is not None:
+            print(
+                f"{'':>9}the scene's picture drawn and read back (render() + readPixels): median {r['draw_ms']:.1f} ms"
+            )
         if r.get("scene"):
             print(f"{'':>9}the scene: {r['scene']['calls']} draw calls, {r['scene']['triangles']} triangles")
         if "release_to_kernel_frame_ms" in r:
