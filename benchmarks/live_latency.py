@@ -18,15 +18,18 @@ delivered with others, each one's: every move delivered is an input, whose answe
 event it came with or a later one) with the request it made,
 and each picture with the request it shows and who planned it. The browser plans a move as soon as it
 arrives (``pointerrawupdate``, a key press) and draws its picture at once, between two frames; the next
-frame takes that picture to the compositor. An input's latency is the time from its event to the first
-picture showing its request or a later one, two ways:
+frame takes that picture to the compositor (a move that comes while a picture waits for its frame is
+planned at the start of that frame, which draws it; with software WebGL the scene's canvas is
+desynchronized and sends its pictures in its own frames). An input's latency is the time from its event to
+the first picture showing its request or a later one, three ways:
 
 * **render**: when ``renderer.render()`` returned for that picture (the path is on the canvas: drawn
   between frames, or in a frame's animation callback);
 * **committed**: the start of the first animation frame after the one that took the picture to the
   compositor (the frame after next when it was drawn between frames, the next one when it was drawn in a
   frame): by then that frame has been committed (with software WebGL, read back from the GPU process).
-  A proxy: Chromium presents that frame later still (below).
+  A proxy: Chromium presents that frame later still (below); for a canvas that sends its own frames,
+  only the page's frames (the status line, the curve).
 * **presented**, Chromium's own: the benchmark records a trace (CDP ``Tracing``) and takes the
   presentation time of the frame that carried the picture (the first committed main frame that ended
   after render() returned; its ``PipelineReporter`` slice ends when the frame was presented). This is
