@@ -127,26 +127,55 @@ FLOOR_PAGE = """<!doctype html><html lang="en"><head><meta charset="utf-8"><titl
 <script>
 const root = document.querySelector('.scara-live'), status = root.firstElementChild, canvas = root.lastElementChild;
 canvas.width = 692; canvas.height = 458;
-const attrs = JSON.parse(new URLSearchParams(location.search).get('attrs') || '{}');
-const gl = canvas.getContext('webgl2', {antialias: false, ...attrs});
+const query = new URLSearchParams(location.search);
+const attrs = JSON.parse(query.get('attrs') || '{}');
 const inputs = [], frames = [];
 let request = 0, grabbed = false;
-function draw(id, start) {
+// the pixel, drawn by the page or (?worker=1) by a worker holding the canvas (an OffscreenCanvas)
+const PIXEL = `let gl;
+function pixel(id) {
   gl.enable(gl.SCISSOR_TEST);
   gl.scissor(id % 600, 200, 1, 1);
   gl.clearColor((id % 7) / 7, 0.5, 0.5, 1);
   gl.clear(gl.COLOR_BUFFER_BIT);
   gl.flush();
-  const entry = {request: id, t: performance.now(), source: 'browser', start, plan: 0, render: 0, inFrame: false};
+}`;
+const worker = query.get('worker') ? new Worker(URL.createObjectURL(new Blob([PIXEL + `
+onmessage = ({data}) => {
+  if (data.canvas) {
+    gl = data.canvas.getContext('webgl2', data.attrs);
+    gl.clearColor(1, 1, 1, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    return;
+  }
+  pixel(data.id);
+  postMessage({id: data.id, at: performance.timeOrigin + performance.now()});
+};`], {type: 'text/javascript'}))) : null;
+const log = (id, start, t) => {
+  const entry = {request: id, t, source: 'browser', start, plan: 0, render: 0, inFrame: false};
   frames.push(entry);
   requestAnimationFrame(() => requestAnimationFrame(() => { entry.next = performance.now(); }));
+};
+let draw, ownSink;
+if (worker) {
+  const offscreen = canvas.transferControlToOffscreen();
+  worker.postMessage({canvas: offscreen, attrs: {antialias: false, ...attrs}}, [offscreen]);
+  const started = new Map();
+  worker.onmessage = ({data}) => log(data.id, started.get(data.id), data.at - performance.timeOrigin);
+  draw = (id, start) => { started.set(id, start); worker.postMessage({id}); };
+  ownSink = true;
+} else {
+  eval(PIXEL.replace('let gl;', ''));
+  var gl = canvas.getContext('webgl2', {antialias: false, ...attrs});
+  gl.clearColor(1, 1, 1, 1); gl.clear(gl.COLOR_BUFFER_BIT);
+  draw = (id, start) => { pixel(id); log(id, start, performance.now()); };
+  ownSink = !!gl.getContextAttributes().desynchronized;
 }
 function answer(t, kind, times) {
   const id = ++request;
   inputs.push(times && times.length > 1 ? {request: id, t, kind, times} : {request: id, t, kind});
   draw(id, performance.now());
 }
-gl.clearColor(1, 1, 1, 1); gl.clear(gl.COLOR_BUFFER_BIT);
 canvas.addEventListener('pointerdown', (e) => { grabbed = true; canvas.setPointerCapture(e.pointerId); });
 canvas.addEventListener('pointerrawupdate', (e) => {
   if (!grabbed) return;
@@ -158,7 +187,7 @@ canvas.addEventListener('pointerup', (e) => {
   inputs.push({request: ++request, t: e.timeStamp, kind: 'release'});
 });
 root.addEventListener('keydown', (e) => { if (e.key === 'ArrowLeft') answer(e.timeStamp, 'key'); });
-root.__scara = {inputs, frames, renderer: null, ownSink: !!gl.getContextAttributes().desynchronized,
+root.__scara = {inputs, frames, renderer: null, ownSink,
   obstacleScreen: () => { const r = canvas.getBoundingClientRect(); return {x: r.left + 400, y: r.top + 200}; }};
 status.dataset.status = 'converged';
 </script></body></html>
@@ -543,8 +572,9 @@ async def run(args):
             if args.only == "floor":
                 page = await browser.new_page(viewport={"width": 1280, "height": 1100})
                 (tmp / "floor.html").write_text(FLOOR_PAGE, encoding="utf-8")
-                results["floor"] = {"load_before": load(), "attrs": args.attrs}
-                await page.goto((tmp / "floor.html").as_uri() + "?attrs=" + urllib.parse.quote(args.attrs))
+                results["floor"] = {"load_before": load(), "attrs": args.attrs, "worker": args.worker}
+                query = "?attrs=" + urllib.parse.quote(args.attrs) + ("&worker=1" if args.worker else "")
+                await page.goto((tmp / "floor.html").as_uri() + query)
                 measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("floor"))
                 results["floor"].update(measured, load_after=load())
                 await page.close()
@@ -602,6 +632,9 @@ def main(argv=None):
         help="one of the two runs; floor: a page that answers each input with one pixel of a WebGL canvas",
     )
     parser.add_argument("--attrs", default="{}", help="floor: the WebGL context's attributes, as JSON")
+    parser.add_argument(
+        "--worker", action="store_true", help="floor: the pixel drawn by a worker (an OffscreenCanvas, blob URL)"
+    )
     parser.add_argument("--bundle", type=Path, help="the static page with this bundle instead (e.g. main's)")
     parser.add_argument(
         "--warm", type=int, default=0, help="drags before the measured one (there and back): a page's later drags"
