@@ -18,9 +18,8 @@ delivered with others, each one's: every move delivered is an input, whose answe
 event it came with or a later one) with the request it made,
 and each picture with the request it shows and who planned it. The browser plans a move as soon as it
 arrives (``pointerrawupdate``, a key press) and draws its picture at once, between two frames; the next
-frame takes that picture to the compositor (a move that comes while a picture waits for its frame is
-planned at the start of that frame, which draws it; with software WebGL the scene's canvas is
-desynchronized and sends its pictures in its own frames). An input's latency is the time from its event to
+frame takes that picture to the compositor (with software WebGL the scene's canvas is desynchronized and
+sends its pictures in its own frames). An input's latency is the time from its event to
 the first picture showing its request or a later one, three ways:
 
 * **render**: when ``renderer.render()`` returned for that picture (the path is on the canvas: drawn

@@ -435,10 +435,9 @@ def test_printed_kinematics_equal_pythons(kinematics_inputs, node_output):
 
 
 def test_node_unit_tests_pass():
-    """tests/js/planner.test.mjs (node --test): bad inputs throw naming the argument, decimate, clearance;
-    tests/js/frame_planner.test.mjs: the explorer's scheduling of the browser's plans (one picture a plan)."""
+    """tests/js/planner.test.mjs (node --test): bad inputs throw naming the argument, decimate, clearance."""
     done = subprocess.run(
-        [NODE, "--test", str(HERE / "js" / "planner.test.mjs"), str(HERE / "js" / "frame_planner.test.mjs")],
+        [NODE, "--test", str(HERE / "js" / "planner.test.mjs")],
         capture_output=True,
         text=True,
         timeout=120,

@@ -80,13 +80,10 @@ export function planInBrowser(setup, scene, previous = null) {
  * A change (``request(id, scene)``) is planned at once, in a microtask after the event that made it,
  * and its numbers go to ``show`` (the status line, the curve and the scene's buffers) before the frame:
  * the plan runs while the page waits for the screen's next frame, and the frame itself only draws, so
- * that it fits in one refresh interval when it can. Changes that come while a plan waits for its frame
- * leave only the newest scene, planned at the start of the next frame, which draws it: the obstacles
- * move on the screen with the path planned for them, one picture a plan (drawing the moved obstacle in
- * that frame and its path in the next cost a software renderer two pictures a plan, and the plans fell
- * behind a hand's 60 moves a second: benchmarks/live_latency.py). A change made inside a frame's own
- * input phase is planned in that phase, and drawn in the same frame. Give ``beforeFrame`` to
- * createExplorer's options.
+ * that it fits in one refresh interval (a frame that plans and draws misses the next one). Changes that
+ * come while a plan waits for its frame leave only the newest scene, planned right after that frame.
+ * A change made inside a frame's own input phase (the browser delivers pointer moves there) is planned
+ * in that phase, and drawn in the same frame. Give ``beforeFrame`` to createExplorer's options.
  */
 export class FramePlanner {
   constructor(setup, show) {
@@ -107,6 +104,10 @@ export class FramePlanner {
       if (numbers.result) this.previous = numbers.result;
       this.show({ ...numbers, request: id, source: "browser", started });
     };
+    // after a frame: a task (a MessageChannel's message runs as soon as the frame's task has ended)
+    const channel = typeof MessageChannel === "function" ? new MessageChannel() : null;
+    if (channel) channel.port1.onmessage = this.run;
+    this.afterFrame = channel ? () => channel.port2.postMessage(0) : () => setTimeout(this.run, 0);
     this.beforeFrame = () => this.frame();
   }
 
@@ -118,9 +119,15 @@ export class FramePlanner {
   }
 
   frame() {
-    this.waiting = false;  // this frame draws the plan shown since the last one, if any
-    if (!this.pending || this.queued) return;
-    this.run();  // not planned before this frame: plan it here, and this frame draws it
+    const drew = this.waiting;  // this frame draws the plan shown since the last one
     this.waiting = false;
+    if (!this.pending || this.queued) return;
+    if (drew) {
+      this.queued = true;
+      this.afterFrame();
+    } else {
+      this.run();  // nothing planned it before this frame: plan it here, and this frame draws it
+      this.waiting = false;
+    }
   }
 }

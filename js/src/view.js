@@ -75,24 +75,6 @@ function softwareWebGL() {
 }
 
 /**
- * The canvas and WebGL 2 context three.js would make (its attributes: the same pixels), but
- * ``desynchronized``: where the compositor runs on the CPU (software WebGL), such a canvas sends each
- * picture to the screen as soon as it is drawn, in its own compositor frame, instead of waiting for the
- * page's next frame to carry it (benchmarks/live_latency.py measures it). Only there: with a GPU, Chromium
- * may draw a desynchronized canvas straight into the screen's buffer, where a picture can tear.
- */
-function desynchronizedContext() {
-  const canvas = document.createElement("canvas");
-  const context = canvas.getContext("webgl2", {
-    alpha: true, depth: true, stencil: false, antialias: false, premultipliedAlpha: true,
-    preserveDrawingBuffer: false, powerPreference: "default", failIfMajorPerformanceCaveat: false,
-    desynchronized: true,
-  });
-  if (!context) throw new Error("no WebGL 2");
-  return { canvas, context, antialias: false, preserveDrawingBuffer: false };
-}
-
-/**
  * An arm drawn as four cylinders (column, link 1, link 2, quill) and three joint balls from its five body
  * points, all in one geometry: one draw call an arm, not seven (a software renderer pays for each draw call).
  */
@@ -171,8 +153,8 @@ export class ArmMesh {
  *     timeStamp is that of the earliest input event the change answers, ``times`` (a drag's) those of every
  *     move the browser delivered as this one event (its coalesced events)
  *   beforeFrame(): called at the start of each animation frame, before the scene is drawn: a planner that
- *     calls show() there has its path in that very frame (FramePlanner plans there what came while the
- *     last picture waited for this frame)
+ *     calls show() there has its path in that very frame (FramePlanner plans before the frame, and there
+ *     only when nothing did)
  *   escape: false where no planner here can walk out of a local minimum (the checkbox is disabled)
  *   confirms: true where the kernel replans what the browser planned (the status line says so)
  * Each result given to show() says who planned it in ``result.source`` ("browser" or "kernel"): the
@@ -230,7 +212,7 @@ export function createExplorer(root, options) {
     // there, and one pixel per CSS pixel, so that a frame costs a few milliseconds rather than tens
     software = softwareWebGL();
     if (software) fullRatio = 1;
-    renderer = new THREE.WebGLRenderer(software ? desynchronizedContext() : { antialias: true, preserveDrawingBuffer: false });
+    renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: false });
   } catch (error) {
     // no WebGL here: the status line, the curve and the controls still work; say what is missing
     renderer = null;
@@ -797,9 +779,7 @@ export function createExplorer(root, options) {
   syncControls();
   requestRender();
   const api = { show, setScene, frames, requestRender, get last() { return last; }, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
-    renderer, camera, world, obstacleScreen,
-    // the scene's pictures go to the screen in their own frames, not the page's (benchmarks read this)
-    ownSink: !!(renderer && renderer.getContext().getContextAttributes().desynchronized) };
+    renderer, camera, world, obstacleScreen };
   root.__scara = api;
 
   /** Where obstacle i is on the screen (client pixels): for tests and benchmarks that drag it. */
