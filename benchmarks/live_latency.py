@@ -9,20 +9,26 @@ In headless Debian Chromium (Playwright with ``executable_path``, WebGL by Swift
   ``file://``: ``planner.mjs`` plans in the page, always.
 
 For each, the mouse grabs b2 in the scene and drags it in ``--moves`` small steps, one every
-``--interval`` ms (or slower: each move waits for the browser to take it), as a hand does; then the same
-number of arrow-key presses. The explorer's front end logs each input event (its ``timeStamp``; for a
-pointer move that the browser delivered with others, the earliest of them) with the request it made,
+``--interval`` ms (16: a mouse sends 60-125 moves a second), whether or not the browser has handled the
+last one, as a hand does (CDP ``Input.dispatchMouseEvent`` sent without waiting for its reply; with
+``--driver awaited`` each move waits for it, as Playwright's ``mouse.move`` does, so that a busy page
+gets fewer moves); then the same number of arrow-key presses, each after the browser took the last.
+The explorer's front end logs each input event (its ``timeStamp``; for a pointer move that the browser
+delivered with others, each one's: every move delivered is an input, whose answer is the picture of the
+event it came with or a later one) with the request it made,
 and each picture with the request it shows and who planned it. The browser plans a move as soon as it
 arrives (``pointerrawupdate``, a key press) and draws its picture at once, between two frames; the next
-frame takes that picture to the compositor. An input's latency is the time from its event to the first
-picture showing its request or a later one, two ways:
+frame takes that picture to the compositor (with software WebGL the scene's canvas is desynchronized and
+sends its pictures in its own frames). An input's latency is the time from its event to
+the first picture showing its request or a later one, three ways:
 
 * **render**: when ``renderer.render()`` returned for that picture (the path is on the canvas: drawn
   between frames, or in a frame's animation callback);
 * **committed**: the start of the first animation frame after the one that took the picture to the
   compositor (the frame after next when it was drawn between frames, the next one when it was drawn in a
   frame): by then that frame has been committed (with software WebGL, read back from the GPU process).
-  A proxy: Chromium presents that frame later still (below).
+  A proxy: Chromium presents that frame later still (below); for a canvas that sends its own frames,
+  only the page's frames (the status line, the curve).
 * **presented**, Chromium's own: the benchmark records a trace (CDP ``Tracing``) and takes the
   presentation time of the frame that carried the picture (the first committed main frame that ended
   after render() returned; its ``PipelineReporter`` slice ends when the frame was presented). This is
@@ -36,29 +42,46 @@ picture showing its request or a later one, two ways:
   millisecond, except where the key's frame carried an earlier press's answer (the explorer plans only the
   newest scene after a frame), which Chromium counts and "presented" does not (``event_latency_early``;
   ``event_latency_late`` counts the few that Chromium puts in a later frame than the one with the answer).
+  A scene whose canvas sends its pictures to viz itself (a ``desynchronized`` WebGL context, or an
+  OffscreenCanvas; the page says so in ``__scara.ownSink``) is not in the page's frames: its picture is
+  presented by the display's swap (viz's ``Graphics.Pipeline`` steps) after the first aggregation that
+  follows viz's receipt of the canvas's next frame (the swap's end is the time ``PipelineReporter`` gives
+  a main frame, to the microsecond); the status line and the curve still come with the page's frame,
+  whose presentation is printed beside it.
+
+``--only floor`` measures, the same way, a page that answers each move or key press with one pixel of a
+WebGL canvas of the scene's size (``--attrs`` its context's attributes, e.g. ``'{"desynchronized": true}'``):
+what remains of the latency when planning and drawing cost nothing.
 
 It also prints where an update's milliseconds went (planning, clearance, the curve's numbers, the
 scene, the status line, the curve's drawing, three.js's render call, and what of it ran inside a frame),
 and for voila the time from the release to the kernel's frame and from the last key press to it (keys rest
 300 ms before the kernel plans). Updates per second are the pictures drawn during the drag over its
-duration, beside the moves the driver managed per second (a picture answers every move it can), and an
+duration, beside the moves the driver delivered per second (a picture answers every move it can), and an
 update's cycle: from the start of its work (its plan) to its "committed" frame, during which the page
 planned and drew it or waited for the screen; 1000 / cycle updates a second is what the page can draw
 at least (the next plan starts as soon as the frame carrying a picture has ended). The machine's load
 (``os.getloadavg``) is printed before and after each run: the machine is shared, so read the figures with it.
 
-    python benchmarks/live_latency.py [--moves 40] [--interval 20] [--only voila|static] [--json] [--no-trace]
+    python benchmarks/live_latency.py [--moves 40] [--interval 16] [--driver paced|awaited]
+        [--only voila|static|floor] [--attrs JSON] [--bundle FILE] [--json] [--no-trace]
+        [--save-trace FOLDER] [--categories CATEGORY ...]
+
+(``--bundle``: the static page with another front end, e.g. ``main``'s, for a before/after pair;
+``--save-trace``: each run's Chromium trace, for ui.perfetto.dev.)
 """
 
 from __future__ import annotations
 
 import argparse
+import asyncio
 import json
 import os
+import shutil
 import statistics
 import sys
 import tempfile
-import time
+import urllib.parse
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -67,6 +90,7 @@ sys.path.insert(0, str(HERE.parent / "tests"))
 from browsing import CHROMIUM, CHROMIUM_ARGS, Server, jupyter_env, venv_tool  # noqa: E402
 
 from scara_course.views import voila_config  # noqa: E402
+from scara_course.views._front_end import BUNDLE  # noqa: E402
 from scara_course.views.live import write_static_page  # noqa: E402
 
 APP = """from scara_course.views.live import live_explorer
@@ -80,13 +104,104 @@ LATENCY_JS = """(since) => { const a = document.querySelector('.scara-live').__s
   const out = [];
   for (const inp of inputs) {
     const f = answer(inp), k = answer(inp, 'kernel');
-    out.push({request: inp.request, kind: inp.kind, t: inp.t, latency: f ? f.t - inp.t : null,
-              committed: f && f.next ? f.next - inp.t : null,
-              source: f ? f.source : null, kernel: k ? k.t - inp.t : null});
+    // one row per move the browser delivered (an event's coalesced moves each have their time stamp)
+    for (const t of inp.times || [inp.t]) {
+      out.push({request: inp.request, kind: inp.kind, t, latency: f ? f.t - t : null,
+                committed: f && f.next ? f.next - t : null,
+                source: f ? f.source : null, kernel: k ? k.t - t : null});
+    }
   }
   return {inputs: out, last: a.inputs.length ? a.inputs[a.inputs.length - 1].request : 0,
           frames: frames.map(f => ({request: f.request, t: f.t, start: f.start, source: f.source, plan: f.plan,
                                     render: f.render, next: f.next, inFrame: f.inFrame, timings: f.timings}))}; }"""
+
+#: The floor: a page with the explorer's logging and a WebGL canvas of the scene's size (692 x 458 CSS
+#: pixels at this viewport), whose answer to each pointer move or key press is one pixel of a new colour
+#: (a scissored clear), drawn at once as the explorer draws a plan's picture: what is left of the latency
+#: when planning and drawing cost nothing. ``?attrs=`` the context's attributes as JSON.
+FLOOR_PAGE = """<!doctype html><html lang="en"><head><meta charset="utf-8"><title>floor</title></head>
+<body style="margin:16px"><div class="scara-live" tabindex="0" style="outline:none">
+<div class="scara-live-status">one pixel a move</div>
+<canvas style="display:block;width:692px;height:458px;border:1px solid #ddd;touch-action:none"></canvas></div>
+<script>
+const root = document.querySelector('.scara-live'), status = root.firstElementChild, canvas = root.lastElementChild;
+canvas.width = 692; canvas.height = 458;
+const query = new URLSearchParams(location.search);
+const attrs = JSON.parse(query.get('attrs') || '{}');
+const inputs = [], frames = [];
+let request = 0, grabbed = false;
+// the pixel, drawn by the page or (?worker=1) by a worker holding the canvas (an OffscreenCanvas)
+const PIXEL = `let gl;
+function pixel(id) {
+  gl.enable(gl.SCISSOR_TEST);
+  gl.scissor(id % 600, 200, 1, 1);
+  gl.clearColor((id % 7) / 7, 0.5, 0.5, 1);
+  gl.clear(gl.COLOR_BUFFER_BIT);
+  gl.flush();
+}`;
+const worker = query.get('worker') ? new Worker(URL.createObjectURL(new Blob([PIXEL + `
+onmessage = ({data}) => {
+  if (data.canvas) {
+    gl = data.canvas.getContext('webgl2', data.attrs);
+    gl.clearColor(1, 1, 1, 1);
+    gl.clear(gl.COLOR_BUFFER_BIT);
+    return;
+  }
+  pixel(data.id);
+  postMessage({id: data.id, at: performance.timeOrigin + performance.now()});
+};`], {type: 'text/javascript'}))) : null;
+const log = (id, start, t) => {
+  const entry = {request: id, t, source: 'browser', start, plan: 0, render: 0, inFrame: false};
+  frames.push(entry);
+  requestAnimationFrame(() => requestAnimationFrame(() => { entry.next = performance.now(); }));
+};
+let draw, ownSink;
+if (worker) {
+  const offscreen = canvas.transferControlToOffscreen();
+  worker.postMessage({canvas: offscreen, attrs: {antialias: false, ...attrs}}, [offscreen]);
+  const started = new Map();
+  worker.onmessage = ({data}) => log(data.id, started.get(data.id), data.at - performance.timeOrigin);
+  draw = (id, start) => { started.set(id, start); worker.postMessage({id}); };
+  ownSink = true;
+} else {
+  eval(PIXEL.replace('let gl;', ''));
+  var gl = canvas.getContext('webgl2', {antialias: false, ...attrs});
+  gl.clearColor(1, 1, 1, 1); gl.clear(gl.COLOR_BUFFER_BIT);
+  draw = (id, start) => { pixel(id); log(id, start, performance.now()); };
+  ownSink = !!gl.getContextAttributes().desynchronized;
+}
+function answer(t, kind, times) {
+  const id = ++request;
+  inputs.push(times && times.length > 1 ? {request: id, t, kind, times} : {request: id, t, kind});
+  draw(id, performance.now());
+}
+canvas.addEventListener('pointerdown', (e) => { grabbed = true; canvas.setPointerCapture(e.pointerId); });
+canvas.addEventListener('pointerrawupdate', (e) => {
+  if (!grabbed) return;
+  const times = e.getCoalescedEvents().map((c) => c.timeStamp);
+  answer(Math.min(e.timeStamp, ...times), 'drag', times);
+});
+canvas.addEventListener('pointerup', (e) => {
+  grabbed = false;
+  inputs.push({request: ++request, t: e.timeStamp, kind: 'release'});
+});
+root.addEventListener('keydown', (e) => { if (e.key === 'ArrowLeft') answer(e.timeStamp, 'key'); });
+root.__scara = {inputs, frames, renderer: null, ownSink,
+  obstacleScreen: () => { const r = canvas.getBoundingClientRect(); return {x: r.left + 400, y: r.top + 200}; }};
+status.dataset.status = 'converged';
+</script></body></html>
+"""
+
+DRAW_JS = """() => { const a = document.querySelector('.scara-live').__scara, r = a.renderer;
+  if (!r || !a.world) return null;
+  const gl = r.getContext(), pixel = new Uint8Array(4), times = [];
+  for (let i = 0; i < 21; i++) {
+    const t0 = performance.now();
+    r.render(a.world, a.camera);
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    times.push(performance.now() - t0);
+  }
+  return times.sort((x, y) => x - y)[10]; }"""
 
 KERNEL_JS = """() => { const r = document.querySelector('.scara-live').__scara.last; return r && r.kernel_ms; }"""
 
@@ -136,6 +251,9 @@ def breakdown(frames, source):
 TRACE_CATEGORIES = ["cc", "benchmark", "input", "latency", "blink.user_timing"]
 CLOCK_MARK = "scara-latency-clock"
 PRESENTED = "STATE_PRESENTED_ALL"
+#: Blink's canvases that send their own frames to viz have frame sinks numbered from 2**31 (the page's
+#: widget has a small one): how the trace tells their frames from the page's
+CANVAS_SINK = 2**31
 
 
 class Trace:
@@ -163,6 +281,8 @@ class Trace:
         self.latencies = []  # EventLatency: type, begin, end (page ms), presented
         self.main_frames = []  # committed BeginMainFrames: sequence, start, end (page ms)
         self.presented = {}  # frame sequence -> presentation (page ms)
+        # viz's steps (Graphics.Pipeline): a canvas's own frames received, the display's aggregations, its swaps
+        self.canvas_frames, self.aggregations, self.swaps = [], [], []
         open_ = {}
         for e in events:
             ph, name = e["ph"], e["name"]
@@ -195,13 +315,31 @@ class Trace:
                 )
             elif name == "ProxyMain::BeginMainFrame::commit" and self.main_frames:
                 self.main_frames[-1]["commit"] = True
+            elif name == "Graphics.Pipeline" and ph == "X":
+                step = e["args"]["chrome_graphics_pipeline"]
+                sink = step.get("frame_sink_id") or {}
+                if step["step"] == "STEP_RECEIVE_COMPOSITOR_FRAME" and sink.get("frame_sink_id", 0) >= CANVAS_SINK:
+                    self.canvas_frames.append(t)
+                elif step["step"] == "STEP_SURFACE_AGGREGATION":
+                    self.aggregations.append(t)
+                elif step["step"] == "STEP_SWAP_BUFFERS_ACK":
+                    self.swaps.append(t + e.get("dur", 0) / 1000)
         self.main_frames = [f for f in self.main_frames if f["commit"]]
         self.sequences = sorted(self.presented)
 
-    def presentation(self, drawn):
+    def presentation(self, drawn, own_sink=False):
         """When the picture that render() returned at ``drawn`` (page ms) was presented: the first
         committed main frame that ended after it carries it (drawn between frames: the next one; in a
-        frame's animation callback: that one), presented with its frame, or the first presented after."""
+        frame's animation callback: that one), presented with its frame, or the first presented after.
+
+        ``own_sink``: the scene's canvas sends its frames to viz itself (a ``desynchronized`` canvas, or an
+        OffscreenCanvas in a worker), not with the page's main frames: the picture is presented by the
+        display's swap after the first aggregation that follows viz's receipt of the canvas's next frame."""
+        if own_sink:
+            received = next((r for r in self.canvas_frames if r >= drawn), None)
+            aggregated = next((a for a in self.aggregations if received is not None and a >= received), None)
+            swapped = next((w for w in self.swaps if aggregated is not None and w >= aggregated), None)
+            return swapped, swapped is not None
         frame = next((f for f in self.main_frames if f["end"] >= drawn), None)
         if frame is None:
             return None, None
@@ -221,7 +359,7 @@ class Trace:
         return slices, out
 
 
-def chromium_latency(trace, inputs, frames, kind):
+def chromium_latency(trace, inputs, frames, kind, own_sink=False):
     """For each input: Chromium's EventLatency of its event, and the presentation of the frame that
     carried the picture answering it (the first picture showing its request or a later one).
 
@@ -230,11 +368,14 @@ def chromium_latency(trace, inputs, frames, kind):
     explorer plans only the newest scene after the frame): such an event is counted in
     ``event_latency_early`` and its "presented" is the later frame that carries its answer."""
     slices, matched = trace.event_latencies(kind, inputs)
-    presented, exact, agree, early, late, rows = [], 0, [], 0, 0, []
+    presented, exact, agree, early, late, rows, numbers = [], 0, [], 0, 0, [], []
     for inp in inputs:
         f = next((f for f in frames if f["request"] >= inp["request"]), None)
-        when, same = trace.presentation(f["t"]) if f else (None, None)
+        when, same = trace.presentation(f["t"], own_sink) if f else (None, None)
         presented.append(None if when is None else when - inp["t"])
+        if own_sink:  # the status line and the curve come with the page's frames: when they showed the numbers
+            page_frame, _ = trace.presentation(f["t"]) if f else (None, None)
+            numbers.append(None if page_frame is None else page_frame - inp["t"])
         exact += bool(same)
         s = next((s for s in matched if abs(s["begin"] - inp["t"]) < 0.5), None)
         total = s["end"] - s["begin"] if s is not None and s["presented"] else None
@@ -257,6 +398,8 @@ def chromium_latency(trace, inputs, frames, kind):
         # the frame carrying the answer, presented (Chromium's presentation time of that frame)
         "presented": summary(presented),
         "presented_in_its_own_frame": exact,
+        # own_sink: the page's frame with the status line and the curve of that plan, presented
+        "numbers_presented": summary(numbers),
         "event_latency_early": early,
         "event_latency_late": late,
         "event_latency_agree": len(agree),
@@ -265,63 +408,112 @@ def chromium_latency(trace, inputs, frames, kind):
     }
 
 
-def measure(page, moves, interval, cdp=None):
-    page.wait_for_selector(".scara-live-status[data-status]", timeout=180_000)
-    page.wait_for_timeout(1500)  # the page's first plans (V8 compiles the loop while they run)
+def mouse(kind, x, y, buttons, **more):
+    """A CDP ``Input.dispatchMouseEvent`` of the left button (``buttons``: 1 while it is held)."""
+    return {"type": kind, "x": x, "y": y, "button": "left", "buttons": buttons, **more}
+
+
+async def drag(page, cdp, at, moves, interval, paced, back=False):
+    """Grab the point ``at`` (client pixels) and move it by ``moves`` small steps, then let go.
+
+    ``paced``: the moves go out every ``interval`` ms whether or not the browser has handled the previous
+    ones (each CDP ``Input.dispatchMouseEvent`` is sent without waiting for its reply, which Chromium gives
+    when the renderer has taken the event), as a hand's mouse sends its 60-125 events a second; otherwise
+    each move waits for that reply, then ``interval`` ms (Playwright's ``mouse.move``: fewer moves a second
+    than the page could answer, whenever the page is busy when a move comes). ``back``: then as many steps
+    back, so that the obstacle ends where it was (a drag before the measured one)."""
+    await cdp.send("Input.dispatchMouseEvent", mouse("mouseMoved", at["x"], at["y"], 0, button="none"))
+    await cdp.send("Input.dispatchMouseEvent", mouse("mousePressed", at["x"], at["y"], 1, clickCount=1))
+    loop = asyncio.get_running_loop()
+    sent, t0 = [], loop.time()
+    steps = [*range(1, moves + 1), *(range(moves - 1, -1, -1) if back else ())]
+    for k, i in enumerate(steps, 1):
+        x, y = at["x"] - 2.0 * i, at["y"] + 0.7 * i
+        move = cdp.send("Input.dispatchMouseEvent", mouse("mouseMoved", x, y, 1))
+        if paced:
+            sent.append(asyncio.ensure_future(move))
+            await asyncio.sleep(max(0.0, t0 + k * interval / 1000 - loop.time()))
+        else:
+            await move
+            await asyncio.sleep(interval / 1000)
+    await asyncio.gather(*sent)
+    await page.wait_for_timeout(1000)  # the last answers, the mouse still down
+    await cdp.send("Input.dispatchMouseEvent", mouse("mouseReleased", x, y, 0, clickCount=1))
+
+
+async def measure(page, moves, interval, paced=True, trace=True, save_trace=None, categories=(), warm=0):
+    cdp = await page.context.new_cdp_session(page)
+    await page.wait_for_selector(".scara-live-status[data-status]", timeout=180_000)
+    await page.wait_for_timeout(1500)  # the page's first plans (V8 compiles the loop while they run)
+    for _ in range(warm):  # drags before the measured one (b2 there and back): not a page's first drag
+        at = await page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
+        await drag(page, cdp, at, moves, interval, paced, back=True)
+        await page.wait_for_timeout(3000)  # the kernel's plan of the release (voila)
     out = {}
     events, finished = [], []
-    if cdp is not None:
+    if trace:
         cdp.on("Tracing.dataCollected", lambda p: events.extend(p["value"]))
         cdp.on("Tracing.tracingComplete", lambda p: finished.append(True))
-        cdp.send(
+        await cdp.send(
             "Tracing.start",
-            {"traceConfig": {"includedCategories": TRACE_CATEGORIES}, "transferMode": "ReportEvents"},
+            {"traceConfig": {"includedCategories": [*TRACE_CATEGORIES, *categories]}, "transferMode": "ReportEvents"},
         )
-        page.wait_for_timeout(200)
-        clock = page.evaluate(f"() => performance.mark('{CLOCK_MARK}').startTime")
+        await page.wait_for_timeout(200)
+        clock = await page.evaluate(f"() => performance.mark('{CLOCK_MARK}').startTime")
     count = "() => document.querySelector('.scara-live').__scara.inputs.length"
     # the drag: b2 grabbed in the scene, moved a few pixels at a time
-    since = page.evaluate(count)
-    at = page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
-    page.mouse.move(at["x"], at["y"])
-    page.mouse.down()
-    start = page.evaluate("() => performance.now()")
-    for i in range(1, moves + 1):
-        page.mouse.move(at["x"] - 2.0 * i, at["y"] + 0.7 * i)
-        time.sleep(interval / 1000)  # not page.wait_for_timeout: a round trip to the driver less per move
-    end = page.evaluate("() => performance.now()")
-    page.wait_for_timeout(1000)  # the last answers, the mouse still down
-    page.mouse.up()
-    page.wait_for_timeout(3000)  # the kernel's plan of the release (voila)
-    drag = page.evaluate(LATENCY_JS, since)
-    moved = [i for i in drag["inputs"] if i["kind"] == "drag"]
-    release = [i for i in drag["inputs"] if i["kind"] == "release"]
-    during = [f for f in drag["frames"] if start <= f["t"] <= end]
+    since = await page.evaluate(count)
+    at = await page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
+    renders = (
+        "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
+        " return r ? r.info.render.frame : 0; }"
+    )
+    rendered = await page.evaluate(renders)
+    await drag(page, cdp, at, moves, interval, paced)
+    rendered = await page.evaluate(renders) - rendered
+    await page.wait_for_timeout(3000)  # the kernel's plan of the release (voila)
+    dragged = await page.evaluate(LATENCY_JS, since)
+    moved = [i for i in dragged["inputs"] if i["kind"] == "drag"]
+    release = [i for i in dragged["inputs"] if i["kind"] == "release"]
+    # the drag's span: from its first move to its last, as the page saw them (event time stamps)
+    start, end = (min(i["t"] for i in moved), max(i["t"] for i in moved)) if moved else (0.0, 0.0)
+    span = max(end - start, 1e-9) / 1000
+    during = [f for f in dragged["frames"] if start <= f["t"] <= end]
     out["drag"] = {
         **summary(i["latency"] for i in moved),
         "inputs": len(moved),
+        "events": len({i["request"] for i in moved}),  # the page's move events (the browser may merge moves)
         "committed": summary(i["committed"] for i in moved),
         "drawn_by": sorted({i["source"] for i in moved if i["source"]}),
-        "updates_per_s": len(during) / ((end - start) / 1000),
-        "inputs_per_s": len(moved) / ((end - start) / 1000),
-        "breakdown": breakdown(drag["frames"], "browser"),
+        "paced": paced,
+        "updates_per_s": len(during) / span,
+        # three.js's render() calls from the grab to the release: the pictures that show a plan, and those
+        # that show only the obstacle moved since (drawn in a frame, before the plan of that move)
+        "renders": rendered,
+        "pictures_with_a_plan": len([f for f in dragged["frames"] if f["t"] >= start]),
+        "inputs_per_s": (len(moved) - 1) / span,
+        "breakdown": breakdown(dragged["frames"], "browser"),
+        "pictures": dragged["frames"],  # each picture's timings (--json)
     }
     # what the last picture cost the renderer: three.js's count of draw calls and triangles
-    out["scene"] = page.evaluate(
+    out["scene"] = await page.evaluate(
         "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
         " return r ? {calls: r.info.render.calls, triangles: r.info.render.triangles} : null; }"
     )
+    # what SwiftShader takes to draw the scene's picture: render() and a one-pixel readPixels, which waits
+    # for the picture (the page's frames wait so for each picture when software WebGL is read back)
+    out["draw_ms"] = await page.evaluate(DRAW_JS)
     if release and release[-1]["kernel"] is not None:
         out["release_to_kernel_frame_ms"] = release[-1]["kernel"]
-        out["kernel_update_ms"] = page.evaluate(KERNEL_JS)
-    # keys: b2 selected (by the drag), arrow presses
-    since = page.evaluate(count)
-    page.locator(".scara-live").focus()
+        out["kernel_update_ms"] = await page.evaluate(KERNEL_JS)
+    # keys: b2 selected (by the drag), arrow presses, each after the browser took the last
+    since = await page.evaluate(count)
+    await page.locator(".scara-live").focus()
     for _ in range(moves):
-        page.keyboard.press("ArrowLeft")
-        time.sleep(interval / 1000)
-    page.wait_for_timeout(3000)
-    keys = page.evaluate(LATENCY_JS, since)
+        await page.keyboard.press("ArrowLeft")
+        await asyncio.sleep(interval / 1000)
+    await page.wait_for_timeout(3000)
+    keys = await page.evaluate(LATENCY_JS, since)
     pressed = [i for i in keys["inputs"] if i["kind"] == "key"]
     out["keys"] = {
         **summary(i["latency"] for i in pressed),
@@ -331,96 +523,151 @@ def measure(page, moves, interval, cdp=None):
     }
     if pressed and pressed[-1]["kernel"] is not None:
         out["last_key_to_kernel_frame_ms"] = pressed[-1]["kernel"]
-    if cdp is not None:
-        cdp.send("Tracing.end")
+    if trace:
+        await cdp.send("Tracing.end")
         for _ in range(600):
             if finished:
                 break
-            page.wait_for_timeout(100)
-        trace = Trace(events, clock)
-        out["drag"]["chromium"] = chromium_latency(trace, moved, drag["frames"], "MOUSE_DRAGGED")
-        out["keys"]["chromium"] = chromium_latency(trace, pressed, keys["frames"], "KEY_PRESSED")
+            await page.wait_for_timeout(100)
+        if save_trace is not None:  # for chrome://tracing or ui.perfetto.dev
+            save_trace.write_text(json.dumps({"traceEvents": events}))
+        chromium = Trace(events, clock)
+        own = out["own_sink"] = await page.evaluate("() => !!document.querySelector('.scara-live').__scara.ownSink")
+        out["drag"]["chromium"] = chromium_latency(chromium, moved, dragged["frames"], "MOUSE_DRAGGED", own)
+        out["keys"]["chromium"] = chromium_latency(chromium, pressed, keys["frames"], "KEY_PRESSED", own)
+    await cdp.detach()
     return out
+
+
+async def run(args):
+    from playwright.async_api import async_playwright
+
+    results = {"chromium_args": CHROMIUM_ARGS, "moves": args.moves, "interval_ms": args.interval}
+    paced = args.driver == "paced"
+
+    def tracing(name):  # where to save the trace, and its further categories
+        folder = args.save_trace
+        return (folder / f"{name}.json" if folder else None), args.categories, args.warm
+
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        async with async_playwright() as pw:
+            browser = await pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+            if args.only in (None, "static"):
+                page = await browser.new_page(viewport={"width": 1280, "height": 1100})
+                await page.route(
+                    "**/*",
+                    lambda route: route.continue_() if route.request.url.startswith("file://") else route.abort(),
+                )
+                folder = tmp / "static"
+                index = write_static_page(folder)
+                if args.bundle:  # another front end (e.g. main's) on the same page
+                    shutil.copyfile(args.bundle, folder / BUNDLE)
+                results["static"] = {"load_before": load()}
+                await page.goto(index.as_uri())
+                measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("static"))
+                results["static"].update(measured, load_after=load())
+                await page.close()
+            if args.only == "floor":
+                page = await browser.new_page(viewport={"width": 1280, "height": 1100})
+                (tmp / "floor.html").write_text(FLOOR_PAGE, encoding="utf-8")
+                results["floor"] = {"load_before": load(), "attrs": args.attrs, "worker": args.worker}
+                query = "?attrs=" + urllib.parse.quote(args.attrs) + ("&worker=1" if args.worker else "")
+                await page.goto((tmp / "floor.html").as_uri() + query)
+                measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("floor"))
+                results["floor"].update(measured, load_after=load())
+                await page.close()
+            if args.only in (None, "voila"):
+                import nbformat
+
+                app = tmp / "explorer.ipynb"
+                notebook = nbformat.v4.new_notebook()
+                notebook.cells = [nbformat.v4.new_code_cell(APP)]
+                notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+                nbformat.write(notebook, app)
+                server = Server(
+                    [
+                        venv_tool("voila"),
+                        f"--Voila.config_file_paths={voila_config.DATA_DIR}",  # as the README's command
+                        str(app),
+                        "--no-browser",
+                        "--port={port}",
+                        "--Voila.ip=127.0.0.1",
+                        "--Voila.port_retries=0",
+                    ],
+                    cwd=tmp,
+                    env=jupyter_env(tmp / "home"),
+                    log_path=tmp / "voila.log",
+                )
+                server.start()
+                try:
+                    page = await browser.new_page(viewport={"width": 1280, "height": 1100})
+                    results["voila"] = {"load_before": load()}
+                    await page.goto(server.url + "/", wait_until="domcontentloaded", timeout=180_000)
+                    measured = await measure(
+                        page, args.moves, args.interval, paced, not args.no_trace, *tracing("voila")
+                    )
+                    results["voila"].update(measured, load_after=load())
+                    await page.close()
+                finally:
+                    server.stop()
+            await browser.close()
+    return results
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--moves", type=int, default=40, help="pointer moves (and key presses) per run, >= 30")
-    parser.add_argument("--interval", type=int, default=20, help="ms between two moves")
-    parser.add_argument("--only", choices=("voila", "static"), help="one of the two runs")
+    parser.add_argument("--interval", type=int, default=16, help="ms between two moves")
+    parser.add_argument(
+        "--driver",
+        choices=("paced", "awaited"),
+        default="paced",
+        help="paced: a move every --interval ms, as a mouse sends them; awaited: each move waits for the browser",
+    )
+    parser.add_argument(
+        "--only",
+        choices=("voila", "static", "floor"),
+        help="one of the two runs; floor: a page that answers each input with one pixel of a WebGL canvas",
+    )
+    parser.add_argument("--attrs", default="{}", help="floor: the WebGL context's attributes, as JSON")
+    parser.add_argument(
+        "--worker", action="store_true", help="floor: the pixel drawn by a worker (an OffscreenCanvas, blob URL)"
+    )
+    parser.add_argument("--bundle", type=Path, help="the static page with this bundle instead (e.g. main's)")
+    parser.add_argument(
+        "--warm", type=int, default=0, help="drags before the measured one (there and back): a page's later drags"
+    )
     parser.add_argument("--json", action="store_true")
+    parser.add_argument("--save-trace", type=Path, help="a folder: Chromium's trace of each run saved there")
+    parser.add_argument(
+        "--categories", nargs="*", default=(), help="further trace categories (e.g. toplevel disabled-by-default-gpu)"
+    )
     parser.add_argument(
         "--no-trace", action="store_true", help="without Chromium's trace (EventLatency, frames' presentation)"
     )
     args = parser.parse_args(argv)
-
-    def cdp(page):
-        return None if args.no_trace else page.context.new_cdp_session(page)
-
     if CHROMIUM is None:
         sys.exit("Chromium is not installed (Debian: apt-get install chromium)")
-    from playwright.sync_api import sync_playwright
-
-    results = {"chromium_args": CHROMIUM_ARGS, "moves": args.moves, "interval_ms": args.interval}
-    with tempfile.TemporaryDirectory() as tmp, sync_playwright() as pw:
-        tmp = Path(tmp)
-        browser = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
-        if args.only in (None, "static"):
-            page = browser.new_page(viewport={"width": 1280, "height": 1100})
-            page.route(
-                "**/*", lambda route: route.continue_() if route.request.url.startswith("file://") else route.abort()
-            )
-            results["static"] = {"load_before": load()}
-            page.goto(write_static_page(tmp / "static").as_uri())
-            results["static"].update(measure(page, args.moves, args.interval, cdp(page)), load_after=load())
-            page.close()
-        if args.only in (None, "voila"):
-            import nbformat
-
-            app = tmp / "explorer.ipynb"
-            notebook = nbformat.v4.new_notebook()
-            notebook.cells = [nbformat.v4.new_code_cell(APP)]
-            notebook.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
-            nbformat.write(notebook, app)
-            server = Server(
-                [
-                    venv_tool("voila"),
-                    f"--Voila.config_file_paths={voila_config.DATA_DIR}",  # as the README's command
-                    str(app),
-                    "--no-browser",
-                    "--port={port}",
-                    "--Voila.ip=127.0.0.1",
-                    "--Voila.port_retries=0",
-                ],
-                cwd=tmp,
-                env=jupyter_env(tmp / "home"),
-                log_path=tmp / "voila.log",
-            )
-            server.start()
-            try:
-                page = browser.new_page(viewport={"width": 1280, "height": 1100})
-                results["voila"] = {"load_before": load()}
-                page.goto(server.url + "/", wait_until="domcontentloaded", timeout=180_000)
-                results["voila"].update(measure(page, args.moves, args.interval, cdp(page)), load_after=load())
-                page.close()
-            finally:
-                server.stop()
-        browser.close()
+    results = asyncio.run(run(args))
     if args.json:
         print(json.dumps(results, indent=1))
         return
     print(
-        f"{args.moves} moves and {args.moves} key presses, one every {args.interval} ms; Chromium headless,"
-        " SwiftShader; input event -> the picture showing its path (render() returned)"
+        f"{args.moves} moves ({'one every' if args.driver == 'paced' else 'each awaited, then'} {args.interval} ms"
+        f"{f', after {args.warm} drags there and back' if args.warm else ''})"
+        f" and {args.moves} key presses; Chromium headless, SwiftShader; input event -> the picture showing its"
+        " path (render() returned)"
     )
-    for name in ("voila", "static"):
+    for name in ("voila", "static", "floor"):
         if name not in results:
             continue
         r = results[name]
         d, k, b = r["drag"], r["keys"], r["drag"]["breakdown"]
         print(
             f"{name:>7}: drag median {d['median_ms']:.0f} ms (p90 {d['p90_ms']:.0f}, max {d['max_ms']:.0f},"
-            f" n {d['n']}), {d['updates_per_s']:.1f} updates/s (of {d['inputs_per_s']:.1f} moves/s),"
+            f" n {d['n']}), {d['updates_per_s']:.1f} updates/s (of {d['inputs_per_s']:.1f} moves/s delivered,"
+            f" {d['events']} move events),"
             f" drawn by {'+'.join(d['drawn_by'])};"
             f" keys median {k['median_ms']:.0f} ms (p90 {k['p90_ms']:.0f}, max {k['max_ms']:.0f}, n {k['n']})"
             f" | {r['load_before']} -> {r['load_after']}"
@@ -445,6 +692,12 @@ def main(argv=None):
             if not c:
                 continue
             el, pr = c["event_latency"], c["presented"]
+            if c["numbers_presented"]["n"]:
+                nu = c["numbers_presented"]
+                print(
+                    f"{'':>9}{what}: the scene's canvas sends its own frames; the page's frame with the status line"
+                    f" and curve of that plan presented: median {nu['median_ms']:.0f} ms (p90 {nu['p90_ms']:.0f})"
+                )
             total = (
                 f"TotalLatency median {el['median_ms']:.0f} ms (p90 {el['p90_ms']:.0f})"
                 if el["n"]
@@ -463,6 +716,14 @@ def main(argv=None):
                     if c["max_disagreement_ms"] is not None
                     else ""
                 )
+            )
+        print(
+            f"{'':>9}three.js render() calls during the drag: {d['renders']}, {d['pictures_with_a_plan']} of them"
+            " showing a new plan"
+        )
+        if r.get("draw_ms") is not None:
+            print(
+                f"{'':>9}the scene's picture drawn and read back (render() + readPixels): median {r['draw_ms']:.1f} ms"
             )
         if r.get("scene"):
             print(f"{'':>9}the scene: {r['scene']['calls']} draw calls, {r['scene']['triangles']} triangles")
