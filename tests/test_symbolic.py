@@ -220,6 +220,22 @@ def test_generated_module_equals_a_fresh_derivation():
     assert committed == _codegen.render(), "run python -m scara_course.arm._codegen and commit _generated.py"
 
 
+def test_codegen_zero_test_agrees_with_simplify():
+    # the generator skips simplify when a generic point already shows a difference is not zero
+    zero_only_after_simplifying = sp.Matrix(
+        [c1**2 + s1**2 - 1, sp.cos(2 * sym.theta2) - 1 + 2 * sp.sin(sym.theta2) ** 2]
+    )
+    assert _codegen._is_zero_matrix(zero_only_after_simplifying)
+    assert _codegen._is_zero_matrix(sym.jacobian(2) - sym.link_point_jacobian("link1").subs(sym.s, 1))
+    for nonzero in (
+        sp.Matrix([0, a1 - a2]),
+        sp.Matrix([c12 - c1 * sp.cos(sym.theta2)]),
+        sym.jacobian(3) - sym.jacobian(2),
+    ):
+        assert not _codegen._is_zero_matrix(nonzero)
+        assert sp.simplify(nonzero) != sp.zeros(*nonzero.shape)
+
+
 # --- symbolic = numeric ----------------------------------------------------------------------------
 ARM = Scara(a1=0.45, a2=0.35, d1=0.4)  # a1 != a2: a swap of parameters would show
 

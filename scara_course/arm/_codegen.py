@@ -161,6 +161,36 @@ def _frames_function(args: tuple) -> str:
     return _array_function("frames_array", args, frames, (16, 4), doc, given)
 
 
+# generic values (no special angle, no coincident lengths) for the numeric pre-check of a symbolic identity
+_PROBES = tuple(
+    {
+        v: sp.Float(0.37 + 0.29 * k + 0.11 * probe)
+        for k, v in enumerate(sorted(set(sym.q) | set(sym.parameters) | {sym.s}, key=str))
+    }
+    for probe in range(2)
+)
+
+
+def _nonzero_somewhere(expr) -> bool:
+    """True if ``expr`` evaluates to a clearly non-zero number at a generic point (then it is not 0).
+
+    A cheap exact rejection before :func:`sympy.simplify`: a non-zero value at one point proves the
+    expression is not identically zero, so the outcome of a ``simplify(expr) == 0`` test is unchanged.
+    """
+    for values in _PROBES:
+        value = sp.sympify(expr).xreplace(values).evalf()
+        if value.is_number and abs(complex(value)) > 1e-9:
+            return True
+    return False
+
+
+def _is_zero_matrix(matrix: sp.Matrix) -> bool:
+    """``simplify(matrix) == 0``, the simplification skipped when an entry is non-zero at a generic point."""
+    if any(_nonzero_somewhere(e) for e in matrix):
+        return False
+    return sp.simplify(matrix) == sp.zeros(*matrix.shape)
+
+
 def segment_patches() -> dict[str, tuple[str, dict[int, sp.Expr]]]:
     """Segments whose point Jacobian is an earlier segment's at s = 1 plus entries where that one is zero.
 
@@ -176,6 +206,8 @@ def segment_patches() -> dict[str, tuple[str, dict[int, sp.Expr]]]:
             base = list(jacobians[earlier].subs(sym.s, 1))
             if not any(base):  # the column: nothing to share
                 continue
+            if any(b != 0 and _nonzero_somewhere(e - b) for e, b in zip(jacobians[link], base, strict=True)):
+                continue  # the test below fails for certain: spare the simplifications
             rest = [sp.simplify(e - b) for e, b in zip(jacobians[link], base, strict=True)]
             if all(r == 0 or b == 0 for r, b in zip(rest, base, strict=True)):
                 found[link] = (earlier, {i: r for i, r in enumerate(rest) if r != 0})
@@ -341,7 +373,7 @@ def origin_segments() -> list[str]:
         ends = [
             link
             for link in sym.SEGMENTS
-            if sp.simplify(sym.jacobian(i) - sym.link_point_jacobian(link).subs(sym.s, 1)) == sp.zeros(3, 3)
+            if _is_zero_matrix(sym.jacobian(i) - sym.link_point_jacobian(link).subs(sym.s, 1))
         ]
         if not ends:
             raise AssertionError(f"no segment's point Jacobian at s = 1 is O{i}'s")
