@@ -91,6 +91,15 @@ def test_wave_equals_a_plain_breadth_first_search(periodic):
     np.testing.assert_array_equal(wave(free, (4, 5), periodic), _deque_wave(free, (4, 5), periodic))
 
 
+def test_wave_equals_a_plain_breadth_first_search_on_the_planners_grid():
+    """3-D, theta1 and theta2 wrapping round and d3 not, as the wavefront spreads it."""
+    rng = np.random.default_rng(1)
+    free = rng.random((9, 8, 5)) > 0.3
+    free[2, 3, 1] = True
+    periodic = (True, True, False)
+    np.testing.assert_array_equal(wave(free, (2, 3, 1), periodic), _deque_wave(free, (2, 3, 1), periodic))
+
+
 def test_wave_refuses_a_blocked_goal_and_a_wrong_periodic():
     free = np.ones((5, 5), dtype=bool)
     free[2, 2] = False

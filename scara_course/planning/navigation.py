@@ -90,18 +90,62 @@ def _offsets(ndim: int) -> np.ndarray:
     return np.array([o for o in itertools.product((-1, 0, 1), repeat=ndim) if any(o)])
 
 
-def _neighbours(index: np.ndarray, shape, periodic, offsets) -> np.ndarray:
-    """Flat indices of the neighbours of the nodes ``index`` (k, d); -1 beyond a non-periodic edge."""
-    cand = index[:, None, :] + offsets[None]  # (k, n, d)
-    inside = np.ones(cand.shape[:2], dtype=bool)
-    for axis, (size, wraps) in enumerate(zip(shape, periodic, strict=True)):
-        if wraps:
-            cand[..., axis] %= size
-        else:
-            inside &= (cand[..., axis] >= 0) & (cand[..., axis] < size)
-            np.clip(cand[..., axis], 0, size - 1, out=cand[..., axis])
-    flat = np.ravel_multi_index(tuple(np.moveaxis(cand, -1, 0)), shape)
-    return np.where(inside, flat, -1)
+def _neighbour_table(shape, periodic, offsets) -> np.ndarray:
+    """Flat indices of every node's neighbours, shape (len(offsets), nodes); -1 beyond a non-periodic edge.
+
+    Column j lists node j's neighbours in the order of ``offsets``. Built offset by offset from
+    each axis's shifted indices (broadcast over the grid), once per grid: the wave and the descent
+    then only gather from it, however many times the wave is spread again.
+    """
+    shape = tuple(int(n) for n in shape)
+    size = math.prod(shape)
+    dtype = np.int32 if size < 2**31 else np.int64
+    strides = [math.prod(shape[axis + 1 :]) for axis in range(len(shape))]
+    shifted = []  # per axis: {offset: the neighbour's index along the axis, or -1}
+    for axis, (n, wraps) in enumerate(zip(shape, periodic, strict=True)):
+        index = np.arange(n)
+        view = [1] * len(shape)
+        view[axis] = n
+        moved = {}
+        for o in (-1, 0, 1):
+            j = (index + o) % n if wraps else np.where((index + o >= 0) & (index + o < n), index + o, -1)
+            moved[o] = j.reshape(view)
+        shifted.append(moved)
+    table = np.empty((len(offsets), size), dtype=dtype)
+    for row, offset in enumerate(offsets):
+        flat = np.zeros((1,) * len(shape), dtype=dtype)
+        outside = np.zeros((1,) * len(shape), dtype=bool)
+        for axis, o in enumerate(offset):
+            j = shifted[axis][int(o)]
+            flat = flat + (j * strides[axis]).astype(dtype)
+            outside = outside | (j < 0)
+        table[row] = np.where(outside, -1, flat).ravel()
+    return table
+
+
+def _spread(free_flat: np.ndarray, goal: int, table: np.ndarray) -> np.ndarray:
+    """The breadth-first wave on flat indices: steps from each node to ``goal``, -1 where not reached."""
+    size = len(free_flat)
+    steps = np.full(size, -1, dtype=np.int64)
+    # open nodes: free and not yet numbered; the extra last entry (False) is where index -1 (outside) lands
+    open_ = np.zeros(size + 1, dtype=bool)
+    open_[:size] = free_flat
+    slot = np.empty(size, dtype=np.int64)  # scratch: drops repeated nodes without sorting
+    frontier = np.array([goal])
+    steps[goal] = 0
+    open_[goal] = False
+    level = 0
+    while len(frontier):
+        level += 1
+        flat = table[:, frontier].ravel()
+        flat = flat[open_[flat]]
+        order = np.arange(len(flat))
+        slot[flat] = order
+        flat = flat[slot[flat] == order]
+        steps[flat] = level
+        open_[flat] = False
+        frontier = flat
+    return steps
 
 
 def wave(free, goal, periodic=None) -> np.ndarray:
@@ -139,37 +183,21 @@ def wave(free, goal, periodic=None) -> np.ndarray:
         raise InputValueError(f"goal must be a node of the grid of shape {shape}, got {goal}")
     if not free[goal]:
         raise InputValueError(f"goal {goal} is a blocked node")
-    offsets = _offsets(ndim)
-    free_flat = free.ravel()
-    steps = np.full(free.size, -1, dtype=np.int64)
-    slot = np.empty(free.size, dtype=np.int64)  # scratch: drops repeated nodes without sorting
-    frontier = np.array([goal])
-    steps[np.ravel_multi_index(goal, shape)] = 0
-    level = 0
-    while len(frontier):
-        level += 1
-        flat = _neighbours(frontier, shape, periodic, offsets).ravel()
-        flat = flat[flat >= 0]
-        flat = flat[free_flat[flat] & (steps[flat] < 0)]
-        slot[flat] = np.arange(len(flat))
-        flat = flat[slot[flat] == np.arange(len(flat))]
-        steps[flat] = level
-        frontier = np.column_stack(np.unravel_index(flat, shape))
-    return steps.reshape(shape)
+    table = _neighbour_table(shape, periodic, _offsets(ndim))
+    return _spread(free.ravel(), int(np.ravel_multi_index(goal, shape)), table).reshape(shape)
 
 
-def _descend(steps: np.ndarray, start: int, goal_q: np.ndarray, nodes: np.ndarray, periodic, offsets) -> list[int]:
+def _descend(steps: np.ndarray, start: int, goal_q: np.ndarray, nodes: np.ndarray, table: np.ndarray) -> list[int]:
     """Steepest descent on the wave from node ``start``: each step to a neighbour one step nearer the goal.
 
     Among several such neighbours the one nearest the goal in joint space is taken (a
     deterministic tie-break that keeps the path straight).
     """
-    shape, flat_steps = steps.shape, steps.ravel()
+    flat_steps = steps.ravel()
     chain = [start]
     current = start
     while flat_steps[current] > 0:
-        index = np.array([np.unravel_index(current, shape)])
-        around = _neighbours(index, shape, periodic, offsets)[0]
+        around = table[:, current]
         around = around[around >= 0]
         lower = around[flat_steps[around] == flat_steps[current] - 1]
         gap = joint_difference(nodes[lower], goal_q)
@@ -252,7 +280,7 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
         [body_clearance(arm, nodes[lo : lo + _CHUNK], obstacles, radii) for lo in range(0, len(nodes), _CHUNK)]
     )
     blocked = node_clearance < clearance
-    offsets = _offsets(3)
+    table = _neighbour_table(cells, periodic, _offsets(3))
     starts = _corner_nodes(start, axes, periodic, cells, nodes)
     goals = _corner_nodes(goal, axes, periodic, cells, nodes)
     build = time.perf_counter() - t0
@@ -266,14 +294,14 @@ def wavefront(start, goal, obstacles=(), *, arm=None, clearance: float = 0.05, c
         if not len(goal_nodes) or not len(start_nodes):
             build += time.perf_counter() - t1
             break
-        steps = wave(~blocked.reshape(cells), np.unravel_index(goal_nodes[0], cells), periodic)
-        flat_steps = steps.ravel()
+        flat_steps = _spread(~blocked, int(goal_nodes[0]), table)
+        steps = flat_steps.reshape(cells)
         reached = start_nodes[flat_steps[start_nodes] >= 0]
         t2 = time.perf_counter()
         build += t2 - t1
         if not len(reached):
             break
-        chain = _descend(steps, int(reached[0]), nodes[goal_nodes[0]], nodes, periodic, offsets)
+        chain = _descend(steps, int(reached[0]), nodes[goal_nodes[0]], nodes, table)
         waypoints = np.vstack([start, nodes[chain], goal])
         dense, segment = densify(waypoints, periodic=periodic, return_segments=True)
         near = body_clearance(arm, dense, obstacles, radii)

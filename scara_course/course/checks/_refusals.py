@@ -135,7 +135,11 @@ _QUESTIONS = {
         # notebooks 10 and 11
         Question(
             "wave",
-            ("scara_course.planning.navigation:wave", "scara_course.planning.navigation:wavefront"),
+            (
+                "scara_course.planning.navigation:wave",
+                "scara_course.planning.navigation:wavefront",
+                "scara_course.planning.navigation:_spread",
+            ),
             "write the breadth-first wave yourself: a queue from the goal, 0 there, +1 per step to a free node",
         ),
         Question(
@@ -144,6 +148,7 @@ _QUESTIONS = {
                 "scara_course.planning.navigation:wave",
                 "scara_course.planning.navigation:wavefront",
                 "scara_course.planning.navigation:_descend",
+                "scara_course.planning.navigation:_spread",
             ),
             "write the descent yourself: from the start, step to a neighbour whose wave value is one less",
         ),

@@ -73,7 +73,8 @@ def check_wave(func) -> CheckResult:
     Notes
     -----
     Refuses (while the answer runs): scara_course.planning.navigation.wave,
-    scara_course.planning.navigation.wavefront. Allows: anything else.
+    scara_course.planning.navigation.wavefront, scara_course.planning.navigation._spread.
+    Allows: anything else.
     """
     from ...planning.navigation import wave
 
@@ -125,8 +126,8 @@ def check_descend(func) -> CheckResult:
     Notes
     -----
     Refuses (while the answer runs): scara_course.planning.navigation.wave,
-    scara_course.planning.navigation.wavefront, scara_course.planning.navigation._descend.
-    Allows: anything else.
+    scara_course.planning.navigation.wavefront, scara_course.planning.navigation._descend,
+    scara_course.planning.navigation._spread. Allows: anything else.
     """
     from ...planning.navigation import wave
 
