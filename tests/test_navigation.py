@@ -10,7 +10,7 @@ import pytest
 from plan_contract import WALL, assert_plan_contract
 
 from scara_course import CollisionError, InputValueError, JointLimitError, Scara, seed_obstacles
-from scara_course.planning._paths import densify, path_length
+from scara_course.planning._paths import body_clearance, densify, path_length
 from scara_course.planning.navigation import wave, wavefront
 
 
@@ -167,3 +167,21 @@ def test_densify_takes_the_short_way_round_and_keeps_the_ends():
     np.testing.assert_array_equal(path[0], waypoints[0])
     assert path[-1, 0] == pytest.approx(-3.1 + 2 * math.pi)  # continuous: the same angle, one turn on
     assert np.abs(np.diff(path, axis=0)).max() <= 0.02
+
+
+def test_the_clearance_of_one_configuration_equals_the_batchs():
+    """The scalar path (OMPL's validity test) against the batch buffers: radii, a retracted quill, NaN."""
+    arm = Scara(a1=0.45, a2=0.35, d1=0.4)
+    rng = np.random.default_rng(4)
+    q = np.column_stack([rng.uniform(-4, 4, (300, 2)), rng.uniform(0, 0.3, 300)])
+    q[:20, 2] = 0.0  # the quill's segment degenerates to a point
+    obstacles = rng.uniform(-0.8, 0.8, (6, 3))
+    radii = rng.uniform(0.0, 0.05, 6)
+    batch = body_clearance(arm, q, obstacles, radii)
+    one = np.array([body_clearance(arm, row, obstacles, radii) for row in q])
+    np.testing.assert_allclose(one, batch, rtol=0, atol=1e-12)
+    assert body_clearance(arm, q[0], obstacles, 0.0) == pytest.approx(
+        body_clearance(arm, q[:1], obstacles)[0], abs=1e-12
+    )
+    assert np.isnan(body_clearance(arm, np.array([np.nan, 0.0, 0.1]), obstacles))
+    assert body_clearance(arm, q[0], np.zeros((0, 3))) == math.inf
