@@ -16,13 +16,23 @@ scalar kernel.
 
 from __future__ import annotations
 
+import itertools
+import math
 from math import sqrt
 
 import numpy as np
 
+from . import _generated as gen
 from ._generated import SEGMENTS
 
-__all__ = ["SEGMENTS", "SEGMENT_LABELS", "body_distances", "closest_on_segment", "closest_on_segment_scalar"]
+__all__ = [
+    "SEGMENTS",
+    "SEGMENT_LABELS",
+    "body_clearance_scalar",
+    "body_distances",
+    "closest_on_segment",
+    "closest_on_segment_scalar",
+]
 
 # the body's four segments, in the order of Scara.body_points: names (from the derivation) and labels;
 # the "links" of control_points="links" are these four (the column and the quill included)
@@ -63,6 +73,41 @@ def closest_on_segment_scalar(ax, ay, az, bx, by, bz, px, py, pz):
     oy = ay + s * dy - py
     oz = az + s * dz - pz
     return s, sqrt(ox * ox + oy * oy + oz * oz), ox, oy, oz
+
+
+def body_clearance_scalar(q, params, obstacles, radii=0.0) -> float:
+    """Smallest surface distance from the body at one configuration to any obstacle, on plain floats.
+
+    :func:`body_distances` for a single configuration, minus the radii, minimised: a sampling
+    planner's validity test and the random walk call it thousands of times, where numpy's
+    overhead on (5, 3) arrays would cost several times the arithmetic.
+
+    Parameters
+    ----------
+    q : ndarray, shape (3,)
+    params : (float, float, float)
+        The arm's a1, a2, d1 (:attr:`scara_course.Scara.params`).
+    obstacles : ndarray, shape (M, 3) or (M, 4)
+        Centres (a fourth column is ignored).
+    radii : float or ndarray, shape (M,)
+        Taken off each obstacle's distance.
+
+    Returns
+    -------
+    float
+        inf without obstacles, NaN if q holds NaN.
+    """
+    xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3 = gen.body_points_scalar(*q.tolist(), *params)
+    ends = ((0.0, 0.0, 0.0), (xc, yc, zc), (x2, y2, z2), (xw, yw, zw), (x3, y3, z3))
+    radius = [float(radii)] * len(obstacles) if np.ndim(radii) == 0 else np.asarray(radii, dtype=float).tolist()
+    gaps = [
+        closest_on_segment_scalar(*a, *b, *p)[1] - r
+        for p, r in zip(np.asarray(obstacles)[:, :3].tolist(), radius, strict=True)
+        for a, b in itertools.pairwise(ends)
+    ]
+    if not gaps:
+        return math.inf
+    return math.nan if any(g != g for g in gaps) else min(gaps)
 
 
 def closest_on_segment(p, a, b):

@@ -15,7 +15,7 @@ import numpy as np
 
 from .._validation import _caller_stacklevel
 from ..arm._generated import body_points_array
-from ..arm.geometry import SEGMENT_LABELS, body_distances
+from ..arm.geometry import SEGMENT_LABELS, body_clearance_scalar, body_distances
 from ..errors import CollisionError, InputValueError
 from . import _descent
 from .fields import Field
@@ -112,10 +112,8 @@ def _random_walk(field_: Field, q: np.ndarray, descent: DescentSettings, rng: np
             candidate = q + rng.uniform(-size, size, 3)
             if not arm.within_limits(candidate):
                 continue
-            if len(obstacles):
-                body = arm._eval(body_points_array, candidate)
-                if (body_distances(body, obstacles) - radii).min() <= contact:
-                    continue
+            if len(obstacles) and body_clearance_scalar(candidate, arm.params, obstacles, radii) <= contact:
+                continue
             q = candidate
             walk.append(q)
             break

@@ -10,14 +10,12 @@ batch, densification, verification and the start/goal checks.
 
 from __future__ import annotations
 
-import itertools
 import math
 
 import numpy as np
 
 from .._validation import validate_configuration, validate_scalar
-from ..arm import _generated as gen
-from ..arm.geometry import body_distances, closest_on_segment_scalar
+from ..arm.geometry import body_clearance_scalar, body_distances
 from ..arm.kinematics import REVOLUTE, Scara, joint_difference
 from ..errors import InputTypeError
 from ._engine import validate_collision
@@ -53,17 +51,8 @@ def body_clearance(arm: Scara, q, obstacles: np.ndarray, radii=0.0) -> np.ndarra
     if not len(obstacles):
         return np.full(q.shape[:-1], math.inf)
     if q.ndim == 1:
-        # one configuration (a sampling planner's validity test, thousands of calls): the scalar kernels
-        # on plain floats, a few times faster than numpy's overhead on arrays of 5 x 3
-        xc, yc, zc, x2, y2, z2, xw, yw, zw, x3, y3, z3 = gen.body_points_scalar(*q.tolist(), *arm.params)
-        ends = ((0.0, 0.0, 0.0), (xc, yc, zc), (x2, y2, z2), (xw, yw, zw), (x3, y3, z3))
-        radius = np.broadcast_to(radii, (len(obstacles),)).tolist()
-        gaps = [
-            closest_on_segment_scalar(*a, *b, *p)[1] - r
-            for p, r in zip(obstacles[:, :3].tolist(), radius, strict=True)
-            for a, b in itertools.pairwise(ends)
-        ]
-        return np.float64(min(gaps)) if not any(g != g for g in gaps) else np.float64(math.nan)
+        # one configuration (a sampling planner's validity test, thousands of calls): plain floats
+        return np.float64(body_clearance_scalar(q, arm.params, obstacles, radii))
     return (body_distances(arm.body_points(q), obstacles) - radii).min(axis=(-2, -1))
 
 
