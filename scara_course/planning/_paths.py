@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from .._validation import validate_configuration, validate_scalar
-from ..arm.geometry import body_distances, closest_on_segment
+from ..arm.geometry import body_clearance_scalar, body_distances
 from ..arm.kinematics import REVOLUTE, Scara, joint_difference
 from ..errors import InputTypeError
 from ._engine import validate_collision
@@ -51,10 +51,8 @@ def body_clearance(arm: Scara, q, obstacles: np.ndarray, radii=0.0) -> np.ndarra
     if not len(obstacles):
         return np.full(q.shape[:-1], math.inf)
     if q.ndim == 1:
-        # one configuration (a sampling planner's validity test): broadcasting beats the batch buffers
-        points = arm.body_points(q)
-        _, nearest = closest_on_segment(obstacles[None], points[:-1, None], points[1:, None])
-        return (np.sqrt(((nearest - obstacles) ** 2).sum(axis=-1)) - radii).min()
+        # one configuration (a sampling planner's validity test, thousands of calls): plain floats
+        return np.float64(body_clearance_scalar(q, arm.params, obstacles, radii))
     return (body_distances(arm.body_points(q), obstacles) - radii).min(axis=(-2, -1))
 
 
