@@ -12,6 +12,7 @@ first, so that no worker is left with a long one at the end.
 
 from __future__ import annotations
 
+import compileall
 import importlib.util
 import os
 import pathlib
@@ -29,13 +30,29 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 def pytest_configure(config):
     """A grading secret for the test run (the hidden tests draw their inputs from it), unless one is set;
-    and, in a run over several workers, numba's cache warmed in the background (`_warm_numba`).
+    the package's bytecode written once (`_compile_the_package`); and, in a run over several workers,
+    numba's cache warmed in the background (`_warm_numba`).
 
     Set in the environment, so that nbval's kernels (started by this process) see it too.
     """
     os.environ.setdefault("SCARA_COURSE_GRADING_SECRET", "scara-course test suite: not a real secret")
-    if not hasattr(config, "workerinput") and config.getoption("numprocesses", None):
-        config.stash[_WARMING] = _warm_numba()
+    if not hasattr(config, "workerinput"):  # the controller, or the one process of a run without xdist
+        _compile_the_package()
+        if config.getoption("numprocesses", None):
+            config.stash[_WARMING] = _warm_numba()
+
+
+def _compile_the_package() -> None:
+    """Write the package's ``.pyc`` files once, where the interpreter would not (``PYTHONDONTWRITEBYTECODE``).
+
+    ``uv pip install --compile-bytecode`` compiles site-packages, not an editable project's own folder. With
+    the variable set, as on CI's machine, every process the run starts (workers, kernels, grading processes,
+    command lines: a few hundred) compiled each ``scara_course`` module it imports from source; a fresh
+    clone's run left 24 of the 82 modules without a ``.pyc`` to the end. Compiling them all here takes
+    about half a second, once.
+    """
+    if sys.dont_write_bytecode:
+        compileall.compile_dir(str(ROOT / "scara_course"), quiet=1)
 
 
 def pytest_unconfigure(config):
