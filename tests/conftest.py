@@ -13,11 +13,14 @@ first, so that no worker is left with a long one at the end.
 from __future__ import annotations
 
 import compileall
+import contextlib
 import importlib.util
 import os
 import pathlib
 import subprocess
 import sys
+import tempfile
+import time
 
 import matplotlib.pyplot as plt
 import pytest
@@ -55,7 +58,54 @@ def _compile_the_package() -> None:
         compileall.compile_dir(str(ROOT / "scara_course"), quiet=1)
 
 
+@pytest.hookimpl(wrapper=True)
+def pytest_collection(session):
+    """Collect with the test modules' bytecode written, so that the other processes read it.
+
+    pytest rewrites the asserts of every test module it imports and caches the result as a ``.pyc``
+    beside it, unless ``sys.dont_write_bytecode`` (``PYTHONDONTWRITEBYTECODE``, set on CI's machine):
+    then each xdist worker, and each inner pytest a test starts, parsed, rewrote and compiled all the
+    test modules again, 4.5 of the 11 CPU-s that collecting the suite cost a process (measured with and
+    without the cache, 2026-12-21). So the cache is written (only during collection: what the tests
+    themselves import follows the environment's setting), and on a fresh clone the other workers wait
+    for the first to have written it (`_after_the_first_worker`) rather than all writing it at once:
+    the first collects while the other core compiles numba's loop (`_warm_numba`), then the others
+    collect together from the cache.
+    """
+    saved = sys.dont_write_bytecode
+    sys.dont_write_bytecode = False
+    try:
+        with _after_the_first_worker(session.config):
+            return (yield)
+    finally:
+        sys.dont_write_bytecode = saved
+
+
+@contextlib.contextmanager
+def _after_the_first_worker(config, wait: float = 60.0):
+    """gw0 collects, then says so in a file of this run; the other workers wait for that file (a minute at most)."""
+    workerinput = getattr(config, "workerinput", None)
+    if workerinput is None:  # no xdist: nothing to wait for
+        yield
+        return
+    done = pathlib.Path(tempfile.gettempdir()) / f"scara-course-collected-{workerinput['testrunuid']}"
+    if workerinput["workerid"] == "gw0":
+        config.stash[_COLLECTED] = done
+        try:
+            yield
+        finally:
+            done.touch()
+        return
+    deadline = time.monotonic() + wait
+    while not done.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    yield
+
+
 def pytest_unconfigure(config):
+    collected = config.stash.get(_COLLECTED, None)
+    if collected is not None:
+        collected.unlink(missing_ok=True)
     warming = config.stash.get(_WARMING, None)
     if warming is not None:
         try:
@@ -66,6 +116,7 @@ def pytest_unconfigure(config):
 
 
 _WARMING = pytest.StashKey[subprocess.Popen]()
+_COLLECTED = pytest.StashKey[pathlib.Path]()  # gw0's file saying it has collected (`_after_the_first_worker`)
 
 
 def _warm_numba() -> subprocess.Popen | None:
