@@ -1581,23 +1581,27 @@ def students_loop(start, goal, obstacles=(), clip=True, wrap=True, alpha=1e-3, m
 
 def test_the_loop_question_sees_the_clip_and_the_wrap(capsys):
     start, goal, obstacles = checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES
-    right = students_loop(start, goal, obstacles)
+    right = _loop()
     assert checks.check_value("loop_steps_clip_wrap", right)
     assert not checks.check_value("loop_steps_clip_wrap", right + 1)  # a count is exact
-    no_clip = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, clip=False))
+    no_clip = checks.check_value("loop_steps_clip_wrap", _loop(clip=False))
     assert not no_clip and "arm.clip" in no_clip.hint
-    no_wrap = checks.check_value("loop_steps_clip_wrap", students_loop(start, goal, obstacles, wrap=False))
+    no_wrap = checks.check_value("loop_steps_clip_wrap", _loop(wrap=False))
     assert not no_wrap and "modulo 2 pi" in no_wrap.hint
     library = sc.plan(start, goal, obstacles, alpha=1e-3, max_iters=5000).iterations
     assert library != right and "projects" in checks.check_value("loop_steps_clip_wrap", library).hint
     capsys.readouterr()
 
 
+# the two oracles below are computed once per process: the hints' table asks for each of them several times
+@functools.cache
 def _clearance():
     return sc.seed_obstacles().plan().clearance  # what notebook 08 prints: the origins-only plan's
 
 
+@functools.cache
 def _loop(**kw):
+    """The student's loop (above) on the loop question's scenario: its step count."""
     return students_loop(checks.LOOP_START, checks.LOOP_GOAL, checks.LOOP_OBSTACLES, **kw)
 
 
