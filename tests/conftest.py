@@ -39,10 +39,26 @@ def pytest_configure(config):
     Set in the environment, so that nbval's kernels (started by this process) see it too.
     """
     os.environ.setdefault("SCARA_COURSE_GRADING_SECRET", "scara-course test suite: not a real secret")
+    _warm_nbval_kernels()
     if not hasattr(config, "workerinput"):  # the controller, or the one process of a run without xdist
         _compile_the_package()
         if config.getoption("numprocesses", None):
             config.stash[_WARMING] = _warm_numba()
+
+
+def _warm_nbval_kernels() -> None:
+    """nbval's kernels forked from this process's warm one (tests/warm_kernels.py), as the course runs' are.
+
+    nbval starts each notebook's kernel with the ``KernelManager`` its module imported from jupyter_client
+    (nbval has no option for another class): that name is pointed at the subclass whose only change is the
+    command it launches. Any other nbval leaves it alone.
+    """
+    import nbval.kernel
+    from jupyter_client.manager import KernelManager
+    from warm_kernels import WarmKernelManager
+
+    if getattr(nbval.kernel, "KernelManager", None) is KernelManager:
+        nbval.kernel.KernelManager = WarmKernelManager
 
 
 def _compile_the_package() -> None:

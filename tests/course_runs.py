@@ -22,8 +22,8 @@ import time
 import nbformat
 from jupyter_client.asynchronous import AsyncKernelClient
 from jupyter_client.channels import AsyncZMQSocketChannel
-from jupyter_client.manager import KernelManager
 from traitlets import Type
+from warm_kernels import WarmKernelManager
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 COURSE = sorted((ROOT / "notebooks").glob("*.ipynb"))
@@ -94,8 +94,9 @@ class _SlicedClient(AsyncKernelClient):
 @contextlib.contextmanager
 def kernel(nb):
     """A kernel manager for ``nb``'s kernel whose client polls in slices (`_SlicedChannel`); the kernel
-    is shut down on leaving (nbclient shuts down only the kernels it starts itself)."""
-    manager = KernelManager(kernel_name=nb.metadata.get("kernelspec", {}).get("name", "python3"))
+    is shut down on leaving (nbclient shuts down only the kernels it starts itself). It is forked from
+    this process's warm one (tests/warm_kernels.py)."""
+    manager = WarmKernelManager(kernel_name=nb.metadata.get("kernelspec", {}).get("name", "python3"))
     manager.client_factory = _SlicedClient
     try:
         yield manager

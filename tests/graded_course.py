@@ -39,7 +39,8 @@ from typing import NamedTuple
 import nbformat
 from test_assignments import OVERFITTED  # answers right everywhere but one edge case
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parent
 COURSE = ROOT / "assignments"
 IDS = sorted(p.name for p in (COURSE / "source").iterdir() if (p / f"{p.name}.ipynb").exists())
 MARKER = re.compile(r"^[ \t]*### (BEGIN|END) SOLUTION[ \t]*(\n|$)", re.M)
@@ -378,8 +379,18 @@ def _grade(course: pathlib.Path) -> GradedCourse:
             nbformat.write(submission(release, source, changes, solved=solved), str(folder / f"{assignment}.ipynb"))
     start = time.perf_counter()
     env = {key: value for key, value in os.environ.items() if key != "SCARA_COURSE_GRADING_SECRET"}
+    # the students' kernels forked from a warm process (tests/warm_kernels.py: nbgrader's own kernel
+    # manager class option, importable from this folder), 33 kernels' imports done once
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(HERE), env.get("PYTHONPATH")]))
     # the secret from the course root's file; a shorter time per cell in the grading process (GRADING_CELL_TIMEOUT)
-    autograde = nbgrader(course, "autograde", "*", f"--GradeInFreshProcess.timeout={GRADING_CELL_TIMEOUT}", env=env)
+    autograde = nbgrader(
+        course,
+        "autograde",
+        "*",
+        f"--GradeInFreshProcess.timeout={GRADING_CELL_TIMEOUT}",
+        "--ExecuteAnswers.kernel_manager_class=warm_kernels.AsyncWarmKernelManager",
+        env=env,
+    )
     times["autograde"] = time.perf_counter() - start
     start = time.perf_counter()
     feedback_log = nbgrader(course, "generate_feedback", "*")
