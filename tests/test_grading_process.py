@@ -106,3 +106,27 @@ def test_execute_answers_leaves_test_cells_scoring_zero_for_the_fresh_process():
     assert [o.output_type for o in out.outputs] == ["error"]
     assert "GradeInFreshProcess" in out.outputs[0].evalue
     assert determine_grade(out) == (0, 3)
+
+
+def test_the_grading_process_plans_in_pure_python():
+    """No numba in the grading process (importing it and loading its kernel cost 1.3 s of each): ``auto``
+    runs the Python loop there, whose path tests/test_fast.py holds equal to the compiled kernel's, bit for bit."""
+    source = new_notebook(
+        cells=[
+            cell("setup", "a9-setup", "import sys\n\nimport scara_course as sc"),
+            cell(
+                "test",
+                "a9-q1-tests",
+                "plan = sc.seed_obstacles().plan(alpha=1e-3)\n"
+                "assert sys.modules.get('numba') is None and plan.backend == 'python', plan.backend\n"
+                "print(plan.iterations, plan.path.tobytes().hex())",
+            ),
+        ]
+    )
+    outcome = _runner.run(_runner.build_job(source, source, timeout=30, max_output=10**6), extra_env=ENV)
+    record = outcome.tests["a9-q1-tests"]
+    assert record["error"] is None, record["error"]
+    import scara_course as sc
+
+    here = sc.seed_obstacles().plan(alpha=1e-3, backend="python")
+    assert record["stdout"].split() == [str(here.iterations), here.path.tobytes().hex()]

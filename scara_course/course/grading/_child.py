@@ -207,6 +207,11 @@ def main(job_path: str, results_path: str) -> None:
 
 
 if __name__ == "__main__":
+    # The library plans in pure Python here: the same path bit for bit as the compiled kernel
+    # (tests/test_fast.py), 0.02 s for a test cell's plan of 3,500 steps, where importing numba and
+    # loading its cached kernel costs 1.3 s of every grading process that plans. backend="auto" then
+    # quietly runs the Python loop; nothing in a grading process asks for backend="numba".
+    sys.modules["numba"] = None
     # a runaway answer must not take the machine: 4 GB of address space, no core files
     for limit_name, value in (("RLIMIT_AS", 4 << 30), ("RLIMIT_CORE", 0)):
         try:
