@@ -394,6 +394,10 @@ def test_one_missed_edge_case_fails_only_its_test_cell(where, monkeypatch, tmp_p
             exec(compile(MARKERS_RE.sub("", source), gid, "exec"), namespace)
             continue
         visible = re.sub(r"### BEGIN HIDDEN TESTS.*?### END HIDDEN TESTS\n?", "", source, flags=re.S)
+        if visible == source:  # no hidden tests: the cell is its visible part, run once (it must pass)
+            exec(compile(source, gid, "exec"), namespace)
+            results[gid] = True
+            continue
         exec(compile(visible, gid, "exec"), namespace)  # every visible test passes...
         try:
             exec(compile(source, gid, "exec"), namespace)
