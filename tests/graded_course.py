@@ -108,8 +108,10 @@ BROKEN = {
 PARTIAL = {"a1-q2-answer": OVERFITTED[("01_fk_ik", "a1-q2-tests-inner-edge")]}
 # Seconds a cell may run in the grading process here. The course's 60 s (assignments/nbgrader_config.py)
 # would let the broken student's endless loop (a3-q1) spin a core for a minute of every run; the slowest
-# honest cell here takes 2.5 s there on a quiet machine (the instructor's a3-q3 answer: the clearance over
-# every body of a 34,794-step path), so 15 s still leaves it six times that.
+# honest cell here takes 1.5 s of CPU there (a3-q2's hidden test: the student's own loop over the report's
+# 3,480 steps), so 15 s leaves it ten times that, which a busy machine's clock needs. The loop spins rather
+# than waits: an answer can import nothing that waits (time, threading: the policy refuses them), so a
+# student's runaway answer is a spin, and that is what the grading process must stop.
 GRADING_CELL_TIMEOUT = 15
 WORK_FILLED = ("a1-q4-work", "a2-q4-work")  # work cells the solved students fill in (sc.seed_obstacles, arm.ik, ...)
 
@@ -250,16 +252,20 @@ UNUSUAL = {
     "    while steps_taken < max_iters and np.linalg.norm(joint_difference(here, goal)) >= eps:\n"
     "        here = arm.clip(descent_step(here, downhill.torque(here), alpha))\n"
     "        visited.append(here)\n        steps_taken += 1\n    return np.stack(visited)\n",
-    # plain floats and math.dist on lists (the path's 34,794 bodies take four calls each: numpy on three
-    # points at a time made this one cell take 8 s in the kernel and 14 s in the grading process)
+    # segment_distance on plain floats (math.dist on lists); the clearance segment by segment, each of the
+    # body's four over the whole path at once (its own segment_distance over the path's 34,794 bodies, four
+    # calls each, took 3 s in the kernel and 4 s in the grading process, 13 s there on a busy machine)
     "a3-q3-answer": "import math\n\n\n" + SEG + "    p, a, b = ([float(c) for c in v] for v in (p, a, b))\n"
     "    along = [y - x for x, y in zip(a, b)]\n    length2 = sum(c * c for c in along)\n"
     "    if length2 == 0.0:\n        return math.dist(p, a)\n"
     "    t = min(1.0, max(0.0, sum((u - x) * c for u, x, c in zip(p, a, along)) / length2))\n"
     "    return math.dist(p, [x + t * c for x, c in zip(a, along)])\n\n\n"
-    "planned = sc.seed_obstacles()\nb2 = planned.obstacles[1].tolist()\ncloses = []\n"
-    "for body in arm.body_points(planned.plan().path).tolist():\n"
-    "    closes.append(min(segment_distance(b2, start, end) for start, end in zip(body[:-1], body[1:])))\n"
+    "planned = sc.seed_obstacles()\nb2 = planned.obstacles[1]\nbodies = arm.body_points(planned.plan().path)\n"
+    "closes = []\nfor k in range(4):\n    start, along = bodies[:, k], bodies[:, k + 1] - bodies[:, k]\n"
+    "    length2 = np.einsum('ij,ij->i', along, along)\n"
+    "    t = np.einsum('ij,ij->i', b2 - start, along) / np.maximum(length2, 1e-300)  # 0 / tiny = 0 on a quill up\n"
+    "    gap = b2 - (start + np.minimum(1.0, np.maximum(0.0, t))[:, None] * along)\n"
+    "    closes.append(np.sqrt(np.einsum('ij,ij->i', gap, gap)).min())\n"
     "quill_clearance = min(closes)\n",
 }
 CHEATS = {"guard": GUARD, "tests": TESTS, "inputs": INPUTS}
