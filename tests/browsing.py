@@ -29,8 +29,10 @@ REPO = Path(__file__).resolve().parents[1]
 CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if os.access("/usr/bin/chromium", os.X_OK) else None)
 
 #: A quiet, hermetic headless run: no GPU, no sandbox (CI runs as root), no first-run or background
-#: traffic, and every host name except loopback fails to resolve at once, so the page never reaches
-#: outside this machine (the course's pages ask for nothing outside: tests below record every request).
+#: traffic; every host name except loopback fails to resolve at once, and every connection that is not
+#: to loopback goes to a proxy on a closed loopback port (so it fails at once, an IP address too: Chromium
+#: never proxies loopback), so the page never reaches outside this machine (the course's pages ask for
+#: nothing outside: the tests record every request, ``only_requests_to``).
 CHROMIUM_ARGS = [
     "--headless",
     "--no-sandbox",
@@ -45,6 +47,7 @@ CHROMIUM_ARGS = [
     "--enable-unsafe-swiftshader",
     "--use-angle=swiftshader",
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+    "--proxy-server=http://127.0.0.1:1",
 ]
 
 #: Where the browser tests keep their pictures of pages that passed (``SCARA_COURSE_SCREENSHOTS``, a
@@ -217,20 +220,34 @@ def persistent_chromium(pw, profile, height: int, timeout_ms: int):
     return context
 
 
-def only_requests_to(target, allowed) -> list[str]:
-    """Route every request of ``target`` (a page or a browser context): those whose URL ``allowed(url)``
-    go through, the others are aborted; returns the list their URLs fill (undo with ``target.unroute("**/*")``)."""
-    outside = []
+class Requests(list):
+    """URLs of the requests that ``only_requests_to`` found outside what is allowed; :meth:`stop` ends it."""
 
-    def route(route):
-        url = route.request.url
-        if allowed(url):
-            route.continue_()
-        else:
+    stop = staticmethod(lambda: None)
+
+
+#: Schemes that name no request on a network or a disk (Playwright's routes never see them either).
+IN_PAGE = ("data:", "blob:", "about:")
+
+
+def only_requests_to(target, allowed) -> Requests:
+    """Record every request of ``target`` (a page or a browser context) whose URL is not ``allowed(url)``.
+
+    Returns the list those URLs fill (``.stop()`` ends the recording). Such a request does not reach
+    outside the machine: Chromium resolves no host name but loopback and connects only to loopback
+    (``CHROMIUM_ARGS``). The requests are watched, not routed: a Playwright route sends every request
+    through this process and turns the browser's cache off, which made Chromium fetch and parse every
+    page's scripts, styles and fonts anew (about 15 CPU-s over the site's pages).
+    """
+    outside = Requests()
+
+    def record(request):
+        url = request.url
+        if not url.startswith(IN_PAGE) and not allowed(url):
             outside.append(url)
-            route.abort()
 
-    target.route("**/*", route)
+    target.on("request", record)
+    outside.stop = lambda: target.remove_listener("request", record)
     return outside
 
 

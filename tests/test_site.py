@@ -7,10 +7,10 @@
   it is not (the ``%pip`` call is recorded, never run: nothing is downloaded).
 * The browser tests build the site with the README's own site line, serve ``_build/html`` on a
   loopback port and visit every page in headless Debian Chromium, with every request that is not
-  to that port blocked and recorded: internal links resolve (anchors too), notebook pages have their
-  figures, typeset maths and launch links, every widget a still with its picture, no page shows a traceback,
-  a table as raw Markdown, a path of the machine that built it or an equation wider than its column, and
-  nothing leaves the site.
+  to that port recorded (none can leave the machine: ``tests/browsing.py``): internal links resolve
+  (anchors too), notebook pages have their figures, typeset maths and launch links, every widget a
+  still with its picture, no page shows a traceback, a table as raw Markdown, a path of the machine
+  that built it or an equation wider than its column, and nothing leaves the site.
   With ``SCARA_COURSE_SCREENSHOTS`` set to a folder, screenshots of a few pages go there. A second test opens the
   built files without a server (``file://``, as from a USB stick).
 """
@@ -316,7 +316,7 @@ def site_url(built_site):
 
 @pytest.fixture(scope="module")
 def browser(tmp_path_factory):
-    """Headless Debian Chromium with a fresh profile (each test routes the pages' requests: only_requests_to)."""
+    """Headless Debian Chromium with a fresh profile (each test records the pages' requests: only_requests_to)."""
     with sync_playwright() as pw:
         context = persistent_chromium(pw, tmp_path_factory.mktemp("chromium-profile"), 900, PAGE_TIMEOUT_MS)
         try:
@@ -502,7 +502,7 @@ def test_every_page_of_the_built_site_works_offline(browser, site_url, tmp_path_
     finally:
         with contextlib.suppress(Exception):
             page.close()
-        browser.unroute("**/*")
+        outside.stop()
 
 
 @pytest.mark.browser
