@@ -79,6 +79,19 @@ print(_json.dumps({"explorer_update_s": _elapsed, "status": _explorer.plan.statu
 """
 
 
+#: Server extensions that come with the instructor extra (nbgrader's, and Notebook 7 that nbgrader requires),
+#: not with the extras a class installs (``lab``, ``hub``): turned off in the students' servers, so that a
+#: machine with everything installed (a developer's, CI's) starts the servers a class has.
+INSTRUCTOR_EXTENSIONS = (
+    "notebook",
+    "nbgrader.server_extensions.formgrader",
+    "nbgrader.server_extensions.validate_assignment",
+    "nbgrader.server_extensions.assignment_list",
+    "nbgrader.server_extensions.course_list",
+)
+CLASS_EXTENSIONS_ONLY = f"--ServerApp.jpserver_extensions={dict.fromkeys(INSTRUCTOR_EXTENSIONS, False)!r}"
+
+
 class ClassroomError(RuntimeError):
     """A step of the load test failed; the message says which and why."""
 
@@ -261,6 +274,9 @@ for service in c.JupyterHub.services:
     service.setdefault("environment", {{}})[{MARKER!r}] = {run_id!r}
 c.JupyterHub.services.append({{"name": "classroom-benchmark", "api_token": {self.token!r}}})
 c.JupyterHub.load_roles.append({{"name": "admin", "services": ["classroom-benchmark"]}})
+# a class's servers have the extensions of scara-course[lab,hub]: the instructor extra's (nbgrader, Notebook 7)
+# stay off where it is installed too (about a CPU-second each server start)
+c.Spawner.args = [*(c.Spawner.args if isinstance(c.Spawner.args, list) else []), {CLASS_EXTENSIONS_ONLY!r}]
 """)
 
     def start(self) -> float:

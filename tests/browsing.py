@@ -50,6 +50,17 @@ CHROMIUM_ARGS = [
     "--proxy-server=http://127.0.0.1:1",
 ]
 
+#: Jupyter server extensions of the instructor extra (nbgrader's, and Notebook 7 that nbgrader requires): not
+#: in a class's environment (the ``lab`` and ``hub`` extras), and unused by the browser tests; their servers
+#: start without them (as ``benchmarks/classroom.py``'s students' servers do).
+INSTRUCTOR_EXTENSIONS = (
+    "notebook",
+    "nbgrader.server_extensions.formgrader",
+    "nbgrader.server_extensions.validate_assignment",
+    "nbgrader.server_extensions.assignment_list",
+    "nbgrader.server_extensions.course_list",
+)
+
 #: Where the browser tests keep their pictures of pages that passed (``SCARA_COURSE_SCREENSHOTS``, a
 #: folder): none unless asked, since a full-page screenshot costs Chromium about a CPU-second in software
 #: rendering. A failed page's picture is always saved (in pytest's temporary folder otherwise).

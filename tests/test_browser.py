@@ -32,6 +32,7 @@ from pathlib import Path
 
 import pytest
 from browsing import (
+    INSTRUCTOR_EXTENSIONS,
     REPO,
     SCREENSHOTS,
     Server,
@@ -346,6 +347,9 @@ def lab_server(playwright, explorer_notebook, tmp_path_factory):
             "--IdentityProvider.token=",
             "--ServerApp.password=",
             f"--ServerApp.root_dir={root}",
+            # the instructor extra's server extensions (nbgrader's, Notebook 7's) are not what these tests open:
+            # off, as in a class's environment (benchmarks/classroom.py), a CPU-second less at the start
+            f"--ServerApp.jpserver_extensions={dict.fromkeys(INSTRUCTOR_EXTENSIONS, False)!r}",
         ],
         cwd=root,
         env=env,
