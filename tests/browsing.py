@@ -61,6 +61,11 @@ INSTRUCTOR_EXTENSIONS = (
     "nbgrader.server_extensions.course_list",
 )
 
+#: How often a ``page.wait_for_function`` predicate is evaluated, in ms. Playwright's default polls on every
+#: animation frame, which makes headless Chromium draw 60 frames a second for the whole wait (about 0.09
+#: CPU-s a second of waiting, against 0.01 at this interval); the waits are for plans of seconds.
+POLL_MS = 100
+
 #: Where the browser tests keep their pictures of pages that passed (``SCARA_COURSE_SCREENSHOTS``, a
 #: folder): none unless asked, since a full-page screenshot costs Chromium about a CPU-second in software
 #: rendering. A failed page's picture is always saved (in pytest's temporary folder otherwise).

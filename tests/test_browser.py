@@ -33,6 +33,7 @@ from pathlib import Path
 import pytest
 from browsing import (
     INSTRUCTOR_EXTENSIONS,
+    POLL_MS,
     REPO,
     SCREENSHOTS,
     Server,
@@ -138,6 +139,7 @@ def wait_for_plan(page, scope="", *, not_report=None, what="loading the page"):
                 return ({IS_PLAN_JS})(el) && ({PLAN_REPORT_JS})(el) !== old;
             }}""",
             arg=[f"{scope} .scara-status".strip(), not_report],
+            polling=POLL_MS,
             timeout=WIDGET_TIMEOUT_MS,
         )
     except Exception as err:
@@ -171,6 +173,7 @@ def wait_for_new_picture(page, old_src, what):
             "old => { const img = document.querySelector('img.scara-plot');"
             " return !!img && !!img.src && img.src !== old; }",
             arg=old_src,
+            polling=POLL_MS,
             timeout=WIDGET_TIMEOUT_MS,
         )
     except Exception as err:
@@ -447,12 +450,14 @@ def test_jupyterlab_runs_the_explorer_notebook(lab_server, page, screenshots, ca
                     }
                     return false;
                 })""",
+                polling=POLL_MS,
                 timeout=WIDGET_TIMEOUT_MS,
             )
         # every code cell has run: its prompt shows an execution count, neither "[ ]" nor "[*]"
         page.wait_for_function(
             """() => Array.from(document.querySelectorAll('.jp-CodeCell .jp-InputPrompt'))
                           .every(p => /\\[\\d+\\]/.test(p.innerText))""",
+            polling=POLL_MS,
             timeout=WIDGET_TIMEOUT_MS,
         )
     except Exception as err:

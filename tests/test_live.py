@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from browsing import only_requests_to
+from browsing import POLL_MS, only_requests_to
 
 import scara_course as sc
 from scara_course.errors import InputTypeError, InputValueError
@@ -302,6 +302,7 @@ def test_voila_drag_gives_new_paths_during_the_drag(voila_09, page):
         "(id) => { const r = document.querySelector('.scara-live').__scara.last;"
         " return r.source === 'kernel' && r.request >= id; }",
         arg=kernel_plan["request"] + 3,
+        polling=POLL_MS,
         timeout=60_000,
     )
     keys = page.evaluate(LOG_JS)
