@@ -14,8 +14,10 @@ from warm_kernels import CLIENT, WarmKernelManager
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="the zygote forks (POSIX)")
 
 PROBE = (
-    "import os, sys, numpy\n"
+    "import hashlib, os, sys, numpy, scara_course as sc\n"
+    "plan = sc.seed_obstacles().plan()\n"
     "print(repr((os.getcwd(), sys.argv[0], sys.path, os.environ.get('SCARA_WARM_PROBE'), "
+    "plan.backend, plan.iterations, hashlib.sha256(plan.path.tobytes()).hexdigest(), "
     "os.environ.get('JPY_PARENT_PID'), os.getppid() == int(os.environ['JPY_PARENT_PID']), "
     "float(numpy.random.random()), os.getpid())))"
 )
@@ -69,11 +71,13 @@ def test_a_warm_kernel_sees_what_a_cold_one_sees(tmp_path):
     # working directory, the launcher's path, sys.path and the environment, as a fresh kernel has them
     assert warm[:4] == cold[:4]
     assert again[3] == "y"
+    # the report's plan on the compiled loop (numba was imported by the zygote), the cold kernel's bit for bit
+    assert warm[4:7] == cold[4:7] and cold[4:6] == ("numba", 34_793)
     # a child of the zygote, not of the process that asked (the client's parent is)
-    assert cold[5] and not warm[5]
+    assert cold[8] and not warm[8]
     # numpy's legacy generator drawn afresh in each kernel, as each fresh import draws it
-    assert warm[6] != again[6]
-    assert not _alive(warm[7]) and not _alive(again[7])  # shut down with their clients
+    assert warm[9] != again[9]
+    assert not _alive(warm[10]) and not _alive(again[10])  # shut down with their clients
 
 
 def test_an_interrupt_reaches_the_kernel_and_a_killed_client_takes_its_kernel(tmp_path):

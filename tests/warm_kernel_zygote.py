@@ -19,7 +19,8 @@ import sys
 import traceback
 
 # what a course notebook's kernel imports before its first cell does any work: ipykernel, and what
-# `%matplotlib inline` and `import numpy as np` bring
+# `%matplotlib inline` and `import numpy as np` bring; and numba, whose first use in a process (its
+# import and its compiler's set-up, `_warm_numba`) costs 1.2 of the 1.3 CPU-s of a kernel's first plan
 PRELOAD = (
     "ipykernel.kernelapp",
     "ipykernel.ipkernel",
@@ -28,6 +29,7 @@ PRELOAD = (
     "matplotlib",
     "matplotlib.pyplot",
     "matplotlib_inline.backend_inline",
+    "numba",
 )
 # variables those imports (or Python's start) read: a kernel asked for with other values is started cold
 SENSITIVE = (
@@ -54,6 +56,7 @@ SENSITIVE = (
     "LC_ALL",
     "LC_CTYPE",
 )
+SENSITIVE_PREFIXES = ("NUMBA_",)  # numba reads its whole configuration from these when imported
 HEADER = struct.Struct("!I")
 # IPKernelApp's traits whose defaults ipykernel reads from the environment at import
 TRAIT_VARIABLES = (("parent_handle", "JPY_PARENT_PID"), ("interrupt", "JPY_INTERRUPT_EVENT"))
@@ -119,6 +122,25 @@ def _kernel(request: dict, fds: list[int]) -> None:
             os._exit(code)
 
 
+def _sensitive(env) -> dict:
+    """The values of the variables the preloaded libraries read (absent ones as None)."""
+    found = {name: env.get(name) for name in SENSITIVE}
+    found.update({name: value for name, value in env.items() if name.startswith(SENSITIVE_PREFIXES)})
+    return found
+
+
+def _warm_numba() -> None:
+    """Set up numba's compiler once (its registries and LLVM): a trivial function compiled, not cached.
+
+    A kernel's first plan then only loads the descent loop from numba's cache (0.1 CPU-s, not 1.3).
+    Nothing of the course's is compiled or loaded here: the loop, and the canary that checks it
+    (`scara_course.planning._fast`), run in the kernel as in any fresh process.
+    """
+    numba = sys.modules.get("numba")
+    if numba is not None:
+        numba.njit(lambda x: x + 1)(1)
+
+
 def _kill(pid: int) -> None:
     try:
         os.killpg(pid, signal.SIGKILL)
@@ -136,7 +158,8 @@ def main(path: str) -> None:
             importlib.import_module(name)
         except ImportError:
             pass
-    baseline = {name: os.environ.get(name) for name in SENSITIVE}
+    _warm_numba()
+    baseline = _sensitive(os.environ)
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path + ".new")
     listener.listen(64)
@@ -178,7 +201,7 @@ def main(path: str) -> None:
                     conn.settimeout(10)
                     request, fds = _request(conn)
                     warm = len(fds) == 3 and request.get("executable") == sys.executable
-                    warm = warm and all(request["env"].get(name) == baseline[name] for name in SENSITIVE)
+                    warm = warm and _sensitive(request["env"]) == baseline
                     if not warm:
                         conn.sendall(b"cold\n")
                         conn.close()

@@ -2,10 +2,11 @@
 
 A course notebook's kernel spends about 1.9 CPU-s before its first cell does any work: 0.7 to start
 ipykernel (IPython, tornado, ZeroMQ) and 1.1 for ``%matplotlib inline`` (numpy and matplotlib, 185
-modules; measured in a kernel with ``time.process_time``, 2026-12-21). The suite starts about fifty such
-kernels in the processes that use :class:`WarmKernelManager` (the course notebooks' executions,
+modules; measured in a kernel with ``time.process_time``, 2026-12-21); its first plan costs 1.3 more,
+1.2 of them numba's import and compiler set-up. The suite starts about seventy such kernels with
+:class:`WarmKernelManager` (nbval's, tests/conftest.py; the course notebooks' executions,
 ``tests/course_runs.py``; every submission nbgrader grades, ``tests/graded_course.py``), so those
-imports are done once per such process, in a *zygote*, and each kernel is a fork of it.
+imports are done once per launching process, in a *zygote*, and each kernel is a fork of it.
 
 The kernel is still a process of its own that no notebook ran in: the fork happens before any cell,
 from a process that only imported libraries (no thread, no ZeroMQ context, no event loop yet), and the
