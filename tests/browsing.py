@@ -50,16 +50,20 @@ CHROMIUM_ARGS = [
     "--proxy-server=http://127.0.0.1:1",
 ]
 
-#: Jupyter server extensions of the instructor extra (nbgrader's, and Notebook 7 that nbgrader requires): not
-#: in a class's environment (the ``lab`` and ``hub`` extras), and unused by the browser tests; their servers
-#: start without them (as ``benchmarks/classroom.py``'s students' servers do).
-INSTRUCTOR_EXTENSIONS = (
-    "notebook",
-    "nbgrader.server_extensions.formgrader",
-    "nbgrader.server_extensions.validate_assignment",
-    "nbgrader.server_extensions.assignment_list",
-    "nbgrader.server_extensions.course_list",
-)
+
+def class_extensions_only() -> str:
+    """The server option that turns the instructor extra's server extensions off, as a class's servers run.
+
+    Its one home is ``benchmarks/classroom.py`` (a standalone script, loaded here from its file when asked):
+    nbgrader's extensions and Notebook 7 are not in a class's environment and no browser test opens them.
+    """
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("_classroom_benchmark", REPO / "benchmarks" / "classroom.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.CLASS_EXTENSIONS_ONLY
+
 
 #: How often a ``page.wait_for_function`` predicate is evaluated, in ms. Playwright's default polls on every
 #: animation frame, which makes headless Chromium draw 60 frames a second for the whole wait (about 0.09

@@ -32,11 +32,11 @@ from pathlib import Path
 
 import pytest
 from browsing import (
-    INSTRUCTOR_EXTENSIONS,
     POLL_MS,
     REPO,
     SCREENSHOTS,
     Server,
+    class_extensions_only,
     jupyter_env,
     log_tail,
     persistent_chromium,
@@ -352,7 +352,7 @@ def lab_server(playwright, explorer_notebook, tmp_path_factory):
             f"--ServerApp.root_dir={root}",
             # the instructor extra's server extensions (nbgrader's, Notebook 7's) are not what these tests open:
             # off, as in a class's environment (benchmarks/classroom.py), a CPU-second less at the start
-            f"--ServerApp.jpserver_extensions={dict.fromkeys(INSTRUCTOR_EXTENSIONS, False)!r}",
+            class_extensions_only(),
         ],
         cwd=root,
         env=env,
