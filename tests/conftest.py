@@ -12,7 +12,6 @@ first, so that no worker is left with a long one at the end.
 
 from __future__ import annotations
 
-import compileall
 import contextlib
 import importlib.util
 import os
@@ -33,7 +32,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 def pytest_configure(config):
     """A grading secret for the test run (the hidden tests draw their inputs from it), unless one is set;
-    the package's bytecode written once (`_compile_the_package`); and, in a run over several workers,
+    bytecode written by every process of the run (`_write_bytecode`); and, in a run over several workers,
     numba's cache warmed in the background (`_warm_numba`).
 
     Set in the environment, so that nbval's kernels (started by this process) see it too.
@@ -41,7 +40,7 @@ def pytest_configure(config):
     os.environ.setdefault("SCARA_COURSE_GRADING_SECRET", "scara-course test suite: not a real secret")
     _warm_nbval_kernels()
     if not hasattr(config, "workerinput"):  # the controller, or the one process of a run without xdist
-        _compile_the_package()
+        _write_bytecode()
         if config.getoption("numprocesses", None):
             config.stash[_WARMING] = _warm_numba()
 
@@ -61,40 +60,37 @@ def _warm_nbval_kernels() -> None:
         nbval.kernel.KernelManager = WarmKernelManager
 
 
-def _compile_the_package() -> None:
-    """Write the package's ``.pyc`` files once, where the interpreter would not (``PYTHONDONTWRITEBYTECODE``).
+def _write_bytecode() -> None:
+    """Every process of the run writes the ``.pyc`` of each module it imports, where none is written yet.
 
-    ``uv pip install --compile-bytecode`` compiles site-packages, not an editable project's own folder. With
-    the variable set, as on CI's machine, every process the run starts (workers, kernels, grading processes,
-    command lines: a few hundred) compiled each ``scara_course`` module it imports from source; a fresh
-    clone's run left 24 of the 82 modules without a ``.pyc`` to the end. Compiling them all here takes
-    about half a second, once.
+    The README's test command installs without ``--compile-bytecode``: compiling all of site-packages
+    (12,185 files of the test extra) cost uv 59 CPU-s, about a minute of a fresh clone's run, for the
+    fraction of it the suite imports. With ``PYTHONDONTWRITEBYTECODE`` set, as on CI's machine, nothing
+    would write them instead, and each of the few hundred processes the run starts (workers, kernels,
+    grading processes, servers, command lines) would compile every module it imports from source. So the
+    variable is dropped here, in the first process, before any other starts: the first process to import
+    a module compiles it once and writes its ``.pyc`` atomically (CPython writes a temporary file and
+    renames it), and every later one reads it. That is the venv's own ``__pycache__``, and the
+    repository's (``.gitignore``).
     """
-    if sys.dont_write_bytecode:
-        compileall.compile_dir(str(ROOT / "scara_course"), quiet=1)
+    os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+    sys.dont_write_bytecode = False
 
 
 @pytest.hookimpl(wrapper=True)
 def pytest_collection(session):
-    """Collect with the test modules' bytecode written, so that the other processes read it.
+    """On a fresh clone the first worker collects alone; the others then collect from its bytecode.
 
     pytest rewrites the asserts of every test module it imports and caches the result as a ``.pyc``
-    beside it, unless ``sys.dont_write_bytecode`` (``PYTHONDONTWRITEBYTECODE``, set on CI's machine):
-    then each xdist worker, and each inner pytest a test starts, parsed, rewrote and compiled all the
-    test modules again, 4.5 of the 11 CPU-s that collecting the suite cost a process (measured with and
-    without the cache, 2026-12-21). So the cache is written (only during collection: what the tests
-    themselves import follows the environment's setting), and on a fresh clone the other workers wait
-    for the first to have written it (`_after_the_first_worker`) rather than all writing it at once:
-    the first collects while the other core compiles numba's loop (`_warm_numba`), then the others
-    collect together from the cache.
+    beside it (written now that `_write_bytecode` dropped ``PYTHONDONTWRITEBYTECODE``; without the cache
+    each xdist worker, and each inner pytest a test starts, parsed, rewrote and compiled all the test
+    modules again: 4.5 of the 11 CPU-s that collecting the suite cost a process, measured with and
+    without it, 2026-12-21). Rather than all writing it at once, the other workers wait for the first
+    (`_after_the_first_worker`): it collects while the other core compiles numba's loop (`_warm_numba`),
+    then the others collect together from the cache.
     """
-    saved = sys.dont_write_bytecode
-    sys.dont_write_bytecode = False
-    try:
-        with _after_the_first_worker(session.config):
-            return (yield)
-    finally:
-        sys.dont_write_bytecode = saved
+    with _after_the_first_worker(session.config):
+        return (yield)
 
 
 @contextlib.contextmanager
