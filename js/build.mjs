@@ -9,7 +9,7 @@ import { fileURLToPath } from "node:url";
 const here = dirname(fileURLToPath(import.meta.url));
 const out = join(here, "..", "scara_course", "views", "static");
 
-// One bundle, so that three.js ships once: a classic script (a page opened from file:// may not load
+// One bundle, so that the view ships once: a classic script (a page opened from file:// may not load
 // module scripts, their origin is null) defining the global `scaraCourse` = {explorer, replay}; the
 // widgets' modules are its text plus `export default scaraCourse.<name>` (scara_course/views/_front_end.py).
 export const BUNDLES = [
@@ -17,10 +17,7 @@ export const BUNDLES = [
 ];
 
 const common = { bundle: true, minify: true, legalComments: "eof", target: "es2020", write: false, logLevel: "warning",
-  // template literals lowered to plain strings: three.js's GLSL sources then stand one line each, not as
-  // thousands of vendor lines in our tree (the duplicates report paired them with each other)
-  supported: { "template-literal": false },
-  absWorkingDir: here };  // non-ASCII escaped: a page without a charset still reads it
+  absWorkingDir: here };  // (esbuild escapes non-ASCII by default: a page without a charset still reads it)
 
 const check = process.argv.includes("--check");
 let stale = [];

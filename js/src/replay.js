@@ -1,10 +1,9 @@
 // A motion replayed from its numbers: the arm at each sampled time, the path of O3 so far, a time
 // slider and a play button. The body points are interpolated between samples, so the motion is
 // smooth at any frame rate; nothing is computed but that.
-import * as THREE from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { COLORS, ensureStyle, obstacleColor } from "./common.js";
-import { ArmMesh } from "./view.js";
+import { COLORS, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
+import { Painter, orbitControls } from "./flat3d.js";
+import { defaultCamera, paintArm, paintFloor } from "./view.js";
 
 /**
  * @param {HTMLElement} root
@@ -50,57 +49,25 @@ export function createReplay(root, data) {
     span.append(swatch, text);
     return span;
   };
-  key.append(entry(COLORS.startCss, "the arm now"), entry(COLORS.goalCss, "where it starts and ends (pale)"),
+  key.append(entry(COLORS.startCss, "the arm now"), entry(COLORS.goalArmCss, "where it starts and ends (pale)"),
     entry(COLORS.traceCss, "path of O3 so far"), entry(COLORS.reachCss, "reach of the arm (circle)"),
     ...(data.obstacles || []).map((_, i) => entry(obstacleColor(i), `b${i + 1} and its ρ0 sphere`)));
   root.append(title, box, bar, key);
 
-  const renderer = new THREE.WebGLRenderer({ antialias: true });
-  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
-  renderer.setClearColor(0xffffff, 1);
-  box.append(renderer.domElement);
-  const world = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(35, 1.6, 0.05, 20);
-  camera.up.set(0, 0, 1);
-  camera.position.set(1.25, -1.55, 1.05);
-  world.add(new THREE.AmbientLight(0xffffff, 1.6));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
-  sun.position.set(2, -1, 3);
-  world.add(sun);
-  const grid = new THREE.GridHelper(2.4, 12, COLORS.grid, COLORS.grid);
-  grid.rotation.x = Math.PI / 2;
-  world.add(grid);
+  const canvas = document.createElement("canvas");
+  canvas.style.display = "block";
+  box.append(canvas);
+  const camera = defaultCamera();
+  const painter = new Painter(camera);
   const reach = data.reach || 1;
-  world.add(new THREE.LineLoop(
-    new THREE.BufferGeometry().setFromPoints(Array.from({ length: 96 }, (_, i) => new THREE.Vector3(
-      reach * Math.cos((2 * Math.PI * i) / 96), reach * Math.sin((2 * Math.PI * i) / 96), 0))),
-    new THREE.LineBasicMaterial({ color: COLORS.reach })));
-  (data.obstacles || []).forEach((p, i) => {
-    const ball = new THREE.Mesh(new THREE.SphereGeometry(0.028, 20, 14), new THREE.MeshLambertMaterial({ color: obstacleColor(i) }));
-    ball.position.set(...p);
-    world.add(ball);
-    if (data.rho0) {
-      const sphere = new THREE.Mesh(new THREE.SphereGeometry(data.rho0, 32, 20),
-        new THREE.MeshLambertMaterial({ color: obstacleColor(i), transparent: true, opacity: 0.13, depthWrite: false }));
-      sphere.position.set(...p);
-      world.add(sphere);
-    }
-  });
+  const obstacles = data.obstacles || [];
   const row = (i) => [0, 1, 2, 3, 4].map((j) => [data.body[15 * i + 3 * j], data.body[15 * i + 3 * j + 1], data.body[15 * i + 3 * j + 2]]);
-  const first = new ArmMesh(COLORS.goal, { opacity: 0.4 });
-  const lastArm = new ArmMesh(COLORS.goal, { opacity: 0.4 });
-  first.set(row(0));
-  lastArm.set(row(n - 1));
-  const arm = new ArmMesh(COLORS.start);
-  world.add(first.mesh, lastArm.mesh, arm.mesh);
-  const tracePositions = new Float32Array(3 * n);
-  for (let i = 0; i < n; i++) tracePositions.set([data.body[15 * i + 12], data.body[15 * i + 13], data.body[15 * i + 14]], 3 * i);
-  const traceGeometry = new THREE.BufferGeometry();
-  traceGeometry.setAttribute("position", new THREE.BufferAttribute(tracePositions, 3));
-  world.add(new THREE.Line(traceGeometry, new THREE.LineBasicMaterial({ color: COLORS.trace })));
-  const orbit = new OrbitControls(camera, renderer.domElement);
-  orbit.target.set(0.15, 0.3, 0.1);
-
+  const first = row(0);
+  const lastRow = row(n - 1);
+  const tip = (i) => [data.body[15 * i + 12], data.body[15 * i + 13], data.body[15 * i + 14]];
+  let now = first;  // the arm at the time shown
+  let traced = 1;  // the samples of the path drawn so far
+  const orbit = orbitControls(camera, canvas, () => draw());
   let t = data.times[0];
   const end = data.times[n - 1];
   function clockText(time) {
@@ -119,23 +86,38 @@ export function createReplay(root, data) {
     const span = data.times[hi] - data.times[lo];
     const f = span > 0 ? (t - data.times[lo]) / span : 0;
     const a = row(lo), b = row(hi);
-    arm.set(a.map((p, j) => p.map((v, k) => v + f * (b[j][k] - v))));
-    traceGeometry.setDrawRange(0, lo + 1);
+    now = a.map((p, j) => p.map((v, k) => v + f * (b[j][k] - v)));
+    traced = lo + 1;
     if (document.activeElement !== slider) slider.value = String(Math.round((1000 * (t - data.times[0])) / (duration || 1)));
     clock.textContent = clockText(t);
     root.dataset.time = String(t);
     draw();
   }
   let size = [0, 0];
+  let draws = 0;
   function draw() {
     const width = box.clientWidth || 640, height = box.clientHeight || 420;
     if (width !== size[0] || height !== size[1]) {
       size = [width, height];
-      renderer.setSize(width, height, true);
-      camera.aspect = width / height;
-      camera.updateProjectionMatrix();
+      camera.setSize(width, height);
+      canvas.style.width = `${width}px`;
+      canvas.style.height = `${height}px`;
     }
-    renderer.render(world, camera);
+    const { ctx } = scaleCanvas(canvas, size);
+    ctx.fillStyle = "white";
+    ctx.fillRect(0, 0, width, height);
+    painter.clear();
+    paintFloor(painter, reach);
+    obstacles.forEach((p, i) => {
+      if (data.rho0) painter.sphere(p, data.rho0, obstacleColor(i), { fill: 0.13, equator: false });
+      painter.ball(p, 0.028, obstacleColor(i));
+    });
+    paintArm(painter, first, COLORS.goalArmCss);
+    paintArm(painter, lastRow, COLORS.goalArmCss);
+    if (traced > 1) painter.polyline(null, { color: COLORS.traceCss, width: 2.5, count: traced, at: tip });
+    paintArm(painter, now, COLORS.startCss);
+    painter.paint(ctx);
+    draws += 1;
   }
   slider.addEventListener("input", () => setTime(data.times[0] + (Number(slider.value) / 1000) * duration));
   const seconds = data.playSeconds || Math.min(Math.max(duration, 2), 8);  // a replay lasts 2 to 8 s
@@ -154,10 +136,14 @@ export function createReplay(root, data) {
     };
     playing.frame = requestAnimationFrame(tick);
   });
-  orbit.addEventListener("change", () => draw());
-  orbit.update();
-  new ResizeObserver(() => draw()).observe(box);
+  const observer = new ResizeObserver(() => draw());
+  observer.observe(box);
+  const dispose = () => {
+    observer.disconnect();
+    if (playing) cancelAnimationFrame(playing.frame);
+    playing = null;
+  };
   setTime(data.times[0]);
-  root.__scara = { setTime, renderer };
+  root.__scara = { setTime, dispose, camera, canvas, orbit, get draws() { return draws; } };
   return root.__scara;
 }

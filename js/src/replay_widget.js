@@ -6,6 +6,6 @@ const floats = (view) => new Float64Array(view.buffer.slice(view.byteOffset, vie
 export default {
   render({ model, el }) {
     const replay = createReplay(el, { ...model.get("setup"), body: floats(model.get("body")), times: floats(model.get("times")) });
-    return () => replay.renderer.dispose();
+    return () => replay.dispose();
   },
 };

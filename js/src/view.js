@@ -1,11 +1,9 @@
-// The explorer's view: the scene (three.js), the clearance curve (a 2D canvas), the status line,
-// the key and the controls. It holds no maths of the planner: it draws the numbers it is given
+// The explorer's view: the scene (a 2D canvas, flat3d.js), the clearance curve (a 2D canvas), the status
+// line, the key and the controls. It holds no maths of the planner: it draws the numbers it is given
 // (planner.mjs's in the browser, or the kernel's) and reports what the hand changed.
-import * as THREE from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
-import { mergeGeometries } from "three/examples/jsm/utils/BufferGeometryUtils.js";
 import { COLORS, bodyRow, bodyTip, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
-import { ObstacleMeshes } from "./obstacles.js";
+import { Camera, FLOOR, Painter, circlePoints, intersectPlane, orbitControls } from "./flat3d.js";
+import { CONE_LIFT, Obstacles } from "./obstacles.js";
 
 export const VERDICT_TEXT = {
   safe: "Safe arrival",
@@ -59,87 +57,34 @@ function el(tag, attrs = {}, ...children) {
   return node;
 }
 
-/** Whether WebGL here is drawn on the CPU (SwiftShader, llvmpipe, ...), from the renderer's name. */
-function softwareWebGL() {
-  try {
-    const gl = document.createElement("canvas").getContext("webgl");
-    if (!gl) return false;
-    const info = gl.getExtension("WEBGL_debug_renderer_info");
-    const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
-    const lose = gl.getExtension("WEBGL_lose_context");
-    if (lose) lose.loseContext();
-    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
-  } catch (error) {
-    return false;
-  }
+/** The view both scenes open with: up = +z, from (1.25, -1.55, 1.05) looking at the arm's working space. */
+export function defaultCamera() {
+  return Camera.lookingFrom([1.25, -1.55, 1.05], [0.15, 0.3, 0.1]);
 }
 
 /**
- * An arm drawn as four cylinders (column, link 1, link 2, quill) and three joint balls from its five body
- * points, all in one geometry: one draw call an arm, not seven (a software renderer pays for each draw call).
+ * An arm from its five body points (base, O1, O2, O3's column top..., as ``bodyRow`` gives them): four tubes
+ * (column, link 1, link 2, quill) and three joint balls, added to ``painter``.
  */
-export class ArmMesh {
-  constructor(color, { opacity = 1, radius = 0.014 } = {}) {
-    const material = new THREE.MeshLambertMaterial({
-      color, transparent: opacity < 1, opacity, depthWrite: opacity >= 1,
-    });
-    // the parts' shapes, placed by set(): a unit-height cylinder along y, a ball at the origin
-    const cylinder = new THREE.CylinderGeometry(radius, radius, 1, 6);
-    const ball = new THREE.SphereGeometry(radius * 1.5, 8, 5);
-    ball.deleteAttribute("uv");
-    cylinder.deleteAttribute("uv");
-    this.parts = [cylinder, cylinder, cylinder, cylinder, ball, ball, ball];
-    this.geometry = mergeGeometries(this.parts);
-    this.geometry.getAttribute("position").setUsage(THREE.DynamicDrawUsage);
-    this.geometry.getAttribute("normal").setUsage(THREE.DynamicDrawUsage);
-    this.mesh = new THREE.Mesh(this.geometry, material);
-    this.mesh.frustumCulled = false;  // its vertices move: no bounding sphere is kept
-    this.mesh.visible = false;
+export function paintArm(painter, points, color, radius = 0.014, { shadow = true } = {}) {
+  if (shadow) painter.shadow(points, 2.2 * radius);
+  for (let k = 0; k < 4; k++) {
+    const a = points[k], b = points[k + 1];
+    if (Math.hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]) > 1e-9) painter.tube(a, b, radius, color);
   }
+  for (let k = 1; k < 4; k++) painter.ball(points[k], 1.5 * radius, color, { outline: false });
+}
 
-  set(points) {  // points: 5 arrays of 3
-    const up = new THREE.Vector3(0, 1, 0);
-    const matrix = new THREE.Matrix4();
-    const normalMatrix = new THREE.Matrix3();
-    const quaternion = new THREE.Quaternion();
-    const scale = new THREE.Vector3();
-    const v = new THREE.Vector3();
-    const position = this.geometry.getAttribute("position");
-    const normal = this.geometry.getAttribute("normal");
-    let offset = 0;
-    this.parts.forEach((part, k) => {
-      const from = part.getAttribute("position");
-      const fromNormal = part.getAttribute("normal");
-      if (k < 4) {  // segment k, from body point k to k + 1
-        const a = new THREE.Vector3(...points[k]);
-        const d = new THREE.Vector3(...points[k + 1]).sub(a);
-        const length = d.length();
-        if (!(length > 1e-9)) {  // a segment of no length has no cylinder: its part shrinks to a point
-          for (let i = 0; i < from.count; i++) {
-            position.setXYZ(offset + i, a.x, a.y, a.z);
-            normal.setXYZ(offset + i, 0, 0, 1);
-          }
-          offset += from.count;
-          return;
-        }
-        quaternion.setFromUnitVectors(up, d.normalize());
-        matrix.compose(a.addScaledVector(d, 0.5 * length), quaternion, scale.set(1, length, 1));
-      } else {  // joint k - 3, at body point k - 3
-        matrix.makeTranslation(...points[k - 3]);
-      }
-      normalMatrix.getNormalMatrix(matrix);
-      for (let i = 0; i < from.count; i++) {
-        v.fromBufferAttribute(from, i).applyMatrix4(matrix);
-        position.setXYZ(offset + i, v.x, v.y, v.z);
-        v.fromBufferAttribute(fromNormal, i).applyMatrix3(normalMatrix).normalize();
-        normal.setXYZ(offset + i, v.x, v.y, v.z);
-      }
-      offset += from.count;
-    });
-    position.needsUpdate = true;
-    normal.needsUpdate = true;
-    this.mesh.visible = true;
+/** The floor's grid (2.4 m, 12 squares, as the explorer always had it) and the circle of the arm's reach. */
+export function paintFloor(painter, reach) {
+  const grid = [];
+  for (let k = 0; k <= 12; k++) {
+    const v = -1.2 + 0.2 * k;
+    grid.push([v, -1.2, 0], [v, 1.2, 0], [-1.2, v, 0], [1.2, v, 0]);
   }
+  painter.lines(grid, { color: "#d0d0d0", width: 1 });
+  const circle = circlePoints([0, 0, 0], reach, 96);
+  painter.polyline(circle, { color: COLORS.reachCss, width: 1.5, piece: 96, layer: FLOOR, count: 97, at: (i) => circle[i % 96] });
 }
 
 /**
@@ -200,110 +145,68 @@ export function createExplorer(root, options) {
   const controls = el("div", { class: "scara-live-controls" });
   root.append(status, main, hint, key, controls);
 
-  // -- three.js scene ---------------------------------------------------------------------------
-  let renderer;
-  let software = false;
-  // drawing resolution (device pixels per CSS pixel), the same during a drag: a software renderer's frame
-  // costs little more at full resolution than at half once the scene fills few pixels (no translucent
-  // spheres), and a half-resolution canvas costs the compositor its scaling
-  let fullRatio = Math.min(window.devicePixelRatio || 1, 2);
-  try {
-    // a software renderer (SwiftShader, llvmpipe: no GPU) shades every pixel on the CPU: no multisampling
-    // there, and one pixel per CSS pixel, so that a frame costs a few milliseconds rather than tens
-    software = softwareWebGL();
-    if (software) fullRatio = 1;
-    renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: false });
-  } catch (error) {
-    // no WebGL here: the status line, the curve and the controls still work; say what is missing
-    renderer = null;
-    sceneBox.append(el("div", { class: "scara-live-nowebgl" },
-      "This browser cannot draw the 3D scene (no WebGL). The status line, the clearance curve and the number " +
-      "boxes still work; in Jupyter, scara_course.views.widgets.obstacle_explorer() draws the plan as a picture."));
-  }
-  const canvas = renderer ? renderer.domElement : document.createElement("canvas");
-  if (renderer) {
-    renderer.setPixelRatio(fullRatio);
-    root.dataset.renderer = software ? "software" : "gpu";
-    renderer.setClearColor(0xffffff, 1);
-    sceneBox.append(canvas);
-  }
-  const world = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(35, 1.6, 0.05, 20);
-  camera.up.set(0, 0, 1);
-  camera.position.set(1.25, -1.55, 1.05);
-  world.add(new THREE.AmbientLight(0xffffff, 1.6));
-  const sun = new THREE.DirectionalLight(0xffffff, 1.8);
-  sun.position.set(2, -1, 3);
-  world.add(sun);
-  // the floor's grid and the circle of the arm's reach, one set of lines (one draw call)
-  const gridLines = new THREE.GridHelper(2.4, 12, COLORS.grid, COLORS.grid).geometry.rotateX(Math.PI / 2);
-  const circle = Array.from({ length: 97 }, (_, i) => [reach * Math.cos((2 * Math.PI * i) / 96), reach * Math.sin((2 * Math.PI * i) / 96), 0]);
-  const circleLines = new THREE.BufferGeometry();
-  circleLines.setAttribute("position", new THREE.Float32BufferAttribute(circle.slice(0, 96).flatMap((p, i) => [...p, ...circle[i + 1]]), 3));
-  const reachColor = new THREE.Color(COLORS.reach);
-  circleLines.setAttribute("color", new THREE.Float32BufferAttribute(Array.from({ length: 192 }, () => reachColor.toArray()).flat(), 3));
-  world.add(new THREE.LineSegments(mergeGeometries([gridLines, circleLines]), new THREE.LineBasicMaterial({ vertexColors: true })));
-
-  const startArm = new ArmMesh(COLORS.start);
-  // opaque, in the grey a translucent one showed on white (a software renderer pays for blending)
-  const goalArm = new ArmMesh(COLORS.goalArm);
-  const closestArm = new ArmMesh(COLORS.closest, { radius: 0.01 });
-  closestArm.mesh.visible = false;
-  const endArm = new ArmMesh(COLORS.arm, { radius: 0.011 });  // where a plan that stopped short ends
-  endArm.mesh.visible = false;
-  world.add(startArm.mesh, goalArm.mesh, closestArm.mesh, endArm.mesh);
-  startArm.set(setup.startBody);
-  goalArm.set(setup.goalBody);
-  const traceGeometry = new THREE.BufferGeometry();
-  const trace = new THREE.Line(traceGeometry, new THREE.LineBasicMaterial({ color: COLORS.trace, linewidth: 2 }));
-  world.add(trace);
-
-  const obstacles = new ObstacleMeshes();
-  world.add(obstacles.group);
+  // -- the scene: a 2D canvas drawn by flat3d.js's painter ----------------------------------------
+  const canvas = el("canvas", {});
+  sceneBox.append(canvas);
+  root.dataset.renderer = "canvas2d";
+  const camera = defaultCamera();
+  const painter = new Painter(camera);
+  const obstacles = new Obstacles();
   let selected = -1;
+  let draws = 0;  // pictures of the scene drawn (benchmarks count them)
+  let items = 0;  // shapes in the last one
+  let traceRows = 0;  // the path of O3: the rows of the last plan shown
+  let traceBody = null;
+  let closestBody = null;  // the arm at the body's closest approach (five points), or null
+  let endBody = null;  // where a plan that stopped short ends, or null
 
-  function buildObstacles() {
-    obstacles.build(scene.obstacles.length);
-    placeObstacles();
+  /** Draw the scene's picture on its canvas, as it stands. */
+  function drawScene() {
+    const { ctx, width, height } = scaleCanvas(canvas, size);
+    ctx.fillStyle = "white";
+    ctx.fillRect(0, 0, width, height);
+    painter.clear();
+    paintFloor(painter, reach);
+    paintArm(painter, setup.goalBody, COLORS.goalArmCss);
+    paintArm(painter, setup.startBody, COLORS.startCss);
+    if (traceBody && traceRows > 1) {
+      painter.polyline(null, { color: COLORS.traceCss, width: 2.5, count: traceRows, at: (i) => bodyTip(traceBody, i) });
+    }
+    if (closestBody) paintArm(painter, closestBody, COLORS.closestCss, 0.01);
+    if (endBody) paintArm(painter, endBody, COLORS.armCss, 0.011);
+    obstacles.paint(painter, scene.obstacles, scene.settings.rho0, selected);
+    items = painter.paint(ctx);
+    draws += 1;
   }
 
-  function placeObstacles() {
-    obstacles.place(scene.obstacles, scene.settings.rho0, selected);
-  }
-
-  // -- dragging (added before OrbitControls, so that a grab disables the orbit first) ----------
-  const raycaster = new THREE.Raycaster();
-  const pointer = new THREE.Vector2();
+  // -- dragging (added before the orbit's handlers, so that a grab disables the orbit first) ----------
   let drag = null;
 
   function rayFrom(event) {
     const rect = canvas.getBoundingClientRect();
-    pointer.set(((event.clientX - rect.left) / rect.width) * 2 - 1, -((event.clientY - rect.top) / rect.height) * 2 + 1);
-    raycaster.setFromCamera(pointer, camera);
-    return raycaster.ray;
+    return camera.ray(event.clientX - rect.left, event.clientY - rect.top);
   }
 
   function planeFor(mode, p) {
-    if (mode === "xy") return new THREE.Plane(new THREE.Vector3(0, 0, 1), -p[2]);
-    const toCamera = camera.position.clone().sub(new THREE.Vector3(...p));
-    toCamera.z = 0;
-    if (toCamera.lengthSq() < 1e-12) toCamera.set(1, 0, 0);
-    return new THREE.Plane().setFromNormalAndCoplanarPoint(toCamera.normalize(), new THREE.Vector3(...p));
+    if (mode === "xy") return { normal: [0, 0, 1], point: p };
+    const toCamera = [camera.position[0] - p[0], camera.position[1] - p[1], 0];
+    const n = Math.hypot(toCamera[0], toCamera[1]);
+    return { normal: n > 1e-9 ? [toCamera[0] / n, toCamera[1] / n, 0] : [1, 0, 0], point: p };
   }
 
   canvas.addEventListener("pointerdown", (event) => {
-    const ray = rayFrom(event);
-    const hit = raycaster.intersectObjects(obstacles.pickable, false)[0];
+    const rect = canvas.getBoundingClientRect();
+    const hit = obstacles.pick(event.clientX - rect.left, event.clientY - rect.top);
     if (!hit) return;
-    const { index } = hit.object.userData;
-    const mode = event.shiftKey ? "z" : hit.object.userData.mode;
+    const { index } = hit;
+    const mode = event.shiftKey ? "z" : hit.mode;
     const p = scene.obstacles[index];
     const plane = planeFor(mode, p);
-    const at = new THREE.Vector3();
-    if (!ray.intersectPlane(plane, at)) return;
+    const at = intersectPlane(rayFrom(event), plane.normal, plane.point);
+    if (!at) return;
     orbit.enabled = false;
     select(index);
-    drag = { index, mode, plane, offset: new THREE.Vector3(...p).sub(at), pointerId: event.pointerId };
+    drag = { index, mode, plane, offset: [p[0] - at[0], p[1] - at[1], p[2] - at[2]], pointerId: event.pointerId };
     canvas.setPointerCapture(event.pointerId);
     root.focus({ preventScroll: true });
     event.preventDefault();
@@ -318,18 +221,18 @@ export function createExplorer(root, options) {
     const coalesced = event.getCoalescedEvents ? event.getCoalescedEvents() : [];
     const times = coalesced.length ? coalesced.map((e) => e.timeStamp) : [event.timeStamp];
     const since = Math.min(event.timeStamp, ...times);
-    const at = new THREE.Vector3();
-    if (!rayFrom(event).intersectPlane(drag.plane, at)) return;
-    at.add(drag.offset);
+    const hit = intersectPlane(rayFrom(event), drag.plane.normal, drag.plane.point);
+    if (!hit) return;
+    const at = hit.map((v, k) => v + drag.offset[k]);
     const p = scene.obstacles[drag.index].slice();
     if (drag.mode === "xy") {
-      const r = Math.hypot(at.x, at.y);
+      const r = Math.hypot(at[0], at[1]);
       const limit = 1.2 * reach;
       const k = r > limit ? limit / r : 1;
-      p[0] = at.x * k;
-      p[1] = at.y * k;
+      p[0] = at[0] * k;
+      p[1] = at[1] * k;
     } else {
-      p[2] = Math.min(Math.max(at.z, 0), zMax);
+      p[2] = Math.min(Math.max(at[2], 0), zMax);
     }
     moveObstacle(drag.index, p, since, "drag", times);
   });
@@ -342,11 +245,7 @@ export function createExplorer(root, options) {
   canvas.addEventListener("pointerup", endDrag);
   canvas.addEventListener("pointercancel", endDrag);
 
-  const orbit = new OrbitControls(camera, canvas);
-  orbit.target.set(0.15, 0.3, 0.1);
-  orbit.enableDamping = false;
-  orbit.addEventListener("change", () => requestRender());
-  orbit.update();
+  const orbit = orbitControls(camera, canvas, () => requestRender());
 
   root.addEventListener("keydown", (event) => {
     if (event.target.closest && event.target.closest("input, select, button")) return;
@@ -371,14 +270,12 @@ export function createExplorer(root, options) {
 
   function select(index) {
     selected = index;
-    placeObstacles();
     obstacleRows.forEach((row, i) => row.classList.toggle("scara-live-selected", i === index));
     requestRender();
   }
 
   function moveObstacle(index, p, timeStamp, kind, times = null) {
     scene.obstacles[index] = p;
-    placeObstacles();
     syncObstacleInputs();
     requestRender();
     options.onChange(structuredClone(scene), timeStamp, kind, times);
@@ -429,7 +326,6 @@ export function createExplorer(root, options) {
   addButton.addEventListener("click", (event) => {
     const angle = -0.5 * Math.PI + 0.9 * scene.obstacles.length;
     scene.obstacles.push([0.75 * reach * Math.cos(angle), 0.75 * reach * Math.sin(angle), 0.5 * setup.arm.d1]);
-    buildObstacles();
     buildObstacleRows();
     buildKey();  // one entry per obstacle
     requestRender();
@@ -439,7 +335,6 @@ export function createExplorer(root, options) {
     if (!scene.obstacles.length) return;
     scene.obstacles.pop();
     if (selected >= scene.obstacles.length) selected = -1;
-    buildObstacles();
     buildObstacleRows();
     buildKey();  // one entry per obstacle
     requestRender();
@@ -495,7 +390,6 @@ export function createExplorer(root, options) {
 
   function setSetting(k, value, timeStamp) {
     scene.settings[k] = value;
-    if (k === "rho0") placeObstacles();
     requestRender();
     options.onChange(structuredClone(scene), timeStamp, "control");
   }
@@ -653,16 +547,12 @@ export function createExplorer(root, options) {
 
   // Draw the scene as it stands, and log it. Drawn inside an animation frame (``inAnimationFrame``), the
   // picture goes to the screen with that frame; drawn between frames (a plan's numbers, as soon as they
-  // come), with the next one, while the renderer draws it meanwhile (with software WebGL, on the CPU) and
-  // that frame has only to pass it on.
+  // come), with the next one, which has only to pass it on (a 2D canvas is rasterised into the bitmap the
+  // compositor takes).
   function draw(t0, t1, inAnimationFrame) {
     dirty = false;
     resize();
-    obstacles.face(camera);
-    if (renderer) {
-      renderer.render(world, camera);
-      if (!inAnimationFrame) renderer.getContext().flush();  // start drawing now, not at the frame
-    }
+    drawScene();
     const t2 = performance.now();
     if (drawnRequest !== null) {
       // start: when the work for this picture began (its frame's start, or the plan's when it was planned
@@ -670,8 +560,8 @@ export function createExplorer(root, options) {
       const start = inAnimationFrame || drawnStart === null ? t0 : drawnStart;
       const entry = { request: drawnRequest, t: t2, source: drawnSource, start, plan: t1 - t0, render: t2 - t1, timings: drawnTimings, inFrame: inAnimationFrame };
       frames.push(entry);
-      // "committed": the start of the first frame after the one that takes this picture to the compositor
-      // (with software WebGL, reads it back from the GPU process), an upper bound of when it is on the
+      // "committed": the start of the first frame after the one that takes this picture to the compositor,
+      // an upper bound of when it is on the
       // screen: the next frame's start when drawn in a frame, the one after when drawn between frames
       const mark = () => { entry.next = performance.now(); };
       requestAnimationFrame(inAnimationFrame ? mark : () => requestAnimationFrame(mark));
@@ -693,9 +583,9 @@ export function createExplorer(root, options) {
     const [width, height] = sizeOf(sceneBox, [640, 480]);
     if (width !== size[0] || height !== size[1]) {
       size = [width, height];
-      if (renderer) renderer.setSize(width, height, true);
-      camera.aspect = width / height;
-      camera.updateProjectionMatrix();
+      camera.setSize(width, height);
+      canvas.style.width = `${width}px`;
+      canvas.style.height = `${height}px`;
       drawCurve();
     }
   }
@@ -722,26 +612,10 @@ export function createExplorer(root, options) {
     const t0 = performance.now();
     last = result;
     const n = result.rows;
-    // one buffer, rewritten in place (a new attribute per plan would leave a buffer behind on the GPU each time)
-    let trace = traceGeometry.getAttribute("position");
-    if (!trace || trace.count < n) {
-      trace = new THREE.BufferAttribute(new Float32Array(3 * Math.max(n, setup.maxPoints || 0)), 3);
-      trace.setUsage(THREE.DynamicDrawUsage);
-      traceGeometry.setAttribute("position", trace);
-    }
-    for (let i = 0; i < n; i++) {
-      const tip = bodyTip(result.body, i);
-      trace.array[3 * i] = tip[0];
-      trace.array[3 * i + 1] = tip[1];
-      trace.array[3 * i + 2] = tip[2];
-    }
-    trace.needsUpdate = true;
-    traceGeometry.setDrawRange(0, n);
-    traceGeometry.computeBoundingSphere();
-    if (result.closest) closestArm.set(result.closest.body);
-    else closestArm.mesh.visible = false;
-    if (result.status !== "converged" && n) endArm.set(bodyRow(result.body, n - 1));
-    else endArm.mesh.visible = false;
+    traceBody = result.body;
+    traceRows = n;
+    closestBody = result.closest ? result.closest.body : null;
+    endBody = result.status !== "converged" && n ? bodyRow(result.body, n - 1) : null;
     const t1 = performance.now();
     showStatus(result);
     const t2 = performance.now();
@@ -762,31 +636,31 @@ export function createExplorer(root, options) {
     const rebuild = next.obstacles.length !== scene.obstacles.length;
     scene = structuredClone(next);
     if (rebuild) {
-      buildObstacles();
       buildObstacleRows();
       buildKey();
     } else {
-      placeObstacles();
       syncObstacleInputs();
     }
     syncControls();
     requestRender();
   }
 
-  buildObstacles();
   buildObstacleRows();
   buildKey();
   syncControls();
   requestRender();
   const api = { show, setScene, frames, requestRender, get last() { return last; }, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
-    renderer, camera, world, obstacleScreen };
+    camera, canvas, drawScene, obstacleScreen, dispose: () => observer.disconnect(),
+    /** the scene's pictures drawn so far, and the shapes in the last one */
+    get draws() { return draws; }, get items() { return items; } };
   root.__scara = api;
 
-  /** Where obstacle i is on the screen (client pixels): for tests and benchmarks that drag it. */
+  /** Where obstacle i's ball ("ball") or height cone ("handle") is on the screen (client pixels): for tests and benchmarks that drag it. */
   function obstacleScreen(i, which = "ball") {
-    const v = obstacles.handles[i][which].position.clone().project(camera);
+    const p = scene.obstacles[i];
+    const q = camera.project(which === "ball" ? p : [p[0], p[1], p[2] + CONE_LIFT]);
     const rect = canvas.getBoundingClientRect();
-    return { x: rect.left + ((v.x + 1) / 2) * rect.width, y: rect.top + ((1 - v.y) / 2) * rect.height };
+    return { x: rect.left + q.x, y: rect.top + q.y };
   }
   return api;
 }

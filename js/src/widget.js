@@ -77,7 +77,7 @@ export default {
       clearTimeout(confirmTimer);
       model.off("change:result", onResult);
       model.off("change:scene", onScene);
-      if (explorer.renderer) explorer.renderer.dispose();
+      explorer.dispose();
     };
   },
 };
