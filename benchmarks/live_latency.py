@@ -1,6 +1,7 @@
 """What a student sees: from a pointer (or key) event to the frame that shows the new path.
 
-In headless Debian Chromium (Playwright with ``executable_path``, WebGL by SwiftShader), two ways:
+In headless Debian Chromium (Playwright with ``executable_path``; no GPU here: the scene is a 2D canvas,
+rasterised by Skia on the CPU), two ways:
 
 * **voila**: the live explorer served by Voilà (the README's explorer install, ``.[lab,fast]``): during
   a drag the browser plans each move with ``planner.mjs``; on release the kernel (numba) plans the scene
@@ -18,20 +19,19 @@ delivered with others, each one's: every move delivered is an input, whose answe
 event it came with or a later one) with the request it made,
 and each picture with the request it shows and who planned it. The browser plans a move as soon as it
 arrives (``pointerrawupdate``, a key press) and draws its picture at once, between two frames; the next
-frame takes that picture to the compositor (with software WebGL the scene's canvas is desynchronized and
-sends its pictures in its own frames). An input's latency is the time from its event to
+frame takes that picture to the compositor. An input's latency is the time from its event to
 the first picture showing its request or a later one, three ways:
 
-* **render**: when ``renderer.render()`` returned for that picture (the path is on the canvas: drawn
+* **render** ("drawn"): when the scene's picture was drawn on its canvas (the path is on the canvas: drawn
   between frames, or in a frame's animation callback);
 * **committed**: the start of the first animation frame after the one that took the picture to the
   compositor (the frame after next when it was drawn between frames, the next one when it was drawn in a
-  frame): by then that frame has been committed (with software WebGL, read back from the GPU process).
+  frame): by then that frame has been committed.
   A proxy: Chromium presents that frame later still (below); for a canvas that sends its own frames,
   only the page's frames (the status line, the curve).
 * **presented**, Chromium's own: the benchmark records a trace (CDP ``Tracing``) and takes the
   presentation time of the frame that carried the picture (the first committed main frame that ended
-  after render() returned; its ``PipelineReporter`` slice ends when the frame was presented). This is
+  after the picture was drawn; its ``PipelineReporter`` slice ends when the frame was presented). This is
   the figure a student sees. Beside it, Chromium's ``EventLatency`` of each input event, matched to the
   page's inputs by the event's creation time (the page's ``event.timeStamp``): its TotalLatency ends at
   the presentation of the frame that the event's own handling asked for. A drag's moves get none:
@@ -50,11 +50,14 @@ the first picture showing its request or a later one, three ways:
   whose presentation is printed beside it.
 
 ``--only floor`` measures, the same way, a page that answers each move or key press with one pixel of a
-WebGL canvas of the scene's size (``--attrs`` its context's attributes, e.g. ``'{"desynchronized": true}'``):
-what remains of the latency when planning and drawing cost nothing.
+canvas of the scene's size (``--floor-canvas``: a WebGL one, a 2D one, or a whole scene-like 2D picture
+each move; ``--attrs`` the context's attributes, e.g. ``'{"desynchronized": true}'``): what remains of the
+latency when planning and drawing cost nothing. (On this machine WebGL is SwiftShader, which draws each
+picture in software and has the page's thread read it back: its one pixel is presented later than a
+whole 2D picture, the reason the explorer draws on a 2D canvas.)
 
 It also prints where an update's milliseconds went (planning, clearance, the curve's numbers, the
-scene, the status line, the curve's drawing, three.js's render call, and what of it ran inside a frame),
+scene, the status line, the curve's drawing, the scene's drawing, and what of it ran inside a frame),
 and for voila the time from the release to the kernel's frame and from the last key press to it (keys rest
 300 ms before the kernel plans). Updates per second are the pictures drawn during the drag over its
 duration, beside the moves the driver delivered per second (a picture answers every move it can), and an
@@ -115,10 +118,11 @@ LATENCY_JS = """(since) => { const a = document.querySelector('.scara-live').__s
           frames: frames.map(f => ({request: f.request, t: f.t, start: f.start, source: f.source, plan: f.plan,
                                     render: f.render, next: f.next, inFrame: f.inFrame, timings: f.timings}))}; }"""
 
-#: The floor: a page with the explorer's logging and a WebGL canvas of the scene's size (692 x 458 CSS
-#: pixels at this viewport), whose answer to each pointer move or key press is one pixel of a new colour
-#: (a scissored clear), drawn at once as the explorer draws a plan's picture: what is left of the latency
-#: when planning and drawing cost nothing. ``?attrs=`` the context's attributes as JSON.
+#: The floor: a page with the explorer's logging and a canvas of the scene's size (692 x 458 CSS pixels at
+#: this viewport), whose answer to each pointer move or key press is one pixel of a new colour (WebGL: a
+#: scissored clear; ``?ctx=2d``: a 2D canvas's fillRect; ``&full=1``: a whole scene-like 2D picture),
+#: drawn at once as the explorer draws a plan's picture: what is left of the latency when planning and
+#: drawing cost nothing. ``?attrs=`` the context's attributes as JSON.
 FLOOR_PAGE = """<!doctype html><html lang="en"><head><meta charset="utf-8"><title>floor</title></head>
 <body style="margin:16px"><div class="scara-live" tabindex="0" style="outline:none">
 <div class="scara-live-status">one pixel a move</div>
@@ -163,6 +167,31 @@ if (worker) {
   worker.onmessage = ({data}) => log(data.id, started.get(data.id), data.at - performance.timeOrigin);
   draw = (id, start) => { started.set(id, start); worker.postMessage({id}); };
   ownSink = true;
+} else if (query.get('ctx') === '2d') {
+  const c2 = canvas.getContext('2d', attrs);
+  c2.fillStyle = '#fff'; c2.fillRect(0, 0, 692, 458);
+  const full = query.get('full');
+  draw = (id, start) => {
+    if (full) {  // a scene-like picture: cleared, a 300-point polyline, 8 translucent circles, 20 thick lines
+      c2.fillStyle = '#fff'; c2.fillRect(0, 0, 692, 458);
+      c2.strokeStyle = '#36c'; c2.lineWidth = 2; c2.beginPath();
+      for (let i = 0; i < 300; i++) c2.lineTo(50 + i * 2, 200 + 80 * Math.sin(i / 30 + id / 10));
+      c2.stroke();
+      for (let k = 0; k < 8; k++) {
+        c2.beginPath(); c2.arc(100 + 60 * k, 150 + (id % 20), 40, 0, 6.283);
+        c2.fillStyle = 'rgba(200,60,60,0.25)'; c2.fill(); c2.stroke();
+      }
+      c2.lineCap = 'round'; c2.lineWidth = 10; c2.strokeStyle = '#555';
+      for (let k = 0; k < 20; k++) {
+        c2.beginPath(); c2.moveTo(300, 300);
+        c2.lineTo(300 + 100 * Math.cos(k + id / 9), 300 + 60 * Math.sin(k)); c2.stroke();
+      }
+    } else {
+      c2.fillStyle = `rgb(${(id % 7) * 36},128,128)`; c2.fillRect(id % 600, 200, 1, 1);
+    }
+    log(id, start, performance.now());
+  };
+  ownSink = !!(c2.getContextAttributes && c2.getContextAttributes().desynchronized);
 } else {
   eval(PIXEL.replace('let gl;', ''));
   var gl = canvas.getContext('webgl2', {antialias: false, ...attrs});
@@ -192,13 +221,21 @@ status.dataset.status = 'converged';
 </script></body></html>
 """
 
+#: The scene's picture drawn 21 times, each waited for (its pixels read): the median, ms. (A front end
+#: drawn by three.js, ``--bundle`` of an older one: render() and a one-pixel readPixels.)
 DRAW_JS = """() => { const a = document.querySelector('.scara-live').__scara, r = a.renderer;
-  if (!r || !a.world) return null;
-  const gl = r.getContext(), pixel = new Uint8Array(4), times = [];
+  let draw;
+  if (a.drawScene) {
+    const ctx = a.canvas.getContext('2d');
+    draw = () => { a.drawScene(); ctx.getImageData(0, 0, 1, 1); };
+  } else if (r && a.world) {
+    const gl = r.getContext(), pixel = new Uint8Array(4);
+    draw = () => { r.render(a.world, a.camera); gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel); };
+  } else return null;
+  const times = [];
   for (let i = 0; i < 21; i++) {
     const t0 = performance.now();
-    r.render(a.world, a.camera);
-    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel);
+    draw();
     times.push(performance.now() - t0);
   }
   return times.sort((x, y) => x - y)[10]; }"""
@@ -328,7 +365,7 @@ class Trace:
         self.sequences = sorted(self.presented)
 
     def presentation(self, drawn, own_sink=False):
-        """When the picture that render() returned at ``drawn`` (page ms) was presented: the first
+        """When the picture drawn at ``drawn`` (page ms) was presented: the first
         committed main frame that ended after it carries it (drawn between frames: the next one; in a
         frame's animation callback: that one), presented with its frame, or the first presented after.
 
@@ -465,8 +502,8 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
     since = await page.evaluate(count)
     at = await page.evaluate("() => document.querySelector('.scara-live').__scara.obstacleScreen(1)")
     renders = (
-        "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
-        " return r ? r.info.render.frame : 0; }"
+        "() => { const a = document.querySelector('.scara-live').__scara;"
+        " return a.renderer ? a.renderer.info.render.frame : a.draws || 0; }"
     )
     rendered = await page.evaluate(renders)
     await drag(page, cdp, at, moves, interval, paced)
@@ -487,21 +524,17 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
         "drawn_by": sorted({i["source"] for i in moved if i["source"]}),
         "paced": paced,
         "updates_per_s": len(during) / span,
-        # three.js's render() calls from the grab to the release: the pictures that show a plan, and those
-        # that show only the obstacle moved since (drawn in a frame, before the plan of that move)
+        # the scene's pictures drawn from the grab to the release: those that show a plan, and those that
+        # show only the obstacle moved since (drawn in a frame, before the plan of that move)
         "renders": rendered,
         "pictures_with_a_plan": len([f for f in dragged["frames"] if f["t"] >= start]),
         "inputs_per_s": (len(moved) - 1) / span,
         "breakdown": breakdown(dragged["frames"], "browser"),
         "pictures": dragged["frames"],  # each picture's timings (--json)
     }
-    # what the last picture cost the renderer: three.js's count of draw calls and triangles
-    out["scene"] = await page.evaluate(
-        "() => { const r = document.querySelector('.scara-live').__scara.renderer;"
-        " return r ? {calls: r.info.render.calls, triangles: r.info.render.triangles} : null; }"
-    )
-    # what SwiftShader takes to draw the scene's picture: render() and a one-pixel readPixels, which waits
-    # for the picture (the page's frames wait so for each picture when software WebGL is read back)
+    # the shapes in the last picture (the painter's draw list)
+    out["scene"] = await page.evaluate("() => document.querySelector('.scara-live').__scara.items || null")
+    # what the scene's picture costs: drawScene() and a one-pixel getImageData, which waits for its pixels
     out["draw_ms"] = await page.evaluate(DRAW_JS)
     if release and release[-1]["kernel"] is not None:
         out["release_to_kernel_frame_ms"] = release[-1]["kernel"]
@@ -571,8 +604,14 @@ async def run(args):
             if args.only == "floor":
                 page = await browser.new_page(viewport={"width": 1280, "height": 1100})
                 (tmp / "floor.html").write_text(FLOOR_PAGE, encoding="utf-8")
-                results["floor"] = {"load_before": load(), "attrs": args.attrs, "worker": args.worker}
+                results["floor"] = {
+                    "load_before": load(),
+                    "attrs": args.attrs,
+                    "worker": args.worker,
+                    "canvas": args.floor_canvas,
+                }
                 query = "?attrs=" + urllib.parse.quote(args.attrs) + ("&worker=1" if args.worker else "")
+                query += {"webgl": "", "2d": "&ctx=2d", "2d-scene": "&ctx=2d&full=1"}[args.floor_canvas]
                 await page.goto((tmp / "floor.html").as_uri() + query)
                 measured = await measure(page, args.moves, args.interval, paced, not args.no_trace, *tracing("floor"))
                 results["floor"].update(measured, load_after=load())
@@ -628,9 +667,15 @@ def main(argv=None):
     parser.add_argument(
         "--only",
         choices=("voila", "static", "floor"),
-        help="one of the two runs; floor: a page that answers each input with one pixel of a WebGL canvas",
+        help="one of the two runs; floor: a page that answers each input with one pixel of a canvas",
     )
-    parser.add_argument("--attrs", default="{}", help="floor: the WebGL context's attributes, as JSON")
+    parser.add_argument("--attrs", default="{}", help="floor: the canvas context's attributes, as JSON")
+    parser.add_argument(
+        "--floor-canvas",
+        choices=("webgl", "2d", "2d-scene"),
+        default="webgl",
+        help="floor: one WebGL pixel a move, one 2D-canvas pixel, or a whole scene-like 2D picture",
+    )
     parser.add_argument(
         "--worker", action="store_true", help="floor: the pixel drawn by a worker (an OffscreenCanvas, blob URL)"
     )
@@ -656,8 +701,8 @@ def main(argv=None):
     print(
         f"{args.moves} moves ({'one every' if args.driver == 'paced' else 'each awaited, then'} {args.interval} ms"
         f"{f', after {args.warm} drags there and back' if args.warm else ''})"
-        f" and {args.moves} key presses; Chromium headless, SwiftShader; input event -> the picture showing its"
-        " path (render() returned)"
+        f" and {args.moves} key presses; Chromium headless, no GPU; input event -> the picture showing its"
+        " path (drawn on its canvas)"
     )
     for name in ("voila", "static", "floor"):
         if name not in results:
@@ -718,15 +763,16 @@ def main(argv=None):
                 )
             )
         print(
-            f"{'':>9}three.js render() calls during the drag: {d['renders']}, {d['pictures_with_a_plan']} of them"
+            f"{'':>9}scene pictures drawn during the drag: {d['renders']}, {d['pictures_with_a_plan']} of them"
             " showing a new plan"
         )
         if r.get("draw_ms") is not None:
             print(
-                f"{'':>9}the scene's picture drawn and read back (render() + readPixels): median {r['draw_ms']:.1f} ms"
+                f"{'':>9}the scene's picture drawn (drawScene() + a one-pixel getImageData): median"
+                f" {r['draw_ms']:.1f} ms"
             )
         if r.get("scene"):
-            print(f"{'':>9}the scene: {r['scene']['calls']} draw calls, {r['scene']['triangles']} triangles")
+            print(f"{'':>9}the scene: {r['scene']} shapes")
         if "release_to_kernel_frame_ms" in r:
             print(
                 f"{'':>9}kernel confirms: release -> kernel's frame {r['release_to_kernel_frame_ms']:.0f} ms (kernel's"

@@ -138,7 +138,7 @@ def test_bundles_are_built_from_js_sources():
     """``node build.mjs --check``: esbuild (from js/package-lock.json) builds each bundle in memory, equal bytes.
 
     The bundles are committed (pip needs no Node); this keeps them honest. ``npm ci`` installs the
-    locked three.js and esbuild when ``js/node_modules`` is missing (a few seconds, from the npm registry).
+    locked esbuild when ``js/node_modules`` is missing (a few seconds, from the npm registry).
     """
     node, npm = shutil.which("node"), shutil.which("npm")
     if node is None or npm is None:
@@ -159,7 +159,7 @@ browser = pytest.mark.browser
 def chromium():
     from browsing import CHROMIUM, CHROMIUM_ARGS, sync_playwright
 
-    with sync_playwright() as pw:  # WebGL by SwiftShader, Chromium's software renderer (CHROMIUM_ARGS)
+    with sync_playwright() as pw:  # no GPU: the scene's 2D canvas is rasterised on the CPU (CHROMIUM_ARGS)
         context = pw.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
         try:
             yield context

@@ -4,7 +4,7 @@ The bundle is a classic script defining the global ``scaraCourse`` = ``{explorer
 loads it with ``<script src>`` (from ``file://`` too, where module scripts are refused) and it mounts
 the page's static explorers and replays. anywidget wants an ES module with the widget as its default
 export and nothing fetched at run time: the same text with one line appended is that module (the
-script's top-level ``var`` is module-scoped there), so three.js ships once.
+script's top-level ``var`` is module-scoped there), so the front end ships once.
 """
 
 from __future__ import annotations

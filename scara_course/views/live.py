@@ -1,8 +1,8 @@
 """The live explorer: the browser draws and handles the pointer, the kernel plans and sends numbers.
 
 ``live_explorer()`` returns a :class:`LiveExplorer`, an `anywidget <https://anywidget.dev>`_
-widget. Its front end (``static/scara-course.js``, three.js bundled with esbuild from ``js/``)
-draws the arm, the obstacles with their :math:`\\rho_0` spheres, the path of :math:`O_3` and
+widget. Its front end (``static/scara-course.js``, bundled with esbuild from ``js/``) draws, on a
+2D canvas in perspective, the arm, the obstacles with their :math:`\\rho_0` spheres, the path of :math:`O_3` and
 the body's clearance along the path; an obstacle is dragged in the scene itself (on the
 horizontal plane at its height; Shift-drag or its handle for the height; arrow keys and
 PageUp/PageDown move the selected one), and the sliders and number boxes beside the scene set
@@ -26,7 +26,7 @@ Everything a test or a notebook asserts is on this side: :attr:`LiveExplorer.pla
 line shows. Setting :attr:`LiveExplorer.obstacles` or :meth:`LiveExplorer.set` replans at once,
 as a drag does.
 
-Where the front end cannot load (an old notebook server without anywidget's extension, say), the
+Where the front end cannot load (a notebook server without anywidget's extension, say), the
 matplotlib explorer :func:`scara_course.views.widgets.obstacle_explorer` draws the same plan as a picture.
 """
 

@@ -1,7 +1,7 @@
 """A motion replayed in the browser from its numbers: the arm, the path of O3, a time slider.
 
 ``replay(plan)`` or ``replay(path, times=...)`` returns a :class:`Replay`, an anywidget whose front
-end (``static/scara-course.js``, three.js) interpolates the arm's body points between samples, so the
+end (``static/scara-course.js``, a 2D canvas in perspective) interpolates the arm's body points between samples, so the
 motion is smooth and full size at any frame rate; the kernel sends only numbers (the body points of
 at most ``max_points`` rows and their times, float64 bytes). On the course's website the same
 front end plays the numbers saved in the page (the same file), with no kernel.
