@@ -553,6 +553,8 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
         "inputs": len(pressed),
         "committed": summary(i["committed"] for i in pressed),
         "drawn_by": sorted({i["source"] for i in pressed if i["source"]}),
+        "pictures": keys["frames"],  # each picture's timings (--json)
+        "latencies": [i["latency"] for i in pressed],
     }
     if pressed and pressed[-1]["kernel"] is not None:
         out["last_key_to_kernel_frame_ms"] = pressed[-1]["kernel"]

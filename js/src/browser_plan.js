@@ -131,3 +131,28 @@ export class FramePlanner {
     }
   }
 }
+
+/**
+ * Run a drag's code while the page is idle, before the hand's first drag: ``rounds`` plans resumed from
+ * ``previous`` (the page's first plan) with one obstacle nudged a few millimetres, as a drag moves it,
+ * each with its clearance and curve, and ``each()`` after each (the explorer draws its scene there). V8
+ * compiles a function for speed only once it has run often: without this, the first drag runs that code
+ * slow and compiles it meanwhile on the same few cores (on the benchmark's machine the first drag's
+ * plans took two to three times as long as a second drag's). The numbers are thrown away; ``previous``
+ * is not changed (replan() copies its rows). Stops as soon as ``busy()`` (the hand is on the scene).
+ */
+export function warmUp(setup, scene, previous, { busy = () => false, each = null, rounds = 12 } = {}) {
+  const m = scene.obstacles.length;
+  if (!m || !previous) return;
+  let k = 0;
+  const step = () => {
+    if (k >= rounds || busy()) return;
+    const i = k % m, j = 1 + Math.floor(k / m);
+    const obstacles = scene.obstacles.map((p, b) => (b === i ? [p[0] - 0.003 * j, p[1] + 0.001 * j, p[2]] : p));
+    planInBrowser(setup, { ...scene, obstacles }, previous);
+    if (each) each();
+    k += 1;
+    setTimeout(step, 0);
+  };
+  setTimeout(step, 0);
+}

@@ -3,7 +3,7 @@
 // <div class="scara-live-static"> or <div class="scara-replay-static"> holding its numbers as JSON,
 // and runs them in the browser: the explorer plans with planner.mjs (no kernel), the replay plays
 // the path's numbers saved when the page was built.
-import { FramePlanner, planInBrowser } from "./browser_plan.js";
+import { FramePlanner, planInBrowser, warmUp } from "./browser_plan.js";
 import { createReplay } from "./replay.js";
 import { InputLog, createExplorer } from "./view.js";
 
@@ -25,6 +25,9 @@ function mountExplorer(box) {
   const first = planInBrowser(setup, scene);
   if (first.result) planner.previous = first.result;  // the first drag's plans resume from it
   explorer.show({ ...first, request: 0, source: "browser" });
+  warmUp(setup, scene, first.result, {
+    busy: () => explorer.dragging || planner.pending !== null || planner.queued, each: explorer.drawScene,
+  });
 }
 
 function mountReplay(box) {

@@ -4,7 +4,7 @@
 // CONFIRM_AFTER_MS) the kernel plans the scene and its numbers replace the browser's: the plan
 // LiveExplorer.plan holds, with the random-walk escape only the kernel has. The status line says
 // which planner drew the frame.
-import { FramePlanner, bodyOf, planInBrowser } from "./browser_plan.js";
+import { FramePlanner, bodyOf, planInBrowser, warmUp } from "./browser_plan.js";
 import { Coalescer, InputLog, createExplorer } from "./view.js";
 
 /** Keys and controls: the kernel plans once no change has come for this long (ms). */
@@ -70,6 +70,9 @@ export default {
       setTimeout(() => {
         const numbers = planInBrowser(setup, model.get("scene"));
         if (numbers.result && !planner.previous) planner.previous = numbers.result;  // the first drag resumes from it
+        warmUp(setup, model.get("scene"), numbers.result, {
+          busy: () => explorer.dragging || planner.pending !== null || planner.queued, each: explorer.drawScene,
+        });
       }, 0);
     }, 0);
     return () => {
