@@ -137,8 +137,8 @@ export class FramePlanner {
  * ``previous`` (the page's first plan) with one obstacle nudged a few millimetres, as a drag moves it,
  * each with its clearance and curve, and ``each()`` after each (the explorer draws its scene there). V8
  * compiles a function for speed only once it has run often: without this, the first drag runs that code
- * slow and compiles it meanwhile on the same few cores (on the benchmark's machine the first drag's
- * plans took two to three times as long as a second drag's). The numbers are thrown away; ``previous``
+ * slow and compiles it meanwhile on the same few cores (in benchmarks/live_latency.py on a shared machine,
+ * a first drag's plans took 1.4 to 2.5 times as long as a second drag's). The numbers are thrown away; ``previous``
  * is not changed (replan() copies its rows). Stops as soon as ``busy()`` (the hand is on the scene).
  */
 export function warmUp(setup, scene, previous, { busy = () => false, each = null, rounds = 12 } = {}) {

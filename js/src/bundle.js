@@ -1,4 +1,4 @@
-// The one bundle that ships (scara_course/views/static/scara-course.js), so that three.js ships once.
+// The one bundle that ships (scara_course/views/static/scara-course.js), so that the front end ships once.
 // It is a classic script (a page opened from file:// may not load ES modules): on a page it mounts the
 // site's static explorers and replays (site.js); the widgets' anywidget modules are this same text with
 // one line appended, `export default scaraCourse.explorer` (or `.replay`), made in Python

@@ -69,7 +69,6 @@ const STYLE = `
 .scara-live-scene canvas { display: block; }
 .scara-live-side { flex: 2 1 320px; min-width: 280px; height: 460px; }
 .scara-live-curve { width: 100%; height: 100%; display: block; border: 1px solid #ddd; border-radius: 6px; }
-.scara-live-nowebgl { padding: 16px; color: #5f6368; }
 .scara-live-hint { font-size: 13px; color: #555; margin: 4px 2px; }
 .scara-live-key { display: flex; flex-wrap: wrap; gap: 4px 16px; font-size: 13px; margin: 6px 2px; }
 .scara-live-key-entry { display: inline-flex; align-items: center; gap: 6px; }

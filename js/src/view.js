@@ -63,8 +63,8 @@ export function defaultCamera() {
 }
 
 /**
- * An arm from its five body points (base, O1, O2, O3's column top..., as ``bodyRow`` gives them): four tubes
- * (column, link 1, link 2, quill) and three joint balls, added to ``painter``.
+ * An arm from its five body points (base, column top, O2, quill top, O3, as ``bodyRow`` gives them): four
+ * tubes (column, link 1, link 2, quill), three joint balls and its shadow on the floor, added to ``painter``.
  */
 export function paintArm(painter, points, color, radius = 0.014, { shadow = true } = {}) {
   if (shadow) painter.shadow(points, 2.2 * radius);
@@ -148,7 +148,6 @@ export function createExplorer(root, options) {
   // -- the scene: a 2D canvas drawn by flat3d.js's painter ----------------------------------------
   const canvas = el("canvas", {});
   sceneBox.append(canvas);
-  root.dataset.renderer = "canvas2d";
   const camera = defaultCamera();
   const painter = new Painter(camera);
   const obstacles = new Obstacles();
