@@ -122,6 +122,9 @@ export const OVERLAY = 2;
  * front (the painter's algorithm: a shape's depth is that of its centre, so that two long shapes that
  * cross may be drawn in the wrong order; the arm's joints, drawn as balls, hide where its links meet).
  */
+/** The colour of the arms' shadows on the floor. */
+export const SHADOW = "rgba(60, 64, 67, 0.13)";
+
 export class Painter {
   constructor(camera) {
     this.camera = camera;
@@ -225,7 +228,7 @@ export class Painter {
       ctx.beginPath();
       projected.forEach((q, i) => (i ? ctx.lineTo(q.x, q.y) : ctx.moveTo(q.x, q.y)));
       ctx.lineJoin = "round";
-      stroke(ctx, "rgba(60, 64, 67, 0.13)", w, null, "round");
+      stroke(ctx, SHADOW, w, null, "round");
     }, FLOOR);
   }
 

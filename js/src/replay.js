@@ -2,7 +2,7 @@
 // slider and a play button. The body points are interpolated between samples, so the motion is
 // smooth at any frame rate; nothing is computed but that.
 import { COLORS, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
-import { Painter, orbitControls } from "./flat3d.js";
+import { Painter, SHADOW, orbitControls } from "./flat3d.js";
 import { defaultCamera, paintArm, paintFloor } from "./view.js";
 
 /**
@@ -51,6 +51,7 @@ export function createReplay(root, data) {
   };
   key.append(entry(COLORS.startCss, "the arm now"), entry(COLORS.goalArmCss, "where it starts and ends (pale)"),
     entry(COLORS.traceCss, "path of O3 so far"), entry(COLORS.reachCss, "reach of the arm (circle)"),
+    entry(SHADOW.replace("0.13", "0.3"), "the arms' shadows on the floor"),
     ...(data.obstacles || []).map((_, i) => entry(obstacleColor(i), `b${i + 1} and its ρ0 sphere`)));
   root.append(title, box, bar, key);
 

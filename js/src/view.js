@@ -2,7 +2,7 @@
 // line, the key and the controls. It holds no maths of the planner: it draws the numbers it is given
 // (planner.mjs's in the browser, or the kernel's) and reports what the hand changed.
 import { COLORS, bodyRow, bodyTip, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
-import { Camera, FLOOR, Painter, circlePoints, intersectPlane, orbitControls } from "./flat3d.js";
+import { Camera, FLOOR, Painter, SHADOW, circlePoints, intersectPlane, orbitControls } from "./flat3d.js";
 import { CONE_LIFT, Obstacles } from "./obstacles.js";
 
 export const VERDICT_TEXT = {
@@ -408,6 +408,7 @@ export function createExplorer(root, options) {
       entry(COLORS.thresholdCss, `clearance threshold ${fmt(threshold)} m (dashed)`),
       entry(COLORS.rho0Css, "ρ0 (dotted)"),
       entry(COLORS.reachCss, "reach of the arm (circle)"),
+      entry(SHADOW.replace("0.13", "0.3"), "the arms' shadows on the floor"),
       entry("#ffd54a", "selected obstacle glows"),
     );
   }
