@@ -43,7 +43,8 @@ CHROMIUM_ARGS = [
     "--disable-component-update",
     "--disable-sync",
     "--disable-dev-shm-usage",
-    # WebGL (the live explorer's three.js scene) without a GPU: Chromium's software renderer
+    # WebGL without a GPU, by Chromium's software renderer: the latency benchmark's WebGL floor and the older
+    # three.js front ends it measures (--bundle); the explorer itself draws on a 2D canvas
     "--enable-unsafe-swiftshader",
     "--use-angle=swiftshader",
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
