@@ -7,8 +7,11 @@ these tests hold the parts of the step that a whole class would take minutes to 
 from __future__ import annotations
 
 import copy
+import json
+import os
 import pathlib
 import re
+import sys
 
 import nbformat
 from installed import require
@@ -130,3 +133,110 @@ def test_the_grading_process_plans_in_pure_python():
 
     here = sc.seed_obstacles().plan(alpha=1e-3, backend="python")
     assert record["stdout"].split() == [str(here.iterations), here.path.tobytes().hex()]
+
+
+def _isolation_notebooks():
+    """Two submissions graded one after the other: the first changes numpy and a module's state, the second looks."""
+    setup = cell("setup", "a9-setup", "import os\nimport sys\n\nimport numpy as np")
+    first = new_notebook(
+        cells=[
+            setup,
+            cell(
+                "test",
+                "a9-q1-tests",
+                "np.linalg.norm = lambda *args, **kwargs: 42.0\nsys.modules['json'].left_behind = True\n"
+                "assert np.linalg.norm([3.0, 4.0]) == 42.0\nprint(os.getpid(), os.getppid(), os.getpgid(0))",
+            ),
+        ]
+    )
+    second = new_notebook(
+        cells=[
+            setup,
+            cell(
+                "test",
+                "a9-q1-tests",
+                "assert np.linalg.norm([3.0, 4.0]) == 5.0\nassert not hasattr(sys.modules['json'], 'left_behind')\n"
+                "print(os.getpid(), os.getppid(), os.getpgid(0))",
+            ),
+        ]
+    )
+    return first, second
+
+
+def test_a_forked_grading_process_sees_nothing_a_previous_one_changed():
+    """Two grading processes forked from one zygote (:mod:`._forkserver`): the second sees a genuine
+    ``numpy.linalg.norm`` and no state the first left, and each has its own process group."""
+    from scara_course.course.grading import _forkserver
+
+    first, second = _isolation_notebooks()
+    seen = []
+    for nb in (first, second):
+        outcome = _runner.run(_runner.build_job(nb, nb, timeout=30, max_output=1000), extra_env=ENV)
+        record = outcome.tests["a9-q1-tests"]
+        assert outcome.stopped is None and record["error"] is None, record["error"]
+        seen.append([int(n) for n in record["stdout"].split()])
+    (a_pid, a_parent, a_group), (b_pid, b_parent, b_group) = seen
+    zygotes = {server.process.pid for server in _forkserver._SERVERS.values()}
+    assert a_parent == b_parent and a_parent in zygotes  # both forked from this process's zygote
+    assert a_pid != b_pid and (a_group, b_group) == (a_pid, b_pid)  # each its own process group
+
+
+def test_without_fork_the_grading_process_is_a_new_python_with_the_same_results():
+    first, second = _isolation_notebooks()
+    for nb in (first, second):
+        outcome = _runner.run(_runner.build_job(nb, nb, timeout=30, max_output=1000), extra_env=ENV, fork=False)
+        record = outcome.tests["a9-q1-tests"]
+        assert outcome.stopped is None and record["error"] is None, record["error"]
+        pid, parent, group = (int(n) for n in record["stdout"].split())
+        assert parent == os.getpid() and group == pid
+
+
+def test_a_forked_grading_process_that_outlives_its_budget_is_stopped_with_what_it_finished():
+    """A test cell that swallows the cell time limit (``except BaseException``) is stopped at the process's
+    budget (the start-up allowance plus the cells' limits: its process group killed); the cell before keeps
+    its result."""
+    source = new_notebook(
+        cells=[
+            cell("test", "a9-q1-tests", "print('done')"),
+            cell(
+                "test",
+                "a9-q2-tests",
+                "while True:\n    try:\n        while True:\n            pass\n    except BaseException:\n        pass",
+            ),
+        ]
+    )
+    job = _runner.build_job(source, source, timeout=0.25, max_output=1000)
+    outcome = _runner.run(job, extra_env=ENV, startup_timeout=1)
+    assert outcome.stopped == "the grading process ran longer than 1.5 s and was stopped", outcome.stopped
+    assert outcome.tests["a9-q1-tests"]["stdout"] == "done\n"
+    assert "a9-q2-tests" not in outcome.tests
+
+
+def test_the_grading_zygote_ends_with_the_process_that_started_it_and_takes_its_children(tmp_path):
+    """The zygote's standard input is a pipe from the grading run: closed (the run ended or was killed), the
+    zygote kills the grading process it forked, still spinning, and exits."""
+    import threading
+    import time
+
+    from scara_course.course.grading import _forkserver
+
+    env = dict(os.environ, **ENV)
+    server = _forkserver.ForkServer(sys.executable, env)
+    job = {"cells": [{"kind": "test", "id": "a9-q1-tests", "source": "while True:\n    pass"}]}
+    (tmp_path / "job.json").write_text(json.dumps(dict(job, timeout=60, max_output=1000)))
+    args, codes = [str(tmp_path / "job.json"), str(tmp_path / "results.jsonl")], []
+    with open(os.devnull, "wb") as sink:
+
+        def grade():
+            codes.append(
+                server.run(args, cwd=str(tmp_path), env=env, stdout=sink.fileno(), stderr=sink.fileno(), timeout=60)
+            )
+
+        worker = threading.Thread(target=grade)
+        worker.start()
+        time.sleep(0.5)  # the child spins in its cell
+        started = time.monotonic()
+        server.close()
+        worker.join(timeout=20)
+    assert codes == [-9] and time.monotonic() - started < 15  # SIGKILL, long before the cell's 60 s
+    assert server.process.returncode == 0

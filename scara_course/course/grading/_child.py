@@ -97,7 +97,7 @@ def _run(code_or_source, namespace: dict, filename: str, timeout: float, limit: 
 
 
 def main(job_path: str, results_path: str) -> None:
-    from scara_course.course.grading import _policy, _runtime  # after the limits: importing numpy counts
+    from scara_course.course.grading import _policy, _runtime  # imported by `prepare`, after the limits
 
     with open(job_path, encoding="utf-8") as handle:
         job = json.load(handle)
@@ -206,7 +206,12 @@ def main(job_path: str, results_path: str) -> None:
     results.close()
 
 
-if __name__ == "__main__":
+def prepare() -> None:
+    """What a grading process does before its job: its limits, numba hidden, then its imports.
+
+    Run first in a plain grading process (``python -m ...``), and once in the zygote that forks them
+    (:mod:`._forkserver`), whose children inherit all three.
+    """
     # The library plans in pure Python here: the same path bit for bit as the compiled kernel
     # (tests/test_fast.py), 0.02 s for a test cell's plan of 3,500 steps, where importing numba and
     # loading its cached kernel costs 1.3 s of every grading process that plans. backend="auto" then
@@ -218,4 +223,9 @@ if __name__ == "__main__":
             resource.setrlimit(getattr(resource, limit_name), (value, value))
         except (ValueError, OSError, AttributeError):
             pass
+    from scara_course.course.grading import _policy, _runtime  # noqa: F401  (after the limits: importing numpy counts)
+
+
+if __name__ == "__main__":
+    prepare()
     main(sys.argv[1], sys.argv[2])

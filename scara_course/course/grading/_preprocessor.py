@@ -10,7 +10,7 @@ from nbformat.v4 import new_output
 from nbgrader.coursedir import CourseDirectory
 from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from nbgrader.utils import is_grade, is_solution
-from traitlets import Integer, Unicode
+from traitlets import Bool, Integer, Unicode
 
 from scara_course.course.grading import _runner
 
@@ -56,6 +56,11 @@ class GradeInFreshProcess(NbGraderPreprocessor):
     startup_timeout = Integer(60, help="seconds allowed, beyond the cells' own, to start the process").tag(config=True)
     max_output = Integer(200_000, help="characters of a cell's printed output kept").tag(config=True)
     python = Unicode(sys.executable, help="the Python that runs the grading process").tag(config=True)
+    fork = Bool(
+        True,
+        help="fork each grading process from a zygote that imported the library once (per autograde run); "
+        "False: a new python process each",
+    ).tag(config=True)
 
     def preprocess(self, nb, resources):
         coursedir = CourseDirectory(config=self.config)
@@ -63,7 +68,13 @@ class GradeInFreshProcess(NbGraderPreprocessor):
         path = os.path.join(coursedir.format_path(coursedir.source_directory, ".", assignment), f"{notebook}.ipynb")
         source = nbformat.read(path, as_version=4)
         job = _runner.build_job(source, nb, timeout=self.timeout, max_output=self.max_output)
-        outcome = _runner.run(job, python=self.python, course_root=coursedir.root, startup_timeout=self.startup_timeout)
+        outcome = _runner.run(
+            job,
+            python=self.python,
+            course_root=coursedir.root,
+            startup_timeout=self.startup_timeout,
+            fork=self.fork,
+        )
         self.log.info("Graded %s/%s in a fresh process in %.1f s", assignment, notebook, outcome.seconds)
         refused = {}
         for grade_id, record in outcome.answers.items():

@@ -10,6 +10,7 @@ import sys
 import tempfile
 from dataclasses import dataclass, field
 
+from scara_course.course.grading import _forkserver
 from scara_course.course.grading._secret import SECRET_VARIABLE, read_secret
 from scara_course.errors import GradingSecretError
 
@@ -78,8 +79,14 @@ def run(
     course_root=None,
     startup_timeout: float = 60,
     extra_env: dict | None = None,
+    fork: bool = True,
 ) -> Outcome:
-    """Run the job in a new process and read its results (cells it never finished are missing)."""
+    """Run the job in a new process and read its results (cells it never finished are missing).
+
+    The process is forked from this process's grading zygote (:mod:`._forkserver`) when ``fork`` and
+    there can be one, else a plain ``python -m scara_course.course.grading._child``: the same job, the
+    same results.
+    """
     import time
 
     env = {k: v for k, v in os.environ.items() if k != SECRET_VARIABLE}
@@ -95,28 +102,54 @@ def run(
             json.dump(job, handle)
         budget = startup_timeout + job["timeout"] * max(1, len(job["cells"]))
         start = time.perf_counter()
-        process = subprocess.Popen(
-            [python, "-m", "scara_course.course.grading._child", job_path, results_path],
-            cwd=folder,
-            env=env,
-            stdin=subprocess.DEVNULL,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.PIPE,
-            text=True,
-        )
-        try:
-            _, stderr = process.communicate(timeout=budget)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            _, stderr = process.communicate()
+        server = _forkserver.server_for(python, env) if fork else None
+        returncode, stderr = _forked(server, [job_path, results_path], folder, env, budget) if server else (None, None)
+        if stderr is None:  # no zygote, or it could not take the job: a plain process
+            if os.path.exists(results_path):
+                os.unlink(results_path)
+            returncode, stderr = _plain(python, [job_path, results_path], folder, env, budget)
+        if returncode is None:
             outcome.stopped = f"the grading process ran longer than {budget:g} s and was stopped"
         outcome.seconds = time.perf_counter() - start
-        if process.returncode and outcome.stopped is None:
+        if returncode and outcome.stopped is None:
             tail = stderr.strip().splitlines()[-3:]
-            outcome.stopped = f"the grading process ended with code {process.returncode}: " + " | ".join(tail)
+            outcome.stopped = f"the grading process ended with code {returncode}: " + " | ".join(tail)
         if os.path.exists(results_path):
             with open(results_path, encoding="utf-8") as handle:
                 for line in handle:
                     record = json.loads(line)
                     (outcome.tests if record["kind"] == "test" else outcome.answers)[record["id"]] = record
     return outcome
+
+
+def _plain(python: str, args: list, folder: str, env: dict, budget: float) -> tuple[int | None, str]:
+    """(exit code or None when stopped after ``budget`` s, standard error) of a new ``python`` process."""
+    process = subprocess.Popen(
+        [python, "-m", "scara_course.course.grading._child", *args],
+        cwd=folder,
+        env=env,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,  # a process group of its own, as a forked one has
+    )
+    try:
+        _, stderr = process.communicate(timeout=budget)
+    except subprocess.TimeoutExpired:
+        _forkserver._kill(process.pid)  # the group: the process and anything it started
+        _, stderr = process.communicate()
+        return None, stderr
+    return process.returncode, stderr
+
+
+def _forked(server, args: list, folder: str, env: dict, budget: float) -> tuple[int | None, str | None]:
+    """The same from the zygote; (None, None) when it could not take the job (nothing ran)."""
+    out_path, err_path = os.path.join(folder, "stdout.txt"), os.path.join(folder, "stderr.txt")
+    with open(out_path, "wb") as out, open(err_path, "wb") as err:
+        try:
+            returncode = server.run(args, cwd=folder, env=env, stdout=out.fileno(), stderr=err.fileno(), timeout=budget)
+        except OSError:
+            return None, None
+    with open(err_path, encoding="utf-8", errors="replace") as handle:
+        return returncode, handle.read()
