@@ -141,6 +141,25 @@ def _warm_numba() -> None:
         numba.njit(lambda x: x + 1)(1)
 
 
+def _warm_tracebacks() -> None:
+    """Format one traceback as a kernel does (IPython's ``Context`` mode), of an error raised here, not in a cell.
+
+    A kernel's first traceback cost 0.28 CPU-s, 0.25 of them filling caches that depend only on the
+    imported modules: ``inspect.getmodule``'s map of every module's file (about a thousand modules with
+    numba loaded, each path resolved), and the highlighter's set-up. Filled here once, every forked kernel
+    finds them, and its first traceback costs 0.03 CPU-s; what a traceback says is read from the frames.
+    (Nearly every graded submission's kernel prints one: an unsolved work cell raises NotImplementedError.)
+    """
+    try:
+        from IPython.core.ultratb import AutoFormattedTB
+    except ImportError:
+        return
+    try:
+        exec(compile("raise ValueError('the zygote warms its traceback formatter')", "<zygote>", "exec"), {})
+    except ValueError:
+        AutoFormattedTB(mode="Context").structured_traceback(*sys.exc_info())
+
+
 def _kill(pid: int) -> None:
     try:
         os.killpg(pid, signal.SIGKILL)
@@ -159,6 +178,7 @@ def main(path: str) -> None:
         except ImportError:
             pass
     _warm_numba()
+    _warm_tracebacks()
     baseline = _sensitive(os.environ)
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path + ".new")
