@@ -26,6 +26,7 @@ import sys
 
 import nbformat
 from installed import require
+from warm_commands import warm_programs
 
 require("nbgrader")
 
@@ -95,6 +96,15 @@ def test_the_guide_followed_as_written_reaches_grades_csv(tmp_path):
     exchange = tmp_path / "exchange"
     base = {k: v for k, v in os.environ.items() if not k.startswith(("JUPYTER_", "SCARA_COURSE_"))}
     base.update(PATH=str(pathlib.Path(sys.executable).parent) + os.pathsep + base.get("PATH", ""), PYTHONUNBUFFERED="1")
+    instructor = tmp_path / "instructor"
+    instructor.mkdir()
+    # each `nbgrader ...` forked from a process that has imported nbgrader (tests/warm_commands.py): the
+    # command line as written, read by bash, in its folder and environment; 2 CPU-s of imports once, not 13 times
+    with warm_programs(dict(base, HOME=str(instructor))) as base:
+        _follow_the_guide(commands, course, exchange, base, instructor, tmp_path)
+
+
+def _follow_the_guide(commands, course, exchange, base, instructor, tmp_path):
     printed = []
 
     def run(step: str, cwd: pathlib.Path, home: pathlib.Path, **fill: str) -> str:
@@ -113,8 +123,6 @@ def test_the_guide_followed_as_written_reaches_grades_csv(tmp_path):
         printed.append((command, done.stdout + done.stderr))
         return done.stdout + done.stderr
 
-    instructor = tmp_path / "instructor"
-    instructor.mkdir()
     config = commands["config"].replace("/srv/nbgrader/exchange", str(exchange))
     run("secret", course, instructor)
     run("generate", course, instructor)

@@ -180,6 +180,12 @@ def main(path: str) -> None:
     _warm_numba()
     _warm_tracebacks()
     baseline = _sensitive(os.environ)
+    serve(path, lambda request: _sensitive(request["env"]) == baseline, _kernel)
+
+
+def serve(path: str, accepts, become) -> None:
+    """Listen on ``path``; for each client whose request ``accepts(request)`` holds, fork a child that runs
+    ``become(request, fds)`` (it never returns); answer the others "cold". Shared with tests/warm_commands.py."""
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path + ".new")
     listener.listen(64)
@@ -220,8 +226,7 @@ def main(path: str) -> None:
                 try:
                     conn.settimeout(10)
                     request, fds = _request(conn)
-                    warm = len(fds) == 3 and request.get("executable") == sys.executable
-                    warm = warm and _sensitive(request["env"]) == baseline
+                    warm = len(fds) == 3 and request.get("executable") == sys.executable and accepts(request)
                     if not warm:
                         conn.sendall(b"cold\n")
                         conn.close()
@@ -238,7 +243,7 @@ def main(path: str) -> None:
                         conn.close()
                         os.close(wake_r)
                         os.close(wake_w)
-                        _kernel(request, fds)
+                        become(request, fds)
                     conn.settimeout(None)
                     conn.sendall(f"pid {pid}\n".encode())
                     kernels[pid] = conn
