@@ -45,7 +45,11 @@ def _same(env: dict) -> dict:
 @contextlib.contextmanager
 def warm_programs(env: dict, names=("nbgrader",)):
     """``env`` with a folder first on its ``PATH`` where each of ``names`` runs in a fork of a zygote
-    started with that environment (a command run with it, its home folder aside, is served warm)."""
+    started with that environment (a command run with it, its home folder aside, is served warm).
+    ``SCARA_COURSE_TEST_COLD_COMMANDS=1``: ``env`` as it is (every command started the ordinary way)."""
+    if sys.platform == "win32" or os.environ.get("SCARA_COURSE_TEST_COLD_COMMANDS"):
+        yield env
+        return
     folder = pathlib.Path(tempfile.mkdtemp(prefix="scara-warm-commands-"))
     path = str(folder / "socket")
     bin_dir = folder / "bin"
