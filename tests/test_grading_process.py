@@ -240,3 +240,22 @@ def test_the_grading_zygote_ends_with_the_process_that_started_it_and_takes_its_
         worker.join(timeout=20)
     assert codes == [-9] and time.monotonic() - started < 15  # SIGKILL, long before the cell's 60 s
     assert server.process.returncode == 0
+
+
+def test_a_cell_is_stopped_by_its_cpu_time_limit_when_it_spins_and_by_the_clock_when_it_waits():
+    """``cpu_timeout`` stops a spinning cell after that much CPU time, however busy the machine; a cell that
+    waits uses none, and the clock's ``timeout`` stops it; the next cell runs either way."""
+    source = new_notebook(
+        cells=[
+            cell("test", "a9-q1-tests", "while True:\n    pass"),
+            cell("test", "a9-q2-tests", "import time\n\ntime.sleep(30)"),
+            cell("test", "a9-q3-tests", "print('still graded')"),
+        ]
+    )
+    job = _runner.build_job(source, source, timeout=1, max_output=1000, cpu_timeout=0.3)
+    outcome = _runner.run(job, extra_env=ENV)
+    spin, wait, last = (outcome.tests[f"a9-q{k}-tests"] for k in (1, 2, 3))
+    assert spin["error"]["evalue"] == "the cell used more than 0.3 s of CPU time and was stopped", spin["error"]
+    assert 0.3 <= spin["cpu_seconds"] < 0.9  # stopped at its limit, not at the clock's second
+    assert wait["error"]["evalue"] == "the cell ran longer than 1 s and was stopped", wait["error"]
+    assert wait["cpu_seconds"] < 0.3 and last["stdout"] == "still graded\n" and last["error"] is None

@@ -36,7 +36,7 @@ import nbformat
 import pytest
 from graded_course import (
     COURSE,
-    GRADING_CELL_TIMEOUT,
+    GRADING_CELL_CPU_TIMEOUT,
     IDS,
     STUDENTS,
     grade_id,
@@ -55,7 +55,7 @@ BROKEN_MESSAGES = {
     "a1-q2-tests-report-arm": "NameError",
     "a2-q1-tests-course": "check_attractive_force",
     "a2-q2-tests-course": "OutputLimitError",
-    "a3-q1-tests-scales": f"CellTimeoutError: the cell ran longer than {GRADING_CELL_TIMEOUT} s",
+    "a3-q1-tests-scales": f"CellTimeoutError: the cell used more than {GRADING_CELL_CPU_TIMEOUT} s of CPU time",
     "a3-q2-tests-course": "my planner is not finished",
 }
 BROKEN_GRADED = (

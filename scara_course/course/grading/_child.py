@@ -28,6 +28,10 @@ class CellTimeout(BaseException):
     """A cell ran longer than the time limit (a BaseException: the checks' `except Exception` lets it through)."""
 
 
+class CellCPUTimeout(CellTimeout):
+    """A cell used more CPU time than its limit (``cpu_timeout``), however busy the machine."""
+
+
 class _Capped(io.StringIO):
     def __init__(self, limit: int):
         super().__init__()
@@ -51,6 +55,10 @@ def _on_alarm(signum, frame):
     raise CellTimeout
 
 
+def _on_cpu_alarm(signum, frame):
+    raise CellCPUTimeout
+
+
 def _error(exc: BaseException, skip_files: tuple) -> dict:
     frames = [f for f in traceback.extract_tb(exc.__traceback__) if f.filename not in skip_files]
     lines = traceback.format_list(frames)
@@ -63,13 +71,24 @@ def _error(exc: BaseException, skip_files: tuple) -> dict:
     }
 
 
-def _run(code_or_source, namespace: dict, filename: str, timeout: float, limit: int, last_value: bool = False):
-    """Run one cell with its output captured and a time limit: (stdout, stderr, error or None, result)."""
+def _run(
+    code_or_source,
+    namespace: dict,
+    filename: str,
+    timeout: float,
+    limit: int,
+    last_value: bool = False,
+    cpu_timeout: float = 0,
+):
+    """Run one cell with its output captured and a time limit (and a CPU-time limit, when ``cpu_timeout``):
+    (stdout, stderr, error or None, result)."""
     out, err = _Capped(limit), _Capped(limit)
     result, error = None, None
     old_out, old_err = sys.stdout, sys.stderr
     sys.stdout, sys.stderr = out, err
     signal.setitimer(signal.ITIMER_REAL, timeout)
+    if cpu_timeout:
+        signal.setitimer(signal.ITIMER_PROF, cpu_timeout)  # this process's CPU time, user and system
     try:
         if isinstance(code_or_source, str):
             tree = ast.parse(MAGIC.sub("", code_or_source), filename=filename)
@@ -82,6 +101,12 @@ def _run(code_or_source, namespace: dict, filename: str, timeout: float, limit: 
                 result = None if value is None else repr(value)
         else:
             exec(code_or_source, namespace)
+    except CellCPUTimeout:
+        error = {
+            "ename": "CellTimeoutError",
+            "evalue": f"the cell used more than {cpu_timeout:g} s of CPU time and was stopped",
+            "traceback": [f"CellTimeoutError: the cell used more than {cpu_timeout:g} s of CPU time and was stopped"],
+        }
     except CellTimeout:
         error = {
             "ename": "CellTimeoutError",
@@ -92,6 +117,7 @@ def _run(code_or_source, namespace: dict, filename: str, timeout: float, limit: 
         error = _error(exc, (__file__,))
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.setitimer(signal.ITIMER_PROF, 0)
         sys.stdout, sys.stderr = old_out, old_err
     return out.text(), err.text(), error, result
 
@@ -102,14 +128,17 @@ def main(job_path: str, results_path: str) -> None:
     with open(job_path, encoding="utf-8") as handle:
         job = json.load(handle)
     timeout, limit = float(job["timeout"]), int(job["max_output"])
+    cpu = {"cpu_timeout": float(job.get("cpu_timeout") or 0)}
     signal.signal(signal.SIGALRM, _on_alarm)
+    signal.signal(signal.SIGPROF, _on_cpu_alarm)
     results = open(results_path, "a", encoding="utf-8")
 
-    clock = [time.perf_counter()]
+    clock = [time.perf_counter(), time.process_time()]
 
     def emit(record: dict) -> None:
-        now = time.perf_counter()
-        record["seconds"], clock[0] = round(now - clock[0], 3), now
+        now, cpu_now = time.perf_counter(), time.process_time()
+        record["seconds"], record["cpu_seconds"] = round(now - clock[0], 3), round(cpu_now - clock[1], 3)
+        clock[:] = now, cpu_now
         results.write(json.dumps(record) + "\n")
         results.flush()
 
@@ -142,7 +171,7 @@ def main(job_path: str, results_path: str) -> None:
     for cell in job["cells"]:
         kind, cell_id = cell["kind"], cell["id"]
         if kind == "setup":
-            out, err, error, _ = _run(cell["source"], namespace, f"<setup {cell_id}>", timeout, limit)
+            out, err, error, _ = _run(cell["source"], namespace, f"<setup {cell_id}>", timeout, limit, **cpu)
             if error is not None:
                 setup_failed = setup_failed or (
                     f"the notebook's setup cell {cell_id} failed: {error['ename']}: {error['evalue']}"
@@ -176,7 +205,7 @@ def main(job_path: str, results_path: str) -> None:
             linecache.cache[filename] = (len(cell["source"]), None, cell["source"].splitlines(True), filename)
             code = _policy.rewrite(cell["source"], cell_id, guard.site(cell_id, allow), context)
             before = len(guard.refused)
-            out, err, error, _ = _run(code, namespace, filename, timeout, limit)
+            out, err, error, _ = _run(code, namespace, filename, timeout, limit, **cpu)
             record.update(error=error, stdout=out, stderr=err)
             record["refusals"] = guard.refused[before:]
             emit(record)
@@ -189,7 +218,7 @@ def main(job_path: str, results_path: str) -> None:
                 error = {"ename": "GradingSetupError", "evalue": setup_failed, "traceback": [setup_failed]}
             else:
                 out, err, error, result = _run(
-                    cell["source"], namespace, f"<test {cell_id}>", timeout, limit, last_value=True
+                    cell["source"], namespace, f"<test {cell_id}>", timeout, limit, last_value=True, **cpu
                 )
             refused = guard.refused[before:]
             emit(

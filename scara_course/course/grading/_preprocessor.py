@@ -10,7 +10,7 @@ from nbformat.v4 import new_output
 from nbgrader.coursedir import CourseDirectory
 from nbgrader.preprocessors import Execute, NbGraderPreprocessor
 from nbgrader.utils import is_grade, is_solution
-from traitlets import Bool, Integer, Unicode
+from traitlets import Bool, Float, Integer, Unicode
 
 from scara_course.course.grading import _runner
 
@@ -53,6 +53,11 @@ class GradeInFreshProcess(NbGraderPreprocessor):
     """
 
     timeout = Integer(30, help="seconds a cell may run in the grading process").tag(config=True)
+    cpu_timeout = Float(
+        0,
+        help="CPU seconds a cell may use in the grading process, however busy the machine (0: no such limit; "
+        "``timeout`` applies either way)",
+    ).tag(config=True)
     startup_timeout = Integer(60, help="seconds allowed, beyond the cells' own, to start the process").tag(config=True)
     max_output = Integer(200_000, help="characters of a cell's printed output kept").tag(config=True)
     python = Unicode(sys.executable, help="the Python that runs the grading process").tag(config=True)
@@ -67,7 +72,9 @@ class GradeInFreshProcess(NbGraderPreprocessor):
         assignment, notebook = resources["nbgrader"]["assignment"], resources["nbgrader"]["notebook"]
         path = os.path.join(coursedir.format_path(coursedir.source_directory, ".", assignment), f"{notebook}.ipynb")
         source = nbformat.read(path, as_version=4)
-        job = _runner.build_job(source, nb, timeout=self.timeout, max_output=self.max_output)
+        job = _runner.build_job(
+            source, nb, timeout=self.timeout, max_output=self.max_output, cpu_timeout=self.cpu_timeout
+        )
         outcome = _runner.run(
             job,
             python=self.python,

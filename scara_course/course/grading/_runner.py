@@ -28,7 +28,7 @@ def question_of(grade_id: str) -> str | None:
     return match["question"] if match else None
 
 
-def build_job(source, submitted, *, timeout: float, max_output: int) -> dict:
+def build_job(source, submitted, *, timeout: float, max_output: int, cpu_timeout: float = 0) -> dict:
     """The cells the grading process runs, in the source notebook's order.
 
     Setup cells (locked code cells that are neither answers nor tests) and test cells come from
@@ -59,7 +59,7 @@ def build_job(source, submitted, *, timeout: float, max_output: int) -> dict:
             cells.append({"kind": "test", "id": grade_id, "source": cell.source})
         elif meta.get("locked"):
             cells.append({"kind": "setup", "id": grade_id, "source": cell.source})
-    return {"cells": cells, "timeout": timeout, "max_output": max_output}
+    return {"cells": cells, "timeout": timeout, "max_output": max_output, "cpu_timeout": cpu_timeout}
 
 
 @dataclass
