@@ -77,6 +77,7 @@ def _run(
     filename: str,
     timeout: float,
     limit: int,
+    *,
     last_value: bool = False,
     cpu_timeout: float = 0,
 ):
