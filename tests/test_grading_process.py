@@ -192,16 +192,16 @@ def test_without_fork_the_grading_process_is_a_new_python_with_the_same_results(
 
 
 def test_a_forked_grading_process_that_outlives_its_budget_is_stopped_with_what_it_finished():
-    """A test cell that swallows the cell time limit (``except BaseException``) is stopped at the process's
-    budget (the start-up allowance plus the cells' limits: its process group killed); the cell before keeps
-    its result."""
+    """A test cell that swallows the cell time limit (``except BaseException``, waiting: it costs no CPU) is
+    stopped at the process's budget (the start-up allowance plus the cells' limits: its process group
+    killed); the cell before keeps its result."""
     source = new_notebook(
         cells=[
             cell("test", "a9-q1-tests", "print('done')"),
             cell(
                 "test",
                 "a9-q2-tests",
-                "while True:\n    try:\n        while True:\n            pass\n    except BaseException:\n        pass",
+                "import time\n\nwhile True:\n    try:\n        time.sleep(10)\n    except BaseException:\n        pass",
             ),
         ]
     )
@@ -214,7 +214,7 @@ def test_a_forked_grading_process_that_outlives_its_budget_is_stopped_with_what_
 
 def test_the_grading_zygote_ends_with_the_process_that_started_it_and_takes_its_children(tmp_path):
     """The zygote's standard input is a pipe from the grading run: closed (the run ended or was killed), the
-    zygote kills the grading process it forked, still spinning, and exits."""
+    zygote kills the grading process it forked, still in its cell, and exits."""
     import threading
     import time
 
@@ -222,7 +222,7 @@ def test_the_grading_zygote_ends_with_the_process_that_started_it_and_takes_its_
 
     env = dict(os.environ, **ENV)
     server = _forkserver.ForkServer(sys.executable, env)
-    job = {"cells": [{"kind": "test", "id": "a9-q1-tests", "source": "while True:\n    pass"}]}
+    job = {"cells": [{"kind": "test", "id": "a9-q1-tests", "source": "import time\n\ntime.sleep(60)"}]}
     (tmp_path / "job.json").write_text(json.dumps(dict(job, timeout=60, max_output=1000)))
     args, codes = [str(tmp_path / "job.json"), str(tmp_path / "results.jsonl")], []
     with open(os.devnull, "wb") as sink:
@@ -234,7 +234,7 @@ def test_the_grading_zygote_ends_with_the_process_that_started_it_and_takes_its_
 
         worker = threading.Thread(target=grade)
         worker.start()
-        time.sleep(0.5)  # the child spins in its cell
+        time.sleep(0.5)  # the child waits in its cell
         started = time.monotonic()
         server.close()
         worker.join(timeout=20)
