@@ -24,6 +24,7 @@ import contextlib
 import json
 import os
 import pathlib
+import shutil
 import signal
 import socket
 import struct
@@ -85,6 +86,7 @@ def warm_programs(env: dict, names=("nbgrader",)):
             except Exception:
                 process.kill()
                 process.wait()
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 # --- the zygote
