@@ -141,6 +141,25 @@ def _warm_numba() -> None:
         numba.njit(lambda x: x + 1)(1)
 
 
+def _warm_tracebacks() -> None:
+    """Format one traceback as a kernel does (IPython's ``Context`` mode), of an error raised here, not in a cell.
+
+    A kernel's first traceback cost 0.28 CPU-s, 0.25 of them filling caches that depend only on the
+    imported modules: ``inspect.getmodule``'s map of every module's file (about a thousand modules with
+    numba loaded, each path resolved), and the highlighter's set-up. Filled here once, every forked kernel
+    finds them, and its first traceback costs 0.03 CPU-s; what a traceback says is read from the frames.
+    (Nearly every graded submission's kernel prints one: an unsolved work cell raises NotImplementedError.)
+    """
+    try:
+        from IPython.core.ultratb import AutoFormattedTB
+    except ImportError:
+        return
+    try:
+        exec(compile("raise ValueError('the zygote warms its traceback formatter')", "<zygote>", "exec"), {})
+    except ValueError:
+        AutoFormattedTB(mode="Context").structured_traceback(*sys.exc_info())
+
+
 def _kill(pid: int) -> None:
     try:
         os.killpg(pid, signal.SIGKILL)
@@ -159,7 +178,14 @@ def main(path: str) -> None:
         except ImportError:
             pass
     _warm_numba()
+    _warm_tracebacks()
     baseline = _sensitive(os.environ)
+    serve(path, lambda request: _sensitive(request["env"]) == baseline, _kernel)
+
+
+def serve(path: str, accepts, become) -> None:
+    """Listen on ``path``; for each client whose request ``accepts(request)`` holds, fork a child that runs
+    ``become(request, fds)`` (it never returns); answer the others "cold". Shared with tests/warm_commands.py."""
     listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
     listener.bind(path + ".new")
     listener.listen(64)
@@ -200,8 +226,7 @@ def main(path: str) -> None:
                 try:
                     conn.settimeout(10)
                     request, fds = _request(conn)
-                    warm = len(fds) == 3 and request.get("executable") == sys.executable
-                    warm = warm and _sensitive(request["env"]) == baseline
+                    warm = len(fds) == 3 and request.get("executable") == sys.executable and accepts(request)
                     if not warm:
                         conn.sendall(b"cold\n")
                         conn.close()
@@ -218,7 +243,7 @@ def main(path: str) -> None:
                         conn.close()
                         os.close(wake_r)
                         os.close(wake_w)
-                        _kernel(request, fds)
+                        become(request, fds)
                     conn.settimeout(None)
                     conn.sendall(f"pid {pid}\n".encode())
                     kernels[pid] = conn
