@@ -252,10 +252,13 @@ def test_a_cell_is_stopped_by_its_cpu_time_limit_when_it_spins_and_by_the_clock_
             cell("test", "a9-q3-tests", "print('still graded')"),
         ]
     )
-    job = _runner.build_job(source, source, timeout=1, max_output=1000, cpu_timeout=0.3)
+    # the clock's 3 s leave the spin its 0.3 CPU-s on a machine at load 9 on 2 cores (a fifth of a core each)
+    job = _runner.build_job(source, source, timeout=3, max_output=1000, cpu_timeout=0.3)
     outcome = _runner.run(job, extra_env=ENV)
     spin, wait, last = (outcome.tests[f"a9-q{k}-tests"] for k in (1, 2, 3))
     assert spin["error"]["evalue"] == "the cell used more than 0.3 s of CPU time and was stopped", spin["error"]
-    assert 0.3 <= spin["cpu_seconds"] < 0.9  # stopped at its limit, not at the clock's second
-    assert wait["error"]["evalue"] == "the cell ran longer than 1 s and was stopped", wait["error"]
+    # stopped at about its limit, not at the clock's: the kernel's CPU timer and time.process_time() differ by
+    # a few per cent on a busy machine (0.279 s measured for the timer's 0.3 at load 8)
+    assert 0.2 <= spin["cpu_seconds"] < 0.9
+    assert wait["error"]["evalue"] == "the cell ran longer than 3 s and was stopped", wait["error"]
     assert wait["cpu_seconds"] < 0.3 and last["stdout"] == "still graded\n" and last["error"] is None
