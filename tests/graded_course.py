@@ -110,13 +110,15 @@ PARTIAL = {"a1-q2-answer": OVERFITTED[("01_fk_ik", "a1-q2-tests-inner-edge")]}
 # Seconds a cell may run in the grading process here. The course's 60 s (assignments/nbgrader_config.py)
 # would let the broken student's endless loop (a3-q1) spin a core for a minute of every run; the slowest
 # honest cell here takes 1.3 s of CPU there (a3-q2's hidden test: the student's own loop over the report's
-# 3,480 steps; `cpu_seconds` of the grading process's records, 2026-12-21), so 15 s of the clock leaves it
-# ten times that, which a busy machine's clock needs. The loop spins rather than waits: an answer can import
+# 3,480 steps; `cpu_seconds` of the grading process's records, 2026-12-21), so 30 s of the clock leaves it
+# twenty times that, which a busy machine's clock needs. The loop spins rather than waits: an answer can import
 # nothing that waits (time, threading: the policy refuses them), so a student's runaway answer is a spin,
 # and that is what the grading process must stop. It is stopped by the CPU-time limit (GradeInFreshProcess's
 # `cpu_timeout`), which a busy machine does not stretch: 5 CPU-s, four times the slowest honest cell, where
-# the clock's 15 s cost a core 15 s (tests/test_grading_process.py holds the clock's limit on a cell that waits).
-GRADING_CELL_TIMEOUT = 15
+# the clock alone cost a core its whole limit. The clock's 30 s give the spin its 5 CPU-s first as long as it
+# gets a sixth of a core (a load of 12 on 2 cores); tests/test_grading_process.py holds the clock's limit
+# on a cell that waits.
+GRADING_CELL_TIMEOUT = 30
 GRADING_CELL_CPU_TIMEOUT = 5
 WORK_FILLED = ("a1-q4-work", "a2-q4-work")  # work cells the solved students fill in (sc.seed_obstacles, arm.ik, ...)
 
