@@ -77,13 +77,14 @@ export function planInBrowser(setup, scene, previous = null) {
 /**
  * Plan the newest scene as soon as the page is free, and draw it in the next animation frame.
  *
- * A change (``request(id, scene)``) is planned at once, in a microtask after the event that made it,
- * and its numbers go to ``show`` (the status line, the curve and the scene's buffers) before the frame:
- * the plan runs while the page waits for the screen's next frame, and the frame itself only draws, so
- * that it fits in one refresh interval (a frame that plans and draws misses the next one). Changes that
- * come while a plan waits for its frame leave only the newest scene, planned right after that frame.
- * A change made inside a frame's own input phase (the browser delivers pointer moves there) is planned
- * in that phase, and drawn in the same frame. Give ``beforeFrame`` to createExplorer's options.
+ * A change (``request(id, scene)``) made while no plan waits for its frame is planned at once, in a
+ * microtask after the event that made it, and its numbers go to ``show`` (the status line, the curve and
+ * the scene) before the frame. Changes that come while a plan waits for its frame leave only the newest
+ * scene, which the next animation frame plans and draws itself (``beforeFrame``: give it to
+ * createExplorer's options). That frame is long (the plan, then the page's commit), and it may miss a
+ * refresh; but planning it in a task after the frame instead (as this did before) lost more: the plan then
+ * ran while the compositor's next begin-frame came and went, and the picture waited one or two refreshes
+ * more (benchmarks/live_latency.py and a Chromium trace; the README's latency section).
  */
 export class FramePlanner {
   constructor(setup, show) {
@@ -104,10 +105,6 @@ export class FramePlanner {
       if (numbers.result) this.previous = numbers.result;
       this.show({ ...numbers, request: id, source: "browser", started });
     };
-    // after a frame: a task (a MessageChannel's message runs as soon as the frame's task has ended)
-    const channel = typeof MessageChannel === "function" ? new MessageChannel() : null;
-    if (channel) channel.port1.onmessage = this.run;
-    this.afterFrame = channel ? () => channel.port2.postMessage(0) : () => setTimeout(this.run, 0);
     this.beforeFrame = () => this.frame();
   }
 
@@ -119,16 +116,10 @@ export class FramePlanner {
   }
 
   frame() {
-    const drew = this.waiting;  // this frame draws the plan shown since the last one
-    this.waiting = false;
+    this.waiting = false;  // this frame draws the plan shown since the last one
     if (!this.pending || this.queued) return;
-    if (drew) {
-      this.queued = true;
-      this.afterFrame();
-    } else {
-      this.run();  // nothing planned it before this frame: plan it here, and this frame draws it
-      this.waiting = false;
-    }
+    this.run();  // the newest scene: planned here, and this frame draws it
+    this.waiting = false;
   }
 }
 

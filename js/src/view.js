@@ -98,8 +98,8 @@ export function paintFloor(painter, reach) {
  *     timeStamp is that of the earliest input event the change answers, ``times`` (a drag's) those of every
  *     move the browser delivered as this one event (its coalesced events)
  *   beforeFrame(): called at the start of each animation frame, before the scene is drawn: a planner that
- *     calls show() there has its path in that very frame (FramePlanner plans before the frame, and there
- *     only when nothing did)
+ *     calls show() there has its path in that very frame (FramePlanner plans there the newest change
+ *     that came while its last plan waited for a frame)
  *   escape: false where no planner here can walk out of a local minimum (the checkbox is disabled)
  *   confirms: true where the kernel replans what the browser planned (the status line says so)
  * Each result given to show() says who planned it in ``result.source`` ("browser" or "kernel"): the
