@@ -921,13 +921,7 @@ export function nearestRows(path, obstacles, arm) {
   // buffer kept between calls: a drag asks for one per move, and fresh ones would keep the collector busy)
   if (reachBuffer.length < count) reachBuffer = new Float64Array(Math.max(count, 2 * reachBuffer.length));
   const reach = reachBuffer;
-  reach[0] = 0.0;
-  const r1 = a1 + a2;
-  for (let r = 1; r < count; r++) {
-    const i = 3 * r;
-    reach[r] = reach[r - 1] + r1 * Math.abs(path[i] - path[i - 3]) + a2 * Math.abs(path[i + 1] - path[i - 2])
-      + Math.abs(path[i + 2] - path[i - 1]);
-  }
+  fillReach(path, count, a1 + a2, a2, reach);
   // the first pass: every 64th row and the last, all obstacles at each (one body per row)
   const coarse = [];
   for (let r = 0; r < last; r += COARSE) coarse.push(r);
@@ -941,47 +935,78 @@ export function nearestRows(path, obstacles, arm) {
   let measured = coarse.length;
   // then each obstacle on its own: its stretches that may hold a row nearer than its best
   for (let b = 0; b < m; b++) {
-    const px = points[3 * b];
-    const py = points[3 * b + 1];
-    const pz = points[3 * b + 2];
-    let rows = coarse;
-    let values = coarse.map((_, i) => coarseValues[m * i + b]);
-    for (const stride of REFINE) {
-      let best = INF;
-      for (const v of values) if (v < best) best = v;
-      const oldRows = rows;
-      const oldValues = values;
-      rows = [];
-      values = [];
-      for (let i = 0; i < oldRows.length; i++) {
-        rows.push(oldRows[i]);
-        values.push(oldValues[i]);
-        if (i === oldRows.length - 1 || oldRows[i + 1] - oldRows[i] <= 1) continue;
-        const moved = (reach[oldRows[i + 1]] - reach[oldRows[i]]) * (1.0 + 1e-9);
-        const floor = (oldValues[i] + oldValues[i + 1] - moved) / 2.0;
-        if (!(floor < best + 1e-9 * (1.0 + best))) continue;
-        for (let r = oldRows[i] + stride; r < oldRows[i + 1]; r += stride) {
-          const body = body_points(path[3 * r], path[3 * r + 1], path[3 * r + 2], a1, a2, d1, BODY);
-          let d = INF;
-          for (let s = 0; s < 4; s++) {
-            const e = segmentDistance(body, s, px, py, pz);
-            if (e < d) d = e;
-          }
-          rows.push(r);
-          values.push(d);
-          measured += 1;
-        }
-      }
-    }
-    // rows is increasing: the first row of the least distance, as a full scan finds
-    for (let i = 0; i < rows.length; i++) {
-      if (values[i] < distances[b]) {
-        distances[b] = values[i];
-        nearest[b] = rows[i];
-      }
-    }
+    const values = coarse.map((_, i) => coarseValues[m * i + b]);
+    measured += refineObstacle(path, reach, coarse, values, points[3 * b], points[3 * b + 1], points[3 * b + 2],
+      a1, a2, d1, b, nearest, distances);
   }
   return { rows: nearest, distances, measured };
+}
+
+// nearestRows's loops, each its own function: V8 then compiles each once, as a whole function, where
+// loops nested in one long function were compiled on stack replacement and thrown away each time the
+// inner loop was left (a drag's trace: 33 deoptimizations of nearestRows, 24 "exit from OSR'd inner loop")
+
+/** reach[r]: the sum of the per-step bounds of the body's motion over rows 1..r (reach[0] = 0). */
+function fillReach(path, count, r1, a2, reach) {
+  reach[0] = 0.0;
+  for (let r = 1; r < count; r++) {
+    const i = 3 * r;
+    reach[r] = reach[r - 1] + r1 * Math.abs(path[i] - path[i - 3]) + a2 * Math.abs(path[i + 1] - path[i - 2])
+      + Math.abs(path[i + 2] - path[i - 1]);
+  }
+}
+
+/**
+ * Obstacle b's nearest row: its coarse rows (``values`` their distances) refined, at each stride of REFINE,
+ * in the stretches that may hold a row nearer than its best; writes nearest[b] and distances[b] and returns
+ * the rows measured.
+ */
+function refineObstacle(path, reach, coarse, coarseValues, px, py, pz, a1, a2, d1, b, nearest, distances) {
+  let rows = coarse;
+  let values = coarseValues;
+  let measured = 0;
+  for (const stride of REFINE) {
+    let best = INF;
+    for (let i = 0; i < values.length; i++) if (values[i] < best) best = values[i];
+    const oldRows = rows;
+    const oldValues = values;
+    rows = [];
+    values = [];
+    for (let i = 0; i < oldRows.length; i++) {
+      rows.push(oldRows[i]);
+      values.push(oldValues[i]);
+      if (i === oldRows.length - 1 || oldRows[i + 1] - oldRows[i] <= 1) continue;
+      const moved = (reach[oldRows[i + 1]] - reach[oldRows[i]]) * (1.0 + 1e-9);
+      const floor = (oldValues[i] + oldValues[i + 1] - moved) / 2.0;
+      if (!(floor < best + 1e-9 * (1.0 + best))) continue;
+      measured += measureStretch(path, oldRows[i] + stride, oldRows[i + 1], stride, px, py, pz, a1, a2, d1, rows, values);
+    }
+  }
+  // rows is increasing: the first row of the least distance, as a full scan finds
+  for (let i = 0; i < rows.length; i++) {
+    if (values[i] < distances[b]) {
+      distances[b] = values[i];
+      nearest[b] = rows[i];
+    }
+  }
+  return measured;
+}
+
+/** The body's distance from (px, py, pz) at rows from, from + stride, ... (< to), appended to rows and values. */
+function measureStretch(path, from, to, stride, px, py, pz, a1, a2, d1, rows, values) {
+  let n = 0;
+  for (let r = from; r < to; r += stride) {
+    const body = body_points(path[3 * r], path[3 * r + 1], path[3 * r + 2], a1, a2, d1, BODY);
+    let d = INF;
+    for (let s = 0; s < 4; s++) {
+      const e = segmentDistance(body, s, px, py, pz);
+      if (e < d) d = e;
+    }
+    rows.push(r);
+    values.push(d);
+    n += 1;
+  }
+  return n;
 }
 
 /**
