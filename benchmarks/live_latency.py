@@ -56,15 +56,17 @@ latency when planning and drawing cost nothing. (On this machine WebGL is SwiftS
 picture in software and has the page's thread read it back: its one pixel is presented later than a
 whole 2D picture, the reason the explorer draws on a 2D canvas.)
 
-It also prints where an update's milliseconds went (planning, clearance, the curve's numbers, the
-scene, the status line, the curve's drawing, the scene's drawing, and what of it ran inside a frame),
-and for voila the time from the release to the kernel's frame and from the last key press to it (keys rest
-300 ms before the kernel plans). Updates per second are the pictures drawn during the drag over its
-duration, beside the moves the driver delivered per second (a picture answers every move it can), and an
-update's cycle: from the start of its work (its plan) to its "committed" frame, during which the page
-planned and drew it or waited for the screen; 1000 / cycle updates a second is what the page can draw
-at least (the next plan starts as soon as the frame carrying a picture has ended). The machine's load
-(``os.getloadavg``) is printed before and after each run: the machine is shared, so read the figures with it.
+It also prints where the page planned (``__scara.planner``, "worker" or "main thread", where the front end
+says: the worker front end tried in commit ``cab83d2``, branch ``worker-tried``), where an update's
+milliseconds went (planning, clearance, the curve's numbers, the scene, the status line, the curve's
+drawing, the scene's drawing, and what of it ran inside a frame), and for voila the time from the release to
+the kernel's frame and from the last key press to it (keys rest 300 ms before the kernel plans). Updates per
+second are the pictures drawn during the drag over its duration, beside the moves the driver delivered per
+second (a picture answers every move it can), and an update's cycle: from the start of its work (its plan)
+to its "committed" frame, during which the page planned and drew it or waited for the screen; 1000 / cycle
+updates a second is what the page can draw at least (the next plan starts as soon as the frame carrying a
+picture has ended). The machine's load (``os.getloadavg``) is printed before and after each run: the machine
+is shared, so read the figures with it.
 
     python benchmarks/live_latency.py [--moves 40] [--interval 16] [--driver paced|awaited]
         [--only voila|static|floor] [--attrs JSON] [--bundle FILE] [--json] [--no-trace]
@@ -225,6 +227,7 @@ status.dataset.status = 'converged';
 #: drawn by three.js, ``--bundle`` of an older one: render() and a one-pixel readPixels.)
 DRAW_JS = """() => { const a = document.querySelector('.scara-live').__scara, r = a.renderer;
   let draw;
+  if (a.ownSink) return null;  // the scene's canvas is a worker's
   if (a.drawScene) {
     const ctx = a.canvas.getContext('2d');
     draw = () => { a.drawScene(); ctx.getImageData(0, 0, 1, 1); };
@@ -534,6 +537,8 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
     }
     # the shapes in the last picture (the painter's draw list)
     out["scene"] = await page.evaluate("() => document.querySelector('.scara-live').__scara.items || null")
+    # where the page planned: "worker" or "main thread" (an older front end says nothing: its thread)
+    out["planner"] = await page.evaluate("() => document.querySelector('.scara-live').__scara.planner || null")
     # what the scene's picture costs: drawScene() and a one-pixel getImageData, which waits for its pixels
     out["draw_ms"] = await page.evaluate(DRAW_JS)
     if release and release[-1]["kernel"] is not None:
@@ -775,6 +780,8 @@ def main(argv=None):
             )
         if r.get("scene"):
             print(f"{'':>9}the scene: {r['scene']} shapes")
+        if name != "floor":
+            print(f"{'':>9}planned on: {r.get('planner') or 'the page thread (a front end that does not say)'}")
         if "release_to_kernel_frame_ms" in r:
             print(
                 f"{'':>9}kernel confirms: release -> kernel's frame {r['release_to_kernel_frame_ms']:.0f} ms (kernel's"
