@@ -88,6 +88,31 @@ export function paintFloor(painter, reach) {
 }
 
 /**
+ * The scene's shapes, added to ``painter`` (its camera's view) with ``obstacles`` (an Obstacles, which keeps
+ * where it drew each one's handles): the floor, the start and goal arms, the path of O3 (``traceBody``'s
+ * first ``traceRows`` rows), the arm at the closest approach and where a plan that stopped short ends,
+ * and the obstacles. The page draws them (createExplorer), or the worker that holds the scene's canvas.
+ */
+export function paintScene(painter, obstacles, setup, { traceBody, traceRows, closestBody, endBody, points, rho0, selected }) {
+  painter.clear();
+  paintFloor(painter, setup.arm.a1 + setup.arm.a2);
+  paintArm(painter, setup.goalBody, COLORS.goalArmCss);
+  paintArm(painter, setup.startBody, COLORS.startCss);
+  if (traceBody && traceRows > 1) {
+    painter.polyline(null, { color: COLORS.traceCss, width: 2.5, count: traceRows, at: (i) => bodyTip(traceBody, i) });
+  }
+  if (closestBody) paintArm(painter, closestBody, COLORS.closestCss, 0.01);
+  if (endBody) paintArm(painter, endBody, COLORS.armCss, 0.011);
+  obstacles.paint(painter, points, rho0, selected);
+}
+
+/** The camera's state that a copy needs (flat3d.js's Camera: Object.assign it, then update()). */
+export function cameraState(camera) {
+  const { target, azimuth, elevation, distance, fov, width, height } = camera;
+  return { target, azimuth, elevation, distance, fov, width, height };
+}
+
+/**
  * Build the explorer inside ``root``.
  *
  * @param {HTMLElement} root
@@ -159,21 +184,36 @@ export function createExplorer(root, options) {
   let closestBody = null;  // the arm at the body's closest approach (five points), or null
   let endBody = null;  // where a plan that stopped short ends, or null
 
-  /** Draw the scene's picture on its canvas, as it stands. */
+  // the worker that draws the scene, when it holds the canvas (options.offscreen: an OffscreenCanvas there)
+  const offscreen = options.offscreen && canvas.transferControlToOffscreen ? options.offscreen : null;
+  if (offscreen) offscreen.attach(canvas.transferControlToOffscreen());
+  const awaitingWorker = new Map();
+  if (offscreen) {
+    offscreen.onDrawn = (request, at) => {
+      const entry = awaitingWorker.get(request);
+      if (!entry) return;
+      awaitingWorker.delete(request);
+      entry.t = at - performance.timeOrigin;
+      frames.push(entry);
+      requestAnimationFrame(() => requestAnimationFrame(() => { entry.next = performance.now(); }));
+      root.dataset.frames = String(frames.length);
+    };
+  }
+  const sceneState = () => ({ traceBody, traceRows, closestBody, endBody, points: scene.obstacles, rho0: scene.settings.rho0, selected });
+  const viewState = () => ({ camera: cameraState(camera), ratio: Math.min(window.devicePixelRatio || 1, 2), size, selected });
+
+  /** Draw the scene's picture on its canvas, as it stands (or have the worker that holds it draw it). */
   function drawScene() {
+    if (offscreen) {
+      paintScene(painter, obstacles, setup, sceneState());  // the handles, for the hand to grab
+      offscreen.draw({ ...viewState(), scene: sceneState(), request: drawnRequest });
+      draws += 1;
+      return;
+    }
     const { ctx, width, height } = scaleCanvas(canvas, size);
     ctx.fillStyle = "white";
     ctx.fillRect(0, 0, width, height);
-    painter.clear();
-    paintFloor(painter, reach);
-    paintArm(painter, setup.goalBody, COLORS.goalArmCss);
-    paintArm(painter, setup.startBody, COLORS.startCss);
-    if (traceBody && traceRows > 1) {
-      painter.polyline(null, { color: COLORS.traceCss, width: 2.5, count: traceRows, at: (i) => bodyTip(traceBody, i) });
-    }
-    if (closestBody) paintArm(painter, closestBody, COLORS.closestCss, 0.01);
-    if (endBody) paintArm(painter, endBody, COLORS.armCss, 0.011);
-    obstacles.paint(painter, scene.obstacles, scene.settings.rho0, selected);
+    paintScene(painter, obstacles, setup, sceneState());
     items = painter.paint(ctx);
     draws += 1;
   }
@@ -195,6 +235,7 @@ export function createExplorer(root, options) {
 
   canvas.addEventListener("pointerdown", (event) => {
     const rect = canvas.getBoundingClientRect();
+    if (offscreen) paintScene(painter, obstacles, setup, sceneState());  // where the worker drew them
     const hit = obstacles.pick(event.clientX - rect.left, event.clientY - rect.top);
     if (!hit) return;
     const { index } = hit;
@@ -276,8 +317,10 @@ export function createExplorer(root, options) {
   function moveObstacle(index, p, timeStamp, kind, times = null) {
     scene.obstacles[index] = p;
     syncObstacleInputs();
-    requestRender();
     options.onChange(structuredClone(scene), timeStamp, kind, times);
+    if (offscreen) return;  // the worker draws the plan's picture with the obstacle where it is
+    if (options.answersSoon && options.answersSoon()) dirty = true;  // the plan's numbers draw it
+    else requestRender();
   }
 
   // -- the controls ------------------------------------------------------------------------------
@@ -549,11 +592,17 @@ export function createExplorer(root, options) {
   // picture goes to the screen with that frame; drawn between frames (a plan's numbers, as soon as they
   // come), with the next one, which has only to pass it on (a 2D canvas is rasterised into the bitmap the
   // compositor takes).
-  function draw(t0, t1, inAnimationFrame) {
+  function draw(t0, t1, inAnimationFrame, drawnAt = null) {
     dirty = false;
     resize();
-    drawScene();
-    const t2 = performance.now();
+    if (drawnAt === null) drawScene();
+    const t2 = drawnAt === null ? performance.now() : drawnAt;
+    if (drawnRequest !== null && offscreen && drawnAt === null) {
+      // the worker draws it: logged when it says it drew it (EXPERIMENT)
+      const start = inAnimationFrame || drawnStart === null ? t0 : drawnStart;
+      awaitingWorker.set(drawnRequest, { request: drawnRequest, source: drawnSource, start, plan: t1 - t0, render: 0, timings: drawnTimings, inFrame: inAnimationFrame });
+      drawnRequest = null;
+    }
     if (drawnRequest !== null) {
       // start: when the work for this picture began (its frame's start, or the plan's when it was planned
       // before the frame): from there to ``next`` the page was busy with this update, or waiting for the screen
@@ -626,7 +675,8 @@ export function createExplorer(root, options) {
     drawnSource = result.source;
     drawnTimings = { ...(result.timings || {}), scene: t1 - t0, status: t2 - t1, curveDrawing: t3 - t2 };
     drawnStart = result.started === undefined ? null : result.started;
-    if (inFrame) requestRender();  // the frame draws it next
+    if (offscreen && result.drawnAt !== undefined) draw(t3, t3, false, result.drawnAt - performance.timeOrigin);
+    else if (inFrame) requestRender();  // the frame draws it next
     else draw(t3, t3, false);
   }
 
@@ -650,7 +700,7 @@ export function createExplorer(root, options) {
   syncControls();
   requestRender();
   const api = { show, setScene, frames, requestRender, get last() { return last; }, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
-    camera, canvas, drawScene, obstacleScreen, dispose: () => observer.disconnect(),
+    camera, canvas, drawScene, obstacleScreen, dispose: () => observer.disconnect(), ownSink: !!offscreen,
     /** the scene's pictures drawn so far, and the shapes in the last one */
     get draws() { return draws; }, get items() { return items; } };
   root.__scara = api;
