@@ -534,6 +534,8 @@ async def measure(page, moves, interval, paced=True, trace=True, save_trace=None
     }
     # the shapes in the last picture (the painter's draw list)
     out["scene"] = await page.evaluate("() => document.querySelector('.scara-live').__scara.items || null")
+    # where the page planned: "worker" or "main thread" (an older front end says nothing: its thread)
+    out["planner"] = await page.evaluate("() => document.querySelector('.scara-live').__scara.planner || null")
     # what the scene's picture costs: drawScene() and a one-pixel getImageData, which waits for its pixels
     out["draw_ms"] = await page.evaluate(DRAW_JS)
     if release and release[-1]["kernel"] is not None:
@@ -775,6 +777,8 @@ def main(argv=None):
             )
         if r.get("scene"):
             print(f"{'':>9}the scene: {r['scene']} shapes")
+        if name != "floor":
+            print(f"{'':>9}planned on: {r.get('planner') or 'the page thread (a front end that does not say)'}")
         if "release_to_kernel_frame_ms" in r:
             print(
                 f"{'':>9}kernel confirms: release -> kernel's frame {r['release_to_kernel_frame_ms']:.0f} ms (kernel's"

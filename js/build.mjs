@@ -19,11 +19,22 @@ export const BUNDLES = [
 const common = { bundle: true, minify: true, legalComments: "eof", target: "es2020", write: false, logLevel: "warning",
   absWorkingDir: here };  // (esbuild escapes non-ASCII by default: a page without a charset still reads it)
 
+// The planning worker (src/worker_entry.js) is a bundle of its own, carried in the main one as the text of
+// the module "plan-worker-source" (src/planners.js starts it from a Blob URL: nothing is fetched).
+const worker = await build({ ...common, entryPoints: ["src/worker_entry.js"], format: "iife", legalComments: "none" });
+const workerSource = {
+  name: "plan-worker-source",
+  setup(b) {
+    b.onResolve({ filter: /^plan-worker-source$/ }, () => ({ path: "plan-worker-source", namespace: "plan-worker" }));
+    b.onLoad({ filter: /.*/, namespace: "plan-worker" }, () => ({ contents: worker.outputFiles[0].text, loader: "text" }));
+  },
+};
+
 const check = process.argv.includes("--check");
 let stale = [];
 for (const { entry, file, format, globalName } of BUNDLES) {
   if (!existsSync(join(here, entry))) continue;
-  const result = await build({ ...common, entryPoints: [entry], format, globalName });
+  const result = await build({ ...common, entryPoints: [entry], format, globalName, plugins: [workerSource] });
   const text = result.outputFiles[0].text;
   const target = join(out, file);
   if (check) {

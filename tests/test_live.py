@@ -216,6 +216,7 @@ def test_static_page_from_file_plans_offline_like_python(page, tmp_path):
     assert status.get_attribute("data-verdict") == python.verdict == "touching"
     assert "34,793 steps" in status.inner_text() and "b2" in status.inner_text()
     assert status.get_attribute("data-source") == "browser"
+    assert page.evaluate(PLANNER_JS) == "worker"  # planned off the page's thread
     # the page's clearances (planner.mjs's nearestRows, a few per cent of the rows measured) are Python's, and
     # the arm drawn at the closest approach is at Python's row
     shown = page.evaluate(
@@ -224,11 +225,19 @@ def test_static_page_from_file_plans_offline_like_python(page, tmp_path):
     )
     np.testing.assert_allclose(shown["clearance"], python.plan.clearance["body"], rtol=0, atol=1e-12)
     assert shown["row"] == python.result["closest"]["row"]
-    # a drag replans in the page itself
+    # a drag replans in the page itself; its last move's plan is Python's plan of the scene it left
     drag_obstacle(page, 1, 12)
     during = page.evaluate(LOG_JS)
     page.mouse.up()
     assert during["dragging"] and during["frames"] >= 3, during
+    last_move = max(i["request"] for i in page.evaluate(INPUTS_JS) if i["kind"] == "drag")
+    page.wait_for_function(f"() => document.querySelector('.scara-live').__scara.last.request >= {last_move}")
+    dragged = page.evaluate(LAST_JS)
+    assert dragged["request"] == last_move and dragged["source"] == "browser", dragged
+    python.obstacles = page.evaluate("() => document.querySelector('.scara-live').__scara.scene.obstacles")
+    assert python.obstacles[1].tolist() != REPORT_OBSTACLES[1]  # b2 moved
+    assert dragged["status"] == python.plan.status
+    assert abs(dragged["iterations"] - python.plan.iterations) <= 1, (dragged, python.plan.iterations)
     # the key names every obstacle there is, after one is added and two removed
     obstacle_entries = (
         "() => [...document.querySelectorAll('.scara-live-key-entry')]"
@@ -241,6 +250,56 @@ def test_static_page_from_file_plans_offline_like_python(page, tmp_path):
     page.click(".scara-live-remove")
     assert page.evaluate(obstacle_entries) == 2
     assert outside == [] and page.errors == []
+
+
+PLANNER_JS = "() => document.querySelector('.scara-live').__scara.planner"
+INPUTS_JS = "() => document.querySelector('.scara-live').__scara.inputs"
+FIRST_PLAN_JS = """() => { const r = document.querySelector('.scara-live').__scara.last;
+  return {request: r.request, status: r.status, iterations: r.iterations, path: Array.from(r.path),
+          curve: Array.from(r.curve), clearance: r.clearance}; }"""
+
+#: Pages where the explorer cannot plan in a worker: none there, or one whose code does not run.
+NO_WORKER = {
+    "missing": "delete window.Worker;",
+    "failing": (
+        "window.Worker = class extends Worker { constructor(url, options) {"
+        " super(URL.createObjectURL(new Blob(['throw new Error(\"this worker does not start\")'])), options); } };"
+    ),
+}
+
+
+@browser
+@pytest.mark.timeout(180)
+@pytest.mark.parametrize("worker", sorted(NO_WORKER))
+def test_static_page_plans_on_its_thread_where_no_worker_plans(chromium, tmp_path, worker):
+    """Without a worker (none, or one that fails to start) the page plans on its own thread: the same
+    numbers as the worker's page, bitwise, and a drag still replans."""
+    index = write_static_page(tmp_path / "site")
+    shown = {}
+    for kind, script in (("worker", None), ("main thread", NO_WORKER[worker])):
+        page = chromium.new_page(viewport={"width": 1280, "height": 1100})
+        errors = []
+        page.on("pageerror", lambda error, errors=errors: errors.append(str(error)))
+        outside = only_requests_to(page, lambda url: url.startswith("file://"))
+        try:
+            if script:
+                page.add_init_script(script)
+            page.goto(index.as_uri())
+            status = page.locator(STATUS)
+            status.wait_for(timeout=60_000)
+            page.wait_for_function(f"() => document.querySelector('.scara-live').__scara.planner === '{kind}'")
+            assert status.get_attribute("data-iterations") == "34793"
+            shown[kind] = page.evaluate(FIRST_PLAN_JS)
+            drag_obstacle(page, 1, 8)
+            during = page.evaluate(LOG_JS)
+            page.mouse.up()
+            assert during["frames"] >= 3 and set(during["sources"]) == {"browser"}, during
+            assert page.evaluate(PLANNER_JS) == kind
+            assert outside == [] and errors == [], (outside, errors)
+        finally:
+            page.close()
+    assert shown["worker"] == shown["main thread"]  # status, steps, path, curve and clearances, bitwise
+    assert shown["worker"]["request"] == 0 and shown["worker"]["status"] == "converged"
 
 
 #: The explorer's cell of notebook 09, alone: Voilà runs every cell before it shows the page, and 09's

@@ -529,8 +529,8 @@ def test_the_site_works_from_its_files_as_on_a_usb_stick(browser, built_site, tm
 
 def test_the_site_runs_the_explorer_and_a_replay_from_file(browser, built_site):
     """From ``file://``, no server and no kernel: notebook 09's live explorer plans the report's scene in
-    the page (planner.mjs) to the Python planner's status and step count, and notebook 06's replay plays
-    the plan from its numbers, nothing loaded from outside the site's files."""
+    the page (planner.mjs, in a worker) to the Python planner's status and step count, and notebook 06's
+    replay plays the plan from its numbers, nothing loaded from outside the site's files."""
     import scara_course as sc
     from scara_course.views.live import SITE_BUNDLE
 
@@ -546,6 +546,8 @@ def test_the_site_runs_the_explorer_and_a_replay_from_file(browser, built_site):
         status.wait_for(timeout=60_000)
         assert status.get_attribute("data-status") == expected.status == "converged"
         assert status.get_attribute("data-iterations") == str(expected.iterations)
+        # planned in a worker started from the bundle's text (a blob: URL): nothing fetched for it
+        assert page.evaluate("() => document.querySelector('.scara-live').__scara.planner") == "worker"
         page.goto((built_site / "notebooks" / "06_gradient_descent.html").as_uri())
         clock = page.locator(".scara-replay-time").first
         clock.wait_for(timeout=30_000)

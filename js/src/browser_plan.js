@@ -121,7 +121,132 @@ export class FramePlanner {
     this.run();  // the newest scene: planned here, and this frame draws it
     this.waiting = false;
   }
+
+  /** Whether a change waits to be planned. */
+  get busy() {
+    return this.pending !== null || this.queued;
+  }
+
+  /**
+   * The page's first plan of ``scene``, which the first drag resumes from, then warmUp's drag-like plans
+   * while the page is idle (no change waits, nor ``busy()``: the hand is on the scene; ``each()`` after
+   * each, to draw). ``show``: the plan is drawn (as
+   * request 0) at once; otherwise (the widget, whose first plan is the kernel's) it is planned twice in
+   * tasks after this one (the first plans of a page run while V8 compiles the loop), and not drawn.
+   */
+  warm(scene, { show = true, busy: hand = () => false, each = null } = {}) {
+    const busy = () => hand() || this.busy;
+    if (show) {
+      const first = planInBrowser(this.setup, scene);
+      if (first.result) this.previous = first.result;
+      this.show({ ...first, request: 0, source: "browser" });
+      warmUp(this.setup, scene, first.result, { busy, each });
+      return;
+    }
+    this.warming = setTimeout(() => {
+      planInBrowser(this.setup, scene);
+      this.warming = setTimeout(() => {
+        const numbers = planInBrowser(this.setup, scene);
+        if (numbers.result && !this.previous) this.previous = numbers.result;
+        warmUp(this.setup, scene, numbers.result, { busy, each });
+      }, 0);
+    }, 0);
+  }
+
+  dispose() {
+    clearTimeout(this.warming);
+  }
 }
+
+FramePlanner.prototype.kind = "main thread";
+
+/**
+ * Plan in a worker (plan_worker.js, started by planners.js): the page's thread sends each scene and draws
+ * the numbers that come back, so that it is free to handle the hand, draw and commit its frames while
+ * the worker plans. One plan at a time is in flight; of the changes made meanwhile only the newest waits,
+ * and it goes to the worker as soon as the last plan's numbers come, before they are drawn. The worker
+ * resumes each plan from its last (replan()).
+ *
+ * ``port``: the worker (``postMessage`` and ``addEventListener("message")``). ``show(numbers)`` as
+ * FramePlanner's, with ``started``: when the page sent the scene (ms).
+ */
+export class WorkerPlanner {
+  constructor(setup, show, port) {
+    this.setup = setup;
+    this.show = show;
+    this.port = port;
+    this.pending = null;  // the newest change not yet sent
+    this.inFlight = null;  // {id, scene, started} being planned
+    this.unanswered = null;  // the newest change sent or waiting, until its numbers come
+    this.ready = false;  // the worker has started
+    this.answers = 0;  // plans drawn
+    port.addEventListener("message", ({ data }) => (data.ready ? (this.ready = true) : this.answered(data)));
+    port.postMessage({ setup });
+    this.beforeFrame = () => {};  // nothing to plan in a frame: the numbers are drawn as they come
+  }
+
+  get busy() {
+    return this.pending !== null || this.inFlight !== null;
+  }
+
+  request(id, scene, { warm = false } = {}) {
+    this.pending = { id, scene, warm };
+    this.unanswered = this.pending;
+    if (this.inFlight !== null) return false;
+    this.send();
+    return true;
+  }
+
+  send() {
+    const { id, scene, warm } = this.pending;
+    this.pending = null;
+    this.inFlight = { id, scene, started: performance.now() };
+    this.port.postMessage({ id, scene, warm, sentAt: performance.timeOrigin + performance.now() });
+  }
+
+  answered({ id, numbers }) {
+    if (!this.inFlight || id !== this.inFlight.id) return;
+    const { started } = this.inFlight;
+    if (numbers.timings) numbers.timings.arrival = performance.timeOrigin + performance.now() - numbers.timings.posted;  // EXPERIMENT
+    this.inFlight = null;
+    if (this.unanswered && this.unanswered.id === id) this.unanswered = null;
+    this.answers += 1;
+    if (this.pending) this.send();  // the worker plans the next while this one is drawn
+    this.show({ ...numbers, request: id, source: "browser", started });
+  }
+
+  /**
+   * The first plan, in the worker, then its warm-up there (warmUp's plans, until the next request);
+   * ``each()`` runs as many times on the page's thread while it is idle (no change waits, nor ``busy()``),
+   * to warm the drawing.
+   * ``show``: the plan is drawn as request 0; otherwise only planned (the first drag resumes from it).
+   */
+  warm(scene, { show = true, busy = () => false, each = null, rounds = 12 } = {}) {
+    if (show) this.request(0, scene, { warm: true });
+    else this.port.postMessage({ id: 0, scene, warm: true, quiet: true });
+    if (!each) return;
+    let k = 0;
+    const step = () => {
+      if (k >= rounds || this.disposed || busy()) return;
+      if (this.inFlight && this.inFlight.id === 0) {  // the first plan: not drawn yet
+        this.warming = setTimeout(step, 20);
+        return;
+      }
+      if (this.busy) return;  // the hand has changed the scene
+      each();
+      k += 1;
+      this.warming = setTimeout(step, 0);
+    };
+    this.warming = setTimeout(step, 20);
+  }
+
+  dispose() {
+    this.disposed = true;
+    clearTimeout(this.warming);
+  }
+}
+
+WorkerPlanner.prototype.kind = "worker";
 
 /**
  * Run a drag's code while the page is idle, before the hand's first drag: ``rounds`` plans resumed from

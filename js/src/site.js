@@ -3,7 +3,7 @@
 // <div class="scara-live-static"> or <div class="scara-replay-static"> holding its numbers as JSON,
 // and runs them in the browser: the explorer plans with planner.mjs (no kernel), the replay plays
 // the path's numbers saved when the page was built.
-import { FramePlanner, planInBrowser, warmUp } from "./browser_plan.js";
+import { startPlanner } from "./planners.js";
 import { createReplay } from "./replay.js";
 import { InputLog, createExplorer } from "./view.js";
 
@@ -12,22 +12,20 @@ function mountExplorer(box) {
   const root = document.createElement("div");
   box.append(root);
   const log = new InputLog();
-  const planner = new FramePlanner(setup, (numbers) => explorer.show(numbers));
+  const planner = startPlanner(setup, (numbers) => explorer.show(numbers));
+  let sentAtOnce = false;
   const explorer = createExplorer(root, {
-    setup, scene, escape: false, beforeFrame: planner.beforeFrame,
+    setup, scene, escape: false, beforeFrame: planner.beforeFrame, answersSoon: () => sentAtOnce,
     onChange: (next, timeStamp, kind, times) => {
       if (kind === "release") return; // the last move's plan is drawn already
-      planner.request(log.add(timeStamp, kind, times), next);
-      explorer.requestRender();
+      sentAtOnce = planner.request(log.add(timeStamp, kind, times), next);
+      if (!sentAtOnce) explorer.requestRender();
     },
   });
   explorer.inputs = log.inputs;
-  const first = planInBrowser(setup, scene);
-  if (first.result) planner.previous = first.result;  // the first drag's plans resume from it
-  explorer.show({ ...first, request: 0, source: "browser" });
-  warmUp(setup, scene, first.result, {
-    busy: () => explorer.dragging || planner.pending !== null || planner.queued, each: explorer.drawScene,
-  });
+  Object.defineProperty(explorer, "planner", { get: () => planner.kind });  // "worker" or "main thread"
+  // the first plan, drawn as request 0; the first drag's plans resume from it
+  planner.warm(scene, { busy: () => explorer.dragging, each: explorer.drawScene });
 }
 
 function mountReplay(box) {

@@ -276,8 +276,9 @@ export function createExplorer(root, options) {
   function moveObstacle(index, p, timeStamp, kind, times = null) {
     scene.obstacles[index] = p;
     syncObstacleInputs();
-    requestRender();
     options.onChange(structuredClone(scene), timeStamp, kind, times);
+    if (options.answersSoon && options.answersSoon()) dirty = true;  // the plan's numbers draw it
+    else requestRender();
   }
 
   // -- the controls ------------------------------------------------------------------------------

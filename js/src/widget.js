@@ -4,7 +4,8 @@
 // CONFIRM_AFTER_MS) the kernel plans the scene and its numbers replace the browser's: the plan
 // LiveExplorer.plan holds, with the random-walk escape only the kernel has. The status line says
 // which planner drew the frame.
-import { FramePlanner, bodyOf, planInBrowser, warmUp } from "./browser_plan.js";
+import { bodyOf } from "./browser_plan.js";
+import { startPlanner } from "./planners.js";
 import { Coalescer, InputLog, createExplorer } from "./view.js";
 
 /** Keys and controls: the kernel plans once no change has come for this long (ms). */
@@ -22,7 +23,10 @@ export default {
     const log = new InputLog();
     let latest = null;
     let confirmTimer = null;
-    const planner = new FramePlanner(setup, (numbers) => explorer.show(numbers));
+    // (a worker's plan that comes after the kernel's plan of a later change is not drawn)
+    const planner = startPlanner(setup, (numbers) => {
+      if (!(explorer.last && explorer.last.request > numbers.request)) explorer.show(numbers);
+    });
     const kernel = new Coalescer((id, scene) => {
       model.set("scene", { ...scene, request: id });
       model.save_changes();
@@ -48,6 +52,7 @@ export default {
       },
     });
     explorer.inputs = log.inputs;
+    Object.defineProperty(explorer, "planner", { get: () => planner.kind });  // "worker" or "main thread"
     const onResult = () => {
       const result = model.get("result");
       kernel.answered(result.request);
@@ -57,26 +62,20 @@ export default {
     };
     // a change of the scene made in Python (explorer.obstacles = ...) moves the obstacles and controls
     const onScene = () => {
-      if (kernel.idle && confirmTimer === null && !planner.pending && !explorer.dragging) {
+      if (kernel.idle && confirmTimer === null && !planner.busy && !explorer.dragging) {
         explorer.setScene(model.get("scene"));
       }
     };
     model.on("change:result", onResult);
     model.on("change:scene", onScene);
     if (model.get("result") && model.get("result").status) onResult();
-    // the first plans of a page run while V8 compiles the loop: run two before the first drag
-    const warm = setTimeout(() => {
-      planInBrowser(setup, model.get("scene"));
-      setTimeout(() => {
-        const numbers = planInBrowser(setup, model.get("scene"));
-        if (numbers.result && !planner.previous) planner.previous = numbers.result;  // the first drag resumes from it
-        warmUp(setup, model.get("scene"), numbers.result, {
-          busy: () => explorer.dragging || planner.pending !== null || planner.queued, each: explorer.drawScene,
-        });
-      }, 0);
-    }, 0);
+    // the first plans of a page run while V8 compiles the loop: plan before the first drag (not drawn: the
+    // kernel's plan is), which the first drag resumes from
+    planner.warm(model.get("scene"), {
+      show: false, busy: () => explorer.dragging, each: explorer.drawScene,
+    });
     return () => {
-      clearTimeout(warm);
+      planner.dispose();
       clearTimeout(confirmTimer);
       model.off("change:result", onResult);
       model.off("change:scene", onScene);
