@@ -57,7 +57,7 @@ picture in software and has the page's thread read it back: its one pixel is pre
 whole 2D picture, the reason the explorer draws on a 2D canvas.)
 
 It also prints where the page planned (``__scara.planner``, "worker" or "main thread", where the front end
-says: the worker front end tried in commit ``cab83d2``, branch ``worker-tried``), where an update's
+says: the worker front end tried in commit ``cab83d2``, kept in the history, not in the tree), where an update's
 milliseconds went (planning, clearance, the curve's numbers, the scene, the status line, the curve's
 drawing, the scene's drawing, and what of it ran inside a frame), and for voila the time from the release to
 the kernel's frame and from the last key press to it (keys rest 300 ms before the kernel plans). Updates per
