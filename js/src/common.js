@@ -51,7 +51,7 @@ const STYLE = `
 .scara-live, .scara-replay { font: 15px/1.4 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: #1d1d1d;
   max-width: 1180px; outline: none; }
 .scara-live-status { padding: 8px 12px; border-radius: 6px; border-left: 8px solid #9e9e9e; background: #f5f5f5;
-  margin-bottom: 8px; }
+  margin-bottom: 8px; height: 84px; overflow-y: auto; contain: strict; }
 .scara-live-headline { font-size: 17px; font-weight: 600; }
 .scara-live-details { font-size: 13px; color: #444; }
 .scara-verdict-safe { border-left-color: #1a7f37; background: #e8f5e9; }
@@ -79,7 +79,7 @@ const STYLE = `
 .scara-live-row { display: flex; align-items: center; gap: 8px; }
 .scara-live-row > span:first-child { min-width: 140px; }
 .scara-live-row > span.scara-live-swatch { min-width: 0; }
-.scara-live-row input[type=number] { width: 84px; font-size: 14px; }
+.scara-live-row input[type=number] { width: 84px; height: 24px; font-size: 14px; contain: strict; }
 .scara-live-row input[type=range] { width: 150px; }
 .scara-live-obstacle { cursor: pointer; padding: 1px 4px; border-radius: 4px; }
 .scara-live-selected { background: #fff3c4; }

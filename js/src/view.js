@@ -123,6 +123,9 @@ export function createExplorer(root, options) {
   let drawnStart = null;
   let size = [0, 0];
   let obstacleRows = [];
+  let obstacleInputs = [];  // per obstacle its x, y, z number boxes
+  let inputsDirty = false;  // an obstacle moved since its boxes were written
+  let pendingStatus = null;  // the numbers whose status line the next frame writes
   const threshold = setup.threshold;
   const reach = setup.arm.a1 + setup.arm.a2;
   const zMax = 1.25 * setup.arm.d1;
@@ -181,10 +184,13 @@ export function createExplorer(root, options) {
   // -- dragging (added before the orbit's handlers, so that a grab disables the orbit first) ----------
   let drag = null;
 
-  function rayFrom(event) {
-    const rect = canvas.getBoundingClientRect();
+  // A drag reads the canvas's place on the page once (at the press, again after a scroll): reading it at
+  // every move, after an update changed the status line's text, would lay the page out in the handler.
+  function rayFrom(event, rect = canvas.getBoundingClientRect()) {
     return camera.ray(event.clientX - rect.left, event.clientY - rect.top);
   }
+  const onScroll = () => { if (drag) drag.rect = null; };
+  window.addEventListener("scroll", onScroll, { capture: true, passive: true });
 
   function planeFor(mode, p) {
     if (mode === "xy") return { normal: [0, 0, 1], point: p };
@@ -201,11 +207,11 @@ export function createExplorer(root, options) {
     const mode = event.shiftKey ? "z" : hit.mode;
     const p = scene.obstacles[index];
     const plane = planeFor(mode, p);
-    const at = intersectPlane(rayFrom(event), plane.normal, plane.point);
+    const at = intersectPlane(rayFrom(event, rect), plane.normal, plane.point);
     if (!at) return;
     orbit.enabled = false;
     select(index);
-    drag = { index, mode, plane, offset: [p[0] - at[0], p[1] - at[1], p[2] - at[2]], pointerId: event.pointerId };
+    drag = { index, mode, plane, offset: [p[0] - at[0], p[1] - at[1], p[2] - at[2]], pointerId: event.pointerId, rect };
     canvas.setPointerCapture(event.pointerId);
     root.focus({ preventScroll: true });
     event.preventDefault();
@@ -220,7 +226,8 @@ export function createExplorer(root, options) {
     const coalesced = event.getCoalescedEvents ? event.getCoalescedEvents() : [];
     const times = coalesced.length ? coalesced.map((e) => e.timeStamp) : [event.timeStamp];
     const since = Math.min(event.timeStamp, ...times);
-    const hit = intersectPlane(rayFrom(event), drag.plane.normal, drag.plane.point);
+    if (!drag.rect) drag.rect = canvas.getBoundingClientRect();
+    const hit = intersectPlane(rayFrom(event, drag.rect), drag.plane.normal, drag.plane.point);
     if (!hit) return;
     const at = hit.map((v, k) => v + drag.offset[k]);
     const p = scene.obstacles[drag.index].slice();
@@ -275,7 +282,7 @@ export function createExplorer(root, options) {
 
   function moveObstacle(index, p, timeStamp, kind, times = null) {
     scene.obstacles[index] = p;
-    syncObstacleInputs();
+    inputsDirty = true;  // the boxes follow in the next frame
     requestRender();
     options.onChange(structuredClone(scene), timeStamp, kind, times);
   }
@@ -346,6 +353,7 @@ export function createExplorer(root, options) {
 
   function buildObstacleRows() {
     obstacleBox.replaceChildren();
+    obstacleInputs = [];
     obstacleRows = scene.obstacles.map((p, i) => {
       const inputs = [0, 1, 2].map((axis) => {
         const input = el("input", { type: "number", step: "0.001", class: `scara-live-obstacle-${i}-${"xyz"[axis]}` });
@@ -359,6 +367,7 @@ export function createExplorer(root, options) {
         return input;
       });
       const swatch = el("span", { class: "scara-live-swatch", style: `background:${obstacleColor(i)}` });
+      obstacleInputs.push(inputs);
       const row = el("div", { class: "scara-live-row scara-live-obstacle" }, swatch, el("b", {}, `b${i + 1}`), ...inputs);
       row.addEventListener("click", () => select(i));
       return row;
@@ -369,9 +378,11 @@ export function createExplorer(root, options) {
   }
 
   function syncObstacleInputs() {
-    obstacleRows.forEach((row, i) => {
-      row.querySelectorAll("input").forEach((input, axis) => {
-        if (document.activeElement !== input) input.value = scene.obstacles[i][axis].toFixed(3);
+    inputsDirty = false;
+    obstacleInputs.forEach((inputs, i) => {
+      inputs.forEach((input, axis) => {
+        const text = scene.obstacles[i][axis].toFixed(3);
+        if (document.activeElement !== input && input.value !== text) input.value = text;
       });
     });
   }
@@ -487,18 +498,23 @@ export function createExplorer(root, options) {
   }
 
   // -- status ------------------------------------------------------------------------------------------
+  // Each write only where it changes something: an equal write still marks the line for layout.
+  const setText = (node, text) => { if (node.textContent !== text) node.textContent = text; };
+  const setData = (node, name, value) => { if (node.dataset[name] !== value) node.dataset[name] = value; };
+
   function showStatus(result) {
     const verdict = verdictOf(result, threshold);
-    status.className = `scara-live-status scara-verdict-${verdict}`;
-    status.dataset.verdict = verdict;
-    if (result.source) status.dataset.source = result.source;
+    const className = `scara-live-status scara-verdict-${verdict}`;
+    if (status.className !== className) status.className = className;
+    setData(status, "verdict", verdict);
+    if (result.source) setData(status, "source", result.source);
     if (verdict === "rejected") {
-      headline.textContent = `${VERDICT_TEXT.rejected}: ${result.error}`;
-      details.textContent = last ? "The scene shows the last accepted plan." : "";
+      setText(headline, `${VERDICT_TEXT.rejected}: ${result.error}`);
+      setText(details, last ? "The scene shows the last accepted plan." : "");
       return;
     }
-    status.dataset.status = result.status;
-    status.dataset.iterations = String(result.iterations);
+    setData(status, "status", result.status);
+    setData(status, "iterations", String(result.iterations));
     const steps = `${result.iterations.toLocaleString("en")} steps`;
     const m = result.clearance.length;
     const min = m ? Math.min(...result.clearance) : Infinity;
@@ -514,7 +530,7 @@ export function createExplorer(root, options) {
       text = `✗ ${VERDICT_TEXT.stopped}: ${STATUS_WORDS[result.status] || result.status} (${result.status}) after ${steps}` +
         (m ? `; min body clearance ${fmt(min, 4)} m` : "");
     }
-    headline.textContent = text;
+    setText(headline, text);
     const extra = [`status ${result.status}`, steps];
     if (result.escapes) extra.push(`${result.escapes} random walk${result.escapes === 1 ? "" : "s"}`);
     extra.push(`planned in ${(1000 * result.elapsed).toFixed(0)} ms by ${SOURCE_WORDS[result.source] || result.source}`);
@@ -522,7 +538,7 @@ export function createExplorer(root, options) {
       extra.push("the kernel's plan follows when you let go" + (scene.settings.escape ? " (with its escape walks)" : ""));
     }
     extra.push(`${result.rows} points drawn`);
-    details.textContent = extra.join(" · ") + (result.warnings && result.warnings.length ? ` · ${result.warnings[0]}` : "");
+    setText(details, extra.join(" · ") + (result.warnings && result.warnings.length ? ` · ${result.warnings[0]}` : ""));
   }
 
   // -- rendering ---------------------------------------------------------------------------------------
@@ -543,6 +559,12 @@ export function createExplorer(root, options) {
       inFrame = false;
     }
     if (dirty) draw(t0, performance.now(), true);
+    // the DOM's text once a frame, whatever number of plans came since the last one
+    if (pendingStatus) {
+      showStatus(pendingStatus);
+      pendingStatus = null;
+    }
+    if (inputsDirty) syncObstacleInputs();
   }
 
   // Draw the scene as it stands, and log it. Drawn inside an animation frame (``inAnimationFrame``), the
@@ -599,7 +621,7 @@ export function createExplorer(root, options) {
   /** Draw a plan's numbers (see the module's header for their layout; ``started``: when its plan began, ms). */
   function show(result) {
     if (result.error) {
-      showStatus(result);
+      pendingStatus = result;
       if (result.request !== undefined) {
         drawnRequest = result.request;
         drawnSource = result.source;
@@ -617,7 +639,11 @@ export function createExplorer(root, options) {
     closestBody = result.closest ? result.closest.body : null;
     endBody = result.status !== "converged" && n ? bodyRow(result.body, n - 1) : null;
     const t1 = performance.now();
-    showStatus(result);
+    pendingStatus = result;  // written in the frame that takes this picture (frame())
+    if (!inFrame && !renderQueued) {
+      renderQueued = true;
+      requestAnimationFrame(frame);
+    }
     const t2 = performance.now();
     drawCurve();
     const t3 = performance.now();
@@ -650,7 +676,10 @@ export function createExplorer(root, options) {
   syncControls();
   requestRender();
   const api = { show, setScene, frames, requestRender, get last() { return last; }, get scene() { return structuredClone(scene); }, get dragging() { return !!drag; },
-    camera, canvas, drawScene, obstacleScreen, dispose: () => observer.disconnect(),
+    camera, canvas, drawScene, obstacleScreen, dispose: () => {
+      observer.disconnect();
+      window.removeEventListener("scroll", onScroll, { capture: true });
+    },
     /** the scene's pictures drawn so far, and the shapes in the last one */
     get draws() { return draws; }, get items() { return items; } };
   root.__scara = api;
