@@ -126,6 +126,7 @@ export function createExplorer(root, options) {
   let obstacleInputs = [];  // per obstacle its x, y, z number boxes
   let inputsDirty = false;  // an obstacle moved since its boxes were written
   let pendingStatus = null;  // the numbers whose status line the next frame writes
+  let curveDirty = false;  // the clearance curve waits for the next frame
   const threshold = setup.threshold;
   const reach = setup.arm.a1 + setup.arm.a2;
   const zMax = 1.25 * setup.arm.d1;
@@ -426,6 +427,7 @@ export function createExplorer(root, options) {
 
   // -- the clearance curve ----------------------------------------------------------------------------
   function drawCurve() {
+    curveDirty = false;
     const { ctx, width, height } = scaleCanvas(curveCanvas, sizeOf(curveCanvas, [400, 300]));
     ctx.clearRect(0, 0, width, height);
     const left = 52, right = 30, top = 34, bottom = 44;
@@ -565,6 +567,7 @@ export function createExplorer(root, options) {
       pendingStatus = null;
     }
     if (inputsDirty) syncObstacleInputs();
+    if (curveDirty) drawCurve();
   }
 
   // Draw the scene as it stands, and log it. Drawn inside an animation frame (``inAnimationFrame``), the
@@ -645,7 +648,7 @@ export function createExplorer(root, options) {
       requestAnimationFrame(frame);
     }
     const t2 = performance.now();
-    drawCurve();
+    curveDirty = true;  // drawn once, in the frame that takes this picture
     const t3 = performance.now();
     root.dataset.request = String(result.request);
     drawnRequest = result.request;
