@@ -243,6 +243,45 @@ def test_static_page_from_file_plans_offline_like_python(page, tmp_path):
     assert outside == [] and page.errors == []
 
 
+#: The scene's picture as drawn now (its backdrop copied from the bitmap the explorer keeps, or, with
+#: ``full``, painted with the rest) and how its pixels differ from the other way: bytes that differ, the
+#: largest difference, pixels that are not white (the picture is not empty), times the backdrop was drawn.
+COMPARE_DRAWS_JS = """() => { const a = document.querySelector('.scara-live').__scara;
+  const pixels = () => { const c = a.canvas; return c.getContext('2d').getImageData(0, 0, c.width, c.height).data; };
+  a.drawScene({cached: false});
+  const full = pixels();
+  a.drawScene();
+  const cached = pixels();
+  let differ = 0, worst = 0, inked = 0;
+  for (let i = 0; i < full.length; i++) {
+    const d = Math.abs(full[i] - cached[i]);
+    if (d) { differ += 1; worst = Math.max(worst, d); }
+  }
+  for (let i = 0; i < full.length; i += 4) if (full[i] + full[i + 1] + full[i + 2] < 3 * 255) inked += 1;
+  return {differ, worst, inked, backdrops: a.backdropDraws}; }"""
+
+
+@browser
+@pytest.mark.timeout(120)
+def test_scene_with_its_backdrop_kept_as_a_bitmap_equals_the_scene_painted_whole(page, tmp_path):
+    index = write_static_page(tmp_path / "site")
+    page.goto(index.as_uri())
+    page.locator(STATUS).wait_for(timeout=60_000)
+    shown = page.evaluate(COMPARE_DRAWS_JS)
+    assert shown["differ"] == 0 and shown["inked"] > 20_000, shown
+    # a drag moves b2 and its path: the backdrop is not drawn again, and the pictures still agree
+    drag_obstacle(page, 1, 8, pause_ms=60)
+    page.mouse.up()
+    page.wait_for_timeout(200)
+    dragged = page.evaluate(COMPARE_DRAWS_JS)
+    assert dragged["differ"] == 0 and dragged["backdrops"] == shown["backdrops"], (shown, dragged)
+    # the camera turns: the backdrop is drawn again for the new view
+    page.evaluate("() => { const a = document.querySelector('.scara-live').__scara; a.camera.orbit(40, -15); }")
+    turned = page.evaluate(COMPARE_DRAWS_JS)
+    assert turned["differ"] == 0 and turned["backdrops"] == dragged["backdrops"] + 1, (dragged, turned)
+    assert page.errors == []
+
+
 #: The explorer's cell of notebook 09, alone: Voilà runs every cell before it shows the page, and 09's
 #: probes and trap would add a minute on a busy machine.
 EXPLORER_APP = """from scara_course.views.live import live_explorer

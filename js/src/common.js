@@ -44,7 +44,43 @@ export function scaleCanvas(canvas, size = null) {
   }
   const ctx = canvas.getContext("2d");
   ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
-  return { ctx, width, height };
+  return { ctx, width, height, ratio };
+}
+
+/**
+ * A canvas's unchanging part kept as a bitmap: ``paint(ctx, width, height)`` draws it (in CSS pixels, on a
+ * clear canvas of the target's size) when ``key`` differs from the last one; ``copyOnto`` then puts it
+ * pixel for pixel on the target, in place of what was there, as the first thing of a picture. Drawing the
+ * rest on top gives the same pixels as drawing everything (tests/test_live.py compares the two in Chromium).
+ */
+export class KeptBitmap {
+  constructor(paint) {
+    this.paint = paint;
+    this.canvas = null;
+    this.key = null;
+    this.draws = 0;  // times the bitmap was drawn
+  }
+
+  copyOnto(ctx, key, width, height, ratio) {
+    const target = ctx.canvas;
+    const full = `${key}|${target.width}|${target.height}|${ratio}`;
+    if (full !== this.key) {
+      if (!this.canvas) this.canvas = document.createElement("canvas");
+      this.canvas.width = target.width;  // (a new size clears the bitmap)
+      this.canvas.height = target.height;
+      const own = this.canvas.getContext("2d");
+      own.setTransform(ratio, 0, 0, ratio, 0, 0);
+      own.clearRect(0, 0, width, height);
+      this.paint(own, width, height);
+      this.key = full;
+      this.draws += 1;
+    }
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.globalCompositeOperation = "copy";
+    ctx.drawImage(this.canvas, 0, 0);
+    ctx.restore();
+  }
 }
 
 const STYLE = `

@@ -112,7 +112,11 @@ export function shade(css, f, alpha = 1) {
 }
 
 // -- the painter -----------------------------------------------------------------------------------------
-/** Layers, drawn in this order; inside the scene's layer, shapes far to near. */
+/**
+ * Layers, drawn in this order; inside each layer, shapes far to near. BACKDROP: the marks on the floor
+ * that do not change while the camera stays (a view may keep them as a bitmap: common.js's KeptBitmap).
+ */
+export const BACKDROP = -1;
 export const FLOOR = 0;
 export const SCENE = 1;
 export const OVERLAY = 2;
@@ -220,7 +224,7 @@ export class Painter {
   }
 
   /** The shadow on the floor (z = 0) of a chain of points, as a soft grey band ``width`` metres wide. */
-  shadow(points, width) {
+  shadow(points, width, layer = FLOOR) {
     const projected = points.map((p) => this.camera.project([p[0], p[1], 0]));
     const depth = projected.reduce((sum, q) => sum + q.depth, 0) / projected.length;
     const w = Math.max(width * this.camera.project([points[0][0], points[0][1], 0]).scale, 2);
@@ -229,7 +233,7 @@ export class Painter {
       projected.forEach((q, i) => (i ? ctx.lineTo(q.x, q.y) : ctx.moveTo(q.x, q.y)));
       ctx.lineJoin = "round";
       stroke(ctx, SHADOW, w, null, "round");
-    }, FLOOR);
+    }, layer);
   }
 
   /** A ball of ``radius`` at p, lit from the upper left (a radial gradient); ``halo``: a glow around it. */

@@ -1,8 +1,8 @@
 // The explorer's view: the scene (a 2D canvas, flat3d.js), the clearance curve (a 2D canvas), the status
 // line, the key and the controls. It holds no maths of the planner: it draws the numbers it is given
 // (planner.mjs's in the browser, or the kernel's) and reports what the hand changed.
-import { COLORS, bodyRow, bodyTip, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
-import { Camera, FLOOR, Painter, SHADOW, circlePoints, intersectPlane, orbitControls } from "./flat3d.js";
+import { COLORS, KeptBitmap, bodyRow, bodyTip, ensureStyle, obstacleColor, scaleCanvas } from "./common.js";
+import { BACKDROP, Camera, FLOOR, Painter, SHADOW, circlePoints, intersectPlane, orbitControls } from "./flat3d.js";
 import { CONE_LIFT, Obstacles } from "./obstacles.js";
 
 export const VERDICT_TEXT = {
@@ -62,11 +62,13 @@ export function defaultCamera() {
   return Camera.lookingFrom([1.25, -1.55, 1.05], [0.15, 0.3, 0.1]);
 }
 
+const ARM_RADIUS = 0.014;
+
 /**
  * An arm from its five body points (base, column top, O2, quill top, O3, as ``bodyRow`` gives them): four
  * tubes (column, link 1, link 2, quill), three joint balls and its shadow on the floor, added to ``painter``.
  */
-export function paintArm(painter, points, color, radius = 0.014, { shadow = true } = {}) {
+export function paintArm(painter, points, color, radius = ARM_RADIUS, { shadow = true } = {}) {
   if (shadow) painter.shadow(points, 2.2 * radius);
   for (let k = 0; k < 4; k++) {
     const a = points[k], b = points[k + 1];
@@ -76,15 +78,15 @@ export function paintArm(painter, points, color, radius = 0.014, { shadow = true
 }
 
 /** The floor's grid (2.4 m, 12 squares, as the explorer always had it) and the circle of the arm's reach. */
-export function paintFloor(painter, reach) {
+export function paintFloor(painter, reach, layer = FLOOR) {
   const grid = [];
   for (let k = 0; k <= 12; k++) {
     const v = -1.2 + 0.2 * k;
     grid.push([v, -1.2, 0], [v, 1.2, 0], [-1.2, v, 0], [1.2, v, 0]);
   }
-  painter.lines(grid, { color: "#d0d0d0", width: 1 });
+  painter.lines(grid, { color: "#d0d0d0", width: 1, layer });
   const circle = circlePoints([0, 0, 0], reach, 96);
-  painter.polyline(circle, { color: COLORS.reachCss, width: 1.5, piece: 96, layer: FLOOR, count: 97, at: (i) => circle[i % 96] });
+  painter.polyline(circle, { color: COLORS.reachCss, width: 1.5, piece: 96, layer, count: 97, at: (i) => circle[i % 96] });
 }
 
 /**
@@ -163,15 +165,36 @@ export function createExplorer(root, options) {
   let closestBody = null;  // the arm at the body's closest approach (five points), or null
   let endBody = null;  // where a plan that stopped short ends, or null
 
-  /** Draw the scene's picture on its canvas, as it stands. */
-  function drawScene() {
-    const { ctx, width, height } = scaleCanvas(canvas, size);
+  // The floor's grid and reach, and the start and goal arms' shadows: the same in every picture while the
+  // camera stays, under all else (BACKDROP), kept as a bitmap (the arms themselves are not: the path,
+  // the obstacles and their spheres pass in front of them and behind)
+  function paintBackdrop(p) {
+    paintFloor(p, reach, BACKDROP);
+    p.shadow(setup.goalBody, 2.2 * ARM_RADIUS, BACKDROP);
+    p.shadow(setup.startBody, 2.2 * ARM_RADIUS, BACKDROP);
+  }
+  const backdropPainter = new Painter(camera);
+  const backdrop = new KeptBitmap((ctx, width, height) => {
     ctx.fillStyle = "white";
     ctx.fillRect(0, 0, width, height);
+    backdropPainter.clear();
+    paintBackdrop(backdropPainter);
+    backdropPainter.paint(ctx);
+  });
+
+  /** Draw the scene's picture on its canvas, as it stands (``cached: false``: its backdrop painted too). */
+  function drawScene({ cached = true } = {}) {
+    const { ctx, width, height, ratio } = scaleCanvas(canvas, size);
     painter.clear();
-    paintFloor(painter, reach);
-    paintArm(painter, setup.goalBody, COLORS.goalArmCss);
-    paintArm(painter, setup.startBody, COLORS.startCss);
+    if (cached) {
+      backdrop.copyOnto(ctx, camera.version, width, height, ratio);
+    } else {
+      ctx.fillStyle = "white";
+      ctx.fillRect(0, 0, width, height);
+      paintBackdrop(painter);
+    }
+    paintArm(painter, setup.goalBody, COLORS.goalArmCss, ARM_RADIUS, { shadow: false });
+    paintArm(painter, setup.startBody, COLORS.startCss, ARM_RADIUS, { shadow: false });
     if (traceBody && traceRows > 1) {
       painter.polyline(null, { color: COLORS.traceCss, width: 2.5, count: traceRows, at: (i) => bodyTip(traceBody, i) });
     }
@@ -684,7 +707,7 @@ export function createExplorer(root, options) {
       window.removeEventListener("scroll", onScroll, { capture: true });
     },
     /** the scene's pictures drawn so far, and the shapes in the last one */
-    get draws() { return draws; }, get items() { return items; } };
+    get draws() { return draws; }, get items() { return items; }, get backdropDraws() { return backdrop.draws; } };
   root.__scara = api;
 
   /** Where obstacle i's ball ("ball") or height cone ("handle") is on the screen (client pixels): for tests and benchmarks that drag it. */
