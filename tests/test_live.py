@@ -243,67 +243,42 @@ def test_static_page_from_file_plans_offline_like_python(page, tmp_path):
     assert outside == [] and page.errors == []
 
 
-#: The scene's and the clearance curve's pictures as drawn now (the unchanging part of each copied from the
-#: bitmap the explorer keeps, or, with ``cached: false``, painted with the rest) and how their pixels
-#: differ: bytes that differ, the largest difference, pixels with any ink (the picture is not empty), and
-#: how many times each kept bitmap was drawn.
+#: The scene's picture as drawn now (its backdrop copied from the bitmap the explorer keeps, or, with
+#: ``full``, painted with the rest) and how its pixels differ from the other way: bytes that differ, the
+#: largest difference, pixels that are not white (the picture is not empty), times the backdrop was drawn.
 COMPARE_DRAWS_JS = """() => { const a = document.querySelector('.scara-live').__scara;
-  const compare = (draw, canvas) => {
-    const pixels = () => canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
-    draw({cached: false});
-    const full = pixels();
-    draw();
-    const cached = pixels();
-    let differ = 0, worst = 0, inked = 0;
-    for (let i = 0; i < full.length; i++) {
-      const d = Math.abs(full[i] - cached[i]);
-      if (d) { differ += 1; worst = Math.max(worst, d); }
-    }
-    for (let i = 0; i < full.length; i += 4) {
-      if (full[i + 3] && full[i] + full[i + 1] + full[i + 2] < 3 * 255) inked += 1;
-    }
-    return {differ, worst, inked};
-  };
-  return {scene: compare(a.drawScene, a.canvas), curve: compare(a.drawCurve, document.querySelector('.scara-live-curve')),
-          backdrops: a.backdropDraws, curveFrames: a.curveFrameDraws}; }"""
-
-
-def assert_same_pictures(shown):
-    assert shown["scene"]["differ"] == 0 and shown["curve"]["differ"] == 0, shown
-    assert shown["scene"]["inked"] > 20_000 and shown["curve"]["inked"] > 2_000, shown
+  const pixels = () => { const c = a.canvas; return c.getContext('2d').getImageData(0, 0, c.width, c.height).data; };
+  a.drawScene({cached: false});
+  const full = pixels();
+  a.drawScene();
+  const cached = pixels();
+  let differ = 0, worst = 0, inked = 0;
+  for (let i = 0; i < full.length; i++) {
+    const d = Math.abs(full[i] - cached[i]);
+    if (d) { differ += 1; worst = Math.max(worst, d); }
+  }
+  for (let i = 0; i < full.length; i += 4) if (full[i] + full[i + 1] + full[i + 2] < 3 * 255) inked += 1;
+  return {differ, worst, inked, backdrops: a.backdropDraws}; }"""
 
 
 @browser
 @pytest.mark.timeout(120)
-def test_pictures_with_their_unchanging_part_kept_as_a_bitmap_equal_them_drawn_whole(page, tmp_path):
+def test_scene_with_its_backdrop_kept_as_a_bitmap_equals_the_scene_painted_whole(page, tmp_path):
     index = write_static_page(tmp_path / "site")
     page.goto(index.as_uri())
     page.locator(STATUS).wait_for(timeout=60_000)
     shown = page.evaluate(COMPARE_DRAWS_JS)
-    assert_same_pictures(shown)
-    # a drag moves b2 and its path: neither bitmap is drawn again, and the pictures still agree
+    assert shown["differ"] == 0 and shown["inked"] > 20_000, shown
+    # a drag moves b2 and its path: the backdrop is not drawn again, and the pictures still agree
     drag_obstacle(page, 1, 8, pause_ms=60)
     page.mouse.up()
-    page.wait_for_timeout(300)
+    page.wait_for_timeout(200)
     dragged = page.evaluate(COMPARE_DRAWS_JS)
-    assert_same_pictures(dragged)
-    assert (dragged["backdrops"], dragged["curveFrames"]) == (shown["backdrops"], shown["curveFrames"]), dragged
-    # the camera turns: the scene's backdrop is drawn again for the new view
-    page.evaluate("() => document.querySelector('.scara-live').__scara.camera.orbit(40, -15)")
+    assert dragged["differ"] == 0 and dragged["backdrops"] == shown["backdrops"], (shown, dragged)
+    # the camera turns: the backdrop is drawn again for the new view
+    page.evaluate("() => { const a = document.querySelector('.scara-live').__scara; a.camera.orbit(40, -15); }")
     turned = page.evaluate(COMPARE_DRAWS_JS)
-    assert_same_pictures(turned)
-    assert turned["backdrops"] == dragged["backdrops"] + 1, (dragged, turned)
-    # a new rho0 moves the curve's rho0 line and its scale: the curve's frame is drawn again
-    before = page.evaluate("() => document.querySelector('.scara-live').__scara.last.request")
-    page.fill(".scara-live-rho0", "0.12")
-    page.press(".scara-live-rho0", "Enter")
-    page.wait_for_function(
-        "(id) => document.querySelector('.scara-live').__scara.last.request > id", arg=before, timeout=30_000
-    )
-    page.wait_for_timeout(300)
-    rho0 = page.evaluate(COMPARE_DRAWS_JS)
-    assert_same_pictures(rho0)
-    assert rho0["curveFrames"] > turned["curveFrames"], (turned, rho0)
+    assert turned["differ"] == 0 and turned["backdrops"] == dragged["backdrops"] + 1, (dragged, turned)
     assert page.errors == []
 
 

@@ -449,24 +449,26 @@ export function createExplorer(root, options) {
   }
 
   // -- the clearance curve ----------------------------------------------------------------------------
-  const CURVE_MARGIN = { left: 52, right: 30, top: 34, bottom: 44 };
-  const curveScale = () => Math.max(2 * scene.settings.rho0, 4 * threshold);
-
-  // The curve's frame: its title, box, clearance ticks, step label and the rho0 and threshold lines, the same
-  // for every plan of a drag (kept as a bitmap, ``curveFrame``). None of it overlaps the step ticks drawn
-  // after it, so the picture is the one drawn in a single pass.
-  function paintCurveFrame(ctx, width, height, withAxes) {
-    const { left, right, top, bottom } = CURVE_MARGIN;
+  function drawCurve() {
+    curveDirty = false;
+    const { ctx, width, height } = scaleCanvas(curveCanvas, sizeOf(curveCanvas, [400, 300]));
+    ctx.clearRect(0, 0, width, height);
+    const left = 52, right = 30, top = 34, bottom = 44;
     const w = width - left - right, h = height - top - bottom;
     ctx.font = "15px sans-serif";
     ctx.fillStyle = "#222";
     ctx.textAlign = "center";
     ctx.textBaseline = "alphabetic";  // (not the last picture's, which a context keeps)
     ctx.fillText("Body clearance to each obstacle along the path (m)", left + w / 2, 18);
-    if (!withAxes) return;
+    if (!last || !last.rows) return;
+    const m = last.clearance.length;
+    const n = last.rows;
     // the scale ends at 2 rho0: beyond rho0 no obstacle acts, and the closest approaches are what matter
-    const yMax = curveScale();
-    const Y = (v) => top + h * (1 - Math.min(v, yMax) / yMax);
+    const yMax = Math.max(2 * scene.settings.rho0, 4 * threshold);
+    const xMax = Math.max(last.iterations, 1);
+    const X = (i) => left + (w * i) / Math.max(n - 1, 1);
+    const Y = (v) => top + h * (1 - Math.min(v, yMax) / yMax);  // clipped at the top
+    // axes and ticks
     ctx.strokeStyle = "#888";
     ctx.lineWidth = 1;
     ctx.strokeRect(left, top, w, h);
@@ -480,6 +482,9 @@ export function createExplorer(root, options) {
     }
     ctx.textAlign = "center";
     ctx.textBaseline = "top";
+    for (let k = 0; k <= 4; k++) {
+      ctx.fillText(Math.round((xMax * k) / 4).toLocaleString("en"), left + (w * k) / 4, top + h + 6);
+    }
     ctx.fillText("step", left + w / 2, top + h + 24);
     // threshold and rho0
     const hline = (v, color, dash, text) => {
@@ -499,36 +504,6 @@ export function createExplorer(root, options) {
     };
     hline(scene.settings.rho0, COLORS.rho0Css, [2, 3], `ρ0 ${fmt(scene.settings.rho0, 2)}`);
     hline(threshold, COLORS.thresholdCss, [6, 4], `threshold ${fmt(threshold)}`);
-  }
-  const curveFrame = new KeptBitmap((ctx, width, height) => paintCurveFrame(ctx, width, height, true));
-
-  /** Draw the clearance curve of the last plan (``cached: false``: its frame painted too, not copied). */
-  function drawCurve({ cached = true } = {}) {
-    curveDirty = false;
-    const { ctx, width, height, ratio } = scaleCanvas(curveCanvas, sizeOf(curveCanvas, [400, 300]));
-    const withAxes = !!(last && last.rows);
-    if (cached && withAxes) {
-      curveFrame.copyOnto(ctx, `${scene.settings.rho0}|${threshold}`, width, height, ratio);
-    } else {
-      ctx.clearRect(0, 0, width, height);
-      paintCurveFrame(ctx, width, height, withAxes);
-    }
-    if (!withAxes) return;
-    const { left, right, top, bottom } = CURVE_MARGIN;
-    const w = width - left - right, h = height - top - bottom;
-    const m = last.clearance.length;
-    const n = last.rows;
-    const yMax = curveScale();
-    const xMax = Math.max(last.iterations, 1);
-    const X = (i) => left + (w * i) / Math.max(n - 1, 1);
-    const Y = (v) => top + h * (1 - Math.min(v, yMax) / yMax);  // clipped at the top
-    ctx.fillStyle = "#333";
-    ctx.font = "13px sans-serif";
-    ctx.textAlign = "center";
-    ctx.textBaseline = "top";
-    for (let k = 0; k <= 4; k++) {
-      ctx.fillText(Math.round((xMax * k) / 4).toLocaleString("en"), left + (w * k) / 4, top + h + 6);
-    }
     for (let j = 0; j < m; j++) {
       ctx.strokeStyle = obstacleColor(j);
       ctx.lineWidth = 2;
@@ -733,8 +708,7 @@ export function createExplorer(root, options) {
       window.removeEventListener("scroll", onScroll, { capture: true });
     },
     /** the scene's pictures drawn so far, and the shapes in the last one */
-    get draws() { return draws; }, get items() { return items; }, get backdropDraws() { return backdrop.draws; },
-    drawCurve, get curveFrameDraws() { return curveFrame.draws; } };
+    get draws() { return draws; }, get items() { return items; }, get backdropDraws() { return backdrop.draws; } };
   root.__scara = api;
 
   /** Where obstacle i's ball ("ball") or height cone ("handle") is on the screen (client pixels): for tests and benchmarks that drag it. */
