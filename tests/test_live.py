@@ -282,6 +282,36 @@ def test_scene_with_its_backdrop_kept_as_a_bitmap_equals_the_scene_painted_whole
     assert page.errors == []
 
 
+#: What a reader sees of the explorer at the page's width: the status line's text against its box, the
+#: explorer's width, and whether each obstacle's ball is inside the scene's canvas.
+FIT_JS = """() => { const root = document.querySelector('.scara-live'), a = root.__scara;
+  const s = root.querySelector('.scara-live-status'), r = a.canvas.getBoundingClientRect();
+  const inside = a.scene.obstacles.map((p, i) => { const q = a.obstacleScreen(i);
+    return q.x >= r.left && q.x <= r.right && q.y >= r.top && q.y <= r.bottom; });
+  return {text: s.scrollHeight, box: s.clientHeight, width: root.clientWidth, inside,
+          focal: a.camera.focal, height: a.camera.height, fov: a.camera.fov}; }"""
+
+
+@browser
+@pytest.mark.timeout(120)
+def test_the_status_line_and_every_obstacle_are_seen_whole_from_a_phone_to_a_laptop(page, tmp_path):
+    """The status line is a box of fixed height (no layout from an update): at every width its whole text
+    is in it, and the scene keeps every obstacle in view; at a laptop's width the view is the one of the
+    vertical field of view (the picture the latency benchmark measures)."""
+    index = write_static_page(tmp_path / "site")
+    page.goto(index.as_uri())
+    page.locator(STATUS).wait_for(timeout=60_000)
+    for width in (360, 420, 500, 640, 700, 760, 820, 1000, 1280):
+        page.set_viewport_size({"width": width, "height": 1100})
+        page.wait_for_timeout(250)  # the ResizeObserver's callback, then a frame
+        fit = page.evaluate(FIT_JS)
+        assert fit["text"] <= fit["box"], (width, fit)
+        assert all(fit["inside"]) and len(fit["inside"]) == 3, (width, fit)
+    vertical = fit["height"] / 2 / np.tan(np.radians(fit["fov"]) / 2)
+    assert fit["focal"] == pytest.approx(vertical, rel=1e-12)
+    assert page.errors == []
+
+
 #: The explorer's cell of notebook 09, alone: Voilà runs every cell before it shows the page, and 09's
 #: probes and trap would add a minute on a busy machine.
 EXPLORER_APP = """from scara_course.views.live import live_explorer

@@ -88,6 +88,9 @@ const STYLE = `
   max-width: 1180px; outline: none; }
 .scara-live-status { padding: 8px 12px; border-radius: 6px; border-left: 8px solid #9e9e9e; background: #f5f5f5;
   margin-bottom: 8px; height: 84px; overflow-y: auto; contain: strict; }
+.scara-live[data-fit="narrow"] .scara-live-status { height: 108px; }
+.scara-live[data-fit="narrower"] .scara-live-status { height: 132px; }
+.scara-live[data-fit="narrowest"] .scara-live-status { height: 200px; }
 .scara-live-headline { font-size: 17px; font-weight: 600; }
 .scara-live-details { font-size: 13px; color: #444; }
 .scara-verdict-safe { border-left-color: #1a7f37; background: #e8f5e9; }

@@ -20,12 +20,14 @@ const norm = (a) => {
  * A perspective camera looking at ``target`` from ``distance`` metres, at ``azimuth`` (radians about +z,
  * from +x) and ``elevation`` (radians above the floor), with a vertical field of view ``fov`` (degrees).
  * The elevation stays above the floor (``minElevation``), so that the floor is behind everything on it.
+ * A picture narrower than ``minAspect`` times its height (a phone, a narrow notebook) sees as wide a view
+ * as a picture of that aspect would, with more above and below, instead of losing its sides.
  */
 export class Camera {
-  constructor({ target = [0, 0, 0], azimuth = 0, elevation = 0.4, distance = 2, fov = 35,
+  constructor({ target = [0, 0, 0], azimuth = 0, elevation = 0.4, distance = 2, fov = 35, minAspect = 0,
     minElevation = 2 * DEG, maxElevation = 89 * DEG, minDistance = 0.6, maxDistance = 8 } = {}) {
-    Object.assign(this, { target: target.slice(), azimuth, elevation, distance, fov, minElevation, maxElevation,
-      minDistance, maxDistance });
+    Object.assign(this, { target: target.slice(), azimuth, elevation, distance, fov, minAspect, minElevation,
+      maxElevation, minDistance, maxDistance });
     this.width = 640;
     this.height = 480;
     this.update();
@@ -54,7 +56,10 @@ export class Camera {
     this.forward = toEye.map((v) => -v);
     this.right = norm(cross(this.forward, [0, 0, 1]));
     this.up = cross(this.right, this.forward);
-    this.focal = this.height / 2 / Math.tan((this.fov * DEG) / 2);  // pixels per unit of x / depth
+    // pixels per unit of x / depth: from the vertical field of view, or, in a picture narrower than
+    // minAspect, from the horizontal one a picture of minAspect would have
+    const span = this.minAspect > 0 ? Math.min(this.height, this.width / this.minAspect) : this.height;
+    this.focal = span / 2 / Math.tan((this.fov * DEG) / 2);
     this.version = (this.version || 0) + 1;
   }
 

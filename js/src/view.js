@@ -57,9 +57,12 @@ function el(tag, attrs = {}, ...children) {
   return node;
 }
 
-/** The view both scenes open with: up = +z, from (1.25, -1.55, 1.05) looking at the arm's working space. */
+/**
+ * The view both scenes open with: up = +z, from (1.25, -1.55, 1.05) looking at the arm's working space; all
+ * of it also in a picture narrower than 5:4 (a laptop's is wider, and sees it as before).
+ */
 export function defaultCamera() {
-  return Camera.lookingFrom([1.25, -1.55, 1.05], [0.15, 0.3, 0.1]);
+  return Camera.lookingFrom([1.25, -1.55, 1.05], [0.15, 0.3, 0.1], { minAspect: 1.25 });
 }
 
 const ARM_RADIUS = 0.014;
@@ -640,6 +643,11 @@ export function createExplorer(root, options) {
   }
   const observer = new ResizeObserver((entries) => {
     for (const { target } of entries) boxSizes.set(target, [target.clientWidth, target.clientHeight]);
+    // the status line's fixed height (common.js) by the explorer's width: room for its longest texts,
+    // which wrap to more lines in a narrow notebook or on a phone
+    const width = sizeOf(root, [1180, 0])[0];
+    const fit = width < 440 ? "narrowest" : width < 700 ? "narrower" : width < 740 ? "narrow" : "wide";
+    if (root.dataset.fit !== fit) root.dataset.fit = fit;
     requestRender();
     drawCurve();
   });

@@ -31,6 +31,33 @@ test("the camera stands where it was put, looking at its target", () => {
   assert.ok(c.project([0, 0, 1]).y < c.project([0, 0, 0]).y, "higher points are higher on the screen");
 });
 
+test("a picture narrower than minAspect sees the width a minAspect picture sees; a wider one is as without it", () => {
+  const H = 460, fov = 35, minAspect = 1.25;
+  const at = (w, options) => {
+    const c = Camera.lookingFrom([1.25, -1.55, 1.05], [0.15, 0.3, 0.1], options);
+    c.setSize(w, H);
+    return c;
+  };
+  const vertical = H / 2 / Math.tan((fov * Math.PI) / 180 / 2);  // the focal length of a vertical field of view
+  close(at(702, { minAspect }).focal, vertical, 1e-9, "wide: unchanged");
+  close(at(702, {}).focal, vertical, 1e-9, "without minAspect");
+  close(at(388, {}).focal, vertical, 1e-9, "without minAspect, narrow: unchanged (its sides cut)");
+  const wide = at(minAspect * H, {});
+  const narrow = at(388, { minAspect });
+  // a point at the wide picture's left edge is at the narrow one's left edge: the same horizontal field
+  const { origin, direction } = wide.ray(0, H / 2);
+  const p = origin.map((o, k) => o + 3 * direction[k]);
+  close(narrow.project(p).x, 0, 1e-9, "left edge");
+  close(narrow.project(wide.target).x, 388 / 2, 1e-9, "centre");
+  // and the pointer's ray still projects back to the pointer in the narrow picture
+  for (const [x, y] of [[10, 20], [200, 300]]) {
+    const r = narrow.ray(x, y);
+    const q = narrow.project(r.origin.map((o, k) => o + 2 * r.direction[k]));
+    close(q.x, x, 1e-9, "ray x");
+    close(q.y, y, 1e-9, "ray y");
+  }
+});
+
 test("a point on the pointer's ray projects back to the pointer", () => {
   const c = camera();
   for (const [x, y] of [[0, 0], [346, 229], [600, 40], [13, 450]]) {
