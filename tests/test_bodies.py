@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 import scara_course as sc
@@ -283,6 +283,9 @@ point = st.tuples(coordinate, coordinate, coordinate)
 
 @settings(max_examples=200, deadline=None)
 @given(p=point, a=point, b=point)
+# segments so short that d.d is subnormal: its reciprocal overflows (hypothesis found the first in CI)
+@example(p=(0.0, 0.0, 0.0), a=(0.0, 0.0, 0.0), b=(0.0, 0.0, 4.594567324678974e-158))
+@example(p=(1.0, -0.5, 0.25), a=(0.0, 0.0, 0.0), b=(1e-160, 0.0, 0.0))
 def test_the_vectorised_closest_points_equal_the_scalar_kernel(p, a, b):
     s, dist, ox, oy, oz = closest_on_segment_scalar(*a, *b, *p)
     s_vec, nearest = closest_on_segment(p, a, b)

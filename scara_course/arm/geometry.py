@@ -163,10 +163,14 @@ def body_distances(body_points, obstacles):
         a = pts[:, j]
         d = pts[:, j + 1] - a
         dd = np.einsum("ni,ni->n", d, d)
-        # s = clip((p - a).d / d.d, 0, 1); a degenerate segment (a == b) is its first end
+        # s = clip((p - a).d / d.d, 0, 1); a degenerate segment (a == b) is its first end. Divided, not
+        # multiplied by 1 / d.d: a segment of 1e-158 m has a subnormal d.d whose reciprocal overflows,
+        # while the quotient stays below |p - a| / |d|
         np.matmul(d, obs.T, out=s)
         s -= np.einsum("ni,ni->n", a, d)[:, None]
-        s *= np.divide(1.0, dd, out=np.zeros_like(dd), where=dd > 0)[:, None]
+        flat = dd <= 0
+        np.divide(s, dd[:, None], out=s, where=~flat[:, None])
+        s[flat] = 0.0
         np.clip(s, 0.0, 1.0, out=s)
         acc.fill(0.0)
         for c in range(3):
