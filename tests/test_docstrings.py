@@ -12,6 +12,7 @@ import dataclasses
 import functools
 import importlib
 import inspect
+import pathlib
 import pkgutil
 import warnings
 
@@ -135,3 +136,28 @@ def test_numpydoc_docstring_names_every_parameter(label, obj, owner):
     assert not missing, f"{label}: Parameters section does not name {missing}"
     extra = sorted(documented - set(expected) - {n.lstrip("*") for n in expected}) if not inspect.isclass(obj) else []
     assert not extra, f"{label}: Parameters section names {extra}, which the signature does not have"
+
+
+def _control_characters(text: str) -> list[str]:
+    """'line N: CHAR' for each control character but the newline (a TAB or CR inside a raw docstring
+    reaches Sphinx, MathJax and ``help()`` as is: ``\\Delta<TAB>heta_1`` rendered as garbage once)."""
+    return [
+        f"line {number}: {char!r}"
+        for number, line in enumerate(text.split("\n"), start=1)
+        for char in line
+        if ord(char) < 32 or ord(char) == 127
+    ]
+
+
+def test_a_tab_in_a_raw_docstring_is_found():
+    # the line kinematics.py had (commit 74021ed): r"...", where "\t" was typed as a TAB
+    assert _control_characters('    r"""\\Delta\theta_1\r\n"""') == ["line 1: '\\t'", "line 1: '\\r'"]
+    assert _control_characters('    r"""\\Delta\\theta_1"""\n') == []
+
+
+def test_no_source_file_holds_a_control_character():
+    package = pathlib.Path(scara_course.__file__).parent
+    sources = sorted(p for p in package.rglob("*") if p.suffix in {".py", ".mjs", ".js"})
+    assert len(sources) > 80  # the Python modules, planner.mjs, kinematics.mjs and the bundles
+    found = {str(p.relative_to(package)): _control_characters(p.read_text(encoding="utf-8"))[:5] for p in sources}
+    assert not {name: chars for name, chars in found.items() if chars}
