@@ -282,6 +282,53 @@ def test_scene_with_its_backdrop_kept_as_a_bitmap_equals_the_scene_painted_whole
     assert page.errors == []
 
 
+#: Each text drawn over the clearance curve (the legend, the rho0 and threshold labels): its text, the pixels
+#: of its own colour in its box, and those of each other text's colour (a curve or a word of that colour
+#: drawn across it; the box's white lets what lies under it show at 15 %, far from any colour).
+CURVE_KEYS_JS = """() => { const a = document.querySelector('.scara-live').__scara, c = a.curveCanvas;
+  const ratio = c.width / c.clientWidth, ctx = c.getContext('2d');
+  const hex = (s) => [1, 3, 5].map((k) => parseInt(s.slice(k, k + 2), 16));
+  const keys = a.curveKeys, colours = [...new Set(keys.map((k) => k.color))];
+  return keys.map((k) => {
+    const d = ctx.getImageData(Math.round((k.x + 1) * ratio), Math.round((k.y + 1) * ratio),
+                               Math.round((k.w - 2) * ratio), Math.round((k.h - 2) * ratio)).data;
+    const near = (i, rgb) => Math.max(...rgb.map((v, ch) => Math.abs(d[i + ch] - v))) < 24;
+    const others = {};
+    let own = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (near(i, hex(k.color))) own += 1;
+      for (const o of colours) if (o !== k.color && near(i, hex(o))) others[o] = (others[o] || 0) + 1;
+    }
+    return {text: k.text, own, others};
+  }); }"""
+
+
+@browser
+@pytest.mark.timeout(120)
+def test_no_curve_crosses_a_word_of_the_clearance_curve(page, tmp_path):
+    """The legend and the line labels are drawn after every curve, each on its box: on the report's scene the
+    purple b2 curve crossed b1's legend entry and the teal b3 curve the rho0 label (41 pixels of purple in
+    b1's entry when each entry was drawn right after its own curve)."""
+    index = write_static_page(tmp_path / "site")
+    page.goto(index.as_uri())
+    page.locator(STATUS).wait_for(timeout=60_000)
+    page.wait_for_timeout(100)  # the curve is drawn in the frame that takes the plan's picture
+    keys = page.evaluate(CURVE_KEYS_JS)
+    python = LiveExplorer().plan.clearance["body"]  # the Python planner's clearances, as the legend prints them
+    assert [k["text"] for k in keys] == ["ρ0 0.20", "threshold 0.010"] + [
+        f"b{j + 1}: min {c:.4f} m" for j, c in enumerate(python)
+    ]
+    for key in keys:
+        assert key["own"] > 30 and key["others"] == {}, key
+    # after a drag the curves move under the words; still none crosses one
+    drag_obstacle(page, 1, 10, dx=-4.0, dy=2.0, pause_ms=60)
+    page.mouse.up()
+    page.wait_for_timeout(300)
+    for key in page.evaluate(CURVE_KEYS_JS):
+        assert key["own"] > 30 and key["others"] == {}, key
+    assert page.errors == []
+
+
 #: What a reader sees of the explorer at the page's width: the status line's text against its box, the
 #: explorer's width, and whether each obstacle's ball is inside the scene's canvas.
 FIT_JS = """() => { const root = document.querySelector('.scara-live'), a = root.__scara;

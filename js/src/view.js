@@ -452,8 +452,10 @@ export function createExplorer(root, options) {
   }
 
   // -- the clearance curve ----------------------------------------------------------------------------
+  let curveKeys = [];
   function drawCurve() {
     curveDirty = false;
+    curveKeys = [];
     const { ctx, width, height } = scaleCanvas(curveCanvas, sizeOf(curveCanvas, [400, 300]));
     ctx.clearRect(0, 0, width, height);
     const left = 52, right = 30, top = 34, bottom = 44;
@@ -489,8 +491,9 @@ export function createExplorer(root, options) {
       ctx.fillText(Math.round((xMax * k) / 4).toLocaleString("en"), left + (w * k) / 4, top + h + 6);
     }
     ctx.fillText("step", left + w / 2, top + h + 24);
-    // threshold and rho0
-    const hline = (v, color, dash, text) => {
+    // threshold and rho0: their lines under the curves, their labels and the legend over them (drawn last,
+    // so that no curve crosses a word)
+    const hline = (v, color, dash) => {
       ctx.save();
       ctx.strokeStyle = color;
       ctx.setLineDash(dash);
@@ -500,13 +503,12 @@ export function createExplorer(root, options) {
       ctx.lineTo(left + w, Y(v));
       ctx.stroke();
       ctx.restore();
-      ctx.fillStyle = color;
-      ctx.textAlign = "right";
-      ctx.textBaseline = "bottom";
-      ctx.fillText(text, left + w - 4, Y(v) - 2);
     };
-    hline(scene.settings.rho0, COLORS.rho0Css, [2, 3], `ρ0 ${fmt(scene.settings.rho0, 2)}`);
-    hline(threshold, COLORS.thresholdCss, [6, 4], `threshold ${fmt(threshold)}`);
+    const lines = [
+      [scene.settings.rho0, COLORS.rho0Css, [2, 3], `ρ0 ${fmt(scene.settings.rho0, 2)}`],
+      [threshold, COLORS.thresholdCss, [6, 4], `threshold ${fmt(threshold)}`],
+    ];
+    for (const [v, color, dash] of lines) hline(v, color, dash);
     for (let j = 0; j < m; j++) {
       ctx.strokeStyle = obstacleColor(j);
       ctx.lineWidth = 2;
@@ -517,13 +519,21 @@ export function createExplorer(root, options) {
         else ctx.lineTo(X(i), Y(v));
       }
       ctx.stroke();
+    }
+    // each text on a white box of its own size: {x, y, w, h, color, text} in CSS pixels, for tests
+    const label = (text, color, x, y, align) => {
+      const width = Math.ceil(ctx.measureText(text).width) + 8, height = 18;
+      const box = { x: align === "right" ? x - width : x, y, w: width, h: height, color, text };
       ctx.fillStyle = "rgba(255, 255, 255, 0.85)";
-      ctx.fillRect(left + 4, top + 4 + 18 * j, 150, 18);
-      ctx.fillStyle = obstacleColor(j);
+      ctx.fillRect(box.x, box.y, box.w, box.h);
+      ctx.fillStyle = color;
       ctx.textAlign = "left";
       ctx.textBaseline = "top";
-      ctx.fillText(`b${j + 1}: min ${fmt(last.clearance[j], 4)} m`, left + 8, top + 6 + 18 * j);
-    }
+      ctx.fillText(text, box.x + 4, box.y + 2);
+      curveKeys.push(box);
+    };
+    for (const [v, color, , text] of lines) label(text, color, left + w - 2, Y(v) - 19, "right");
+    for (let j = 0; j < m; j++) label(`b${j + 1}: min ${fmt(last.clearance[j], 4)} m`, obstacleColor(j), left + 4, top + 4 + 18 * j, "left");
   }
 
   // -- status ------------------------------------------------------------------------------------------
@@ -716,7 +726,9 @@ export function createExplorer(root, options) {
       window.removeEventListener("scroll", onScroll, { capture: true });
     },
     /** the scene's pictures drawn so far, and the shapes in the last one */
-    get draws() { return draws; }, get items() { return items; }, get backdropDraws() { return backdrop.draws; } };
+    get draws() { return draws; }, get items() { return items; }, get backdropDraws() { return backdrop.draws; },
+    /** the clearance curve's canvas, and the boxes of its legend and line labels drawn over the curves */
+    curveCanvas, get curveKeys() { return curveKeys.map((k) => ({ ...k })); } };
   root.__scara = api;
 
   /** Where obstacle i's ball ("ball") or height cone ("handle") is on the screen (client pixels): for tests and benchmarks that drag it. */
