@@ -215,6 +215,21 @@ def test_each_notebook_ends_with_a_summary_and_a_link_to_the_next(path):
         assert f"]({COURSE[k + 1].name})" in last.source, f"no link to {COURSE[k + 1].name}"
 
 
+@pytest.mark.parametrize("path", ALL, ids=ids(ALL))
+def test_no_notebook_has_a_section_twice(path):
+    """A heading repeated is a section met twice: notebook 09 once carried a stale copy of "What the explorer
+    computes" from a cell-by-cell merge, contradicting the section above it."""
+    headings = [
+        line.strip()
+        for cell in read(path).cells
+        if cell.cell_type == "markdown"
+        for line in cell.source.splitlines()
+        if line.startswith("#")
+    ]
+    assert headings, "no heading at all"
+    assert not {h for h in headings if headings.count(h) > 1}
+
+
 def _exercise_cells(nb):
     return [c for c in code_cells(nb) if STUB.search(c.source)]
 
