@@ -17,5 +17,5 @@ dependencies:
   - nbgitpuller
   - pip
   - pip:
-      - ompl>=2.0  # notebook 11's sampling-based planner (the plan extra)
-      - -e .
+      # the package with what notebooks 11-13 import: OMPL (plan), TOPP-RA and Ruckig (motion), MuJoCo (sim)
+      - -e .[plan,motion,sim]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections import deque
 
@@ -10,8 +11,9 @@ import pytest
 from plan_contract import WALL, assert_plan_contract
 
 from scara_course import CollisionError, InputValueError, JointLimitError, Scara, seed_obstacles
-from scara_course.planning._paths import body_clearance, densify, path_length
+from scara_course.planning._paths import body_clearance, densify
 from scara_course.planning.navigation import wave, wavefront
+from scara_course.planning.plans import path_length
 
 
 @pytest.fixture(scope="module")
@@ -185,3 +187,28 @@ def test_the_clearance_of_one_configuration_equals_the_batchs():
     )
     assert np.isnan(body_clearance(arm, np.array([np.nan, 0.0, 0.1]), obstacles))
     assert body_clearance(arm, q[0], np.zeros((0, 3))) == math.inf
+
+
+def test_every_plan_s_length_is_its_steps_summed_the_short_way_round():
+    """PlanResult.length on the descent's and the wavefront's plans, against the steps summed by hand:
+    each revolute step taken the short way round (a step across +-pi is 2 pi less its raw size)."""
+
+    def by_hand(path):
+        total = 0.0
+        for a, b in itertools.pairwise(path):
+            d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]]
+            for j in (0, 1):
+                while d[j] > math.pi:
+                    d[j] -= 2 * math.pi
+                while d[j] < -math.pi:
+                    d[j] += 2 * math.pi
+            total += math.sqrt(d[0] ** 2 + d[1] ** 2 + d[2] ** 2)
+        return total
+
+    scenario = seed_obstacles()
+    descent = scenario.plan(max_iters=2_000)  # 2,000 steps of length alpha = 1e-4 (the loop's rule)
+    assert descent.length == pytest.approx(by_hand(descent.path), rel=1e-12)
+    assert descent.length == pytest.approx(2_000 * 1e-4, rel=1e-9)
+    grid = wavefront((3.0, 0.5, 0.1), (-3.0, 0.5, 0.1), [], cells=(64, 64, 4))  # across theta1 = +-pi
+    assert grid.length == pytest.approx(by_hand(grid.path), rel=1e-12)
+    assert grid.length < 1.0  # the short way round, not 6 rad

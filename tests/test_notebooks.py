@@ -62,8 +62,11 @@ FIRST_CELL = (
     "import importlib.util\n"
     "\n"
     'if importlib.util.find_spec("scara_course") is None:\n'
-    '    %pip install --quiet "scara-course @ git+{url}"'
+    '    %pip install --quiet "scara-course{extras} @ git+{url}"'
 )
+# what a notebook imports beyond the package's dependencies, installed with it where it is missing (Colab):
+# OMPL (plan), TOPP-RA and Ruckig (motion), MuJoCo's cross-check (sim)
+EXTRAS = {"11_navigation_and_sampling": "[plan]", "12_timing": "[motion]", "13_dynamics_and_control": "[motion,sim]"}
 # an exercise not yet answered: a stub that raises, or a value left as ...
 STUB = re.compile(r"raise NotImplementedError|^\w+ = \.\.\.(\s*#.*)?$", re.M)
 REPORT_SECTIONS = [
@@ -190,7 +193,9 @@ def test_figures_are_shown_at_the_end_of_their_cell(path):
 def test_first_code_cell_installs_the_package_where_it_is_missing(path):
     from scara_course.course.links import repository_url
 
-    assert code_cells(read(path))[0].source == FIRST_CELL.format(url=repository_url())
+    assert set(EXTRAS) <= set(EXPECTED)
+    extras = EXTRAS.get(path.stem, "")
+    assert code_cells(read(path))[0].source == FIRST_CELL.format(url=repository_url(), extras=extras)
 
 
 @pytest.mark.parametrize("path", ALL, ids=ids(ALL))

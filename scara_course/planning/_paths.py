@@ -21,7 +21,7 @@ from ..errors import InputTypeError
 from ._engine import validate_collision
 from .fields import Field, make_field
 
-__all__ = ["MAX_STEP", "body_clearance", "densify", "path_length", "prepare"]
+__all__ = ["MAX_STEP", "body_clearance", "densify", "prepare"]
 
 MAX_STEP = 0.02  # the contract: the largest change of any joint between two consecutive rows
 _DENSIFY_STEP = 0.019  # what densify aims at, so that rounding never pushes a step past MAX_STEP
@@ -96,19 +96,6 @@ def densify(waypoints, max_step: float = _DENSIFY_STEP, *, periodic=None, return
     if return_segments:
         return path, np.concatenate([[0], np.repeat(np.arange(len(counts)), counts)])
     return path
-
-
-def path_length(path) -> float:
-    """Joint-space length of a path: the sum of its steps (angles compared modulo 2 pi).
-
-    Parameters
-    ----------
-    path : array_like, shape (K, 3)
-    """
-    path = np.asarray(path, dtype=float)
-    if len(path) < 2:
-        return 0.0
-    return float(np.linalg.norm(joint_difference(path[1:], path[:-1]), axis=1).sum())
 
 
 def prepare(start, goal, obstacles, arm, clearance) -> tuple[np.ndarray, Field, float]:

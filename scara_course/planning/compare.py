@@ -36,7 +36,7 @@ import numpy as np
 from .._validation import validate_int, validate_scalar
 from ..arm.kinematics import Scara
 from ..errors import GoalInfluenceWarning, InputTypeError, InputValueError
-from ._paths import body_clearance, path_length
+from ._paths import body_clearance
 from .plans import PlanResult
 from .scenarios import Scenario, seed_obstacles, seed_trap
 from .sweeps import min_body_clearance
@@ -265,7 +265,7 @@ def compare(
                             "scenario": problem.name,
                             "status": result.status,
                             "time": float(result.elapsed),
-                            "path_length": path_length(result.path) if won else None,
+                            "path_length": result.length if won else None,
                             "min_body_clearance": float(min_body_clearance(result)) if won else None,
                         }
                     )

@@ -17,12 +17,26 @@ import numpy as np
 
 from ..arm._generated import body_points_array
 from ..arm.geometry import body_distances
+from ..arm.kinematics import joint_difference
 from .fields import Field
 
-__all__ = ["DESCENT_STATUSES", "Plan", "PlanResult"]
+__all__ = ["DESCENT_STATUSES", "Plan", "PlanResult", "path_length"]
 
 DESCENT_STATUSES = ("converged", "local_minimum", "goal_in_influence", "max_iterations")
 _DISTANCE_CACHE_ENTRIES = 2_000_000  # PlanResult.distances() of the whole path is kept up to this size
+
+
+def path_length(path) -> float:
+    """Joint-space length of a path: the sum of its steps (angles compared modulo 2 pi).
+
+    Parameters
+    ----------
+    path : array_like, shape (K, 3)
+    """
+    path = np.asarray(path, dtype=float)
+    if len(path) < 2:
+        return 0.0
+    return float(np.linalg.norm(joint_difference(path[1:], path[:-1]), axis=1).sum())
 
 
 @dataclass(frozen=True, eq=False)
@@ -85,6 +99,11 @@ class PlanResult:
     def goal(self) -> np.ndarray:
         """The goal configuration, shape (3,)."""
         return self.field.goal
+
+    @property
+    def length(self) -> float:
+        """The path's joint-space length (:func:`path_length`: its steps summed, angles modulo 2 pi)."""
+        return path_length(self.path)
 
     @property
     def obstacles(self) -> np.ndarray:
