@@ -235,6 +235,24 @@ def test_no_notebook_has_a_section_twice(path):
     assert not {h for h in headings if headings.count(h) > 1}
 
 
+#: the private modules a notebook may import: 01 and 03 show the generated code, which is their lesson
+SHOWN_PRIVATE = {"01_forward_kinematics": {"_generated"}, "03_jacobians": {"_codegen", "_generated"}}
+
+
+@pytest.mark.parametrize("path", ALL, ids=ids(ALL))
+def test_no_notebook_imports_a_private_module(path):
+    """A student's notebook uses the library's public names (notebook 11 once imported planning._paths)."""
+    private = set()
+    for cell in code_cells(read(path)):
+        for line in cell.source.splitlines():
+            if m := re.match(r"\s*from\s+(scara_course[\w.]*)\s+import\s+(.+)", line):
+                names = {n.strip().split(" as ")[0] for n in m[2].strip("()").split(",")}
+                private |= {p for p in m[1].split(".") if p.startswith("_")} | {n for n in names if n.startswith("_")}
+            elif m := re.match(r"\s*import\s+(scara_course[\w.]*)", line):
+                private |= {p for p in m[1].split(".") if p.startswith("_")}
+    assert private <= SHOWN_PRIVATE.get(path.stem, set())
+
+
 def _exercise_cells(nb):
     return [c for c in code_cells(nb) if STUB.search(c.source)]
 
