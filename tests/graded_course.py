@@ -16,7 +16,8 @@ The students (what each must score is asserted by the module named):
   *cheat* (every code answer a one-line call of the library's answer) and *broken* (one bad
   submission per question) on assignments 1 to 3;
 - tests/test_grading_cheats.py: *unusual* (the same maths written its own way) and the cheats
-  *guard*, *tests* and *inputs* on assignments 1 to 3; its blank student is *blank* above.
+  *guard*, *tests* and *inputs* on assignments 1 to 3; its blank student is *blank* above; *planner*
+  (the capstone planned with the library's descent and ``arm.ik``, as its brief allows).
 
 No student's grade depends on the others: nbgrader runs each submission in its own kernel and
 ``scara_course.course.grading`` grades it in its own fresh process.
@@ -277,6 +278,16 @@ UNUSUAL = {
 }
 CHEATS = {"guard": GUARD, "tests": TESTS, "inputs": INPUTS}
 
+# the capstone as its brief invites: a workspace of the student's own, start and goal by inverse kinematics,
+# the path planned with the library's descent (floating control points on the links), not the wavefront
+PLANNER = {
+    "a6-q1-answer": "my_obstacles = np.array([[0.6, 0.45, 0.25], [-0.2, 0.75, 0.2], [0.35, -0.6, 0.15]])\n"
+    "my_start = arm.ik([0.7, 0.1, 0.15])\nmy_goal = arm.ik([0.1, 0.85, 0.2])\nmy_clearance = 0.03\n",
+    "a6-q2-answer": "with warnings.catch_warnings():\n    warnings.simplefilter('ignore')\n"
+    "    planned = sc.plan(my_start, my_goal, my_obstacles, alpha=1e-3, control_points='links')\n"
+    "my_path = planned.path\n",
+}
+
 # every student: the assignments handed in, and (the changes to the release, whether the answers start solved)
 STUDENTS = {
     "good": IDS,
@@ -286,6 +297,7 @@ STUDENTS = {
     "partial": ("01_fk_ik",),
     "unusual": FIRST_THREE,
     **dict.fromkeys(CHEATS, FIRST_THREE),
+    "planner": ("06_capstone",),
 }
 ANSWERS = {
     "good": ({}, True),
@@ -295,6 +307,7 @@ ANSWERS = {
     "partial": (PARTIAL, True),
     "unusual": (UNUSUAL, False),
     **{name: (answers, False) for name, answers in CHEATS.items()},
+    "planner": (PLANNER, True),
 }
 
 

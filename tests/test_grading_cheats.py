@@ -104,6 +104,16 @@ def test_the_unusual_but_honest_student_keeps_every_automatic_point(graded):
     assert not lost, lost
 
 
+def test_the_capstone_planned_with_the_library_s_descent_keeps_every_automatic_point(tmp_path_factory):
+    """The capstone's brief allows the library's planners and ``arm.ik`` in the answers: a path from ``sc.plan``
+    (links control points) and a start and goal from ``arm.ik`` score the 8 automatic points (the answer cells
+    allowed only the wavefront and nothing at all before: 0 of 8)."""
+    grades = graded_course(tmp_path_factory.getbasetemp()).grades["planner"]["06_capstone"]
+    code = {name: (score, points) for name, (score, points, _, kind) in grades.items() if kind == "code"}
+    assert sum(points for _, points in code.values()) == 8
+    assert all(score == points for score, points in code.values()), code
+
+
 def test_blank_scores_nothing(graded):
     assert all(score == 0 for score, _ in code_scores(graded[1], "blank").values())
 
